@@ -1,0 +1,219 @@
+//! Languages and the text catalogs in `lessons/*.toml`.
+//!
+//! Every catalog has a `[pt]` and an `[en]` table of `key = "text"`. Text may contain
+//! `{name}` placeholders filled by [`Catalog::fill`]. A missing key shows the key itself
+//! (tests make sure none is missing).
+
+use std::collections::BTreeMap;
+
+use crate::url_state::{Expected, Warning};
+
+/// The interface language.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Language {
+    /// Portuguese, the lecture's language and the default.
+    #[default]
+    Pt,
+    English,
+}
+
+impl Language {
+    pub const ALL: [Language; 2] = [Language::Pt, Language::English];
+
+    /// Short code used on the command line (`pt`, `en`).
+    pub fn code(self) -> &'static str {
+        match self {
+            Language::Pt => "pt",
+            Language::English => "en",
+        }
+    }
+
+    /// The language's own name, for the switch.
+    pub fn native_name(self) -> &'static str {
+        match self {
+            Language::Pt => "Português",
+            Language::English => "English",
+        }
+    }
+
+    pub fn from_code(code: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.code().eq_ignore_ascii_case(code))
+    }
+}
+
+/// One text file: its keys in both languages.
+#[derive(Debug, Default)]
+pub struct Catalog {
+    pt: BTreeMap<String, String>,
+    en: BTreeMap<String, String>,
+}
+
+impl Catalog {
+    /// Parses a catalog. Errors are returned (tests check every bundled file parses).
+    pub fn parse(source: &str) -> Result<Self, String> {
+        let mut tables: BTreeMap<String, BTreeMap<String, String>> =
+            toml::from_str(source).map_err(|e| e.to_string())?;
+        let pt = tables.remove("pt").ok_or("missing [pt] table")?;
+        let en = tables.remove("en").ok_or("missing [en] table")?;
+        if let Some(extra) = tables.keys().next() {
+            return Err(format!("unexpected table [{extra}]"));
+        }
+        Ok(Self { pt, en })
+    }
+
+    /// Parses a bundled catalog; a broken file yields an empty catalog (keys shown as-is).
+    pub fn bundled(source: &str) -> Self {
+        Self::parse(source).unwrap_or_else(|err| {
+            log::error!("broken text catalog: {err}");
+            Self::default()
+        })
+    }
+
+    fn table(&self, lang: Language) -> &BTreeMap<String, String> {
+        match lang {
+            Language::Pt => &self.pt,
+            Language::English => &self.en,
+        }
+    }
+
+    /// The text for `key`, or the key itself when it is missing.
+    pub fn get<'a>(&'a self, lang: Language, key: &'a str) -> &'a str {
+        self.table(lang).get(key).map_or(key, String::as_str)
+    }
+
+    /// The text for `key` with `{name}` placeholders replaced.
+    pub fn fill(&self, lang: Language, key: &str, args: &[(&str, String)]) -> String {
+        let mut text = self.get(lang, key).to_owned();
+        for (name, value) in args {
+            text = text.replace(&format!("{{{name}}}"), value);
+        }
+        text
+    }
+
+    /// Keys present in one language but not the other (for tests).
+    pub fn mismatched_keys(&self) -> Vec<String> {
+        let a = self.pt.keys().filter(|k| !self.en.contains_key(*k));
+        let b = self.en.keys().filter(|k| !self.pt.contains_key(*k));
+        a.chain(b).cloned().collect()
+    }
+
+    pub fn contains(&self, key: &str) -> bool {
+        self.pt.contains_key(key) && self.en.contains_key(key)
+    }
+
+    /// All texts of one language (for tests that scan the prose).
+    pub fn texts(&self, lang: Language) -> impl Iterator<Item = (&str, &str)> {
+        self.table(lang).iter().map(|(k, v)| (k.as_str(), v.as_str()))
+    }
+}
+
+/// The shell's own texts (menus, buttons, warnings).
+pub fn shell() -> &'static Catalog {
+    static SHELL: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
+    SHELL.get_or_init(|| Catalog::bundled(include_str!("../lessons/shell.toml")))
+}
+
+/// Shorthand for a shell text.
+pub fn tr(lang: Language, key: &'static str) -> &'static str {
+    shell().get(lang, key)
+}
+
+/// A link warning in plain language.
+pub fn warning_text(lang: Language, warning: &Warning) -> String {
+    let s = shell();
+    match warning {
+        Warning::UnknownLesson(id) => s.fill(lang, "warn_unknown_lesson", &[("id", id.clone())]),
+        Warning::UnknownKey(key) => s.fill(lang, "warn_unknown_key", &[("key", key.clone())]),
+        Warning::DuplicateKey(key) => s.fill(lang, "warn_duplicate_key", &[("key", key.clone())]),
+        Warning::Malformed {
+            key,
+            value,
+            expected,
+        } => {
+            let expected = match expected {
+                Expected::Number => s.get(lang, "expected_number").to_owned(),
+                Expected::Vector(n) => {
+                    s.fill(lang, "expected_vector", &[("n", n.to_string())])
+                }
+                Expected::Integer => s.get(lang, "expected_integer").to_owned(),
+                Expected::Boolean => s.get(lang, "expected_boolean").to_owned(),
+                Expected::OneOf(names) => {
+                    s.fill(lang, "expected_one_of", &[("names", names.join(", "))])
+                }
+            };
+            s.fill(
+                lang,
+                "warn_malformed",
+                &[
+                    ("key", key.clone()),
+                    ("value", value.clone()),
+                    ("expected", expected),
+                ],
+            )
+        }
+        Warning::OutOfRange {
+            key,
+            value,
+            min,
+            max,
+        } => s.fill(
+            lang,
+            "warn_out_of_range",
+            &[
+                ("key", key.clone()),
+                ("value", value.clone()),
+                ("min", crate::url_state::format_number(*min)),
+                ("max", crate::url_state::format_number(*max)),
+            ],
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shell_catalog_parses_and_is_complete() {
+        let catalog = Catalog::parse(include_str!("../lessons/shell.toml")).expect("parses");
+        assert!(catalog.mismatched_keys().is_empty(), "{:?}", catalog.mismatched_keys());
+        for (key, text) in catalog.texts(Language::Pt) {
+            assert!(!text.trim().is_empty(), "empty text for {key}");
+        }
+    }
+
+    #[test]
+    fn fill_replaces_placeholders_and_missing_keys_show_themselves() {
+        let c = Catalog::parse("[pt]\na = \"x={x}\"\n[en]\na = \"x is {x}\"\n").expect("parses");
+        assert_eq!(c.fill(Language::English, "a", &[("x", "3".into())]), "x is 3");
+        assert_eq!(c.get(Language::Pt, "nope"), "nope");
+        assert!(Catalog::parse("[pt]\n").is_err());
+    }
+
+    #[test]
+    fn every_warning_kind_reads_in_both_languages() {
+        let warnings = [
+            Warning::UnknownLesson("x".into()),
+            Warning::UnknownKey("k".into()),
+            Warning::DuplicateKey("k".into()),
+            Warning::Malformed {
+                key: "k".into(),
+                value: "v".into(),
+                expected: Expected::OneOf(vec!["a", "b"]),
+            },
+            Warning::OutOfRange {
+                key: "k".into(),
+                value: "99".into(),
+                min: -1.0,
+                max: 1.0,
+            },
+        ];
+        for lang in Language::ALL {
+            for w in &warnings {
+                let text = warning_text(lang, w);
+                assert!(!text.contains('{'), "unfilled placeholder in {text}");
+                assert!(!text.starts_with("warn_"), "missing key: {text}");
+            }
+        }
+    }
+}

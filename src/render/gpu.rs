@@ -1,0 +1,59 @@
+//! How Lousa asks wgpu for a device: WebGL2's limits everywhere, so that what passes
+//! natively also fits the browser.
+
+use egui_wgpu::wgpu;
+use std::sync::Arc;
+
+/// Format of every offscreen view picture (and of exported PNGs).
+pub const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Depth and stencil (the stencil keeps planar shadows from darkening a pixel twice).
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24PlusStencil8;
+/// Multisampling of the offscreen pictures.
+pub const SAMPLE_COUNT: u32 = 4;
+/// Largest picture side we render (within `max_texture_dimension_2d`).
+pub const MAX_PICTURE_SIDE: u32 = 4096;
+
+/// The limits Lousa runs under on every backend.
+pub fn required_limits() -> wgpu::Limits {
+    wgpu::Limits {
+        // Large enough for 4k screens and PNG export; WebGL2 implementations all allow it.
+        max_texture_dimension_2d: 8192,
+        ..wgpu::Limits::downlevel_webgl2_defaults()
+    }
+}
+
+/// The device request used by the app, the tests and the headless renderer.
+pub fn device_descriptor() -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("lousa device"),
+        required_features: wgpu::Features::empty(),
+        required_limits: required_limits(),
+        ..Default::default()
+    }
+}
+
+/// eframe / egui_kittest setup: default backends, WebGL2 limits, and (natively) a
+/// preference for software adapters when `LOUSA_SOFTWARE_GPU` is set (tests).
+pub fn wgpu_setup() -> egui_wgpu::WgpuSetup {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
+    #[cfg(not(target_arch = "wasm32"))]
+    if std::env::var_os("LOUSA_SOFTWARE_GPU").is_some() {
+        setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
+            pick_adapter(adapters).ok_or_else(|| "no wgpu adapter found".to_owned())
+        }));
+    }
+    egui_wgpu::WgpuSetup::CreateNew(setup)
+}
+
+/// Prefers a CPU (software) adapter, then a discrete GPU, then anything.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn pick_adapter(adapters: &[wgpu::Adapter]) -> Option<wgpu::Adapter> {
+    let mut adapters: Vec<&wgpu::Adapter> = adapters.iter().collect();
+    adapters.sort_by_key(|a| match a.get_info().device_type {
+        wgpu::DeviceType::Cpu => 0,
+        wgpu::DeviceType::DiscreteGpu => 1,
+        _ => 2,
+    });
+    adapters.first().map(|a| (*a).clone())
+}

@@ -1,0 +1,57 @@
+//! Rendering without a window (command line `render`, tests): any adapter, preferably a
+//! software one, under WebGL2's limits.
+
+use egui_wgpu::wgpu;
+
+use super::readback::{Picture, Readback};
+use super::{gpu, SceneRenderer, ViewFrame, ViewResources};
+use crate::scene::{Scene, View};
+
+/// A device and queue of our own.
+pub struct HeadlessGpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub adapter_info: wgpu::AdapterInfo,
+    renderer: SceneRenderer,
+}
+
+impl HeadlessGpu {
+    /// Opens a device (backends from `WGPU_BACKEND`, default Vulkan then GL).
+    pub fn new() -> Result<Self, String> {
+        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL | wgpu::Backends::METAL | wgpu::Backends::DX12);
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends,
+            flags: wgpu::InstanceFlags::from_build_config().with_env(),
+            backend_options: wgpu::BackendOptions::from_env_or_default(),
+            memory_budget_thresholds: wgpu::MemoryBudgetThresholds::default(),
+            display: None,
+        });
+        let adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        let adapter = gpu::pick_adapter(&adapters).ok_or_else(|| {
+            "no GPU adapter found (install mesa-vulkan-drivers for a software one)".to_owned()
+        })?;
+        let adapter_info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&gpu::device_descriptor()))
+            .map_err(|e| format!("could not open the GPU device: {e}"))?;
+        let renderer = SceneRenderer::new(&device);
+        Ok(Self {
+            device,
+            queue,
+            adapter_info,
+            renderer,
+        })
+    }
+
+    /// Renders one view of a scene at `size` pixels and reads it back.
+    pub fn render(&mut self, scene: &Scene, view: &View, size: [u32; 2]) -> Result<Picture, String> {
+        let size = super::clamp_size(size);
+        let frame = ViewFrame::new(view, size);
+        let mut resources = ViewResources::new(&self.device, &self.renderer, size);
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("lousa headless"),
+        });
+        self.renderer.render(&self.device, &self.queue, &mut encoder, &mut resources, scene, &frame);
+        self.queue.submit([encoder.finish()]);
+        Readback::start(&self.device, &self.queue, &resources.target.resolved, size).wait(&self.device)
+    }
+}

@@ -1,0 +1,685 @@
+//! The one renderer that draws any [`Scene`] through any [`View`], offscreen.
+//!
+//! Lessons never reach this module: they hand over data, and this module turns it into
+//! draw calls. Pictures are rendered into a [`ViewTarget`] (multisampled colour and
+//! depth/stencil, resolved into a texture) which the egui [`callback`] composites and the
+//! [`readback`] module copies out for PNG export and tests.
+
+pub mod callback;
+pub mod gpu;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
+pub mod readback;
+pub mod target;
+
+use std::collections::HashMap;
+
+use bytemuck::{Pod, Zeroable};
+use egui_wgpu::wgpu;
+use glam::{Mat3, Mat4, Vec4};
+use wgpu::util::DeviceExt;
+
+use crate::scene::mesh::MeshData;
+use crate::scene::{Layers, MeshKind, Rgba, Scene, View, MAX_LIGHTS};
+pub use target::ViewTarget;
+
+/// Everything about one view that the GPU needs besides the scene.
+#[derive(Clone, Copy, Debug)]
+pub struct ViewFrame {
+    /// `Z · clip_from_eye · eye_from_world`, as uploaded.
+    pub gpu_clip_from_world: Mat4,
+    pub eye_in_world: Vec4,
+    pub layers: Layers,
+    pub background: Rgba,
+    pub size: [u32; 2],
+}
+
+impl ViewFrame {
+    /// The frame for `view` rendered at `size` pixels.
+    pub fn new(view: &View, size: [u32; 2]) -> Self {
+        let size = [size[0].max(1), size[1].max(1)];
+        let aspect = size[0] as f32 / size[1] as f32;
+        Self {
+            gpu_clip_from_world: view.camera.gpu_clip_from_world(aspect),
+            eye_in_world: view.camera.eye_in_world(),
+            layers: view.layers,
+            background: view.background,
+            size,
+        }
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct GpuLight {
+    position: [f32; 4],
+    color: [f32; 4],
+    attenuation: [f32; 4],
+    spot: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct GpuFrame {
+    clip_from_world: [[f32; 4]; 4],
+    eye: [f32; 4],
+    viewport: [f32; 4],
+    ambient: [f32; 4],
+    lights: [GpuLight; MAX_LIGHTS],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct MeshInstanceRaw {
+    model: [[f32; 4]; 4],
+    normal: [[f32; 3]; 3],
+    ambient: [f32; 4],
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct LineRaw {
+    start: [f32; 3],
+    end: [f32; 3],
+    color: [f32; 4],
+    style: [f32; 2],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct PointRaw {
+    center: [f32; 3],
+    color: [f32; 4],
+    size_px: f32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct VertexRaw {
+    position: [f32; 3],
+    normal: [f32; 3],
+}
+
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+/// A vertex buffer that grows (to the next power of two) when a frame needs more.
+#[derive(Default)]
+struct GrowingBuffer {
+    buffer: Option<wgpu::Buffer>,
+}
+
+impl GrowingBuffer {
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, label: &str, bytes: &[u8]) {
+        if bytes.is_empty() {
+            return;
+        }
+        let needed = bytes.len() as u64;
+        if self.buffer.as_ref().is_none_or(|b| b.size() < needed) {
+            self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: needed.next_power_of_two().max(256),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+        if let Some(buffer) = &self.buffer {
+            queue.write_buffer(buffer, 0, bytes);
+        }
+    }
+}
+
+/// Per-view GPU state: the picture and the buffers of the frame being drawn into it.
+pub struct ViewResources {
+    pub target: ViewTarget,
+    frame_uniform: wgpu::Buffer,
+    frame_bind_group: wgpu::BindGroup,
+    meshes: GrowingBuffer,
+    lines: GrowingBuffer,
+    points: GrowingBuffer,
+}
+
+impl ViewResources {
+    pub fn new(device: &wgpu::Device, renderer: &SceneRenderer, size: [u32; 2]) -> Self {
+        let frame_uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lousa frame uniform"),
+            size: std::mem::size_of::<GpuFrame>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lousa frame bind group"),
+            layout: &renderer.frame_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: frame_uniform.as_entire_binding(),
+            }],
+        });
+        Self {
+            target: ViewTarget::new(device, size),
+            frame_uniform,
+            frame_bind_group,
+            meshes: GrowingBuffer::default(),
+            lines: GrowingBuffer::default(),
+            points: GrowingBuffer::default(),
+        }
+    }
+
+    /// Recreates the picture when the view changed size.
+    pub fn ensure_size(&mut self, device: &wgpu::Device, size: [u32; 2]) {
+        let size = clamp_size(size);
+        if self.target.size != size {
+            self.target = ViewTarget::new(device, size);
+        }
+    }
+}
+
+/// A picture size within the limits (at least 1×1, at most [`gpu::MAX_PICTURE_SIDE`]).
+pub fn clamp_size(size: [u32; 2]) -> [u32; 2] {
+    size.map(|s| s.clamp(1, gpu::MAX_PICTURE_SIDE))
+}
+
+/// Which pipeline a mesh draw uses.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum MeshPass {
+    Opaque,
+    Shadow { stencil_reference: u32 },
+    Translucent,
+}
+
+struct MeshDraw {
+    mesh: MeshKind,
+    pass: MeshPass,
+    first_instance: u32,
+    instance_count: u32,
+}
+
+/// Pipelines and cached meshes, shared by all views.
+pub struct SceneRenderer {
+    frame_layout: wgpu::BindGroupLayout,
+    mesh_opaque: wgpu::RenderPipeline,
+    mesh_translucent: wgpu::RenderPipeline,
+    shadow: wgpu::RenderPipeline,
+    line_depth: wgpu::RenderPipeline,
+    line_on_top: wgpu::RenderPipeline,
+    point_depth: wgpu::RenderPipeline,
+    point_on_top: wgpu::RenderPipeline,
+    meshes: HashMap<MeshKind, GpuMesh>,
+}
+
+const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 10] = wgpu::vertex_attr_array![
+    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
+    6 => Float32x3, 7 => Float32x3, 8 => Float32x3,
+    9 => Float32x4, 10 => Float32x4, 11 => Float32x4
+];
+const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
+const POINT_ATTRIBUTES: [wgpu::VertexAttribute; 3] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32];
+
+fn stencil_keep() -> wgpu::StencilState {
+    wgpu::StencilState::default()
+}
+
+impl SceneRenderer {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("lousa scene shader"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/scene.wgsl").into()),
+        });
+        let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lousa frame layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<GpuFrame>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("lousa scene layout"),
+            bind_group_layouts: &[Some(&frame_layout)],
+            immediate_size: 0,
+        });
+
+        let mesh_buffers = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<VertexRaw>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &MESH_VERTEX_ATTRIBUTES,
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<MeshInstanceRaw>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &MESH_INSTANCE_ATTRIBUTES,
+            }),
+        ];
+        let line_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<LineRaw>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &LINE_ATTRIBUTES,
+        })];
+        let point_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<PointRaw>() as u64,
+            step_mode: wgpu::VertexStepMode::Instance,
+            attributes: &POINT_ATTRIBUTES,
+        })];
+
+        struct Spec<'a> {
+            label: &'a str,
+            vs: &'a str,
+            fs: &'a str,
+            buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+            blend: bool,
+            depth_write: bool,
+            depth_compare: wgpu::CompareFunction,
+            stencil: wgpu::StencilState,
+            bias: wgpu::DepthBiasState,
+        }
+        let make = |spec: Spec| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(spec.label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some(spec.vs),
+                    compilation_options: Default::default(),
+                    buffers: spec.buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    cull_mode: None,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: gpu::DEPTH_FORMAT,
+                    depth_write_enabled: Some(spec.depth_write),
+                    depth_compare: Some(spec.depth_compare),
+                    stencil: spec.stencil,
+                    bias: spec.bias,
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: gpu::SAMPLE_COUNT,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(spec.fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: gpu::PICTURE_FORMAT,
+                        blend: spec.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let no_bias = wgpu::DepthBiasState::default();
+        let shadow_face = wgpu::StencilFaceState {
+            compare: wgpu::CompareFunction::NotEqual,
+            fail_op: wgpu::StencilOperation::Keep,
+            depth_fail_op: wgpu::StencilOperation::Keep,
+            pass_op: wgpu::StencilOperation::Replace,
+        };
+        Self {
+            mesh_opaque: make(Spec {
+                label: "lousa mesh opaque",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: false,
+                depth_write: true,
+                depth_compare: wgpu::CompareFunction::Less,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            mesh_translucent: make(Spec {
+                label: "lousa mesh translucent",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: true,
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::Less,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            shadow: make(Spec {
+                label: "lousa planar shadow",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: true,
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: wgpu::StencilState {
+                    front: shadow_face,
+                    back: shadow_face,
+                    read_mask: 0xff,
+                    write_mask: 0xff,
+                },
+                // Pulls the shadow towards the eye so it never fights with its floor.
+                bias: wgpu::DepthBiasState {
+                    constant: -8,
+                    slope_scale: -2.0,
+                    clamp: 0.0,
+                },
+            }),
+            line_depth: make(Spec {
+                label: "lousa lines",
+                vs: "vs_line",
+                fs: "fs_line",
+                buffers: &line_buffers,
+                blend: true,
+                depth_write: true,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            line_on_top: make(Spec {
+                label: "lousa lines on top",
+                vs: "vs_line",
+                fs: "fs_line",
+                buffers: &line_buffers,
+                blend: true,
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::Always,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            point_depth: make(Spec {
+                label: "lousa points",
+                vs: "vs_point",
+                fs: "fs_point",
+                buffers: &point_buffers,
+                blend: true,
+                depth_write: true,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            point_on_top: make(Spec {
+                label: "lousa points on top",
+                vs: "vs_point",
+                fs: "fs_point",
+                buffers: &point_buffers,
+                blend: true,
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::Always,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
+            frame_layout,
+            meshes: HashMap::new(),
+        }
+    }
+
+    fn ensure_mesh(&mut self, device: &wgpu::Device, kind: MeshKind) {
+        if self.meshes.contains_key(&kind) {
+            return;
+        }
+        let data: MeshData = kind.build();
+        let vertices: Vec<VertexRaw> = data
+            .positions
+            .iter()
+            .zip(&data.normals)
+            .map(|(p, n)| VertexRaw {
+                position: *p,
+                normal: *n,
+            })
+            .collect();
+        let mesh = GpuMesh {
+            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("lousa mesh vertices"),
+                contents: bytemuck::cast_slice(&vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            }),
+            indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("lousa mesh indices"),
+                contents: bytemuck::cast_slice(&data.indices),
+                usage: wgpu::BufferUsages::INDEX,
+            }),
+            index_count: data.indices.len() as u32,
+        };
+        self.meshes.insert(kind, mesh);
+    }
+
+    /// Records the drawing of `scene` through `frame` into `resources.target`.
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut ViewResources,
+        scene: &Scene,
+        frame: &ViewFrame,
+    ) {
+        resources.ensure_size(device, frame.size);
+        let visible = |layers: Layers| layers & frame.layers != 0;
+
+        // Frame uniform.
+        let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
+        let light_count = scene.lights.len().min(MAX_LIGHTS);
+        for (gpu, light) in lights.iter_mut().zip(&scene.lights) {
+            *gpu = GpuLight {
+                position: light.position.to_array(),
+                color: light.color.extend(1.0).to_array(),
+                attenuation: light
+                    .attenuation
+                    .extend(light.spot.map_or(0.0, |s| s.exponent))
+                    .to_array(),
+                spot: light
+                    .spot
+                    .map_or([0.0, -1.0, 0.0, -2.0], |s| s.direction.extend(s.cos_cutoff).to_array()),
+            };
+        }
+        let [w, h] = resources.target.size;
+        let gpu_frame = GpuFrame {
+            clip_from_world: frame.gpu_clip_from_world.to_cols_array_2d(),
+            eye: frame.eye_in_world.to_array(),
+            viewport: [w as f32, h as f32, 1.0 / w as f32, 1.0 / h as f32],
+            ambient: scene.ambient.extend(light_count as f32).to_array(),
+            lights,
+        };
+        queue.write_buffer(&resources.frame_uniform, 0, bytemuck::bytes_of(&gpu_frame));
+
+        // Mesh instances: opaque (grouped by mesh), shadows (in pass order), translucent
+        // (back to front).
+        let mut instances: Vec<MeshInstanceRaw> = Vec::new();
+        let mut draws: Vec<MeshDraw> = Vec::new();
+        let mut push = |mesh: MeshKind, pass: MeshPass, raw: MeshInstanceRaw, draws: &mut Vec<MeshDraw>| {
+            let index = instances.len() as u32;
+            instances.push(raw);
+            match draws.last_mut() {
+                Some(last) if last.mesh == mesh && last.pass == pass && pass == MeshPass::Opaque => {
+                    last.instance_count += 1;
+                }
+                _ => draws.push(MeshDraw {
+                    mesh,
+                    pass,
+                    first_instance: index,
+                    instance_count: 1,
+                }),
+            }
+        };
+        let mut opaque: Vec<_> = scene
+            .meshes
+            .iter()
+            .filter(|m| visible(m.layers) && !m.material.is_translucent())
+            .collect();
+        opaque.sort_by_key(|m| m.mesh);
+        for m in opaque {
+            push(m.mesh, MeshPass::Opaque, mesh_raw(m.world_from_object, &m.material), &mut draws);
+        }
+        let mut shadows: Vec<_> = scene.shadows.iter().filter(|s| visible(s.layers)).collect();
+        shadows.sort_by_key(|s| s.pass);
+        for s in shadows {
+            let material = crate::scene::Material::unlit(s.color);
+            push(
+                s.mesh,
+                MeshPass::Shadow {
+                    stencil_reference: u32::from(s.pass) + 1,
+                },
+                mesh_raw(s.shadow_from_world * s.world_from_object, &material),
+                &mut draws,
+            );
+        }
+        let mut translucent: Vec<_> = scene
+            .meshes
+            .iter()
+            .filter(|m| visible(m.layers) && m.material.is_translucent())
+            .map(|m| (depth_key(frame, m.world_from_object), m))
+            .collect();
+        translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
+        for (_, m) in translucent {
+            push(m.mesh, MeshPass::Translucent, mesh_raw(m.world_from_object, &m.material), &mut draws);
+        }
+        for draw in &draws {
+            self.ensure_mesh(device, draw.mesh);
+        }
+        resources
+            .meshes
+            .upload(device, queue, "lousa mesh instances", bytemuck::cast_slice(&instances));
+
+        // Lines and points, depth-tested first, "on top" ones last.
+        let mut lines: Vec<LineRaw> = Vec::new();
+        for on_top in [false, true] {
+            lines.extend(scene.lines.iter().filter(|l| visible(l.layers) && l.on_top == on_top).map(|l| LineRaw {
+                start: l.start.to_array(),
+                end: l.end.to_array(),
+                color: l.color.linear_rgba(),
+                style: [l.width_px, l.dash_px],
+            }));
+        }
+        let lines_depth = scene.lines.iter().filter(|l| visible(l.layers) && !l.on_top).count() as u32;
+        let mut points: Vec<PointRaw> = Vec::new();
+        for on_top in [false, true] {
+            points.extend(scene.points.iter().filter(|p| visible(p.layers) && p.on_top == on_top).map(|p| PointRaw {
+                center: p.position.to_array(),
+                color: p.color.linear_rgba(),
+                size_px: p.size_px,
+            }));
+        }
+        let points_depth = scene.points.iter().filter(|p| visible(p.layers) && !p.on_top).count() as u32;
+        resources.lines.upload(device, queue, "lousa line instances", bytemuck::cast_slice(&lines));
+        resources.points.upload(device, queue, "lousa point instances", bytemuck::cast_slice(&points));
+
+        let bg = frame.background;
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("lousa view"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &resources.target.msaa_view,
+                depth_slice: None,
+                resolve_target: Some(&resources.target.resolved_view),
+                ops: wgpu::Operations {
+                    // The picture stores sRGB-encoded values, so the clear colour is given as such.
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: f64::from(bg.r),
+                        g: f64::from(bg.g),
+                        b: f64::from(bg.b),
+                        a: 1.0,
+                    }),
+                    store: wgpu::StoreOp::Discard,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &resources.target.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &resources.frame_bind_group, &[]);
+        let instance_stride = std::mem::size_of::<MeshInstanceRaw>() as u64;
+        let draw_meshes = |pass: &mut wgpu::RenderPass<'_>, which: &dyn Fn(MeshPass) -> bool| {
+            let Some(instance_buffer) = &resources.meshes.buffer else {
+                return;
+            };
+            for draw in draws.iter().filter(|d| which(d.pass)) {
+                let Some(mesh) = self.meshes.get(&draw.mesh) else {
+                    continue;
+                };
+                if let MeshPass::Shadow { stencil_reference } = draw.pass {
+                    pass.set_stencil_reference(stencil_reference);
+                }
+                // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.
+                let start = u64::from(draw.first_instance) * instance_stride;
+                let end = start + u64::from(draw.instance_count) * instance_stride;
+                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                pass.set_vertex_buffer(1, instance_buffer.slice(start..end));
+                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
+            }
+        };
+        pass.set_pipeline(&self.mesh_opaque);
+        draw_meshes(&mut pass, &|p| p == MeshPass::Opaque);
+        let line_stride = std::mem::size_of::<LineRaw>() as u64;
+        let point_stride = std::mem::size_of::<PointRaw>() as u64;
+        let draw_quads = |pass: &mut wgpu::RenderPass<'_>, buffer: &GrowingBuffer, stride: u64, range: std::ops::Range<u32>| {
+            if let (Some(buffer), false) = (&buffer.buffer, range.is_empty()) {
+                let start = u64::from(range.start) * stride;
+                let end = u64::from(range.end) * stride;
+                pass.set_vertex_buffer(0, buffer.slice(start..end));
+                pass.draw(0..6, 0..range.len() as u32);
+            }
+        };
+        pass.set_pipeline(&self.line_depth);
+        draw_quads(&mut pass, &resources.lines, line_stride, 0..lines_depth);
+        pass.set_pipeline(&self.point_depth);
+        draw_quads(&mut pass, &resources.points, point_stride, 0..points_depth);
+        pass.set_pipeline(&self.shadow);
+        draw_meshes(&mut pass, &|p| matches!(p, MeshPass::Shadow { .. }));
+        pass.set_pipeline(&self.mesh_translucent);
+        draw_meshes(&mut pass, &|p| p == MeshPass::Translucent);
+        pass.set_pipeline(&self.line_on_top);
+        draw_quads(&mut pass, &resources.lines, line_stride, lines_depth..lines.len() as u32);
+        pass.set_pipeline(&self.point_on_top);
+        draw_quads(&mut pass, &resources.points, point_stride, points_depth..points.len() as u32);
+    }
+}
+
+/// Distance used to sort translucent meshes (larger = farther = drawn first).
+fn depth_key(frame: &ViewFrame, world_from_object: Mat4) -> f32 {
+    let center = crate::math::divide_by_w(world_from_object * Vec4::W).unwrap_or_default();
+    let clip = frame.gpu_clip_from_world * center.extend(1.0);
+    if clip.w.abs() < 1e-9 {
+        0.0
+    } else {
+        clip.z / clip.w
+    }
+}
+
+fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> MeshInstanceRaw {
+    let linear = Mat3::from_mat4(world_from_object);
+    let normal = if linear.determinant().abs() > 1e-12 {
+        linear.inverse().transpose()
+    } else {
+        Mat3::IDENTITY
+    };
+    MeshInstanceRaw {
+        model: world_from_object.to_cols_array_2d(),
+        normal: normal.to_cols_array_2d(),
+        ambient: material.ambient.extend(material.opacity.clamp(0.0, 1.0)).to_array(),
+        diffuse: material.diffuse.extend(material.shading.code()).to_array(),
+        specular: material.specular.extend(material.shininess).to_array(),
+    }
+}

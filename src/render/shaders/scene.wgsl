@@ -1,0 +1,295 @@
+// Lousa scene shaders: meshes (unlit / flat / Gouraud / Phong), thick lines and round points.
+// Colours arrive in linear RGB; every fragment is written sRGB-encoded, because the targets
+// are non-sRGB (`Rgba8Unorm`), like egui's own.
+// Stays inside WebGL2: uniforms and vertex buffers only.
+
+struct Light {
+    // w = 1: point light at xyz; w = 0: directional light towards xyz.
+    position: vec4<f32>,
+    // rgb intensity, w unused.
+    color: vec4<f32>,
+    // 1 / (a + b d + c d²) in xyz; spot exponent in w.
+    attenuation: vec4<f32>,
+    // Spot direction in xyz, cos(cutoff) in w; w < -1.5 means "not a spot".
+    spot: vec4<f32>,
+}
+
+struct Frame {
+    // Z · clip_from_eye · eye_from_world: exactly what the lesson shows, with the depth remap.
+    clip_from_world: mat4x4<f32>,
+    // Eye position (w = 1) or direction towards the viewer (w = 0).
+    eye: vec4<f32>,
+    // Target size in pixels: width, height, 1/width, 1/height.
+    viewport: vec4<f32>,
+    // Ambient light rgb; number of lights in w.
+    ambient: vec4<f32>,
+    lights: array<Light, 4>,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+fn srgb_from_linear(c: vec3<f32>) -> vec3<f32> {
+    let x = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
+    let low = x * 12.92;
+    let high = 1.055 * pow(x, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(high, low, x <= vec3<f32>(0.0031308));
+}
+
+// The Phong model: ambient + Σ attenuation · spot · I · (kd (l·n) + ks (r·v)^α).
+// The CPU reference in the shading lesson implements the same formula.
+fn phong(position: vec3<f32>, normal: vec3<f32>, ka: vec3<f32>, kd: vec3<f32>, ks: vec3<f32>, shininess: f32) -> vec3<f32> {
+    var color = ka * frame.ambient.rgb;
+    var v = normalize(frame.eye.xyz);
+    if (frame.eye.w > 0.5) {
+        v = normalize(frame.eye.xyz - position);
+    }
+    let count = i32(frame.ambient.w);
+    for (var i = 0; i < 4; i = i + 1) {
+        if (i >= count) {
+            break;
+        }
+        let light = frame.lights[i];
+        var l = normalize(light.position.xyz);
+        var factor = 1.0;
+        if (light.position.w > 0.5) {
+            let to_light = light.position.xyz - position;
+            let dist = length(to_light);
+            l = to_light / max(dist, 1e-6);
+            let a = light.attenuation;
+            factor = 1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-6);
+        }
+        if (light.spot.w > -1.5) {
+            let cos_angle = dot(-l, normalize(light.spot.xyz));
+            if (cos_angle < light.spot.w) {
+                factor = 0.0;
+            } else {
+                factor = factor * pow(max(cos_angle, 1e-6), light.attenuation.w);
+            }
+        }
+        let l_dot_n = max(dot(l, normal), 0.0);
+        var specular = 0.0;
+        if (l_dot_n > 0.0) {
+            let r = reflect(-l, normal);
+            specular = pow(max(dot(r, v), 1e-6), max(shininess, 1e-3));
+        }
+        color = color + factor * light.color.rgb * (kd * l_dot_n + ks * specular);
+    }
+    return color;
+}
+
+// ---------------------------------------------------------------------------------------
+// Meshes
+
+struct MeshIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) model_0: vec4<f32>,
+    @location(3) model_1: vec4<f32>,
+    @location(4) model_2: vec4<f32>,
+    @location(5) model_3: vec4<f32>,
+    @location(6) normal_0: vec3<f32>,
+    @location(7) normal_1: vec3<f32>,
+    @location(8) normal_2: vec3<f32>,
+    // rgb + opacity
+    @location(9) ambient: vec4<f32>,
+    // rgb + shading mode (0 unlit, 1 flat, 2 Gouraud, 3 Phong)
+    @location(10) diffuse: vec4<f32>,
+    // rgb + shininess
+    @location(11) specular: vec4<f32>,
+}
+
+struct MeshOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world_position: vec3<f32>,
+    @location(1) world_normal: vec3<f32>,
+    @location(2) gouraud: vec3<f32>,
+    @location(3) @interpolate(flat) ambient: vec4<f32>,
+    @location(4) @interpolate(flat) diffuse: vec4<f32>,
+    @location(5) @interpolate(flat) specular: vec4<f32>,
+}
+
+@vertex
+fn vs_mesh(in: MeshIn) -> MeshOut {
+    let world_from_object = mat4x4<f32>(in.model_0, in.model_1, in.model_2, in.model_3);
+    let normal_matrix = mat3x3<f32>(in.normal_0, in.normal_1, in.normal_2);
+    // Keep the homogeneous result: a projective model matrix (shadow, projection) is
+    // divided by the GPU, after clip_from_world, exactly as the chain says.
+    let world = world_from_object * vec4<f32>(in.position, 1.0);
+    var out: MeshOut;
+    out.clip = frame.clip_from_world * world;
+    out.world_position = world.xyz / select(world.w, 1e-6, abs(world.w) < 1e-6);
+    out.world_normal = normal_matrix * in.normal;
+    out.ambient = in.ambient;
+    out.diffuse = in.diffuse;
+    out.specular = in.specular;
+    out.gouraud = vec3<f32>(0.0);
+    if (in.diffuse.w > 1.5 && in.diffuse.w < 2.5) {
+        let n = normalize(out.world_normal);
+        out.gouraud = phong(out.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
+    }
+    return out;
+}
+
+@fragment
+fn fs_mesh(in: MeshOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    let mode = in.diffuse.w;
+    var color = in.diffuse.rgb;
+    if (mode > 0.5 && mode < 1.5) {
+        // Flat: the triangle's own normal, from screen-space derivatives, facing the eye.
+        var n = normalize(cross(dpdx(in.world_position), dpdy(in.world_position)));
+        var to_eye = frame.eye.xyz;
+        if (frame.eye.w > 0.5) {
+            to_eye = frame.eye.xyz - in.world_position;
+        }
+        if (dot(n, to_eye) < 0.0) {
+            n = -n;
+        }
+        color = phong(in.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
+    } else if (mode > 1.5 && mode < 2.5) {
+        color = in.gouraud;
+    } else if (mode > 2.5) {
+        var n = normalize(in.world_normal);
+        if (!front) {
+            n = -n;
+        }
+        color = phong(in.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
+    }
+    return vec4<f32>(srgb_from_linear(color), in.ambient.a);
+}
+
+// ---------------------------------------------------------------------------------------
+// Thick lines: one instanced quad per segment, extruded in screen space.
+
+struct LineIn {
+    @builtin(vertex_index) corner: u32,
+    @location(0) start: vec3<f32>,
+    @location(1) end: vec3<f32>,
+    @location(2) color: vec4<f32>,
+    // width px, dash px
+    @location(3) style: vec2<f32>,
+}
+
+struct LineOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    @location(1) along_px: f32,
+    @location(2) dash_px: f32,
+}
+
+@vertex
+fn vs_line(in: LineIn) -> LineOut {
+    var a = frame.clip_from_world * vec4<f32>(in.start, 1.0);
+    var b = frame.clip_from_world * vec4<f32>(in.end, 1.0);
+    var out: LineOut;
+    out.color = in.color;
+    out.dash_px = in.style.y;
+    let eps = 1e-4;
+    if (a.w < eps && b.w < eps) {
+        // Entirely behind the eye: a degenerate triangle outside the clip volume.
+        out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
+        out.along_px = 0.0;
+        return out;
+    }
+    // Clip against w = eps so that the screen-space direction is meaningful.
+    if (a.w < eps) {
+        a = mix(a, b, (eps - a.w) / (b.w - a.w));
+    }
+    if (b.w < eps) {
+        b = mix(b, a, (eps - b.w) / (a.w - b.w));
+    }
+    let half_size = 0.5 * frame.viewport.xy;
+    let sa = a.xy / a.w * half_size;
+    let sb = b.xy / b.w * half_size;
+    let delta = sb - sa;
+    let length_px = length(delta);
+    var dir = vec2<f32>(1.0, 0.0);
+    if (length_px > 1e-4) {
+        dir = delta / length_px;
+    }
+    let side = vec2<f32>(-dir.y, dir.x);
+    // Corners: 0 1 2 / 2 1 3 over (t, s) in {0,1} x {-1,1}.
+    var t = 0.0;
+    var s = -1.0;
+    switch (in.corner) {
+        case 1u, 4u: { t = 1.0; s = -1.0; }
+        case 2u, 3u: { t = 0.0; s = 1.0; }
+        case 5u: { t = 1.0; s = 1.0; }
+        default: { t = 0.0; s = -1.0; }
+    }
+    let half_width = 0.5 * max(in.style.x, 1.0);
+    var base = a;
+    if (t > 0.5) {
+        base = b;
+    }
+    // Extend the ends by half a width so that joints look closed.
+    let offset_px = side * s * half_width + dir * (t * 2.0 - 1.0) * half_width;
+    let offset_ndc = offset_px / half_size;
+    out.clip = base + vec4<f32>(offset_ndc * base.w, 0.0, 0.0);
+    out.along_px = t * length_px;
+    return out;
+}
+
+@fragment
+fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
+    if (in.dash_px > 0.5) {
+        let phase = fract(in.along_px / (2.0 * in.dash_px));
+        if (phase > 0.5) {
+            discard;
+        }
+    }
+    return vec4<f32>(srgb_from_linear(in.color.rgb), in.color.a);
+}
+
+// ---------------------------------------------------------------------------------------
+// Round points (markers) with a dark rim, one instanced quad each.
+
+struct PointIn {
+    @builtin(vertex_index) corner: u32,
+    @location(0) center: vec3<f32>,
+    @location(1) color: vec4<f32>,
+    @location(2) size_px: f32,
+}
+
+struct PointOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) color: vec4<f32>,
+    @location(1) offset_px: vec2<f32>,
+    @location(2) radius_px: f32,
+}
+
+@vertex
+fn vs_point(in: PointIn) -> PointOut {
+    let c = frame.clip_from_world * vec4<f32>(in.center, 1.0);
+    var out: PointOut;
+    out.color = in.color;
+    out.radius_px = 0.5 * in.size_px;
+    var corner = vec2<f32>(-1.0, -1.0);
+    switch (in.corner) {
+        case 1u, 4u: { corner = vec2<f32>(1.0, -1.0); }
+        case 2u, 3u: { corner = vec2<f32>(-1.0, 1.0); }
+        case 5u: { corner = vec2<f32>(1.0, 1.0); }
+        default: { corner = vec2<f32>(-1.0, -1.0); }
+    }
+    let offset_px = corner * (out.radius_px + 1.0);
+    out.offset_px = offset_px;
+    if (c.w < 1e-4) {
+        out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
+        return out;
+    }
+    let half_size = 0.5 * frame.viewport.xy;
+    out.clip = c + vec4<f32>(offset_px / half_size * c.w, 0.0, 0.0);
+    return out;
+}
+
+@fragment
+fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
+    let r = length(in.offset_px);
+    if (r > in.radius_px) {
+        discard;
+    }
+    var color = in.color.rgb;
+    if (r > in.radius_px - 1.5) {
+        color = color * 0.35;
+    }
+    return vec4<f32>(srgb_from_linear(color), in.color.a);
+}

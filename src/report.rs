@@ -1,0 +1,291 @@
+//! What a lesson shows next to its 3D views: matrices, composition chains, the tracked
+//! vertex and plain-language notices. The UI draws it, the `matrices` command prints it as
+//! JSON, and the lesson draws its scene from the same numbers.
+
+use glam::{Mat4, Vec3, Vec4};
+
+use crate::math::{divide_by_w, is_displayable, rows_of};
+
+/// A matrix value, or the plain-language reason it has none.
+pub type MatrixValue = Result<Mat4, String>;
+
+/// One displayed matrix.
+#[derive(Clone, Debug)]
+pub struct MatrixEntry {
+    /// Stable id, used by chains and the JSON output (e.g. `M`).
+    pub id: String,
+    /// Human name in the current language.
+    pub name: String,
+    /// Short symbolic form, e.g. `T(x_l, y_l, z_l)`.
+    pub symbolic: String,
+    /// Symbolic entries, row by row, when the lesson spells them out.
+    pub symbolic_cells: Option<[[String; 4]; 4]>,
+    pub value: MatrixValue,
+}
+
+impl MatrixEntry {
+    pub fn new(id: impl Into<String>, name: impl Into<String>, symbolic: impl Into<String>, value: MatrixValue) -> Self {
+        let value = value.and_then(|m| {
+            if is_displayable(&m) {
+                Ok(m)
+            } else {
+                Err("non-finite".to_owned())
+            }
+        });
+        Self {
+            id: id.into(),
+            name: name.into(),
+            symbolic: symbolic.into(),
+            symbolic_cells: None,
+            value,
+        }
+    }
+
+    pub fn with_cells(mut self, rows: [[&str; 4]; 4]) -> Self {
+        self.symbolic_cells = Some(rows.map(|row| row.map(str::to_owned)));
+        self
+    }
+}
+
+/// A composition `A · B · C` applied to a vertex, stepped one factor at a time (right first).
+#[derive(Clone, Debug)]
+pub struct ChainEntry {
+    pub id: String,
+    pub name: String,
+    /// Ids of the factor matrices, left to right as written.
+    pub factors: Vec<String>,
+    /// Whether the perspective division `÷ w` is the final step.
+    pub divide: bool,
+    /// Steps applied so far: 0 = nothing, `factors.len()` = all factors, +1 = divided.
+    pub step: usize,
+    /// Name of the vertex the chain is applied to (e.g. `p`).
+    pub vertex_name: String,
+}
+
+impl ChainEntry {
+    /// Number of steps: one per factor, plus one for the division.
+    pub fn step_count(&self) -> usize {
+        self.factors.len() + usize::from(self.divide)
+    }
+
+    /// How many factors (from the right) are applied at `step`.
+    pub fn factors_applied(&self, step: usize) -> usize {
+        step.min(self.factors.len())
+    }
+}
+
+/// The product of the last `applied` factors (the rightmost ones), as the 3D view applies
+/// them. This one function is used both for drawing and for the numbers shown.
+pub fn partial_product(factors: &[MatrixValue], applied: usize) -> MatrixValue {
+    let applied = applied.min(factors.len());
+    let mut product = Mat4::IDENTITY;
+    for factor in &factors[factors.len() - applied..] {
+        match factor {
+            Ok(m) => product *= *m,
+            Err(reason) => return Err(reason.clone()),
+        }
+    }
+    Ok(product)
+}
+
+/// One line of the vertex tracker.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VertexStage {
+    /// E.g. `p`, `M·p`, `(M·p)/w`.
+    pub label: String,
+    /// Homogeneous coordinates, or `None` when undefined at this stage.
+    pub homogeneous: Option<Vec4>,
+    /// After the division by w, or `None` at infinity / undefined.
+    pub divided: Option<Vec3>,
+    /// Why a value is missing, in plain language.
+    pub note: Option<String>,
+}
+
+/// The tracked vertex through every step of a chain.
+pub fn vertex_stages(
+    chain: &ChainEntry,
+    factors: &[MatrixValue],
+    vertex: Vec4,
+    infinity_note: &str,
+) -> Vec<VertexStage> {
+    let mut stages = vec![VertexStage {
+        label: chain.vertex_name.clone(),
+        homogeneous: Some(vertex),
+        divided: divide_by_w(vertex),
+        note: None,
+    }];
+    let n = chain.factors.len();
+    for applied in 1..=n {
+        let names = chain.factors[n - applied..].join("·");
+        let label = format!("{names}·{}", chain.vertex_name);
+        stages.push(match partial_product(factors, applied) {
+            Ok(m) => {
+                let h = m * vertex;
+                let divided = divide_by_w(h);
+                VertexStage {
+                    label,
+                    homogeneous: Some(h),
+                    divided,
+                    note: divided.is_none().then(|| infinity_note.to_owned()),
+                }
+            }
+            Err(reason) => VertexStage {
+                label,
+                homogeneous: None,
+                divided: None,
+                note: Some(reason),
+            },
+        });
+    }
+    stages
+}
+
+/// How serious a notice is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    /// Worth knowing (e.g. "the point is behind the centre of projection").
+    Info,
+    /// Something is undefined or was not drawn.
+    Warning,
+}
+
+/// A plain-language remark about the current state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Notice {
+    pub severity: Severity,
+    pub text: String,
+}
+
+/// Everything a lesson shows beside its views for one state.
+#[derive(Clone, Debug, Default)]
+pub struct Report {
+    pub matrices: Vec<MatrixEntry>,
+    pub chains: Vec<ChainEntry>,
+    /// The tracked vertex through the first chain.
+    pub vertex: Vec<VertexStage>,
+    pub notices: Vec<Notice>,
+}
+
+impl Report {
+    pub fn matrix(&self, id: &str) -> Option<&MatrixEntry> {
+        self.matrices.iter().find(|m| m.id == id)
+    }
+
+    /// The factor values of a chain, in order.
+    pub fn chain_factors(&self, chain: &ChainEntry) -> Vec<MatrixValue> {
+        chain
+            .factors
+            .iter()
+            .map(|id| match self.matrix(id) {
+                Some(entry) => entry.value.clone(),
+                None => Err(format!("unknown matrix {id}")),
+            })
+            .collect()
+    }
+
+    /// The report as the JSON the `matrices` command prints (rows in mathematical order).
+    pub fn to_json(&self, lesson: &str, state: &str, warnings: &[String]) -> serde_json::Value {
+        use serde_json::json;
+        let matrix_json = |m: &MatrixEntry| {
+            json!({
+                "id": m.id,
+                "name": m.name,
+                "symbolic": m.symbolic,
+                "symbolic_cells": m.symbolic_cells,
+                "rows": m.value.as_ref().ok().map(rows_of),
+                "undefined_reason": m.value.as_ref().err(),
+            })
+        };
+        let chains: Vec<_> = self
+            .chains
+            .iter()
+            .map(|c| {
+                let factors = self.chain_factors(c);
+                let product = partial_product(&factors, c.factors.len());
+                let at_step = partial_product(&factors, c.factors_applied(c.step));
+                json!({
+                    "id": c.id,
+                    "name": c.name,
+                    "factors": c.factors,
+                    "divide": c.divide,
+                    "step": c.step,
+                    "steps": c.step_count(),
+                    "vertex": c.vertex_name,
+                    "product_rows": product.as_ref().ok().map(rows_of),
+                    "applied_rows": at_step.as_ref().ok().map(rows_of),
+                    "undefined_reason": product.err(),
+                })
+            })
+            .collect();
+        let vertex: Vec<_> = self
+            .vertex
+            .iter()
+            .map(|s| {
+                json!({
+                    "stage": s.label,
+                    "homogeneous": s.homogeneous.map(|h| h.to_array()),
+                    "divided": s.divided.map(|d| d.to_array()),
+                    "note": s.note,
+                })
+            })
+            .collect();
+        let mut all_warnings: Vec<String> = warnings.to_vec();
+        all_warnings.extend(self.notices.iter().map(|n| n.text.clone()));
+        json!({
+            "lesson": lesson,
+            "state": state,
+            "warnings": all_warnings,
+            "matrices": self.matrices.iter().map(matrix_json).collect::<Vec<_>>(),
+            "chains": chains,
+            "vertex": vertex,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chain(n: usize, divide: bool) -> ChainEntry {
+        ChainEntry {
+            id: "c".into(),
+            name: "c".into(),
+            factors: (0..n).map(|i| format!("F{i}")).collect(),
+            divide,
+            step: 0,
+            vertex_name: "p".into(),
+        }
+    }
+
+    #[test]
+    fn partial_products_apply_rightmost_factors_first() {
+        let a = Mat4::from_translation(Vec3::X);
+        let b = Mat4::from_scale(Vec3::splat(2.0));
+        let factors = vec![Ok(a), Ok(b)];
+        assert_eq!(partial_product(&factors, 0), Ok(Mat4::IDENTITY));
+        assert_eq!(partial_product(&factors, 1), Ok(b));
+        assert_eq!(partial_product(&factors, 2), Ok(a * b));
+        assert_eq!(partial_product(&factors, 9), Ok(a * b));
+        let broken = vec![Ok(a), Err("why".to_owned())];
+        assert_eq!(partial_product(&broken, 2), Err("why".to_owned()));
+    }
+
+    #[test]
+    fn stages_follow_the_chain_and_the_division() {
+        let c = chain(2, true);
+        let a = Mat4::from_translation(Vec3::X);
+        let b = Mat4::from_scale(Vec3::splat(2.0));
+        let stages = vertex_stages(&c, &[Ok(a), Ok(b)], Vec4::new(1.0, 1.0, 1.0, 1.0), "∞");
+        assert_eq!(stages.len(), 3);
+        assert_eq!(stages[1].label, "F1·p");
+        assert_eq!(stages[2].label, "F0·F1·p");
+        assert_eq!(stages[2].divided, Some(Vec3::new(3.0, 2.0, 2.0)));
+        assert_eq!(c.step_count(), 3);
+    }
+
+    #[test]
+    fn entries_with_non_finite_values_become_undefined() {
+        let m = MatrixEntry::new("m", "m", "m", Ok(Mat4::from_scale(Vec3::splat(f32::INFINITY))));
+        assert!(m.value.is_err());
+    }
+}

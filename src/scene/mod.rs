@@ -1,0 +1,344 @@
+//! What a lesson asks the renderer to draw, as plain data (no wgpu here).
+//!
+//! A [`Scene`] holds meshes with model matrices and materials, planar shadow draws, lines,
+//! points, labels, draggable handles and lights. Each item belongs to one or more *layers*;
+//! each [`View`] shows the layers in its mask through its own camera.
+
+pub mod camera;
+pub mod color;
+pub mod mesh;
+
+use glam::{Mat4, Vec3};
+
+pub use camera::{Camera, OrbitCamera, View};
+pub use color::Rgba;
+pub use mesh::MeshKind;
+
+/// A set of layers (bit mask).
+pub type Layers = u32;
+/// The 3D world, seen by most views.
+pub const LAYER_WORLD: Layers = 1;
+/// A second picture, e.g. the image on a projection plane.
+pub const LAYER_IMAGE: Layers = 2;
+/// Everything.
+pub const LAYER_ALL: Layers = u32::MAX;
+
+/// How a surface is lit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Shading {
+    /// The material's diffuse colour, no lighting ("colour only").
+    Unlit,
+    /// One normal per triangle (from the surface itself), lit per fragment.
+    Flat,
+    /// Lit at the vertices, colours interpolated.
+    Gouraud,
+    /// Normals interpolated, lit per fragment.
+    #[default]
+    Phong,
+}
+
+impl Shading {
+    /// The number the shaders switch on.
+    pub fn code(self) -> f32 {
+        match self {
+            Shading::Unlit => 0.0,
+            Shading::Flat => 1.0,
+            Shading::Gouraud => 2.0,
+            Shading::Phong => 3.0,
+        }
+    }
+}
+
+/// Phong material coefficients per colour channel (linear RGB).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    pub ambient: Vec3,
+    pub diffuse: Vec3,
+    pub specular: Vec3,
+    /// Shininess exponent α.
+    pub shininess: f32,
+    /// 1 = opaque; below 1 the surface is drawn blended, after the opaque ones.
+    pub opacity: f32,
+    pub shading: Shading,
+}
+
+impl Material {
+    /// A plastic-like lit material of the given colour.
+    pub fn lit(color: Rgba) -> Self {
+        let c = color.linear_rgb();
+        Self {
+            ambient: c * 0.25,
+            diffuse: c,
+            specular: Vec3::splat(0.35),
+            shininess: 32.0,
+            opacity: color.a,
+            shading: Shading::Phong,
+        }
+    }
+
+    /// A flat colour, no lighting.
+    pub fn unlit(color: Rgba) -> Self {
+        Self {
+            ambient: Vec3::ZERO,
+            diffuse: color.linear_rgb(),
+            specular: Vec3::ZERO,
+            shininess: 1.0,
+            opacity: color.a,
+            shading: Shading::Unlit,
+        }
+    }
+
+    pub fn with_opacity(mut self, opacity: f32) -> Self {
+        self.opacity = opacity;
+        self
+    }
+
+    pub fn is_translucent(&self) -> bool {
+        self.opacity < 0.999
+    }
+}
+
+/// One mesh drawn with a model matrix.
+#[derive(Clone, Debug)]
+pub struct MeshInstance {
+    pub mesh: MeshKind,
+    /// May be projective (e.g. a shadow or projection matrix); normals are then meaningless,
+    /// so such instances should use an unlit material.
+    pub world_from_object: Mat4,
+    pub material: Material,
+    pub layers: Layers,
+}
+
+/// A planar shadow: the mesh drawn again with `shadow_from_world · world_from_object`,
+/// in a blended colour, never darkening a pixel twice within one `pass`.
+///
+/// Several passes (e.g. from jittered light positions) accumulate, which is how soft
+/// shadows are emulated without an accumulation buffer.
+#[derive(Clone, Debug)]
+pub struct ShadowDraw {
+    pub mesh: MeshKind,
+    pub world_from_object: Mat4,
+    pub shadow_from_world: Mat4,
+    pub color: Rgba,
+    /// Pass index 0..=254; pixels are darkened at most once per pass.
+    pub pass: u8,
+    pub layers: Layers,
+}
+
+/// A line segment with a width in pixels.
+#[derive(Clone, Copy, Debug)]
+pub struct Line {
+    pub start: Vec3,
+    pub end: Vec3,
+    pub color: Rgba,
+    pub width_px: f32,
+    /// Dash length in pixels; 0 = solid.
+    pub dash_px: f32,
+    /// Drawn on top of everything (no depth test).
+    pub on_top: bool,
+    pub layers: Layers,
+}
+
+/// A round marker with a size in pixels.
+#[derive(Clone, Copy, Debug)]
+pub struct Point {
+    pub position: Vec3,
+    pub color: Rgba,
+    pub size_px: f32,
+    pub on_top: bool,
+    pub layers: Layers,
+}
+
+/// Text placed at a 3D position (drawn by the UI on top of the view).
+#[derive(Clone, Debug)]
+pub struct Label {
+    pub position: Vec3,
+    pub text: String,
+    pub color: Rgba,
+    pub layers: Layers,
+}
+
+/// A point the student can drag in the 3D view.
+#[derive(Clone, Copy, Debug)]
+pub struct Handle {
+    /// Lesson-defined id, passed back in [`crate::lesson::Lesson::drag_handle`].
+    pub id: u32,
+    pub position: Vec3,
+    /// Normal of the plane the handle moves in; `None` = parallel to the screen.
+    pub plane_normal: Option<Vec3>,
+    pub layers: Layers,
+}
+
+/// A light source (positions and directions in world space).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// `w = 1`: a point (or spot) light at `xyz`; `w = 0`: a directional light *towards* `xyz`.
+    pub position: glam::Vec4,
+    /// Linear RGB intensity.
+    pub color: Vec3,
+    /// Distance attenuation `1 / (a + b·d + c·d²)`.
+    pub attenuation: Vec3,
+    /// Spot: direction the cone points to, cosine of the cutoff angle, and exponent.
+    pub spot: Option<Spot>,
+}
+
+/// The cone of a spot light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spot {
+    pub direction: Vec3,
+    pub cos_cutoff: f32,
+    pub exponent: f32,
+}
+
+impl Light {
+    /// A white point light without attenuation.
+    pub fn point(position: Vec3, color: Vec3) -> Self {
+        Self {
+            position: position.extend(1.0),
+            color,
+            attenuation: Vec3::new(1.0, 0.0, 0.0),
+            spot: None,
+        }
+    }
+
+    /// A directional light shining from `towards` (world direction to the light).
+    pub fn directional(towards: Vec3, color: Vec3) -> Self {
+        Self {
+            position: towards.normalize_or(Vec3::Y).extend(0.0),
+            color,
+            attenuation: Vec3::new(1.0, 0.0, 0.0),
+            spot: None,
+        }
+    }
+}
+
+/// The renderer supports this many lights at once (WebGL2 uniform budget).
+pub const MAX_LIGHTS: usize = 4;
+
+/// Everything a lesson draws.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub meshes: Vec<MeshInstance>,
+    pub shadows: Vec<ShadowDraw>,
+    pub lines: Vec<Line>,
+    pub points: Vec<Point>,
+    pub labels: Vec<Label>,
+    pub handles: Vec<Handle>,
+    /// At most [`MAX_LIGHTS`]; extra lights are ignored by the renderer.
+    pub lights: Vec<Light>,
+    /// Ambient light intensity (linear RGB).
+    pub ambient: Vec3,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Self {
+            meshes: Vec::new(),
+            shadows: Vec::new(),
+            lines: Vec::new(),
+            points: Vec::new(),
+            labels: Vec::new(),
+            handles: Vec::new(),
+            lights: vec![Light::directional(Vec3::new(0.4, 0.9, 0.6), Vec3::splat(0.9))],
+            ambient: Vec3::splat(0.35),
+        }
+    }
+}
+
+impl Scene {
+    pub fn mesh(&mut self, mesh: MeshKind, world_from_object: Mat4, material: Material, layers: Layers) {
+        self.meshes.push(MeshInstance {
+            mesh,
+            world_from_object,
+            material,
+            layers,
+        });
+    }
+
+    pub fn line(&mut self, start: Vec3, end: Vec3, color: Rgba, width_px: f32, layers: Layers) -> &mut Line {
+        self.lines.push(Line {
+            start,
+            end,
+            color,
+            width_px,
+            dash_px: 0.0,
+            on_top: false,
+            layers,
+        });
+        let last = self.lines.len() - 1;
+        &mut self.lines[last]
+    }
+
+    pub fn point(&mut self, position: Vec3, color: Rgba, size_px: f32, layers: Layers) -> &mut Point {
+        self.points.push(Point {
+            position,
+            color,
+            size_px,
+            on_top: false,
+            layers,
+        });
+        let last = self.points.len() - 1;
+        &mut self.points[last]
+    }
+
+    pub fn label(&mut self, position: Vec3, text: impl Into<String>, color: Rgba, layers: Layers) {
+        self.labels.push(Label {
+            position,
+            text: text.into(),
+            color,
+            layers,
+        });
+    }
+
+    /// An arrow: a line plus a cone for its head (head length `head` in world units).
+    pub fn arrow(&mut self, from: Vec3, to: Vec3, color: Rgba, width_px: f32, head: f32, layers: Layers) {
+        let along = to - from;
+        let length = along.length();
+        if !length.is_finite() || length < 1e-6 {
+            return;
+        }
+        let direction = along / length;
+        let head = head.min(length * 0.5);
+        let base = to - direction * head;
+        self.line(from, base, color, width_px, layers);
+        let rotation = glam::Quat::from_rotation_arc(Vec3::Y, direction);
+        let world_from_cone = Mat4::from_scale_rotation_translation(
+            Vec3::new(head * 0.4, head, head * 0.4),
+            rotation,
+            base,
+        );
+        self.mesh(MeshKind::Cone, world_from_cone, Material::unlit(color), layers);
+    }
+
+    /// The three coordinate axes from the origin (x red, y green, z blue), with labels.
+    pub fn axes(&mut self, length: f32, layers: Layers) {
+        let axes = [
+            (Vec3::X, Rgba::AXIS_X, "x"),
+            (Vec3::Y, Rgba::AXIS_Y, "y"),
+            (Vec3::Z, Rgba::AXIS_Z, "z"),
+        ];
+        for (direction, color, name) in axes {
+            self.arrow(Vec3::ZERO, direction * length, color, 2.0, length * 0.08, layers);
+            self.label(direction * length * 1.08, name, color, layers);
+        }
+    }
+
+    /// A square grid of lines in a plane through `center`, spanned by `u` and `v`.
+    pub fn grid_lines(&mut self, center: Vec3, u: Vec3, v: Vec3, half_cells: i32, color: Rgba, layers: Layers) {
+        let n = half_cells as f32;
+        for i in -half_cells..=half_cells {
+            let t = i as f32;
+            self.line(center + u * t - v * n, center + u * t + v * n, color, 1.0, layers);
+            self.line(center + v * t - u * n, center + v * t + u * n, color, 1.0, layers);
+        }
+    }
+
+    pub fn handle(&mut self, id: u32, position: Vec3, plane_normal: Option<Vec3>, layers: Layers) {
+        self.handles.push(Handle {
+            id,
+            position,
+            plane_normal,
+            layers,
+        });
+    }
+}

@@ -1,0 +1,480 @@
+//! Deep links: the URL hash `#<lesson-id>?key=value&key=value`.
+//!
+//! Links are a public interface (teachers type them into slides), so parsing is forgiving
+//! and never panics: every value that cannot be used becomes a [`Warning`] and falls back to
+//! its default, while the rest of the link still applies.
+
+use glam::Vec3;
+use std::ops::RangeInclusive;
+
+/// A parsed deep link: the lesson id and its (still unparsed) state query.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Link {
+    /// Lesson id, e.g. `perspective`. May be empty (`#` or no hash at all).
+    pub lesson: String,
+    /// Everything after the first `?`, e.g. `d=-2&p=1,0.5,-4`.
+    pub query: String,
+}
+
+impl Link {
+    /// Parses `#perspective?d=-2`, `perspective?d=-2` or `#perspective`.
+    pub fn parse(hash: &str) -> Self {
+        let hash = hash.trim();
+        let hash = hash.strip_prefix('#').unwrap_or(hash);
+        let (lesson, query) = match hash.split_once('?') {
+            Some((lesson, query)) => (lesson, query),
+            None => (hash, ""),
+        };
+        Self {
+            lesson: percent_decode(lesson).trim().to_owned(),
+            query: query.to_owned(),
+        }
+    }
+
+    /// The hash form, `#<lesson>?<query>` (no `?` when the query is empty).
+    pub fn to_hash(&self) -> String {
+        if self.query.is_empty() {
+            format!("#{}", self.lesson)
+        } else {
+            format!("#{}?{}", self.lesson, self.query)
+        }
+    }
+}
+
+/// Why a part of a link was not used. Rendered in plain language by [`crate::i18n`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Warning {
+    /// The lesson id is not in the registry.
+    UnknownLesson(String),
+    /// A key this lesson does not know.
+    UnknownKey(String),
+    /// The same key twice; the first one is used.
+    DuplicateKey(String),
+    /// The value could not be read as the expected kind.
+    Malformed {
+        key: String,
+        value: String,
+        expected: Expected,
+    },
+    /// A number outside the parameter's limits.
+    OutOfRange {
+        key: String,
+        value: String,
+        min: f32,
+        max: f32,
+    },
+}
+
+/// What a key's value should look like, used in [`Warning::Malformed`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expected {
+    Number,
+    Vector(usize),
+    Integer,
+    OneOf(Vec<&'static str>),
+    Boolean,
+}
+
+/// Decodes `%XX` escapes and `+`; invalid escapes are kept as typed.
+pub fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'%' if i + 2 < bytes.len() => {
+                let hex = std::str::from_utf8(&bytes[i + 1..i + 3])
+                    .ok()
+                    .and_then(|h| u8::from_str_radix(h, 16).ok());
+                if let Some(byte) = hex {
+                    out.push(byte);
+                    i += 3;
+                } else {
+                    out.push(b'%');
+                    i += 1;
+                }
+            }
+            b'+' => {
+                out.push(b' ');
+                i += 1;
+            }
+            b => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Formats a number for a link: the shortest text that reads back as the same `f32`,
+/// with `-0` written as `0`.
+pub fn format_number(value: f32) -> String {
+    if value == 0.0 || !value.is_finite() {
+        "0".to_owned()
+    } else {
+        format!("{value}")
+    }
+}
+
+/// Reads typed parameters out of a state query, collecting warnings.
+///
+/// Each getter takes the key's default and returns it whenever the link's value is missing
+/// or unusable, so one bad value never spoils the others.
+pub struct StateReader {
+    pairs: Vec<(String, String)>,
+    used: Vec<bool>,
+    warnings: Vec<Warning>,
+}
+
+impl StateReader {
+    /// Splits `key=value&key=value`. Empty pieces are ignored.
+    pub fn new(query: &str) -> Self {
+        let mut pairs: Vec<(String, String)> = Vec::new();
+        let mut warnings = Vec::new();
+        for piece in query.split('&') {
+            let piece = piece.trim();
+            if piece.is_empty() {
+                continue;
+            }
+            let (key, value) = piece.split_once('=').unwrap_or((piece, ""));
+            let key = percent_decode(key).trim().to_owned();
+            let value = percent_decode(value).trim().to_owned();
+            if pairs.iter().any(|(k, _)| *k == key) {
+                warnings.push(Warning::DuplicateKey(key));
+                continue;
+            }
+            pairs.push((key, value));
+        }
+        let used = vec![false; pairs.len()];
+        Self {
+            pairs,
+            used,
+            warnings,
+        }
+    }
+
+    fn take(&mut self, key: &str) -> Option<String> {
+        let index = self.pairs.iter().position(|(k, _)| k == key)?;
+        self.used[index] = true;
+        Some(self.pairs[index].1.clone())
+    }
+
+    fn malformed(&mut self, key: &str, value: String, expected: Expected) {
+        self.warnings.push(Warning::Malformed {
+            key: key.to_owned(),
+            value,
+            expected,
+        });
+    }
+
+    /// A number within `range`.
+    pub fn scalar(&mut self, key: &str, range: RangeInclusive<f32>, default: f32) -> f32 {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        match parse_finite(&text) {
+            None => {
+                self.malformed(key, text, Expected::Number);
+                default
+            }
+            Some(v) if !range.contains(&v) => {
+                self.warnings.push(Warning::OutOfRange {
+                    key: key.to_owned(),
+                    value: text,
+                    min: *range.start(),
+                    max: *range.end(),
+                });
+                default
+            }
+            Some(v) => v,
+        }
+    }
+
+    /// Three comma-separated numbers, each within `range`.
+    pub fn vec3(&mut self, key: &str, range: RangeInclusive<f32>, default: Vec3) -> Vec3 {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        let parts: Vec<Option<f32>> = text.split(',').map(parse_finite).collect();
+        let values: Option<Vec<f32>> = parts.into_iter().collect();
+        match values {
+            Some(v) if v.len() == 3 => {
+                if v.iter().all(|c| range.contains(c)) {
+                    Vec3::new(v[0], v[1], v[2])
+                } else {
+                    self.warnings.push(Warning::OutOfRange {
+                        key: key.to_owned(),
+                        value: text,
+                        min: *range.start(),
+                        max: *range.end(),
+                    });
+                    default
+                }
+            }
+            _ => {
+                self.malformed(key, text, Expected::Vector(3));
+                default
+            }
+        }
+    }
+
+    /// A whole number within `range`.
+    pub fn int(&mut self, key: &str, range: RangeInclusive<i32>, default: i32) -> i32 {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        match text.parse::<i32>() {
+            Err(_) => {
+                self.malformed(key, text, Expected::Integer);
+                default
+            }
+            Ok(v) if !range.contains(&v) => {
+                self.warnings.push(Warning::OutOfRange {
+                    key: key.to_owned(),
+                    value: text,
+                    min: *range.start() as f32,
+                    max: *range.end() as f32,
+                });
+                default
+            }
+            Ok(v) => v,
+        }
+    }
+
+    /// One of a fixed set of names.
+    pub fn choice<T: Copy>(&mut self, key: &str, options: &[(&'static str, T)], default: T) -> T {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        match options.iter().find(|(name, _)| name.eq_ignore_ascii_case(&text)) {
+            Some((_, value)) => *value,
+            None => {
+                let names = options.iter().map(|(name, _)| *name).collect();
+                self.malformed(key, text, Expected::OneOf(names));
+                default
+            }
+        }
+    }
+
+    /// `1`/`0`, `true`/`false`, `on`/`off`, `yes`/`no`.
+    pub fn boolean(&mut self, key: &str, default: bool) -> bool {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        match text.to_ascii_lowercase().as_str() {
+            "1" | "true" | "on" | "yes" => true,
+            "0" | "false" | "off" | "no" => false,
+            _ => {
+                self.malformed(key, text, Expected::Boolean);
+                default
+            }
+        }
+    }
+
+    /// The warnings, including one for every key nobody asked for.
+    pub fn finish(mut self) -> Vec<Warning> {
+        for ((key, _), used) in self.pairs.iter().zip(&self.used) {
+            if !used {
+                self.warnings.push(Warning::UnknownKey(key.clone()));
+            }
+        }
+        self.warnings
+    }
+}
+
+fn parse_finite(text: &str) -> Option<f32> {
+    let text = text.trim();
+    // Rust also accepts "inf", "nan" and "infinity": a link must not smuggle those in.
+    if text.is_empty() || text.chars().any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
+    {
+        return None;
+    }
+    text.parse::<f32>().ok().filter(|v| v.is_finite())
+}
+
+/// Writes a state query in a fixed key order.
+#[derive(Default)]
+pub struct StateWriter {
+    parts: Vec<String>,
+}
+
+impl StateWriter {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    pub fn scalar(&mut self, key: &str, value: f32) -> &mut Self {
+        self.parts.push(format!("{key}={}", format_number(value)));
+        self
+    }
+
+    pub fn vec3(&mut self, key: &str, value: Vec3) -> &mut Self {
+        self.parts.push(format!(
+            "{key}={},{},{}",
+            format_number(value.x),
+            format_number(value.y),
+            format_number(value.z)
+        ));
+        self
+    }
+
+    pub fn int(&mut self, key: &str, value: i32) -> &mut Self {
+        self.parts.push(format!("{key}={value}"));
+        self
+    }
+
+    pub fn choice(&mut self, key: &str, name: &str) -> &mut Self {
+        self.parts.push(format!("{key}={name}"));
+        self
+    }
+
+    pub fn boolean(&mut self, key: &str, value: bool) -> &mut Self {
+        self.parts.push(format!("{key}={}", u8::from(value)));
+        self
+    }
+
+    pub fn finish(&self) -> String {
+        self.parts.join("&")
+    }
+}
+
+/// Rounds a value to `step` (e.g. 0.001) so that links stay short and read back exactly.
+pub fn snap(value: f32, step: f32) -> f32 {
+    let snapped = (value / step).round() * step;
+    // Re-parse the short form so that the stored value is exactly what a link would give.
+    let text = format!("{:.*}", decimals_for(step), snapped);
+    let v = text.parse::<f32>().unwrap_or(snapped);
+    if v == 0.0 {
+        0.0
+    } else {
+        v
+    }
+}
+
+fn decimals_for(step: f32) -> usize {
+    let mut decimals = 0;
+    let mut s = step;
+    while s < 0.999 && decimals < 6 {
+        s *= 10.0;
+        decimals += 1;
+    }
+    decimals
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn link_splits_lesson_and_query() {
+        let link = Link::parse("#perspective?d=-2&p=1,0.5,-4&step=2");
+        assert_eq!(link.lesson, "perspective");
+        assert_eq!(link.query, "d=-2&p=1,0.5,-4&step=2");
+        assert_eq!(link.to_hash(), "#perspective?d=-2&p=1,0.5,-4&step=2");
+        assert_eq!(Link::parse("").lesson, "");
+        assert_eq!(Link::parse("#shadow").query, "");
+        assert_eq!(Link::parse("#shadow").to_hash(), "#shadow");
+    }
+
+    #[test]
+    fn reader_reads_values_and_reports_the_bad_ones() {
+        let mut r = StateReader::new("d=-3&p=1,2,nan&step=9&obj=CUBE&zz=1&d=4&b=maybe");
+        assert_eq!(r.scalar("d", -10.0..=10.0, -2.0), -3.0);
+        assert_eq!(r.vec3("p", -10.0..=10.0, Vec3::ONE), Vec3::ONE);
+        assert_eq!(r.int("step", 0..=2, 2), 2);
+        assert_eq!(r.choice("obj", &[("none", 0), ("cube", 1)], 0), 1);
+        assert!(r.boolean("b", true));
+        let warnings = r.finish();
+        assert_eq!(warnings.len(), 5, "{warnings:?}");
+        assert!(warnings.contains(&Warning::DuplicateKey("d".into())));
+        assert!(warnings.contains(&Warning::UnknownKey("zz".into())));
+        assert!(warnings
+            .iter()
+            .any(|w| matches!(w, Warning::OutOfRange { key, .. } if key == "step")));
+        assert!(warnings
+            .iter()
+            .any(|w| matches!(w, Warning::Malformed { key, .. } if key == "p")));
+    }
+
+    #[test]
+    fn non_finite_and_words_are_malformed() {
+        for bad in ["inf", "-infinity", "NaN", "1e40", "", "1,2", "0x10", "abc"] {
+            let mut r = StateReader::new(&format!("d={bad}"));
+            assert_eq!(r.scalar("d", -1e30..=1e30, 7.0), 7.0, "{bad}");
+            assert_eq!(r.finish().len(), 1, "{bad}");
+        }
+        let mut r = StateReader::new("d=1e-3");
+        assert_eq!(r.scalar("d", -1.0..=1.0, 7.0), 0.001);
+    }
+
+    #[test]
+    fn percent_escapes_are_decoded() {
+        assert_eq!(percent_decode("1%2C2%2c3"), "1,2,3");
+        assert_eq!(percent_decode("%zz%"), "%zz%");
+        assert_eq!(percent_decode("a+b"), "a b");
+        let mut r = StateReader::new("p=1%2C%202,3");
+        assert_eq!(r.vec3("p", -5.0..=5.0, Vec3::ZERO), Vec3::new(1.0, 2.0, 3.0));
+    }
+
+    #[test]
+    fn writer_round_trips_through_reader() {
+        let mut w = StateWriter::new();
+        w.scalar("d", -0.0)
+            .vec3("p", Vec3::new(0.1, -2.5, 1e-3))
+            .int("step", 1)
+            .boolean("grid", false)
+            .choice("obj", "cube");
+        let q = w.finish();
+        assert_eq!(q, "d=0&p=0.1,-2.5,0.001&step=1&grid=0&obj=cube");
+        let mut r = StateReader::new(&q);
+        assert_eq!(r.scalar("d", -1.0..=1.0, 5.0), 0.0);
+        assert_eq!(r.vec3("p", -5.0..=5.0, Vec3::ZERO), Vec3::new(0.1, -2.5, 1e-3));
+        assert_eq!(r.int("step", 0..=3, 0), 1);
+        assert!(!r.boolean("grid", true));
+        assert_eq!(r.choice("obj", &[("none", 0), ("cube", 1)], 0), 1);
+        assert!(r.finish().is_empty());
+    }
+
+    #[test]
+    fn snap_gives_link_exact_values() {
+        assert_eq!(snap(1.23456, 0.001), 1.235);
+        assert_eq!(snap(-0.0001, 0.001), 0.0);
+        assert_eq!(format_number(snap(0.1 + 0.2, 0.001)), "0.3");
+    }
+
+    proptest! {
+        #[test]
+        fn any_text_never_panics(s in "\\PC*") {
+            let link = Link::parse(&s);
+            let mut r = StateReader::new(&link.query);
+            let d = r.scalar("d", -10.0..=10.0, -2.0);
+            let p = r.vec3("p", -10.0..=10.0, Vec3::ONE);
+            let _ = r.int("step", 0..=3, 0);
+            let _ = r.boolean("b", false);
+            let _ = r.finish();
+            prop_assert!(d.is_finite() && (-10.0..=10.0).contains(&d));
+            prop_assert!(p.is_finite());
+        }
+
+        #[test]
+        fn structured_garbage_never_panics(
+            pairs in proptest::collection::vec(("[a-z%&=,]{0,4}", "[-0-9.,e%&=a-z]{0,12}"), 0..8)
+        ) {
+            let q: Vec<String> = pairs.iter().map(|(k, v)| format!("{k}={v}")).collect();
+            let mut r = StateReader::new(&q.join("&"));
+            let p = r.vec3("p", -10.0..=10.0, Vec3::ONE);
+            prop_assert!(p.abs().max_element() <= 10.0);
+            let _ = r.finish();
+        }
+
+        #[test]
+        fn numbers_round_trip(v in -10.0f32..10.0) {
+            let mut w = StateWriter::new();
+            w.scalar("v", v);
+            let mut r = StateReader::new(&w.finish());
+            prop_assert_eq!(r.scalar("v", -10.0..=10.0, 99.0), if v == 0.0 { 0.0 } else { v });
+        }
+    }
+}
