@@ -217,3 +217,42 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod source_scan {
+    use super::*;
+
+    /// Every `tr(lang, "key")` in the sources names a key the shell catalog has.
+    #[test]
+    fn every_shell_key_used_in_the_code_exists() {
+        fn visit(dir: &std::path::Path, found: &mut Vec<(String, String)>) {
+            let Ok(entries) = std::fs::read_dir(dir) else { return };
+            for entry in entries.flatten() {
+                let path = entry.path();
+                if path.is_dir() {
+                    visit(&path, found);
+                } else if path.extension().is_some_and(|e| e == "rs") {
+                    let text = std::fs::read_to_string(&path).unwrap_or_default();
+                    for (i, _) in text.match_indices("tr(") {
+                        let line_start = text[..i].rfind('\n').map_or(0, |n| n + 1);
+                        if text[line_start..i].trim_start().starts_with("//") {
+                            continue;
+                        }
+                        let rest = &text[i + 3..];
+                        let Some(open) = rest.find('"') else { continue };
+                        if rest[..open].contains(')') || !rest[..open].trim_end().ends_with(',') {
+                            continue;
+                        }
+                        let key: String = rest[open + 1..].chars().take_while(|c| *c != '"').collect();
+                        found.push((path.display().to_string(), key));
+                    }
+                }
+            }
+        }
+        let mut found = Vec::new();
+        visit(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src")), &mut found);
+        assert!(found.len() > 20, "scanner found too few keys: {found:?}");
+        let missing: Vec<_> = found.iter().filter(|(_, key)| !shell().contains(key)).collect();
+        assert!(missing.is_empty(), "keys missing from lessons/shell.toml: {missing:?}");
+    }
+}

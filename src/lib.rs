@@ -10,3 +10,12 @@ pub mod render;
 pub mod report;
 pub mod scene;
 pub mod url_state;
+pub mod lesson;
+pub mod lessons;
+pub mod numfmt;
+pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+pub mod app;
+pub mod platform;
+pub mod ui;

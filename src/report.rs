@@ -60,6 +60,8 @@ pub struct ChainEntry {
     pub step: usize,
     /// Name of the vertex the chain is applied to (e.g. `p`).
     pub vertex_name: String,
+    /// What each step means, one caption per step (0..=step_count), in plain language.
+    pub captions: Vec<String>,
 }
 
 impl ChainEntry {
@@ -156,6 +158,13 @@ pub struct Notice {
     pub text: String,
 }
 
+/// A named value worth showing beside the matrices (e.g. a closed-form check).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fact {
+    pub label: String,
+    pub value: String,
+}
+
 /// Everything a lesson shows beside its views for one state.
 #[derive(Clone, Debug, Default)]
 pub struct Report {
@@ -163,6 +172,7 @@ pub struct Report {
     pub chains: Vec<ChainEntry>,
     /// The tracked vertex through the first chain.
     pub vertex: Vec<VertexStage>,
+    pub facts: Vec<Fact>,
     pub notices: Vec<Notice>,
 }
 
@@ -238,6 +248,7 @@ impl Report {
             "matrices": self.matrices.iter().map(matrix_json).collect::<Vec<_>>(),
             "chains": chains,
             "vertex": vertex,
+            "facts": self.facts.iter().map(|f| json!({"label": f.label, "value": f.value})).collect::<Vec<_>>(),
         })
     }
 }
@@ -254,6 +265,7 @@ mod tests {
             divide,
             step: 0,
             vertex_name: "p".into(),
+            captions: Vec::new(),
         }
     }
 

@@ -1,0 +1,464 @@
+//! The shell: lesson list, language switch, notices, the views beside the matrix panel,
+//! deep-link sync, PNG export. Lessons plug in through [`crate::lesson::Lesson`].
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use egui::RichText;
+
+use crate::i18n::{tr, warning_text, Language};
+use crate::lesson::{camera_entries, link_of, open_link, registry, Lesson};
+use crate::platform::LinkBridge;
+use crate::render::callback::RenderResources;
+use crate::render::readback::Readback;
+use crate::report::Severity;
+use crate::ui::{chain::chain_card, matrix_view::matrix_card, palette, prose, vertex::vertex_table};
+use crate::ui::viewport::{view_widget, ViewEvent};
+use crate::url_state::Warning;
+
+/// Seconds between steps while a chain plays.
+const PLAY_INTERVAL_S: f64 = 1.2;
+/// Below this width (points) the layout stacks and the lesson list becomes a menu.
+const NARROW_WIDTH: f32 = 820.0;
+/// Longest side of an exported PNG, in pixels.
+const EXPORT_SIDE_PX: f32 = 1600.0;
+
+struct PendingPng {
+    file_name: String,
+    readback: Readback,
+}
+
+/// The application.
+pub struct LousaApp {
+    lessons: Vec<Box<dyn Lesson>>,
+    current: usize,
+    lang: Language,
+    link_warnings: Vec<Warning>,
+    written_link: String,
+    bridge: Option<Box<dyn LinkBridge>>,
+    playing: bool,
+    next_play_time: f64,
+    aspects: HashMap<&'static str, f32>,
+    pending_png: Option<PendingPng>,
+    status: Option<String>,
+    show_lesson_menu: bool,
+    gpu_available: bool,
+}
+
+impl LousaApp {
+    /// Builds the app, opening `link` (`#<lesson>?<state>`) when given.
+    pub fn new(cc: &eframe::CreationContext<'_>, link: Option<&str>, bridge: Option<Box<dyn LinkBridge>>) -> Self {
+        cc.egui_ctx.set_theme(egui::Theme::Dark);
+        crate::ui::install_fonts(&cc.egui_ctx);
+        let gpu_available = match &cc.wgpu_render_state {
+            Some(render_state) => {
+                RenderResources::install(render_state);
+                true
+            }
+            None => false,
+        };
+        let mut app = Self {
+            lessons: registry(),
+            current: 0,
+            lang: Language::Pt,
+            link_warnings: Vec::new(),
+            written_link: String::new(),
+            bridge,
+            playing: false,
+            next_play_time: 0.0,
+            aspects: HashMap::new(),
+            pending_png: None,
+            status: None,
+            show_lesson_menu: false,
+            gpu_available,
+        };
+        if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
+            app.open(link);
+        }
+        app.written_link = app.current_link();
+        app
+    }
+
+    /// Opens a deep link (unknown parts become notices).
+    pub fn open(&mut self, link: &str) {
+        let (index, warnings) = open_link(&mut self.lessons, link);
+        self.current = index;
+        self.link_warnings = warnings;
+        self.playing = false;
+    }
+
+    /// The link of the current state.
+    pub fn current_link(&self) -> String {
+        link_of(self.lesson())
+    }
+
+    pub fn lesson(&self) -> &dyn Lesson {
+        self.lessons[self.current].as_ref()
+    }
+
+    pub fn language(&self) -> Language {
+        self.lang
+    }
+
+    /// Link warnings still shown.
+    pub fn link_warnings(&self) -> &[Warning] {
+        &self.link_warnings
+    }
+
+    fn lesson_mut(&mut self) -> &mut dyn Lesson {
+        self.lessons[self.current].as_mut()
+    }
+
+    fn step_first_chain(&mut self, delta: i64) {
+        let report = self.lesson().report(self.lang);
+        if let Some(chain) = report.chains.first() {
+            let step = (chain.step as i64 + delta).clamp(0, chain.step_count() as i64) as usize;
+            let id = chain.id.clone();
+            self.lesson_mut().set_step(&id, step);
+        }
+    }
+
+    fn handle_keys_and_play(&mut self, ctx: &egui::Context) {
+        if !ctx.egui_wants_keyboard_input() {
+            let (left, right) = ctx.input(|i| (i.key_pressed(egui::Key::ArrowLeft), i.key_pressed(egui::Key::ArrowRight)));
+            if left {
+                self.playing = false;
+                self.step_first_chain(-1);
+            }
+            if right {
+                self.playing = false;
+                self.step_first_chain(1);
+            }
+        }
+        if self.playing {
+            let now = ctx.input(|i| i.time);
+            if now >= self.next_play_time {
+                let report = self.lesson().report(self.lang);
+                if let Some(chain) = report.chains.first() {
+                    let next = if chain.step >= chain.step_count() { 0 } else { chain.step + 1 };
+                    let id = chain.id.clone();
+                    self.lesson_mut().set_step(&id, next);
+                }
+                self.next_play_time = now + PLAY_INTERVAL_S;
+            }
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64((self.next_play_time - now).max(0.016)));
+        }
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("Lousa").heading().strong());
+            if narrow {
+                let title = self.lesson().title(self.lang);
+                ui.toggle_value(&mut self.show_lesson_menu, format!("{title} ▾"))
+                    .on_hover_text(tr(self.lang, "lessons"));
+            } else {
+                ui.label(RichText::new(self.lesson().title(self.lang)).strong());
+            }
+            ui.separator();
+            for lang in Language::ALL {
+                if ui.selectable_label(self.lang == lang, lang.native_name()).clicked() {
+                    self.lang = lang;
+                }
+            }
+            ui.separator();
+            if ui.button(tr(self.lang, "copy_link")).on_hover_text(tr(self.lang, "copy_link_hint")).clicked() {
+                let link = self.current_link();
+                ui.ctx().copy_text(link.clone());
+                self.status = Some(format!("{} {link}", tr(self.lang, "link_copied")));
+            }
+        });
+    }
+
+    fn lesson_list(&mut self, ui: &mut egui::Ui) {
+        ui.heading(tr(self.lang, "lessons"));
+        let mut chosen = None;
+        for (i, lesson) in self.lessons.iter().enumerate() {
+            let response = ui.selectable_label(i == self.current, lesson.title(self.lang));
+            let response = response.on_hover_text(lesson.catalog().get(self.lang, "summary"));
+            if response.clicked() {
+                chosen = Some(i);
+            }
+        }
+        ui.add_space(8.0);
+        ui.label(RichText::new(tr(self.lang, "more_lessons_soon")).weak().small());
+        if let Some(i) = chosen {
+            self.current = i;
+            self.playing = false;
+            self.show_lesson_menu = false;
+            self.link_warnings.clear();
+        }
+    }
+
+    fn notices(&mut self, ui: &mut egui::Ui, report: &crate::report::Report) {
+        let mut dismiss = false;
+        if !self.link_warnings.is_empty() {
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(tr(self.lang, "link_problems")).strong().color(palette::WARNING));
+                    dismiss = ui.small_button(tr(self.lang, "dismiss")).clicked();
+                });
+                for warning in &self.link_warnings {
+                    ui.label(RichText::new(warning_text(self.lang, warning)).color(palette::WARNING));
+                }
+            });
+        }
+        if dismiss {
+            self.link_warnings.clear();
+        }
+        for notice in &report.notices {
+            let color = match notice.severity {
+                Severity::Warning => palette::WARNING,
+                Severity::Info => palette::INFO,
+            };
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.set_width(ui.available_width());
+                ui.label(RichText::new(&notice.text).color(color));
+            });
+        }
+    }
+
+    fn views(&mut self, ui: &mut egui::Ui, scene: &Arc<crate::scene::Scene>, views: &[crate::scene::View]) -> Vec<(usize, ViewEvent)> {
+        let mut events = Vec::new();
+        if !self.gpu_available {
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.label(RichText::new(tr(self.lang, "no_gpu")).color(palette::WARNING));
+            });
+            return events;
+        }
+        let width = ui.available_width().max(120.0);
+        let lesson_id = self.lesson().id();
+        let mut show = |ui: &mut egui::Ui, index: usize, size: egui::Vec2, aspects: &mut HashMap<&'static str, f32>| {
+            let view = &views[index];
+            let key = egui::Id::unique(("view", lesson_id, view.id));
+            aspects.insert(view.id, size.x / size.y.max(1.0));
+            for event in view_widget(ui, self.lang, key, view, scene, size) {
+                events.push((index, event));
+            }
+        };
+        if views.is_empty() {
+            return events;
+        }
+        let main_height = (width * 0.62).clamp(200.0, 560.0);
+        show(ui, 0, egui::vec2(width, main_height), &mut self.aspects);
+        let rest = views.len() - 1;
+        if rest > 0 {
+            let per_row = if width > 900.0 { rest.min(3) } else { rest.min(2) };
+            let gap = ui.spacing().item_spacing.x;
+            let w = ((width - gap * (per_row as f32 - 1.0)) / per_row as f32).floor();
+            let size = egui::vec2(w, (w * 0.85).floor());
+            for row in (1..views.len()).collect::<Vec<_>>().chunks(per_row) {
+                ui.horizontal(|ui| {
+                    for &i in row {
+                        show(ui, i, size, &mut self.aspects);
+                    }
+                });
+            }
+        }
+        events
+    }
+
+    fn matrix_panel(&mut self, ui: &mut egui::Ui, report: &crate::report::Report, views: &[crate::scene::View]) {
+        let lang = self.lang;
+        ui.heading(tr(lang, "parameters"));
+        self.lesson_mut().controls_ui(ui, lang);
+        ui.add_space(6.0);
+        for chain in &report.chains {
+            let action = chain_card(ui, lang, report, chain, self.playing);
+            if let Some(step) = action.step {
+                self.playing = false;
+                let id = chain.id.clone();
+                self.lesson_mut().set_step(&id, step);
+            }
+            if action.toggle_play {
+                self.playing = !self.playing;
+                self.next_play_time = 0.0;
+            }
+        }
+        if !report.vertex.is_empty() {
+            ui.add_space(6.0);
+            ui.label(RichText::new(tr(lang, "tracked_vertex")).strong());
+            let current = report.chains.first().map_or(0, |c| c.step);
+            vertex_table(ui, lang, &report.vertex, current);
+        }
+        if !report.facts.is_empty() {
+            ui.add_space(6.0);
+            egui::Grid::new("facts").spacing([10.0, 3.0]).show(ui, |ui| {
+                for fact in &report.facts {
+                    ui.label(&fact.label);
+                    ui.label(RichText::new(&fact.value).monospace());
+                    ui.end_row();
+                }
+            });
+        }
+        ui.add_space(6.0);
+        ui.heading(tr(lang, "matrices"));
+        for entry in &report.matrices {
+            matrix_card(ui, lang, entry, None);
+        }
+        egui::CollapsingHeader::new(tr(lang, "cameras"))
+            .id_salt("cameras")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.label(RichText::new(tr(lang, "cameras_hint")).weak());
+                for view in views {
+                    let aspect = self.aspects.get(view.id).copied().unwrap_or(4.0 / 3.0);
+                    ui.label(RichText::new(format!("{} — Z · P · V", view.title)).strong());
+                    for entry in camera_entries(view, aspect, lang) {
+                        matrix_card(ui, lang, &entry, None);
+                    }
+                }
+            });
+    }
+
+    fn explanation(&self, ui: &mut egui::Ui) {
+        egui::CollapsingHeader::new(tr(self.lang, "explanation"))
+            .id_salt("explanation")
+            .default_open(true)
+            .show(ui, |ui| {
+                prose::show(ui, self.lesson().catalog().get(self.lang, "body"));
+            });
+    }
+
+    fn apply_view_events(&mut self, views: &[crate::scene::View], scene: &Arc<crate::scene::Scene>, events: Vec<(usize, ViewEvent)>, frame: &eframe::Frame) {
+        for (index, event) in events {
+            match event {
+                ViewEvent::Orbit(camera) => self.lesson_mut().set_orbit(views[index].id, camera),
+                ViewEvent::DragHandle { handle, point_in_world } => self.lesson_mut().drag_handle(handle, point_in_world),
+                ViewEvent::ExportPng => self.start_png(frame, scene, &views[index]),
+            }
+        }
+    }
+
+    fn start_png(&mut self, frame: &eframe::Frame, scene: &crate::scene::Scene, view: &crate::scene::View) {
+        let Some(render_state) = frame.wgpu_render_state() else {
+            self.status = Some(tr(self.lang, "no_gpu").to_owned());
+            return;
+        };
+        let aspect = self.aspects.get(view.id).copied().unwrap_or(4.0 / 3.0).clamp(0.2, 5.0);
+        let size = if aspect >= 1.0 {
+            [EXPORT_SIDE_PX as u32, (EXPORT_SIDE_PX / aspect).round() as u32]
+        } else {
+            [(EXPORT_SIDE_PX * aspect).round() as u32, EXPORT_SIDE_PX as u32]
+        };
+        let mut renderer = render_state.renderer.write();
+        let Some(resources) = renderer.callback_resources.get_mut::<RenderResources>() else {
+            return;
+        };
+        let device = &render_state.device;
+        let mut target = crate::render::ViewResources::new(device, &resources.renderer, size);
+        let mut encoder = device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor { label: Some("lousa png export") });
+        let view_frame = crate::render::ViewFrame::new(view, size);
+        resources.renderer.render(device, &render_state.queue, &mut encoder, &mut target, scene, &view_frame);
+        render_state.queue.submit([encoder.finish()]);
+        let readback = Readback::start(device, &render_state.queue, &target.target.resolved, target.target.size);
+        self.pending_png = Some(PendingPng {
+            file_name: format!("lousa-{}-{}.png", self.lesson().id(), view.id),
+            readback,
+        });
+    }
+
+    fn poll_png(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        let Some(pending) = &self.pending_png else {
+            return;
+        };
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(render_state) = frame.wgpu_render_state() {
+            let _ = render_state.device.poll(egui_wgpu::wgpu::PollType::Poll);
+        }
+        #[cfg(target_arch = "wasm32")]
+        let _ = frame;
+        match pending.readback.try_take() {
+            None => ctx.request_repaint_after(std::time::Duration::from_millis(30)),
+            Some(result) => {
+                let saved = result.and_then(|picture| picture.encode_png()).and_then(|bytes| crate::platform::save_file(&pending.file_name, &bytes));
+                self.status = Some(match saved {
+                    Ok(place) => format!("{} {place}", tr(self.lang, "png_saved")),
+                    Err(e) => format!("{} {e}", tr(self.lang, "png_failed")),
+                });
+                self.pending_png = None;
+            }
+        }
+    }
+
+    fn sync_link(&mut self) {
+        let link = self.current_link();
+        if link != self.written_link {
+            if let Some(bridge) = &mut self.bridge {
+                bridge.write(&link);
+            }
+            self.written_link = link;
+        }
+    }
+}
+
+impl eframe::App for LousaApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        if let Some(link) = self.bridge.as_mut().and_then(|b| b.take_external()) {
+            if link != self.written_link {
+                self.open(&link);
+                self.written_link = self.current_link();
+            }
+        }
+        self.handle_keys_and_play(&ctx);
+        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+
+        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui, narrow));
+        if let Some(status) = self.status.clone() {
+            egui::Panel::bottom("status_bar").show(ui, |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(status);
+                    if ui.small_button(tr(self.lang, "dismiss")).clicked() {
+                        self.status = None;
+                    }
+                });
+            });
+        }
+        if !narrow || self.show_lesson_menu {
+            egui::Panel::left("lesson_list").resizable(false).default_size(210.0).show(ui, |ui| self.lesson_list(ui));
+        }
+
+        let report = self.lesson().report(self.lang);
+        let scene = Arc::new(self.lesson().scene(self.lang));
+        let views = self.lesson().views(self.lang);
+        let mut events = Vec::new();
+        egui::CentralPanel::default().show(ui, |ui| {
+            if narrow {
+                egui::ScrollArea::vertical().id_salt("stacked").show(ui, |ui| {
+                    self.notices(ui, &report);
+                    events = self.views(ui, &scene, &views);
+                    self.matrix_panel(ui, &report, &views);
+                    self.explanation(ui);
+                });
+            } else {
+                let total = ui.available_width();
+                let left = (total * 0.57).floor();
+                ui.horizontal_top(|ui| {
+                    ui.vertical(|ui| {
+                        ui.set_width(left);
+                        egui::ScrollArea::vertical().id_salt("views_column").show(ui, |ui| {
+                            self.notices(ui, &report);
+                            events = self.views(ui, &scene, &views);
+                            self.explanation(ui);
+                        });
+                    });
+                    ui.separator();
+                    ui.vertical(|ui| {
+                        egui::ScrollArea::vertical().id_salt("matrix_column").show(ui, |ui| {
+                            self.matrix_panel(ui, &report, &views);
+                        });
+                    });
+                });
+            }
+        });
+        self.apply_view_events(&views, &scene, events, frame);
+        self.poll_png(&ctx, frame);
+        self.sync_link();
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}

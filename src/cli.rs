@@ -1,0 +1,249 @@
+//! The native command line, for teachers and tests:
+//!
+//! - `lousa lessons` — ids and titles;
+//! - `lousa matrices <lesson> [--state S] [--lang pt|en] [--size WxH]` — JSON on stdout;
+//! - `lousa render <lesson> [--state S] [--view ID] --size WxH --out FILE.png`.
+//!
+//! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
+
+use crate::i18n::{warning_text, Language};
+use crate::lesson::{camera_entries, open_link, registry};
+use crate::math::rows_of;
+
+/// What the command line asked for.
+#[derive(Debug, PartialEq)]
+pub enum Command {
+    /// Open the app (optionally at a link).
+    App { link: Option<String> },
+    Lessons,
+    Matrices { lesson: String, state: String, lang: Language, size: [u32; 2] },
+    Render { lesson: String, state: String, view: Option<String>, size: [u32; 2], out: String },
+    Help,
+}
+
+pub const USAGE: &str = "\
+Lousa — interactive computer-graphics courseware
+
+usage:
+  lousa [--link '#<lesson>?<state>']      open the app (at a deep link)
+  lousa lessons                           list lesson ids and titles
+  lousa matrices <lesson> [--state S] [--lang pt|en] [--size WxH]
+                                          every matrix, chain and tracked vertex as JSON
+  lousa render <lesson> [--state S] [--view ID] --size WxH --out FILE.png
+                                          render a view headlessly (software GPU is fine)
+
+S is the state part of a link, e.g. 'd=-2&p=1,0.5,-4&step=2'.";
+
+/// Parses the arguments (without the program name).
+pub fn parse(args: &[String]) -> Result<Command, String> {
+    let mut positional = Vec::new();
+    let mut state = String::new();
+    let mut lang = Language::Pt;
+    let mut size = None;
+    let mut out = None;
+    let mut view = None;
+    let mut link = None;
+    let mut i = 0;
+    while i < args.len() {
+        let arg = args[i].as_str();
+        let mut value = || {
+            i += 1;
+            args.get(i).cloned().ok_or_else(|| format!("{arg} needs a value"))
+        };
+        match arg {
+            "--state" => state = value()?,
+            "--lang" => {
+                let code = value()?;
+                lang = Language::from_code(&code).ok_or_else(|| format!("unknown language {code} (use pt or en)"))?;
+            }
+            "--size" => size = Some(parse_size(&value()?)?),
+            "--out" => out = Some(value()?),
+            "--view" => view = Some(value()?),
+            "--link" => link = Some(value()?),
+            "-h" | "--help" | "help" => return Ok(Command::Help),
+            _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
+            _ => positional.push(arg.to_owned()),
+        }
+        i += 1;
+    }
+    let state = state.trim_start_matches('?').to_owned();
+    match positional.as_slice() {
+        [] => Ok(Command::App { link }),
+        [cmd] if cmd == "lessons" => Ok(Command::Lessons),
+        [cmd, lesson] if cmd == "matrices" => Ok(Command::Matrices {
+            lesson: lesson.clone(),
+            state,
+            lang,
+            size: size.unwrap_or([800, 600]),
+        }),
+        [cmd, lesson] if cmd == "render" => Ok(Command::Render {
+            lesson: lesson.clone(),
+            state,
+            view,
+            size: size.ok_or("render needs --size WxH")?,
+            out: out.ok_or("render needs --out FILE.png")?,
+        }),
+        _ => Err(format!("cannot understand: {}", positional.join(" "))),
+    }
+}
+
+fn parse_size(text: &str) -> Result<[u32; 2], String> {
+    let (w, h) = text.split_once(['x', 'X']).ok_or("size must look like 800x600")?;
+    let parse = |s: &str| s.trim().parse::<u32>().ok().filter(|v| (1..=4096).contains(v));
+    match (parse(w), parse(h)) {
+        (Some(w), Some(h)) => Ok([w, h]),
+        _ => Err("size must be WxH with both between 1 and 4096".to_owned()),
+    }
+}
+
+/// The lesson list, one `id<TAB>title` line each.
+pub fn lessons_text(lang: Language) -> String {
+    registry()
+        .iter()
+        .map(|l| format!("{}\t{}\n", l.id(), l.title(lang)))
+        .collect()
+}
+
+/// The `matrices` JSON for a lesson and state. Errors on an unknown lesson id.
+pub fn matrices_json(lesson_id: &str, state: &str, lang: Language, size: [u32; 2]) -> Result<serde_json::Value, String> {
+    let mut lessons = registry();
+    if crate::lesson::find(&lessons, lesson_id).is_none() {
+        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
+    }
+    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
+    let lesson = &lessons[index];
+    let report = lesson.report(lang);
+    let warnings: Vec<String> = warnings.iter().map(|w| warning_text(lang, w)).collect();
+    let mut json = report.to_json(lesson.id(), &lesson.state_query(), &warnings);
+    let aspect = size[0] as f32 / size[1].max(1) as f32;
+    let views: Vec<serde_json::Value> = lesson
+        .views(lang)
+        .iter()
+        .map(|view| {
+            let entries = camera_entries(view, aspect, lang);
+            serde_json::json!({
+                "id": view.id,
+                "title": view.title,
+                "aspect": aspect,
+                "matrices": entries.iter().map(|m| serde_json::json!({
+                    "id": m.id, "name": m.name, "symbolic": m.symbolic,
+                    "rows": m.value.as_ref().ok().map(rows_of),
+                })).collect::<Vec<_>>(),
+                "uploaded_rows": rows_of(&view.camera.gpu_clip_from_world(aspect)),
+            })
+        })
+        .collect();
+    json["views"] = serde_json::Value::Array(views);
+    Ok(json)
+}
+
+/// Renders a lesson view to a PNG file. Returns a line describing what was done.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render_png(lesson_id: &str, state: &str, view_id: Option<&str>, size: [u32; 2], out: &str) -> Result<String, String> {
+    let picture = render_picture(lesson_id, state, view_id, size)?;
+    let bytes = picture.encode_png()?;
+    std::fs::write(out, bytes).map_err(|e| format!("cannot write {out}: {e}"))?;
+    Ok(format!("wrote {out} ({}x{})", size[0], size[1]))
+}
+
+/// Renders a lesson view headlessly.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn render_picture(
+    lesson_id: &str,
+    state: &str,
+    view_id: Option<&str>,
+    size: [u32; 2],
+) -> Result<crate::render::readback::Picture, String> {
+    let mut lessons = registry();
+    if crate::lesson::find(&lessons, lesson_id).is_none() {
+        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
+    }
+    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
+    for w in &warnings {
+        eprintln!("warning: {}", warning_text(Language::English, w));
+    }
+    let lesson = &lessons[index];
+    let views = lesson.views(Language::Pt);
+    let view = match view_id {
+        None => views.first(),
+        Some(id) => views.iter().find(|v| v.id == id),
+    }
+    .ok_or_else(|| {
+        let ids: Vec<&str> = views.iter().map(|v| v.id).collect();
+        format!("no such view; this lesson has: {}", ids.join(", "))
+    })?;
+    let mut gpu = crate::render::headless::HeadlessGpu::new()?;
+    gpu.render(&lesson.scene(Language::Pt), view, size)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(s: &str) -> Vec<String> {
+        s.split_whitespace().map(str::to_owned).collect()
+    }
+
+    #[test]
+    fn parses_the_documented_commands() {
+        assert_eq!(parse(&args("")), Ok(Command::App { link: None }));
+        assert_eq!(parse(&args("lessons")), Ok(Command::Lessons));
+        assert_eq!(
+            parse(&args("matrices perspective --state d=-2 --lang en")),
+            Ok(Command::Matrices {
+                lesson: "perspective".into(),
+                state: "d=-2".into(),
+                lang: Language::English,
+                size: [800, 600]
+            })
+        );
+        assert!(parse(&args("render perspective --size 10x10")).is_err());
+        assert!(parse(&args("render perspective --size 0x10 --out a.png")).is_err());
+        assert!(parse(&args("--bogus")).is_err());
+        assert_eq!(parse(&args("--help")), Ok(Command::Help));
+    }
+
+    #[test]
+    fn matrices_json_has_the_documented_shape() {
+        let json = matrices_json("perspective", "d=-2&p=1,0.5,-4&step=2", Language::English, [800, 600]).expect("known lesson");
+        assert_eq!(json["lesson"], "perspective");
+        assert_eq!(json["matrices"][0]["id"], "M");
+        assert_eq!(json["matrices"][0]["rows"][3][2], -0.5);
+        assert_eq!(json["vertex"][1]["homogeneous"][3], 2.0);
+        assert_eq!(json["vertex"][1]["divided"][0], 0.5);
+        assert!(json["views"][0]["matrices"].as_array().is_some_and(|m| m.len() == 3));
+        assert!(matrices_json("nope", "", Language::Pt, [1, 1]).is_err());
+        let degenerate = matrices_json("perspective", "d=0", Language::English, [8, 6]).expect("known lesson");
+        assert!(degenerate["matrices"][0]["rows"].is_null());
+        assert!(!degenerate.to_string().contains("NaN"));
+    }
+}
+
+/// Runs a command; returns the process exit code.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run(command: Command) -> i32 {
+    let result = match command {
+        Command::Help => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Command::Lessons => {
+            print!("{}", lessons_text(Language::Pt));
+            Ok(())
+        }
+        Command::Matrices { lesson, state, lang, size } => matrices_json(&lesson, &state, lang, size).map(|json| {
+            println!("{}", serde_json::to_string_pretty(&json).unwrap_or_default());
+        }),
+        Command::Render { lesson, state, view, size, out } => {
+            render_png(&lesson, &state, view.as_deref(), size, &out).map(|line| eprintln!("{line}"))
+        }
+        Command::App { link } => crate::native::run_app(link),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(message) => {
+            eprintln!("error: {message}");
+            1
+        }
+    }
+}

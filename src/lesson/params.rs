@@ -1,0 +1,144 @@
+//! Parameters with a link key, limits, a step, a unit and a default — one description
+//! shared by the link reader/writer and the on-screen control, so they never disagree.
+
+use glam::Vec3;
+
+use crate::url_state::{snap, StateReader, StateWriter};
+
+/// A number parameter.
+#[derive(Clone, Copy, Debug)]
+pub struct Scalar {
+    pub key: &'static str,
+    pub min: f32,
+    pub max: f32,
+    pub default: f32,
+    /// Values are rounded to this step (so links stay short and exact).
+    pub step: f32,
+    /// Shown after the number (e.g. `°`, ` u`).
+    pub unit: &'static str,
+}
+
+impl Scalar {
+    pub fn read(&self, reader: &mut StateReader) -> f32 {
+        self.settle(reader.scalar(self.key, self.min..=self.max, self.default))
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, value: f32) {
+        writer.scalar(self.key, value);
+    }
+
+    /// Clamped to the limits and rounded to the step; a non-finite value becomes the default.
+    pub fn settle(&self, value: f32) -> f32 {
+        if value.is_finite() {
+            snap(value.clamp(self.min, self.max), self.step)
+        } else {
+            self.default
+        }
+    }
+
+    /// A slider with a text field; returns whether the value changed.
+    pub fn slider(&self, ui: &mut egui::Ui, label: &str, value: &mut f32) -> bool {
+        let response = ui.add(
+            egui::Slider::new(value, self.min..=self.max)
+                .text(label)
+                .suffix(self.unit)
+                .step_by(f64::from(self.step))
+                .max_decimals(decimals(self.step))
+                .clamping(egui::SliderClamping::Always),
+        );
+        *value = self.settle(*value);
+        response.changed()
+    }
+}
+
+/// A point or vector parameter, written `x,y,z` in links.
+#[derive(Clone, Copy, Debug)]
+pub struct Vector3 {
+    pub key: &'static str,
+    pub min: f32,
+    pub max: f32,
+    pub default: Vec3,
+    pub step: f32,
+    pub unit: &'static str,
+}
+
+impl Vector3 {
+    pub fn read(&self, reader: &mut StateReader) -> Vec3 {
+        self.settle(reader.vec3(self.key, self.min..=self.max, self.default))
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, value: Vec3) {
+        writer.vec3(self.key, value);
+    }
+
+    pub fn settle(&self, value: Vec3) -> Vec3 {
+        let component = |v: f32, default: f32| {
+            if v.is_finite() {
+                snap(v.clamp(self.min, self.max), self.step)
+            } else {
+                default
+            }
+        };
+        Vec3::new(
+            component(value.x, self.default.x),
+            component(value.y, self.default.y),
+            component(value.z, self.default.z),
+        )
+    }
+
+    /// Three drag values (x, y, z) after a label; returns whether the value changed.
+    pub fn drag(&self, ui: &mut egui::Ui, label: &str, value: &mut Vec3) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let label_response = ui.label(label);
+            for (name, component) in [("x", &mut value.x), ("y", &mut value.y), ("z", &mut value.z)] {
+                let response = ui
+                    .add(
+                        egui::DragValue::new(component)
+                            .range(self.min..=self.max)
+                            .speed(f64::from(self.step) * 20.0)
+                            .max_decimals(decimals(self.step))
+                            .prefix(format!("{name} "))
+                            .suffix(self.unit),
+                    )
+                    .labelled_by(label_response.id);
+                changed |= response.changed();
+            }
+        });
+        *value = self.settle(*value);
+        changed
+    }
+}
+
+fn decimals(step: f32) -> usize {
+    let mut decimals = 0;
+    let mut s = step;
+    while s < 0.999 && decimals < 6 {
+        s *= 10.0;
+        decimals += 1;
+    }
+    decimals
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const D: Scalar = Scalar {
+        key: "d",
+        min: -10.0,
+        max: 10.0,
+        default: -2.0,
+        step: 0.01,
+        unit: "",
+    };
+
+    #[test]
+    fn settle_clamps_rounds_and_rejects_nan() {
+        assert_eq!(D.settle(12.0), 10.0);
+        assert_eq!(D.settle(-1.23456), -1.23);
+        assert_eq!(D.settle(f32::NAN), -2.0);
+        let mut r = StateReader::new("d=3.14159");
+        assert_eq!(D.read(&mut r), 3.14);
+    }
+}

@@ -1,0 +1,3 @@
+//! The lessons, one module each (see [`crate::lesson::registry`]).
+
+pub mod perspective;

@@ -1,0 +1,43 @@
+//! The few things that differ between the browser and the desktop: the link in the address
+//! bar, and saving a file.
+
+/// Where the app's deep link lives: the browser's address bar, or nowhere (native).
+pub trait LinkBridge {
+    /// Writes the current link (e.g. `history.replaceState`).
+    fn write(&mut self, hash: &str);
+    /// A link the user typed or navigated to since the last call (`hashchange`).
+    fn take_external(&mut self) -> Option<String>;
+}
+
+/// Saves an exported PNG; returns where it went.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save_file(file_name: &str, bytes: &[u8]) -> Result<String, String> {
+    let dir = std::env::var_os("LOUSA_EXPORT_DIR").map_or_else(|| std::path::PathBuf::from("."), std::path::PathBuf::from);
+    let path = dir.join(file_name);
+    std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path.display().to_string())
+}
+
+/// Offers an exported PNG as a download; returns the file name.
+#[cfg(target_arch = "wasm32")]
+pub fn save_file(file_name: &str, bytes: &[u8]) -> Result<String, String> {
+    use wasm_bindgen::JsCast;
+    let fail = |e: wasm_bindgen::JsValue| format!("{e:?}");
+    let array = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::of1(&array);
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type("image/png");
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(fail)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
+    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let anchor: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(fail)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_owned())?;
+    anchor.set_href(&url);
+    anchor.set_download(file_name);
+    anchor.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(file_name.to_owned())
+}
