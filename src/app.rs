@@ -75,7 +75,7 @@ impl LousaApp {
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
             app.open(link);
         }
-        app.written_link = app.current_link();
+        // `written_link` stays empty, so the first frame writes the normalized link.
         app
     }
 
@@ -397,8 +397,10 @@ impl eframe::App for LousaApp {
         let ctx = ui.ctx().clone();
         if let Some(link) = self.bridge.as_mut().and_then(|b| b.take_external()) {
             if link != self.written_link {
+                // The address bar now shows `link`; `sync_link` replaces it with the
+                // normalized form of the state it opens.
                 self.open(&link);
-                self.written_link = self.current_link();
+                self.written_link = link;
             }
         }
         self.handle_keys_and_play(&ctx);

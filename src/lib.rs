@@ -19,3 +19,5 @@ pub mod native;
 pub mod app;
 pub mod platform;
 pub mod ui;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -32,17 +32,27 @@ pub fn device_descriptor() -> wgpu::DeviceDescriptor<'static> {
     }
 }
 
-/// eframe / egui_kittest setup: default backends, WebGL2 limits, and (natively) a
-/// preference for software adapters when `LOUSA_SOFTWARE_GPU` is set (tests).
+/// eframe setup: default backends, WebGL2 limits, and (natively) a preference for software
+/// adapters when `LOUSA_SOFTWARE_GPU` is set.
 pub fn wgpu_setup() -> egui_wgpu::WgpuSetup {
-    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
     #[cfg(not(target_arch = "wasm32"))]
     if std::env::var_os("LOUSA_SOFTWARE_GPU").is_some() {
-        setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
-            pick_adapter(adapters).ok_or_else(|| "no wgpu adapter found".to_owned())
-        }));
+        return software_wgpu_setup();
     }
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
+    egui_wgpu::WgpuSetup::CreateNew(setup)
+}
+
+/// The setup the UI tests use: WebGL2 limits and a software adapter when there is one.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn software_wgpu_setup() -> egui_wgpu::WgpuSetup {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.instance_descriptor.backends.remove(wgpu::Backends::BROWSER_WEBGPU);
+    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
+    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
+        pick_adapter(adapters).ok_or_else(|| "no wgpu adapter found (install mesa-vulkan-drivers)".to_owned())
+    }));
     egui_wgpu::WgpuSetup::CreateNew(setup)
 }
 

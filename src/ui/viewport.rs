@@ -119,7 +119,9 @@ pub fn view_widget(
         }
     }
     if response.drag_started() {
-        let active = response.interact_pointer_pos().and_then(nearest).map(|h| {
+        // Pick where the press began: the drag only starts after a few pixels of movement.
+        let pressed_at = ui.input(|i| i.pointer.press_origin()).or(response.interact_pointer_pos());
+        let active = pressed_at.and_then(nearest).map(|h| {
             let forward = (view.camera.eye_from_world().inverse().transform_vector3(Vec3::NEG_Z)).normalize_or(Vec3::NEG_Z);
             ActiveDrag {
                 handle: h.id,

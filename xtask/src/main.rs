@@ -1,1 +1,233 @@
-fn main() {}
+//! `cargo xtask <task>`: build the web app, serve it, run every test, measure it.
+//!
+//! - `build-web [--dev]`  builds `dist/` (wasm + JS glue + page);
+//! - `serve [--port N]`   builds and serves `dist/` on 127.0.0.1, printing the URL;
+//! - `test [--skip-browser]` installs what the tests need, then runs fmt, clippy, the native
+//!   tests (software GPU), the web build and the headless-Chromium tests;
+//! - `measure`            wasm size (raw, gzip, brotli) and time to the first drawn frame.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+type Result<T = ()> = std::result::Result<T, String>;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("build-web") => build_web(!args.iter().any(|a| a == "--dev")).map(|_| ()),
+        Some("serve") => serve(port_arg(&args)),
+        Some("test") => test(args.iter().any(|a| a == "--skip-browser")),
+        Some("measure") => measure(),
+        Some("install-deps") => install_deps(),
+        _ => {
+            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | measure | install-deps>");
+            Err("no task given".to_owned())
+        }
+    };
+    if let Err(message) = result {
+        eprintln!("xtask: {message}");
+        std::process::exit(1);
+    }
+}
+
+fn port_arg(args: &[String]) -> u16 {
+    args.iter()
+        .position(|a| a == "--port")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|p| p.parse().ok())
+        .unwrap_or(8080)
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+}
+
+fn cargo() -> Command {
+    let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
+    command.current_dir(root());
+    command
+}
+
+fn run(mut command: Command, what: &str) -> Result {
+    eprintln!("xtask: {what}");
+    let status = command.status().map_err(|e| format!("{what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
+    }
+}
+
+fn have(program: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {program} >/dev/null 2>&1")])
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+/// Builds the browser app into `dist/` and returns the path of the wasm file.
+fn build_web(release: bool) -> Result<PathBuf> {
+    let started = Instant::now();
+    let profile = if release { "wasm-release" } else { "dev" };
+    let mut command = cargo();
+    // `cargo rustc --crate-type cdylib` applies LTO to the cdylib, which a plain
+    // `cargo build` of a `["cdylib", "rlib"]` crate silently does not.
+    command.args([
+        "rustc",
+        "--lib",
+        "--package",
+        "lousa",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--profile",
+        profile,
+        "--crate-type",
+        "cdylib",
+    ]);
+    run(command, &format!("compiling the wasm module ({profile})"))?;
+    let dir = if release { "wasm-release" } else { "debug" };
+    let wasm = root().join("target/wasm32-unknown-unknown").join(dir).join("lousa.wasm");
+    let dist = root().join("dist");
+    let _ = std::fs::remove_dir_all(&dist);
+    std::fs::create_dir_all(dist.join("web")).map_err(|e| e.to_string())?;
+    let mut bindgen = wasm_bindgen_cli_support::Bindgen::new();
+    bindgen
+        .input_path(&wasm)
+        .web(true)
+        .map_err(|e| e.to_string())?
+        // Without this the generated `init()` has no default wasm URL.
+        .omit_default_module_path(false)
+        .remove_name_section(release)
+        .remove_producers_section(true)
+        .typescript(false)
+        .generate(&dist)
+        .map_err(|e| format!("wasm-bindgen: {e}"))?;
+    std::fs::copy(root().join("index.html"), dist.join("index.html")).map_err(|e| e.to_string())?;
+    for entry in std::fs::read_dir(root().join("web")).map_err(|e| e.to_string())?.flatten() {
+        std::fs::copy(entry.path(), dist.join("web").join(entry.file_name())).map_err(|e| e.to_string())?;
+    }
+    eprintln!("xtask: dist/ ready in {:.0} s", started.elapsed().as_secs_f64());
+    Ok(dist.join("lousa_bg.wasm"))
+}
+
+fn content_type(path: &Path) -> &'static str {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("html") => "text/html; charset=utf-8",
+        Some("js") | Some("mjs") => "text/javascript; charset=utf-8",
+        Some("wasm") => "application/wasm",
+        Some("css") => "text/css; charset=utf-8",
+        Some("png") => "image/png",
+        Some("svg") => "image/svg+xml",
+        _ => "application/octet-stream",
+    }
+}
+
+fn serve(port: u16) -> Result {
+    build_web(true)?;
+    let dist = root().join("dist");
+    let (server, port) = (port..port.saturating_add(20))
+        .find_map(|p| tiny_http::Server::http(("127.0.0.1", p)).ok().map(|s| (s, p)))
+        .ok_or("no free port")?;
+    println!("Lousa is served at http://127.0.0.1:{port}/  (Ctrl-C to stop)");
+    println!("Example link: http://127.0.0.1:{port}/#perspective?d=-2&p=1,0.5,-4&step=2");
+    for request in server.incoming_requests() {
+        let url = request.url().split(['?', '#']).next().unwrap_or("/").to_owned();
+        let relative = url.trim_start_matches('/');
+        let relative = if relative.is_empty() { "index.html" } else { relative };
+        let path = dist.join(relative);
+        let inside = path.canonicalize().ok().zip(dist.canonicalize().ok()).is_some_and(|(p, d)| p.starts_with(d));
+        let response = match (inside, std::fs::read(&path)) {
+            (true, Ok(bytes)) => {
+                let header = tiny_http::Header::from_bytes(&b"Content-Type"[..], content_type(&path).as_bytes())
+                    .map_err(|_| "bad header")?;
+                tiny_http::Response::from_data(bytes).with_header(header)
+            }
+            _ => tiny_http::Response::from_string("not found").with_status_code(404),
+        };
+        let _ = request.respond(response);
+    }
+    Ok(())
+}
+
+/// Debian packages the tests need: a software Vulkan driver and a browser.
+fn install_deps() -> Result {
+    let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d")
+        .map(|d| d.flatten().any(|e| e.file_name().to_string_lossy().starts_with("lvp")))
+        .unwrap_or(false);
+    let mut missing = Vec::new();
+    if !lavapipe {
+        missing.extend(["mesa-vulkan-drivers", "libvulkan1"]);
+    }
+    if !have("chromium") {
+        missing.push("chromium");
+    }
+    if !have("node") || !have("npm") {
+        missing.extend(["nodejs", "npm"]);
+    }
+    if !missing.is_empty() {
+        let sudo = if Command::new("id").arg("-u").output().is_ok_and(|o| o.stdout.starts_with(b"0")) { "" } else { "sudo " };
+        let script = format!(
+            "{sudo}apt-get update -qq && DEBIAN_FRONTEND=noninteractive {sudo}apt-get install -y -qq {}",
+            missing.join(" ")
+        );
+        let mut command = Command::new("sh");
+        command.args(["-c", &script]);
+        run(command, &format!("installing {}", missing.join(", ")))?;
+    }
+    let browser = root().join("tests/browser");
+    if !browser.join("node_modules/playwright-core").exists() || !browser.join("node_modules/pngjs").exists() {
+        let mut command = Command::new("npm");
+        command.args(["ci", "--no-audit", "--no-fund"]).current_dir(&browser);
+        run(command, "installing the browser-test packages (npm ci)")?;
+    }
+    Ok(())
+}
+
+fn test(skip_browser: bool) -> Result {
+    install_deps()?;
+    let mut fmt = cargo();
+    fmt.args(["fmt", "--all", "--", "--check"]);
+    run(fmt, "checking formatting")?;
+    let mut clippy = cargo();
+    clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
+    run(clippy, "clippy")?;
+    let mut tests = cargo();
+    tests
+        .args(["test", "--workspace"])
+        .env("LOUSA_SOFTWARE_GPU", "1")
+        .env("WGPU_BACKEND", std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".to_owned()))
+        .env("XDG_RUNTIME_DIR", std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()));
+    run(tests, "native tests (math, links, UI, software-GPU rendering)")?;
+    if skip_browser {
+        return Ok(());
+    }
+    build_web(true)?;
+    let mut browser = Command::new("node");
+    browser.arg("tests/browser/run.mjs").arg("dist").current_dir(root());
+    run(browser, "browser tests (headless Chromium, WebGL2)")
+}
+
+fn measure() -> Result {
+    let wasm = build_web(true)?;
+    let bytes = std::fs::read(&wasm).map_err(|e| e.to_string())?;
+    let js = std::fs::read(root().join("dist/lousa.js")).map_err(|e| e.to_string())?;
+    for (name, data) in [("lousa_bg.wasm", &bytes), ("lousa.js", &js)] {
+        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+        std::io::Write::write_all(&mut gz, data).map_err(|e| e.to_string())?;
+        let gz = gz.finish().map_err(|e| e.to_string())?.len();
+        let mut br = Vec::new();
+        let params = brotli::enc::BrotliEncoderParams { quality: 11, ..Default::default() };
+        brotli::BrotliCompress(&mut &data[..], &mut br, &params).map_err(|e| e.to_string())?;
+        println!(
+            "{name}: raw {:.2} MB, gzip -9 {:.2} MB, brotli 11 {:.2} MB",
+            data.len() as f64 / 1e6,
+            gz as f64 / 1e6,
+            br.len() as f64 / 1e6
+        );
+    }
+    install_deps()?;
+    let mut browser = Command::new("node");
+    browser.args(["tests/browser/run.mjs", "dist", "--measure"]).current_dir(root());
+    run(browser, "time to first frame in headless Chromium")
+}

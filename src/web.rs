@@ -1,0 +1,126 @@
+//! The browser entry: what `web/boot.js` calls. It starts the app on a canvas, exposes the
+//! panic state and a frame counter to the page, and keeps the URL hash in sync.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::sync::atomic::Ordering;
+
+use wasm_bindgen::prelude::*;
+
+use crate::app::LousaApp;
+use crate::platform::LinkBridge;
+
+/// The handle the page holds.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Installs the panic hook and the console logger.
+    #[wasm_bindgen(constructor)]
+    #[expect(clippy::new_without_default)]
+    pub fn new() -> Self {
+        let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+        Self {
+            runner: eframe::WebRunner::new(),
+        }
+    }
+
+    /// Starts the app on `canvas`, at the link in the address bar.
+    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        let hash = web_sys::window()
+            .and_then(|w| w.location().hash().ok())
+            .unwrap_or_default();
+        let options = eframe::WebOptions {
+            wgpu_options: egui_wgpu::WgpuConfiguration {
+                wgpu_setup: crate::render::gpu::wgpu_setup(),
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        self.runner
+            .start(
+                canvas,
+                options,
+                Box::new(move |cc| {
+                    let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
+                    Ok(Box::new(LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))))
+                }),
+            )
+            .await
+    }
+
+    /// Whether the app panicked (the page then shows the message instead of a frozen canvas).
+    #[wasm_bindgen(js_name = hasPanicked)]
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    #[wasm_bindgen(js_name = panicMessage)]
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+
+    #[wasm_bindgen(js_name = panicCallstack)]
+    pub fn panic_callstack(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.callstack())
+    }
+
+    /// How many 3D view pictures have been drawn (the page's "first frame" signal).
+    #[wasm_bindgen(js_name = picturesDrawn)]
+    pub fn pictures_drawn(&self) -> f64 {
+        crate::render::callback::PICTURES_DRAWN.load(Ordering::Relaxed) as f64
+    }
+
+    /// Stops the app.
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+
+    /// Panics on purpose, so the browser tests can check the page's panic message.
+    #[wasm_bindgen(js_name = panicForTest)]
+    pub fn panic_for_test(&self) {
+        panic!("deliberate panic requested by a test");
+    }
+}
+
+/// The address bar: `history.replaceState` on every change, `hashchange` for edits.
+struct WebLinkBridge {
+    external: Rc<RefCell<Option<String>>>,
+    // Kept alive for as long as the app runs.
+    _listener: Option<Closure<dyn FnMut()>>,
+}
+
+impl WebLinkBridge {
+    fn install(ctx: egui::Context) -> Self {
+        let external = Rc::new(RefCell::new(None));
+        let sink = Rc::clone(&external);
+        let listener = Closure::<dyn FnMut()>::new(move || {
+            let hash = web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default();
+            *sink.borrow_mut() = Some(hash);
+            ctx.request_repaint();
+        });
+        let installed = web_sys::window().is_some_and(|w| {
+            w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref()).is_ok()
+        });
+        Self {
+            external,
+            _listener: installed.then_some(listener),
+        }
+    }
+}
+
+impl LinkBridge for WebLinkBridge {
+    fn write(&mut self, hash: &str) {
+        let Some(window) = web_sys::window() else { return };
+        if let Ok(history) = window.history() {
+            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(hash));
+        }
+    }
+
+    fn take_external(&mut self) -> Option<String> {
+        self.external.borrow_mut().take()
+    }
+}

@@ -1,0 +1,347 @@
+// Lousa in a real browser: Debian's headless Chromium, WebGL2 through SwiftShader.
+//
+//   node tests/browser/run.mjs <dist dir> [--measure]
+//
+// Serves the built page from <dist dir> on 127.0.0.1 (nothing else is reachable), then
+// checks what a student and a teacher would meet: deep links draw, different links draw
+// different pictures, dragging updates the link, bad links do not break anything, and the
+// page explains itself when the app panics, when the GPU context is lost, and when the
+// browser has no WebGL2. With --measure it reports the time to the first drawn frame.
+
+import { chromium } from "playwright-core";
+import { PNG } from "pngjs";
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+
+const distDir = path.resolve(process.argv[2] ?? "dist");
+const measureOnly = process.argv.includes("--measure");
+const executablePath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const chromiumArgs = [
+  "--no-sandbox",
+  "--enable-unsafe-swiftshader",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
+
+// Colours of the perspective lesson (src/lessons/perspective/mod.rs), as sRGB bytes.
+const IMAGE_COLOR = [242, 77, 217]; // p', the projected point
+const POINT_COLOR = [255, 153, 26]; // p
+
+const DEFAULT_LINK = "#perspective?d=-2&p=1,0.5,-4&step=2";
+const OTHER_LINK = "#perspective?d=-4&p=-2,1.5,-6&step=2&yaw=-30&pitch=35";
+
+// ---------------------------------------------------------------------------------------
+// A static server for dist/ (correct MIME types matter for WebAssembly streaming).
+
+const types = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript; charset=utf-8",
+  ".wasm": "application/wasm",
+  ".css": "text/css; charset=utf-8",
+};
+const requestedPaths = [];
+
+function startServer() {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, "http://x");
+    requestedPaths.push(url.pathname);
+    const file = path.join(distDir, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
+    if (!file.startsWith(distDir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+      res.writeHead(404).end("not found");
+      return;
+    }
+    res.writeHead(200, { "Content-Type": types[path.extname(file)] ?? "application/octet-stream" });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
+}
+
+// ---------------------------------------------------------------------------------------
+// Pixels
+
+function decode(buffer) {
+  return PNG.sync.read(buffer);
+}
+
+function near(data, i, [r, g, b], tolerance = 14) {
+  return Math.abs(data[i] - r) <= tolerance && Math.abs(data[i + 1] - g) <= tolerance && Math.abs(data[i + 2] - b) <= tolerance;
+}
+
+/** Pixels of a colour (optionally inside a region), with their centroid. */
+function findColor(png, color, region = null) {
+  let count = 0;
+  let sx = 0;
+  let sy = 0;
+  const { width, height, data } = png;
+  const [x0, y0, x1, y1] = region ?? [0, 0, width, height];
+  for (let y = Math.max(0, y0); y < Math.min(height, y1); y++) {
+    for (let x = Math.max(0, x0); x < Math.min(width, x1); x++) {
+      if (near(data, (y * width + x) * 4, color)) {
+        count++;
+        sx += x;
+        sy += y;
+      }
+    }
+  }
+  return { count, x: count ? sx / count : NaN, y: count ? sy / count : NaN };
+}
+
+/** The centre of the densest patch of a colour: a round marker, not a label of that colour. */
+function findMarker(png, color, region) {
+  const { width, data } = png;
+  const [x0, y0, x1, y1] = region;
+  const hits = [];
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      if (near(data, (y * width + x) * 4, color)) hits.push([x, y]);
+    }
+  }
+  let best = null;
+  for (const [x, y] of hits) {
+    let n = 0;
+    for (const [u, v] of hits) if (Math.abs(u - x) <= 5 && Math.abs(v - y) <= 5) n++;
+    if (!best || n > best.n) best = { x, y, n };
+  }
+  return best ?? { x: NaN, y: NaN, n: 0 };
+}
+
+function differingFraction(a, b) {
+  if (a.width !== b.width || a.height !== b.height) return 1;
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    const d = Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
+    if (d > 30) differing++;
+  }
+  return differing / (a.width * a.height);
+}
+
+// ---------------------------------------------------------------------------------------
+// Harness
+
+const results = [];
+async function test(name, body) {
+  const started = Date.now();
+  try {
+    await body();
+    results.push({ name, ok: true });
+    console.log(`ok    ${name} (${Date.now() - started} ms)`);
+  } catch (error) {
+    results.push({ name, ok: false });
+    console.log(`FAIL  ${name}\n      ${error?.stack ?? error}`);
+  }
+}
+
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/** A page that records console errors and uncaught exceptions. */
+async function newPage(context) {
+  const page = await context.newPage();
+  page.errors = [];
+  page.on("console", (msg) => {
+    if (msg.type() === "error") page.errors.push(`console.error: ${msg.text()}`);
+  });
+  page.on("pageerror", (error) => page.errors.push(`page error: ${error.message}`));
+  page.on("request", (request) => {
+    if (!request.url().startsWith(baseUrl)) page.errors.push(`request left the origin: ${request.url()}`);
+  });
+  return page;
+}
+
+async function openLesson(page, link, pictures = 4) {
+  await page.goto(baseUrl + "/" + link);
+  await page.waitForFunction(
+    (n) => window.lousaProblem || (window.lousaHandle && window.lousaHandle.picturesDrawn() >= n),
+    pictures,
+    { timeout: 60_000 },
+  );
+  const problem = await page.evaluate(() => window.lousaProblem ?? null);
+  assert(problem === null, `the page reported a problem: ${problem}`);
+  // Let egui settle (layout can take a second frame).
+  await page.waitForTimeout(600);
+}
+
+async function shot(page) {
+  return decode(await page.screenshot());
+}
+
+async function hash(page) {
+  return page.evaluate(() => decodeURIComponent(window.location.hash));
+}
+
+// ---------------------------------------------------------------------------------------
+
+const server = await startServer();
+const baseUrl = `http://127.0.0.1:${server.address().port}`;
+const browser = await chromium.launch({ executablePath, args: chromiumArgs, headless: true });
+
+if (measureOnly) {
+  const times = [];
+  for (let i = 0; i < 5; i++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const page = await context.newPage();
+    await page.goto(baseUrl + "/" + DEFAULT_LINK);
+    await page.waitForFunction(() => window.lousaFirstFrameMs !== undefined, null, { timeout: 60_000 });
+    times.push(await page.evaluate(() => window.lousaFirstFrameMs));
+    await context.close();
+  }
+  times.sort((a, b) => a - b);
+  console.log(`first drawn frame after navigation: median ${(times[2] / 1000).toFixed(2)} s (runs: ${times.map((t) => (t / 1000).toFixed(2)).join(", ")} s)`);
+  await browser.close();
+  server.close();
+  process.exit(0);
+}
+
+const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+const page = await newPage(context);
+let first;
+
+await test("a deep link opens the lesson and draws it (pixels of p and p')", async () => {
+  await openLesson(page, DEFAULT_LINK);
+  first = await shot(page);
+  const image = findColor(first, IMAGE_COLOR);
+  const point = findColor(first, POINT_COLOR);
+  assert(image.count > 150, `too few pixels of p' (${image.count})`);
+  assert(point.count > 150, `too few pixels of p (${point.count})`);
+  const loadingHidden = await page.evaluate(() => document.getElementById("loading").classList.contains("hidden"));
+  assert(loadingHidden, "the loading indicator is still shown");
+  const gl = await page.evaluate(() => !!document.createElement("canvas").getContext("webgl2"));
+  assert(gl, "WebGL2 is not available in this Chromium (SwiftShader)");
+});
+
+await test("another deep link draws a different picture", async () => {
+  await openLesson(page, OTHER_LINK);
+  const other = await shot(page);
+  const fraction = differingFraction(first, other);
+  assert(fraction > 0.02, `pictures too similar (${(fraction * 100).toFixed(2)}% of pixels differ)`);
+  assert(findColor(other, IMAGE_COLOR).count > 100, "p' is not drawn in the second state");
+  const link = await hash(page);
+  assert(link.includes("d=-4") && link.includes("p=-2,1.5,-6"), `link not kept: ${link}`);
+});
+
+await test("dragging p in the world view changes the link", async () => {
+  await openLesson(page, DEFAULT_LINK);
+  const before = await hash(page);
+  const picture = await shot(page);
+  // The world view is the large view at the top left of the content area.
+  const region = [215, 40, Math.floor(picture.width * 0.6), 390];
+  const p = findMarker(picture, POINT_COLOR, region);
+  assert(p.n > 40, `p not found in the world view (${p.n} pixels)`);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) {
+    await page.mouse.move(p.x + 6 * i, p.y + 4 * i);
+    await page.waitForTimeout(30);
+  }
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  const after = await hash(page);
+  assert(after !== before, "the link did not change");
+  assert(!after.includes("p=1,0.5,-4"), `p did not move: ${after}`);
+  const moved = findMarker(await shot(page), POINT_COLOR, region);
+  assert(Math.hypot(moved.x - p.x, moved.y - p.y) > 15, "p did not move on screen");
+});
+
+await test("editing the address bar's hash reopens that state", async () => {
+  await page.evaluate(() => {
+    window.location.hash = "#perspective?d=-3&p=2,1,-5&step=0";
+  });
+  await page.waitForFunction(() => window.location.hash.includes("yaw="), null, { timeout: 10_000 });
+  const link = await hash(page);
+  assert(link.includes("d=-3") && link.includes("p=2,1,-5") && link.includes("step=0"), `state not applied: ${link}`);
+  // At step 0 the division is not applied yet: no p' anywhere.
+  await page.waitForTimeout(400);
+  assert(findColor(await shot(page), IMAGE_COLOR).count < 20, "p' is drawn before the division step");
+});
+
+await test("malformed and unknown link values fall back without breaking the page", async () => {
+  await openLesson(page, "#perspective?d=banana&p=1,2&step=9&zz=1&d=5");
+  const link = await hash(page);
+  assert(link.includes("d=-2") && link.includes("p=1,0.5,-4") && link.includes("step=2"), `defaults not used: ${link}`);
+  assert(!(await page.evaluate(() => window.lousaHandle.hasPanicked())), "the app panicked");
+  await openLesson(page, "#no-such-lesson?x=1");
+  assert((await hash(page)).startsWith("#perspective?"), "unknown lesson did not fall back to the first");
+  await openLesson(page, "#perspective?" + "%ZZ&&==,,;".repeat(50));
+  assert(!(await page.evaluate(() => window.lousaHandle.hasPanicked())), "garbage made the app panic");
+});
+
+await test("the console has no errors and nothing left the page's origin", async () => {
+  assert(page.errors.length === 0, page.errors.join("\n"));
+  assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
+});
+
+await test("a phone-sized touch screen draws the lesson and turns the view by touch", async () => {
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const mobile = await newPage(phone);
+  await openLesson(mobile, DEFAULT_LINK);
+  const picture = await shot(mobile);
+  assert(findColor(picture, IMAGE_COLOR).count > 100, "p' is not drawn on the phone");
+  const before = await hash(mobile);
+  const cdp = await phone.newCDPSession(mobile);
+  // One finger across the empty top-left part of the world view.
+  const start = { x: 60, y: 150 };
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [start] });
+  for (let i = 1; i <= 8; i++) {
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: start.x + 12 * i, y: start.y + 2 * i }] });
+    await mobile.waitForTimeout(30);
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await mobile.waitForTimeout(400);
+  const after = await hash(mobile);
+  assert(after !== before && /yaw=/.test(after), `touch did not turn the view: ${before} -> ${after}`);
+  assert(mobile.errors.length === 0, mobile.errors.join("\n"));
+  await phone.close();
+});
+
+await test("a panic shows a readable message instead of a frozen canvas", async () => {
+  const crashing = await context.newPage();
+  await openLesson(crashing, DEFAULT_LINK);
+  await crashing.evaluate(() => {
+    try {
+      window.lousaHandle.panicForTest();
+    } catch (_) {
+      // The trap surfaces here; the page must notice the panic on its own.
+    }
+  });
+  await crashing.waitForFunction(() => window.lousaProblem === "panic", null, { timeout: 5_000 });
+  const text = await crashing.textContent("#problem");
+  assert(text.includes("erro interno") && text.includes("deliberate panic"), `unexpected message: ${text}`);
+  await crashing.close();
+});
+
+await test("a lost GPU context offers a reload", async () => {
+  const losing = await context.newPage();
+  await openLesson(losing, DEFAULT_LINK);
+  await losing.evaluate(() => {
+    const gl = document.getElementById("lousa_canvas").getContext("webgl2");
+    gl.getExtension("WEBGL_lose_context").loseContext();
+  });
+  await losing.waitForFunction(() => window.lousaProblem === "contextLost", null, { timeout: 5_000 });
+  assert(await losing.isVisible("#problem_reload"), "no reload button");
+  await losing.close();
+});
+
+await context.close();
+await browser.close();
+
+await test("a browser without WebGL2 (and without WebGPU) gets an explanation", async () => {
+  const noGl = await chromium.launch({ executablePath, args: [...chromiumArgs, "--disable-webgl", "--disable-webgl2", "--disable-3d-apis"], headless: true });
+  const plain = await noGl.newPage();
+  await plain.goto(baseUrl + "/" + DEFAULT_LINK);
+  await plain.waitForFunction(() => window.lousaProblem !== undefined, null, { timeout: 20_000 });
+  assert((await plain.evaluate(() => window.lousaProblem)) === "noGpu", "wrong problem reported");
+  const text = await plain.textContent("#problem");
+  assert(text.includes("WebGL2"), `unexpected message: ${text}`);
+  assert(await plain.isVisible("#problem"), "the message is not visible");
+  await noGl.close();
+});
+
+server.close();
+const failed = results.filter((r) => !r.ok);
+console.log(`\n${results.length - failed.length} passed, ${failed.length} failed`);
+process.exit(failed.length ? 1 : 0);

@@ -1,0 +1,110 @@
+// Starts Lousa in the page and keeps the page honest: a readable message instead of a blank
+// or frozen canvas when there is no WebGL2/WebGPU, when the app panics, or when the GPU
+// context is lost. Everything here is served from this origin.
+
+import init, { WebHandle } from "../lousa.js";
+
+const canvas = document.getElementById("lousa_canvas");
+const loading = document.getElementById("loading");
+
+const MESSAGES = {
+  noGpu: {
+    title: "Seu navegador não oferece WebGL2 / No WebGL2 in this browser",
+    text:
+      "A Lousa desenha as vistas 3D com WebGL2 (ou WebGPU), e este navegador não oferece nenhum dos dois — talvez a aceleração gráfica esteja desligada. " +
+      "Tente um navegador atual (Firefox, Chrome, Edge, Safari) com a aceleração de hardware ativada. " +
+      "/ Lousa draws its 3D views with WebGL2 (or WebGPU), and this browser offers neither — hardware acceleration may be switched off. " +
+      "Try a current browser with hardware acceleration enabled.",
+  },
+  panic: {
+    title: "A Lousa encontrou um erro interno / Lousa hit an internal error",
+    text:
+      "A aplicação parou para não mostrar resultados errados. Recarregue a página; o link guarda o estado da lição. " +
+      "/ The app stopped rather than show wrong results. Reload the page; the link keeps the lesson's state.",
+  },
+  contextLost: {
+    title: "O contexto gráfico foi perdido / The graphics context was lost",
+    text:
+      "O navegador ou o driver reiniciou a GPU (por exemplo, após suspender o computador). Recarregue a página para continuar do mesmo ponto: o link guarda o estado. " +
+      "/ The browser or driver reset the GPU (after sleep, for example). Reload the page to continue where you were: the link keeps the state.",
+  },
+  startFailed: {
+    title: "Não foi possível iniciar a Lousa / Lousa could not start",
+    text: "",
+  },
+};
+
+function showProblem(kind, detail) {
+  const message = MESSAGES[kind];
+  loading.classList.add("hidden");
+  document.getElementById("problem_title").textContent = message.title;
+  document.getElementById("problem_text").textContent = message.text || String(detail ?? "");
+  if (detail) {
+    document.getElementById("problem_stack").textContent = String(detail);
+    document.getElementById("problem_details").classList.remove("hidden");
+  }
+  document.getElementById("problem").classList.remove("hidden");
+  document.getElementById("problem").dataset.kind = kind;
+  window.lousaProblem = kind;
+}
+
+document.getElementById("problem_reload").addEventListener("click", () => window.location.reload());
+
+async function hasGpu() {
+  const probe = document.createElement("canvas");
+  if (probe.getContext("webgl2")) return true;
+  if (navigator.gpu) {
+    try {
+      if (await navigator.gpu.requestAdapter()) return true;
+    } catch (_) {
+      // No adapter: same as no WebGPU.
+    }
+  }
+  return false;
+}
+
+canvas.addEventListener("webglcontextlost", (event) => {
+  event.preventDefault();
+  showProblem("contextLost");
+});
+
+async function main() {
+  if (!(await hasGpu())) {
+    showProblem("noGpu");
+    return;
+  }
+  await init();
+  const handle = new WebHandle();
+  window.lousaHandle = handle;
+  try {
+    await handle.start(canvas);
+  } catch (error) {
+    showProblem("startFailed", error?.message ?? error);
+    return;
+  }
+
+  // Hide the spinner once the first 3D picture is drawn; record when that happened.
+  const waitForFirstPicture = () => {
+    if (handle.picturesDrawn() > 0) {
+      window.lousaFirstFrameMs = performance.now();
+      loading.classList.add("hidden");
+    } else if (!handle.hasPanicked()) {
+      requestAnimationFrame(waitForFirstPicture);
+  // A lesson without 3D views (or an app that reports "no GPU" itself) must not stay hidden.
+  setTimeout(() => loading.classList.add("hidden"), 8000);
+    }
+  };
+  requestAnimationFrame(waitForFirstPicture);
+  // A lesson without 3D views (or an app that reports "no GPU" itself) must not stay hidden.
+  setTimeout(() => loading.classList.add("hidden"), 8000);
+
+  const pollPanic = setInterval(() => {
+    if (handle.hasPanicked()) {
+      clearInterval(pollPanic);
+      const detail = [handle.panicMessage(), handle.panicCallstack()].filter(Boolean).join("\n\n");
+      showProblem("panic", detail);
+    }
+  }, 250);
+}
+
+main().catch((error) => showProblem("startFailed", error?.message ?? error));
