@@ -12,8 +12,10 @@ use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
 use crate::render::readback::Readback;
 use crate::report::Severity;
-use crate::ui::{chain::chain_card, matrix_view::matrix_card, palette, prose, vertex::vertex_table};
 use crate::ui::viewport::{view_widget, ViewEvent};
+use crate::ui::{
+    chain::chain_card, matrix_view::matrix_card, palette, prose, vertex::vertex_table,
+};
 use crate::url_state::Warning;
 
 /// Seconds between steps while a chain plays.
@@ -47,7 +49,11 @@ pub struct LousaApp {
 
 impl LousaApp {
     /// Builds the app, opening `link` (`#<lesson>?<state>`) when given.
-    pub fn new(cc: &eframe::CreationContext<'_>, link: Option<&str>, bridge: Option<Box<dyn LinkBridge>>) -> Self {
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        link: Option<&str>,
+        bridge: Option<Box<dyn LinkBridge>>,
+    ) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
         crate::ui::install_fonts(&cc.egui_ctx);
         let gpu_available = match &cc.wgpu_render_state {
@@ -120,7 +126,12 @@ impl LousaApp {
 
     fn handle_keys_and_play(&mut self, ctx: &egui::Context) {
         if !ctx.egui_wants_keyboard_input() {
-            let (left, right) = ctx.input(|i| (i.key_pressed(egui::Key::ArrowLeft), i.key_pressed(egui::Key::ArrowRight)));
+            let (left, right) = ctx.input(|i| {
+                (
+                    i.key_pressed(egui::Key::ArrowLeft),
+                    i.key_pressed(egui::Key::ArrowRight),
+                )
+            });
             if left {
                 self.playing = false;
                 self.step_first_chain(-1);
@@ -135,13 +146,19 @@ impl LousaApp {
             if now >= self.next_play_time {
                 let report = self.lesson().report(self.lang);
                 if let Some(chain) = report.chains.first() {
-                    let next = if chain.step >= chain.step_count() { 0 } else { chain.step + 1 };
+                    let next = if chain.step >= chain.step_count() {
+                        0
+                    } else {
+                        chain.step + 1
+                    };
                     let id = chain.id.clone();
                     self.lesson_mut().set_step(&id, next);
                 }
                 self.next_play_time = now + PLAY_INTERVAL_S;
             }
-            ctx.request_repaint_after(std::time::Duration::from_secs_f64((self.next_play_time - now).max(0.016)));
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(
+                (self.next_play_time - now).max(0.016),
+            ));
         }
     }
 
@@ -157,12 +174,19 @@ impl LousaApp {
             }
             ui.separator();
             for lang in Language::ALL {
-                if ui.selectable_label(self.lang == lang, lang.native_name()).clicked() {
+                if ui
+                    .selectable_label(self.lang == lang, lang.native_name())
+                    .clicked()
+                {
                     self.lang = lang;
                 }
             }
             ui.separator();
-            if ui.button(tr(self.lang, "copy_link")).on_hover_text(tr(self.lang, "copy_link_hint")).clicked() {
+            if ui
+                .button(tr(self.lang, "copy_link"))
+                .on_hover_text(tr(self.lang, "copy_link_hint"))
+                .clicked()
+            {
                 let link = self.current_link();
                 ui.ctx().copy_text(link.clone());
                 self.status = Some(format!("{} {link}", tr(self.lang, "link_copied")));
@@ -181,7 +205,11 @@ impl LousaApp {
             }
         }
         ui.add_space(8.0);
-        ui.label(RichText::new(tr(self.lang, "more_lessons_soon")).weak().small());
+        ui.label(
+            RichText::new(tr(self.lang, "more_lessons_soon"))
+                .weak()
+                .small(),
+        );
         if let Some(i) = chosen {
             self.current = i;
             self.playing = false;
@@ -195,11 +223,17 @@ impl LousaApp {
         if !self.link_warnings.is_empty() {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.horizontal(|ui| {
-                    ui.label(RichText::new(tr(self.lang, "link_problems")).strong().color(palette::WARNING));
+                    ui.label(
+                        RichText::new(tr(self.lang, "link_problems"))
+                            .strong()
+                            .color(palette::WARNING),
+                    );
                     dismiss = ui.small_button(tr(self.lang, "dismiss")).clicked();
                 });
                 for warning in &self.link_warnings {
-                    ui.label(RichText::new(warning_text(self.lang, warning)).color(palette::WARNING));
+                    ui.label(
+                        RichText::new(warning_text(self.lang, warning)).color(palette::WARNING),
+                    );
                 }
             });
         }
@@ -218,7 +252,12 @@ impl LousaApp {
         }
     }
 
-    fn views(&mut self, ui: &mut egui::Ui, scene: &Arc<crate::scene::Scene>, views: &[crate::scene::View]) -> Vec<(usize, ViewEvent)> {
+    fn views(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &Arc<crate::scene::Scene>,
+        views: &[crate::scene::View],
+    ) -> Vec<(usize, ViewEvent)> {
         let mut events = Vec::new();
         if !self.gpu_available {
             egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -228,7 +267,10 @@ impl LousaApp {
         }
         let width = ui.available_width().max(120.0);
         let lesson_id = self.lesson().id();
-        let mut show = |ui: &mut egui::Ui, index: usize, size: egui::Vec2, aspects: &mut HashMap<&'static str, f32>| {
+        let mut show = |ui: &mut egui::Ui,
+                        index: usize,
+                        size: egui::Vec2,
+                        aspects: &mut HashMap<&'static str, f32>| {
             let view = &views[index];
             let key = egui::Id::unique(("view", lesson_id, view.id));
             aspects.insert(view.id, size.x / size.y.max(1.0));
@@ -243,7 +285,11 @@ impl LousaApp {
         show(ui, 0, egui::vec2(width, main_height), &mut self.aspects);
         let rest = views.len() - 1;
         if rest > 0 {
-            let per_row = if width > 900.0 { rest.min(3) } else { rest.min(2) };
+            let per_row = if width > 900.0 {
+                rest.min(3)
+            } else {
+                rest.min(2)
+            };
             let gap = ui.spacing().item_spacing.x;
             let w = ((width - gap * (per_row as f32 - 1.0)) / per_row as f32).floor();
             let size = egui::vec2(w, (w * 0.85).floor());
@@ -258,7 +304,12 @@ impl LousaApp {
         events
     }
 
-    fn matrix_panel(&mut self, ui: &mut egui::Ui, report: &crate::report::Report, views: &[crate::scene::View]) {
+    fn matrix_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        report: &crate::report::Report,
+        views: &[crate::scene::View],
+    ) {
         let lang = self.lang;
         ui.heading(tr(lang, "parameters"));
         self.lesson_mut().controls_ui(ui, lang);
@@ -283,13 +334,15 @@ impl LousaApp {
         }
         if !report.facts.is_empty() {
             ui.add_space(6.0);
-            egui::Grid::new("facts").spacing([10.0, 3.0]).show(ui, |ui| {
-                for fact in &report.facts {
-                    ui.label(&fact.label);
-                    ui.label(RichText::new(&fact.value).monospace());
-                    ui.end_row();
-                }
-            });
+            egui::Grid::new("facts")
+                .spacing([10.0, 3.0])
+                .show(ui, |ui| {
+                    for fact in &report.facts {
+                        ui.label(&fact.label);
+                        ui.label(RichText::new(&fact.value).monospace());
+                        ui.end_row();
+                    }
+                });
         }
         ui.add_space(6.0);
         ui.heading(tr(lang, "matrices"));
@@ -320,26 +373,51 @@ impl LousaApp {
             });
     }
 
-    fn apply_view_events(&mut self, views: &[crate::scene::View], scene: &Arc<crate::scene::Scene>, events: Vec<(usize, ViewEvent)>, frame: &eframe::Frame) {
+    fn apply_view_events(
+        &mut self,
+        views: &[crate::scene::View],
+        scene: &Arc<crate::scene::Scene>,
+        events: Vec<(usize, ViewEvent)>,
+        frame: &eframe::Frame,
+    ) {
         for (index, event) in events {
             match event {
                 ViewEvent::Orbit(camera) => self.lesson_mut().set_orbit(views[index].id, camera),
-                ViewEvent::DragHandle { handle, point_in_world } => self.lesson_mut().drag_handle(handle, point_in_world),
+                ViewEvent::DragHandle {
+                    handle,
+                    point_in_world,
+                } => self.lesson_mut().drag_handle(handle, point_in_world),
                 ViewEvent::ExportPng => self.start_png(frame, scene, &views[index]),
             }
         }
     }
 
-    fn start_png(&mut self, frame: &eframe::Frame, scene: &crate::scene::Scene, view: &crate::scene::View) {
+    fn start_png(
+        &mut self,
+        frame: &eframe::Frame,
+        scene: &crate::scene::Scene,
+        view: &crate::scene::View,
+    ) {
         let Some(render_state) = frame.wgpu_render_state() else {
             self.status = Some(tr(self.lang, "no_gpu").to_owned());
             return;
         };
-        let aspect = self.aspects.get(view.id).copied().unwrap_or(4.0 / 3.0).clamp(0.2, 5.0);
+        let aspect = self
+            .aspects
+            .get(view.id)
+            .copied()
+            .unwrap_or(4.0 / 3.0)
+            .clamp(0.2, 5.0);
         let size = if aspect >= 1.0 {
-            [EXPORT_SIDE_PX as u32, (EXPORT_SIDE_PX / aspect).round() as u32]
+            [
+                EXPORT_SIDE_PX as u32,
+                (EXPORT_SIDE_PX / aspect).round() as u32,
+            ]
         } else {
-            [(EXPORT_SIDE_PX * aspect).round() as u32, EXPORT_SIDE_PX as u32]
+            [
+                (EXPORT_SIDE_PX * aspect).round() as u32,
+                EXPORT_SIDE_PX as u32,
+            ]
         };
         let mut renderer = render_state.renderer.write();
         let Some(resources) = renderer.callback_resources.get_mut::<RenderResources>() else {
@@ -347,11 +425,26 @@ impl LousaApp {
         };
         let device = &render_state.device;
         let mut target = crate::render::ViewResources::new(device, &resources.renderer, size);
-        let mut encoder = device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor { label: Some("lousa png export") });
+        let mut encoder =
+            device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor {
+                label: Some("lousa png export"),
+            });
         let view_frame = crate::render::ViewFrame::new(view, size);
-        resources.renderer.render(device, &render_state.queue, &mut encoder, &mut target, scene, &view_frame);
+        resources.renderer.render(
+            device,
+            &render_state.queue,
+            &mut encoder,
+            &mut target,
+            scene,
+            &view_frame,
+        );
         render_state.queue.submit([encoder.finish()]);
-        let readback = Readback::start(device, &render_state.queue, &target.target.resolved, target.target.size);
+        let readback = Readback::start(
+            device,
+            &render_state.queue,
+            &target.target.resolved,
+            target.target.size,
+        );
         self.pending_png = Some(PendingPng {
             file_name: format!("lousa-{}-{}.png", self.lesson().id(), view.id),
             readback,
@@ -371,7 +464,9 @@ impl LousaApp {
         match pending.readback.try_take() {
             None => ctx.request_repaint_after(std::time::Duration::from_millis(30)),
             Some(result) => {
-                let saved = result.and_then(|picture| picture.encode_png()).and_then(|bytes| crate::platform::save_file(&pending.file_name, &bytes));
+                let saved = result
+                    .and_then(|picture| picture.encode_png())
+                    .and_then(|bytes| crate::platform::save_file(&pending.file_name, &bytes));
                 self.status = Some(match saved {
                     Ok(place) => format!("{} {place}", tr(self.lang, "png_saved")),
                     Err(e) => format!("{} {e}", tr(self.lang, "png_failed")),
@@ -418,7 +513,10 @@ impl eframe::App for LousaApp {
             });
         }
         if !narrow || self.show_lesson_menu {
-            egui::Panel::left("lesson_list").resizable(false).default_size(210.0).show(ui, |ui| self.lesson_list(ui));
+            egui::Panel::left("lesson_list")
+                .resizable(false)
+                .default_size(210.0)
+                .show(ui, |ui| self.lesson_list(ui));
         }
 
         let report = self.lesson().report(self.lang);
@@ -427,29 +525,35 @@ impl eframe::App for LousaApp {
         let mut events = Vec::new();
         egui::CentralPanel::default().show(ui, |ui| {
             if narrow {
-                egui::ScrollArea::vertical().id_salt("stacked").show(ui, |ui| {
-                    self.notices(ui, &report);
-                    events = self.views(ui, &scene, &views);
-                    self.matrix_panel(ui, &report, &views);
-                    self.explanation(ui);
-                });
+                egui::ScrollArea::vertical()
+                    .id_salt("stacked")
+                    .show(ui, |ui| {
+                        self.notices(ui, &report);
+                        events = self.views(ui, &scene, &views);
+                        self.matrix_panel(ui, &report, &views);
+                        self.explanation(ui);
+                    });
             } else {
                 let total = ui.available_width();
                 let left = (total * 0.57).floor();
                 ui.horizontal_top(|ui| {
                     ui.vertical(|ui| {
                         ui.set_width(left);
-                        egui::ScrollArea::vertical().id_salt("views_column").show(ui, |ui| {
-                            self.notices(ui, &report);
-                            events = self.views(ui, &scene, &views);
-                            self.explanation(ui);
-                        });
+                        egui::ScrollArea::vertical()
+                            .id_salt("views_column")
+                            .show(ui, |ui| {
+                                self.notices(ui, &report);
+                                events = self.views(ui, &scene, &views);
+                                self.explanation(ui);
+                            });
                     });
                     ui.separator();
                     ui.vertical(|ui| {
-                        egui::ScrollArea::vertical().id_salt("matrix_column").show(ui, |ui| {
-                            self.matrix_panel(ui, &report, &views);
-                        });
+                        egui::ScrollArea::vertical()
+                            .id_salt("matrix_column")
+                            .show(ui, |ui| {
+                                self.matrix_panel(ui, &report, &views);
+                            });
                     });
                 });
             }

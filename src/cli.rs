@@ -14,10 +14,23 @@ use crate::math::rows_of;
 #[derive(Debug, PartialEq)]
 pub enum Command {
     /// Open the app (optionally at a link).
-    App { link: Option<String> },
+    App {
+        link: Option<String>,
+    },
     Lessons,
-    Matrices { lesson: String, state: String, lang: Language, size: [u32; 2] },
-    Render { lesson: String, state: String, view: Option<String>, size: [u32; 2], out: String },
+    Matrices {
+        lesson: String,
+        state: String,
+        lang: Language,
+        size: [u32; 2],
+    },
+    Render {
+        lesson: String,
+        state: String,
+        view: Option<String>,
+        size: [u32; 2],
+        out: String,
+    },
     Help,
 }
 
@@ -48,13 +61,16 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
         let arg = args[i].as_str();
         let mut value = || {
             i += 1;
-            args.get(i).cloned().ok_or_else(|| format!("{arg} needs a value"))
+            args.get(i)
+                .cloned()
+                .ok_or_else(|| format!("{arg} needs a value"))
         };
         match arg {
             "--state" => state = value()?,
             "--lang" => {
                 let code = value()?;
-                lang = Language::from_code(&code).ok_or_else(|| format!("unknown language {code} (use pt or en)"))?;
+                lang = Language::from_code(&code)
+                    .ok_or_else(|| format!("unknown language {code} (use pt or en)"))?;
             }
             "--size" => size = Some(parse_size(&value()?)?),
             "--out" => out = Some(value()?),
@@ -88,8 +104,15 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {
-    let (w, h) = text.split_once(['x', 'X']).ok_or("size must look like 800x600")?;
-    let parse = |s: &str| s.trim().parse::<u32>().ok().filter(|v| (1..=4096).contains(v));
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or("size must look like 800x600")?;
+    let parse = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|v| (1..=4096).contains(v))
+    };
     match (parse(w), parse(h)) {
         (Some(w), Some(h)) => Ok([w, h]),
         _ => Err("size must be WxH with both between 1 and 4096".to_owned()),
@@ -105,7 +128,12 @@ pub fn lessons_text(lang: Language) -> String {
 }
 
 /// The `matrices` JSON for a lesson and state. Errors on an unknown lesson id.
-pub fn matrices_json(lesson_id: &str, state: &str, lang: Language, size: [u32; 2]) -> Result<serde_json::Value, String> {
+pub fn matrices_json(
+    lesson_id: &str,
+    state: &str,
+    lang: Language,
+    size: [u32; 2],
+) -> Result<serde_json::Value, String> {
     let mut lessons = registry();
     if crate::lesson::find(&lessons, lesson_id).is_none() {
         return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
@@ -139,7 +167,13 @@ pub fn matrices_json(lesson_id: &str, state: &str, lang: Language, size: [u32; 2
 
 /// Renders a lesson view to a PNG file. Returns a line describing what was done.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn render_png(lesson_id: &str, state: &str, view_id: Option<&str>, size: [u32; 2], out: &str) -> Result<String, String> {
+pub fn render_png(
+    lesson_id: &str,
+    state: &str,
+    view_id: Option<&str>,
+    size: [u32; 2],
+    out: &str,
+) -> Result<String, String> {
     let picture = render_picture(lesson_id, state, view_id, size)?;
     let bytes = picture.encode_png()?;
     std::fs::write(out, bytes).map_err(|e| format!("cannot write {out}: {e}"))?;
@@ -176,6 +210,49 @@ pub fn render_picture(
     gpu.render(&lesson.scene(Language::Pt), view, size)
 }
 
+/// Runs a command; returns the process exit code.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run(command: Command) -> i32 {
+    let result = match command {
+        Command::Help => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Command::Lessons => {
+            print!("{}", lessons_text(Language::Pt));
+            Ok(())
+        }
+        Command::Matrices {
+            lesson,
+            state,
+            lang,
+            size,
+        } => matrices_json(&lesson, &state, lang, size).map(|json| {
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&json).unwrap_or_default()
+            );
+        }),
+        Command::Render {
+            lesson,
+            state,
+            view,
+            size,
+            out,
+        } => {
+            render_png(&lesson, &state, view.as_deref(), size, &out).map(|line| eprintln!("{line}"))
+        }
+        Command::App { link } => crate::native::run_app(link),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(message) => {
+            eprintln!("error: {message}");
+            1
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -205,45 +282,25 @@ mod tests {
 
     #[test]
     fn matrices_json_has_the_documented_shape() {
-        let json = matrices_json("perspective", "d=-2&p=1,0.5,-4&step=2", Language::English, [800, 600]).expect("known lesson");
+        let json = matrices_json(
+            "perspective",
+            "d=-2&p=1,0.5,-4&step=2",
+            Language::English,
+            [800, 600],
+        )
+        .expect("known lesson");
         assert_eq!(json["lesson"], "perspective");
         assert_eq!(json["matrices"][0]["id"], "M");
         assert_eq!(json["matrices"][0]["rows"][3][2], -0.5);
         assert_eq!(json["vertex"][1]["homogeneous"][3], 2.0);
         assert_eq!(json["vertex"][1]["divided"][0], 0.5);
-        assert!(json["views"][0]["matrices"].as_array().is_some_and(|m| m.len() == 3));
+        assert!(json["views"][0]["matrices"]
+            .as_array()
+            .is_some_and(|m| m.len() == 3));
         assert!(matrices_json("nope", "", Language::Pt, [1, 1]).is_err());
-        let degenerate = matrices_json("perspective", "d=0", Language::English, [8, 6]).expect("known lesson");
+        let degenerate =
+            matrices_json("perspective", "d=0", Language::English, [8, 6]).expect("known lesson");
         assert!(degenerate["matrices"][0]["rows"].is_null());
         assert!(!degenerate.to_string().contains("NaN"));
-    }
-}
-
-/// Runs a command; returns the process exit code.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn run(command: Command) -> i32 {
-    let result = match command {
-        Command::Help => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Command::Lessons => {
-            print!("{}", lessons_text(Language::Pt));
-            Ok(())
-        }
-        Command::Matrices { lesson, state, lang, size } => matrices_json(&lesson, &state, lang, size).map(|json| {
-            println!("{}", serde_json::to_string_pretty(&json).unwrap_or_default());
-        }),
-        Command::Render { lesson, state, view, size, out } => {
-            render_png(&lesson, &state, view.as_deref(), size, &out).map(|line| eprintln!("{line}"))
-        }
-        Command::App { link } => crate::native::run_app(link),
-    };
-    match result {
-        Ok(()) => 0,
-        Err(message) => {
-            eprintln!("error: {message}");
-            1
-        }
     }
 }

@@ -90,15 +90,28 @@ pub fn identifier(name: &str) -> String {
 fn latex_matrix(m: &Mat4) -> String {
     let rows: Vec<String> = rows_of(m)
         .iter()
-        .map(|row| row.iter().map(|v| latex_number(*v)).collect::<Vec<_>>().join(" & "))
+        .map(|row| {
+            row.iter()
+                .map(|v| latex_number(*v))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
         .collect();
-    format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        rows.join(" \\\\ ")
+    )
 }
 
 fn columns(m: &Mat4) -> Vec<String> {
     m.to_cols_array_2d()
         .iter()
-        .map(|col| col.iter().map(|v| float_literal(*v)).collect::<Vec<_>>().join(", "))
+        .map(|col| {
+            col.iter()
+                .map(|v| float_literal(*v))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
         .collect()
 }
 
@@ -122,7 +135,9 @@ pub fn matrix(format: Format, named: &Named) -> String {
                 .map(|c| format!("    vec4<f32>({c})"))
                 .collect::<Vec<_>>()
                 .join(",\n");
-            format!("// column-major: each vec4 is one column\nconst {id} = mat4x4<f32>(\n{cols}\n);")
+            format!(
+                "// column-major: each vec4 is one column\nconst {id} = mat4x4<f32>(\n{cols}\n);"
+            )
         }
         Format::Glam => {
             let cols = columns(m)
@@ -160,7 +175,9 @@ pub fn matrix(format: Format, named: &Named) -> String {
 
 fn latex_name(name: &str) -> String {
     // `T(-L)` and friends read well in math mode as they are; escape the few specials.
-    name.replace('_', "\\_").replace('·', " \\cdot ").replace('#', "\\#")
+    name.replace('_', "\\_")
+        .replace('·', " \\cdot ")
+        .replace('#', "\\#")
 }
 
 /// A chain `A · B · C = P`: the factors and their product in the given format.
@@ -229,7 +246,10 @@ mod tests {
 
     #[test]
     fn glsl_and_gl_are_column_major() {
-        let named = Named { name: "M", matrix: sample() };
+        let named = Named {
+            name: "M",
+            matrix: sample(),
+        };
         let glsl = matrix(Format::Glsl, &named);
         // Third column is (0, 0, 1, -0.5): the 1/d entry sits in column 3, row 4.
         assert!(glsl.contains("0.0, 0.0, 1.0, -0.5"), "{glsl}");
@@ -240,7 +260,10 @@ mod tests {
 
     #[test]
     fn latex_and_json_are_row_major() {
-        let named = Named { name: "M", matrix: sample() };
+        let named = Named {
+            name: "M",
+            matrix: sample(),
+        };
         let tex = matrix(Format::Latex, &named);
         assert!(tex.ends_with("0 & 0 & -0.5 & 0 \\end{bmatrix}"), "{tex}");
         let json: serde_json::Value =
@@ -253,22 +276,43 @@ mod tests {
         let m = Mat4::from_cols_array(&[
             0.1, 2.0, -3.5, 1e-7, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0,
         ]);
-        let text = matrix(Format::Glam, &Named { name: "P", matrix: m });
+        let text = matrix(
+            Format::Glam,
+            &Named {
+                name: "P",
+                matrix: m,
+            },
+        );
         let numbers: Vec<f32> = text
             .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e'))
             .filter(|s| s.parse::<f32>().is_ok() && (s.contains('.') || s.contains('e')))
             .map(|s| s.parse().unwrap_or(f32::NAN))
             .collect();
         assert_eq!(numbers, m.to_cols_array().to_vec(), "{text}");
-        let wgsl = matrix(Format::Wgsl, &Named { name: "P", matrix: m });
+        let wgsl = matrix(
+            Format::Wgsl,
+            &Named {
+                name: "P",
+                matrix: m,
+            },
+        );
         assert!(wgsl.contains("vec4<f32>(0.1, 2.0, -3.5, 1e-7)"), "{wgsl}");
     }
 
     #[test]
     fn chains_name_their_product() {
-        let a = Named { name: "T(L)", matrix: Mat4::IDENTITY };
-        let b = Named { name: "M", matrix: sample() };
-        let p = Named { name: "P", matrix: sample() };
+        let a = Named {
+            name: "T(L)",
+            matrix: Mat4::IDENTITY,
+        };
+        let b = Named {
+            name: "M",
+            matrix: sample(),
+        };
+        let p = Named {
+            name: "P",
+            matrix: sample(),
+        };
         assert!(chain(Format::Glsl, &[a, b], &p).ends_with("mat4 P = T_L * M;"));
         assert_eq!(identifier("T(-L)"), "T_negL");
         assert_eq!(identifier("T(L)"), "T_L");

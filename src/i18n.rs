@@ -37,7 +37,9 @@ impl Language {
     }
 
     pub fn from_code(code: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|l| l.code().eq_ignore_ascii_case(code))
+        Self::ALL
+            .into_iter()
+            .find(|l| l.code().eq_ignore_ascii_case(code))
     }
 }
 
@@ -103,7 +105,9 @@ impl Catalog {
 
     /// All texts of one language (for tests that scan the prose).
     pub fn texts(&self, lang: Language) -> impl Iterator<Item = (&str, &str)> {
-        self.table(lang).iter().map(|(k, v)| (k.as_str(), v.as_str()))
+        self.table(lang)
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.as_str()))
     }
 }
 
@@ -132,9 +136,7 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
         } => {
             let expected = match expected {
                 Expected::Number => s.get(lang, "expected_number").to_owned(),
-                Expected::Vector(n) => {
-                    s.fill(lang, "expected_vector", &[("n", n.to_string())])
-                }
+                Expected::Vector(n) => s.fill(lang, "expected_vector", &[("n", n.to_string())]),
                 Expected::Integer => s.get(lang, "expected_integer").to_owned(),
                 Expected::Boolean => s.get(lang, "expected_boolean").to_owned(),
                 Expected::OneOf(names) => {
@@ -176,7 +178,11 @@ mod tests {
     #[test]
     fn shell_catalog_parses_and_is_complete() {
         let catalog = Catalog::parse(include_str!("../lessons/shell.toml")).expect("parses");
-        assert!(catalog.mismatched_keys().is_empty(), "{:?}", catalog.mismatched_keys());
+        assert!(
+            catalog.mismatched_keys().is_empty(),
+            "{:?}",
+            catalog.mismatched_keys()
+        );
         for (key, text) in catalog.texts(Language::Pt) {
             assert!(!text.trim().is_empty(), "empty text for {key}");
         }
@@ -185,7 +191,10 @@ mod tests {
     #[test]
     fn fill_replaces_placeholders_and_missing_keys_show_themselves() {
         let c = Catalog::parse("[pt]\na = \"x={x}\"\n[en]\na = \"x is {x}\"\n").expect("parses");
-        assert_eq!(c.fill(Language::English, "a", &[("x", "3".into())]), "x is 3");
+        assert_eq!(
+            c.fill(Language::English, "a", &[("x", "3".into())]),
+            "x is 3"
+        );
         assert_eq!(c.get(Language::Pt, "nope"), "nope");
         assert!(Catalog::parse("[pt]\n").is_err());
     }
@@ -226,7 +235,9 @@ mod source_scan {
     #[test]
     fn every_shell_key_used_in_the_code_exists() {
         fn visit(dir: &std::path::Path, found: &mut Vec<(String, String)>) {
-            let Ok(entries) = std::fs::read_dir(dir) else { return };
+            let Ok(entries) = std::fs::read_dir(dir) else {
+                return;
+            };
             for entry in entries.flatten() {
                 let path = entry.path();
                 if path.is_dir() {
@@ -243,16 +254,26 @@ mod source_scan {
                         if rest[..open].contains(')') || !rest[..open].trim_end().ends_with(',') {
                             continue;
                         }
-                        let key: String = rest[open + 1..].chars().take_while(|c| *c != '"').collect();
+                        let key: String =
+                            rest[open + 1..].chars().take_while(|c| *c != '"').collect();
                         found.push((path.display().to_string(), key));
                     }
                 }
             }
         }
         let mut found = Vec::new();
-        visit(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src")), &mut found);
+        visit(
+            std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src")),
+            &mut found,
+        );
         assert!(found.len() > 20, "scanner found too few keys: {found:?}");
-        let missing: Vec<_> = found.iter().filter(|(_, key)| !shell().contains(key)).collect();
-        assert!(missing.is_empty(), "keys missing from lessons/shell.toml: {missing:?}");
+        let missing: Vec<_> = found
+            .iter()
+            .filter(|(_, key)| !shell().contains(key))
+            .collect();
+        assert!(
+            missing.is_empty(),
+            "keys missing from lessons/shell.toml: {missing:?}"
+        );
     }
 }

@@ -3,21 +3,21 @@
 //!
 //! See ARCHITECTURE.md for the map of the modules.
 
+pub mod app;
+pub mod cli;
 pub mod export;
 pub mod i18n;
+pub mod lesson;
+pub mod lessons;
 pub mod math;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+pub mod numfmt;
+pub mod platform;
 pub mod render;
 pub mod report;
 pub mod scene;
-pub mod url_state;
-pub mod lesson;
-pub mod lessons;
-pub mod numfmt;
-pub mod cli;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod native;
-pub mod app;
-pub mod platform;
 pub mod ui;
+pub mod url_state;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

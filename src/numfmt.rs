@@ -8,7 +8,10 @@ pub fn num(v: f32, decimals: usize) -> String {
         return "—".to_owned();
     }
     let s = format!("{v:.decimals$}");
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         s.trim_start_matches('-').to_owned()
     } else {
         s
@@ -17,7 +20,12 @@ pub fn num(v: f32, decimals: usize) -> String {
 
 /// `(x, y, z)`.
 pub fn vec3(v: Vec3, decimals: usize) -> String {
-    format!("({}, {}, {})", num(v.x, decimals), num(v.y, decimals), num(v.z, decimals))
+    format!(
+        "({}, {}, {})",
+        num(v.x, decimals),
+        num(v.y, decimals),
+        num(v.z, decimals)
+    )
 }
 
 /// `(x, y, z, w)`.

@@ -12,7 +12,8 @@ pub trait LinkBridge {
 /// Saves an exported PNG; returns where it went.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn save_file(file_name: &str, bytes: &[u8]) -> Result<String, String> {
-    let dir = std::env::var_os("LOUSA_EXPORT_DIR").map_or_else(|| std::path::PathBuf::from("."), std::path::PathBuf::from);
+    let dir = std::env::var_os("LOUSA_EXPORT_DIR")
+        .map_or_else(|| std::path::PathBuf::from("."), std::path::PathBuf::from);
     let path = dir.join(file_name);
     std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path.display().to_string())
@@ -27,9 +28,12 @@ pub fn save_file(file_name: &str, bytes: &[u8]) -> Result<String, String> {
     let parts = js_sys::Array::of1(&array);
     let options = web_sys::BlobPropertyBag::new();
     options.set_type("image/png");
-    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(fail)?;
+    let blob =
+        web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(fail)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
-    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
     let anchor: web_sys::HtmlAnchorElement = document
         .create_element("a")
         .map_err(fail)?

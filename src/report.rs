@@ -24,7 +24,12 @@ pub struct MatrixEntry {
 }
 
 impl MatrixEntry {
-    pub fn new(id: impl Into<String>, name: impl Into<String>, symbolic: impl Into<String>, value: MatrixValue) -> Self {
+    pub fn new(
+        id: impl Into<String>,
+        name: impl Into<String>,
+        symbolic: impl Into<String>,
+        value: MatrixValue,
+    ) -> Self {
         let value = value.and_then(|m| {
             if is_displayable(&m) {
                 Ok(m)
@@ -297,7 +302,12 @@ mod tests {
 
     #[test]
     fn entries_with_non_finite_values_become_undefined() {
-        let m = MatrixEntry::new("m", "m", "m", Ok(Mat4::from_scale(Vec3::splat(f32::INFINITY))));
+        let m = MatrixEntry::new(
+            "m",
+            "m",
+            "m",
+            Ok(Mat4::from_scale(Vec3::splat(f32::INFINITY))),
+        );
         assert!(m.value.is_err());
     }
 }

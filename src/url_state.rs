@@ -247,7 +247,10 @@ impl StateReader {
         let Some(text) = self.take(key) else {
             return default;
         };
-        match options.iter().find(|(name, _)| name.eq_ignore_ascii_case(&text)) {
+        match options
+            .iter()
+            .find(|(name, _)| name.eq_ignore_ascii_case(&text))
+        {
             Some((_, value)) => *value,
             None => {
                 let names = options.iter().map(|(name, _)| *name).collect();
@@ -286,7 +289,10 @@ impl StateReader {
 fn parse_finite(text: &str) -> Option<f32> {
     let text = text.trim();
     // Rust also accepts "inf", "nan" and "infinity": a link must not smuggle those in.
-    if text.is_empty() || text.chars().any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
+    if text.is_empty()
+        || text
+            .chars()
+            .any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
     {
         return None;
     }
@@ -415,7 +421,10 @@ mod tests {
         assert_eq!(percent_decode("%zz%"), "%zz%");
         assert_eq!(percent_decode("a+b"), "a b");
         let mut r = StateReader::new("p=1%2C%202,3");
-        assert_eq!(r.vec3("p", -5.0..=5.0, Vec3::ZERO), Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(
+            r.vec3("p", -5.0..=5.0, Vec3::ZERO),
+            Vec3::new(1.0, 2.0, 3.0)
+        );
     }
 
     #[test]
@@ -430,7 +439,10 @@ mod tests {
         assert_eq!(q, "d=0&p=0.1,-2.5,0.001&step=1&grid=0&obj=cube");
         let mut r = StateReader::new(&q);
         assert_eq!(r.scalar("d", -1.0..=1.0, 5.0), 0.0);
-        assert_eq!(r.vec3("p", -5.0..=5.0, Vec3::ZERO), Vec3::new(0.1, -2.5, 1e-3));
+        assert_eq!(
+            r.vec3("p", -5.0..=5.0, Vec3::ZERO),
+            Vec3::new(0.1, -2.5, 1e-3)
+        );
         assert_eq!(r.int("step", 0..=3, 0), 1);
         assert!(!r.boolean("grid", true));
         assert_eq!(r.choice("obj", &[("none", 0), ("cube", 1)], 0), 1);

@@ -46,7 +46,11 @@ impl WebHandle {
                 options,
                 Box::new(move |cc| {
                     let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
-                    Ok(Box::new(LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))))
+                    Ok(Box::new(LousaApp::new(
+                        cc,
+                        Some(&hash),
+                        Some(Box::new(bridge)),
+                    )))
                 }),
             )
             .await
@@ -98,12 +102,15 @@ impl WebLinkBridge {
         let external = Rc::new(RefCell::new(None));
         let sink = Rc::clone(&external);
         let listener = Closure::<dyn FnMut()>::new(move || {
-            let hash = web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default();
+            let hash = web_sys::window()
+                .and_then(|w| w.location().hash().ok())
+                .unwrap_or_default();
             *sink.borrow_mut() = Some(hash);
             ctx.request_repaint();
         });
         let installed = web_sys::window().is_some_and(|w| {
-            w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref()).is_ok()
+            w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref())
+                .is_ok()
         });
         Self {
             external,
@@ -114,7 +121,9 @@ impl WebLinkBridge {
 
 impl LinkBridge for WebLinkBridge {
     fn write(&mut self, hash: &str) {
-        let Some(window) = web_sys::window() else { return };
+        let Some(window) = web_sys::window() else {
+            return;
+        };
         if let Ok(history) = window.history() {
             let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(hash));
         }

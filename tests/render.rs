@@ -9,12 +9,15 @@ use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
 use lousa::scene::camera::world_to_ndc;
 use lousa::scene::color::linear_to_srgb;
-use lousa::scene::{Camera, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, Shading, View, LAYER_ALL};
+use lousa::scene::{
+    Camera, Light, Material, MeshKind, Rgba, Scene, Shading, ShadowDraw, View, LAYER_ALL,
+};
 
 const SIZE: [u32; 2] = [400, 300];
 
 fn gpu() -> HeadlessGpu {
-    HeadlessGpu::new().expect("a wgpu adapter: install mesa-vulkan-drivers (lavapipe) for a software one")
+    HeadlessGpu::new()
+        .expect("a wgpu adapter: install mesa-vulkan-drivers (lavapipe) for a software one")
 }
 
 fn srgb_bytes(c: Rgba) -> [u8; 3] {
@@ -24,16 +27,29 @@ fn srgb_bytes(c: Rgba) -> [u8; 3] {
 /// Where a world point lands in a picture of `size` rendered through `view`.
 fn pixel_of(view: &View, size: [u32; 2], point: Vec3) -> (u32, u32) {
     let aspect = size[0] as f32 / size[1] as f32;
-    let ndc = world_to_ndc(view.camera.clip_from_world(aspect), point).expect("in front of the camera");
+    let ndc =
+        world_to_ndc(view.camera.clip_from_world(aspect), point).expect("in front of the camera");
     let x = (ndc.x * 0.5 + 0.5) * size[0] as f32;
     let y = (0.5 - ndc.y * 0.5) * size[1] as f32;
     (x as u32, y as u32)
 }
 
-fn assert_pixel(picture: &Picture, (x, y): (u32, u32), expected: [u8; 3], tolerance: u8, what: &str) {
-    let p = picture.pixel(x, y).unwrap_or_else(|| panic!("{what}: ({x}, {y}) is outside the picture"));
+fn assert_pixel(
+    picture: &Picture,
+    (x, y): (u32, u32),
+    expected: [u8; 3],
+    tolerance: u8,
+    what: &str,
+) {
+    let p = picture
+        .pixel(x, y)
+        .unwrap_or_else(|| panic!("{what}: ({x}, {y}) is outside the picture"));
     let ok = (0..3).all(|i| p[i].abs_diff(expected[i]) <= tolerance);
-    assert!(ok, "{what}: pixel ({x}, {y}) is {:?}, expected {expected:?} ± {tolerance}", &p[..3]);
+    assert!(
+        ok,
+        "{what}: pixel ({x}, {y}) is {:?}, expected {expected:?} ± {tolerance}",
+        &p[..3]
+    );
 }
 
 fn count_color(picture: &Picture, color: [u8; 3], tolerance: u8) -> usize {
@@ -53,8 +69,13 @@ fn perspective(state: &str) -> Box<dyn Lesson> {
 
 fn render_view(gpu: &mut HeadlessGpu, lesson: &dyn Lesson, view_id: &str) -> (Picture, View) {
     let views = lesson.views(Language::Pt);
-    let view = views.into_iter().find(|v| v.id == view_id).expect("view exists");
-    let picture = gpu.render(&lesson.scene(Language::Pt), &view, SIZE).expect("renders");
+    let view = views
+        .into_iter()
+        .find(|v| v.id == view_id)
+        .expect("view exists");
+    let picture = gpu
+        .render(&lesson.scene(Language::Pt), &view, SIZE)
+        .expect("renders");
     (picture, view)
 }
 
@@ -64,7 +85,11 @@ const POINT: [u8; 3] = [255, 153, 26];
 #[test]
 fn projected_point_lands_where_the_closed_form_says() {
     let mut gpu = gpu();
-    for state in ["d=-2&p=1,0.5,-4", "d=-3&p=-2,1,-6", "d=-1.5&p=0.8,-0.6,-2.5&obj=0"] {
+    for state in [
+        "d=-2&p=1,0.5,-4",
+        "d=-3&p=-2,1,-6",
+        "d=-1.5&p=0.8,-0.6,-2.5&obj=0",
+    ] {
         let lesson = perspective(state);
         let mut reader = lousa::url_state::StateReader::new(state);
         let d = reader.scalar("d", -10.0..=10.0, 0.0);
@@ -74,10 +99,22 @@ fn projected_point_lands_where_the_closed_form_says() {
         assert!((image.x - p.x / (p.z / d)).abs() < 1e-5);
         for view_id in ["image", "world", "top", "side"] {
             let (picture, view) = render_view(&mut gpu, lesson.as_ref(), view_id);
-            assert_pixel(&picture, pixel_of(&view, SIZE, image), IMAGE, 12, &format!("{state}: p' in {view_id}"));
+            assert_pixel(
+                &picture,
+                pixel_of(&view, SIZE, image),
+                IMAGE,
+                12,
+                &format!("{state}: p' in {view_id}"),
+            );
         }
         let (top, view) = render_view(&mut gpu, lesson.as_ref(), "top");
-        assert_pixel(&top, pixel_of(&view, SIZE, p), POINT, 12, &format!("{state}: p in the top view"));
+        assert_pixel(
+            &top,
+            pixel_of(&view, SIZE, p),
+            POINT,
+            12,
+            &format!("{state}: p in the top view"),
+        );
     }
 }
 
@@ -87,9 +124,15 @@ fn before_the_division_there_is_no_image_point() {
     for step in [0, 1] {
         let lesson = perspective(&format!("step={step}"));
         let (picture, _) = render_view(&mut gpu, lesson.as_ref(), "image");
-        assert!(count_color(&picture, IMAGE, 12) < 5, "step {step}: p' drawn too early");
+        assert!(
+            count_color(&picture, IMAGE, 12) < 5,
+            "step {step}: p' drawn too early"
+        );
         let (world, _) = render_view(&mut gpu, lesson.as_ref(), "world");
-        assert!(count_color(&world, POINT, 12) > 50, "step {step}: p not drawn");
+        assert!(
+            count_color(&world, POINT, 12) > 50,
+            "step {step}: p not drawn"
+        );
     }
     let lesson = perspective("step=2");
     let (picture, _) = render_view(&mut gpu, lesson.as_ref(), "image");
@@ -103,12 +146,21 @@ fn the_cube_image_is_m_applied_on_the_gpu() {
     let (picture, view) = render_view(&mut gpu, lesson.as_ref(), "image");
     // The cube's centre projects to (x/(z/d), y/(z/d)).
     let center = Vec3::new(-1.2, -0.6, -5.0);
-    let image = project(center, -2.0).expect("defined").projected.expect("finite");
+    let image = project(center, -2.0)
+        .expect("defined")
+        .projected
+        .expect("finite");
     // Drawn at 85 % opacity over the background, blended in sRGB space.
     let c = [0.22f32, 0.6, 0.56];
     let bg = [0.12f32, 0.15, 0.18];
     let expected = [0, 1, 2].map(|i| ((0.85 * c[i] + 0.15 * bg[i]) * 255.0).round() as u8);
-    assert_pixel(&picture, pixel_of(&view, SIZE, image), expected, 4, "cube image centre");
+    assert_pixel(
+        &picture,
+        pixel_of(&view, SIZE, image),
+        expected,
+        4,
+        "cube image centre",
+    );
 }
 
 // ---------------------------------------------------------------------------------------
@@ -118,7 +170,13 @@ fn front_view(half_height: f32) -> View {
     View {
         id: "front",
         title: String::new(),
-        camera: Camera::ortho_looking_at(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y, half_height, 50.0),
+        camera: Camera::ortho_looking_at(
+            Vec3::new(0.0, 0.0, 10.0),
+            Vec3::ZERO,
+            Vec3::Y,
+            half_height,
+            50.0,
+        ),
         layers: LAYER_ALL,
         background: Rgba::rgb(0.0, 0.0, 0.0),
     }
@@ -137,7 +195,22 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
     let ks = Vec3::splat(0.3);
     let ambient = Vec3::splat(0.2);
     let light = Vec3::splat(0.8);
-    for (shading, tolerance) in [(Shading::Phong, 2), (Shading::Gouraud, 3), (Shading::Flat, 4), (Shading::Unlit, 1)] {
+    let phong = |n: Vec3| {
+        // Light and eye both along +z: l·n = n.z and r·v = 2 n.z² − 1.
+        let l_dot_n = n.z.max(0.0);
+        let r_dot_v = (2.0 * n.z * n.z - 1.0).max(1e-6);
+        ka * ambient + light * (kd * l_dot_n + ks * r_dot_v.powf(20.0))
+    };
+    let sphere = MeshKind::Sphere {
+        level: 5,
+        smooth: true,
+    };
+    for (shading, tolerance) in [
+        (Shading::Phong, 2),
+        (Shading::Gouraud, 3),
+        (Shading::Flat, 2),
+        (Shading::Unlit, 1),
+    ] {
         let mut scene = Scene {
             lights: vec![Light::directional(Vec3::Z, light)],
             ambient,
@@ -151,14 +224,41 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
             opacity: 1.0,
             shading,
         };
-        scene.mesh(MeshKind::Sphere { level: 5, smooth: true }, Mat4::IDENTITY, material, LAYER_ALL);
+        scene.mesh(sphere, Mat4::IDENTITY, material, LAYER_ALL);
         let picture = gpu.render(&scene, &view, SIZE).expect("renders");
-        // At the centre n = l = v = +z: l·n = 1 and r·v = 1.
-        let expected = match shading {
-            Shading::Unlit => kd,
-            _ => ka * ambient + light * (kd + ks),
+        let (probe, expected) = match shading {
+            Shading::Unlit => (Vec3::Z, kd),
+            // Flat: at the centroid of a front triangle, lit with that triangle's own normal.
+            Shading::Flat => {
+                let mesh = sphere.build();
+                let (centroid, normal) = mesh
+                    .indices
+                    .chunks(3)
+                    .map(|t| {
+                        let [a, b, c] =
+                            [0, 1, 2].map(|k| Vec3::from(mesh.positions[t[k] as usize]));
+                        ((a + b + c) / 3.0, (b - a).cross(c - a).normalize())
+                    })
+                    .filter(|(centroid, _)| centroid.z > 0.0)
+                    .min_by(|a, b| {
+                        let target = glam::Vec2::new(0.3, 0.2);
+                        (a.0.truncate() - target)
+                            .length()
+                            .total_cmp(&(b.0.truncate() - target).length())
+                    })
+                    .expect("front triangles");
+                (centroid, phong(normal))
+            }
+            // Phong and Gouraud: at the centre n = l = v = +z.
+            _ => (Vec3::Z, phong(Vec3::Z)),
         };
-        assert_pixel(&picture, (SIZE[0] / 2, SIZE[1] / 2), srgb_of_linear(expected), tolerance, &format!("{shading:?}"));
+        assert_pixel(
+            &picture,
+            pixel_of(&view, SIZE, probe),
+            srgb_of_linear(expected),
+            tolerance,
+            &format!("{shading:?}"),
+        );
         // Outside the sphere: the background.
         assert_pixel(&picture, (5, 5), [0, 0, 0], 0, "background");
     }
@@ -168,7 +268,13 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
 fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
     let mut gpu = gpu();
     let view = View {
-        camera: Camera::ortho_looking_at(Vec3::new(0.0, 10.0, 0.0), Vec3::ZERO, Vec3::NEG_Z, 3.0, 50.0),
+        camera: Camera::ortho_looking_at(
+            Vec3::new(0.0, 10.0, 0.0),
+            Vec3::ZERO,
+            Vec3::NEG_Z,
+            3.0,
+            50.0,
+        ),
         ..front_view(3.0)
     };
     let floor_color = Rgba::rgb(0.8, 0.8, 0.8);
@@ -182,7 +288,12 @@ fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
         layers: LAYER_ALL,
     };
     let mut scene = Scene::default();
-    scene.mesh(MeshKind::Plane, Mat4::from_scale(Vec3::splat(6.0)), Material::unlit(floor_color), LAYER_ALL);
+    scene.mesh(
+        MeshKind::Plane,
+        Mat4::from_scale(Vec3::splat(6.0)),
+        Material::unlit(floor_color),
+        LAYER_ALL,
+    );
     // Two overlapping shadows in pass 0, and one more in pass 1 over the right one.
     scene.shadows.push(shadow(-0.3, 0));
     scene.shadows.push(shadow(0.3, 0));
@@ -192,10 +303,22 @@ fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
     let once = floor.map(|c| (f32::from(c) * 0.5).round() as u8);
     let twice = floor.map(|c| (f32::from(c) * 0.25).round() as u8);
     let at = |x: f32, z: f32| pixel_of(&view, SIZE, Vec3::new(x, 0.0, z));
-    assert_pixel(&picture, at(-2.5, 0.0), floor, 1, "floor outside the shadows");
+    assert_pixel(
+        &picture,
+        at(-2.5, 0.0),
+        floor,
+        1,
+        "floor outside the shadows",
+    );
     assert_pixel(&picture, at(-0.6, 0.0), once, 2, "one shadow");
-    assert_pixel(&picture, at(0.0, 0.0), once, 2, "two overlapping shadows of one pass");
-    assert_pixel(&picture, at(0.85, 0.0), twice, 2, "shadows of two passes");
+    assert_pixel(
+        &picture,
+        at(0.0, 0.0),
+        once,
+        2,
+        "two overlapping shadows of one pass",
+    );
+    assert_pixel(&picture, at(0.5, 0.0), twice, 2, "shadows of two passes");
     // No z-fighting: every pixel of the single shadow is the same colour.
     let mut rows_checked = 0;
     for z in [-0.4f32, -0.2, 0.0, 0.2, 0.4] {
@@ -216,17 +339,45 @@ fn depth_lines_points_and_translucency() {
     let green = Rgba::rgb(0.0, 1.0, 0.0);
     let mut scene = Scene::default();
     // The far cube is drawn first; depth keeps the near one in front.
-    scene.mesh(MeshKind::Cube, Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0)) * Mat4::from_scale(Vec3::splat(2.0)), Material::unlit(blue), LAYER_ALL);
-    scene.mesh(MeshKind::Cube, Mat4::from_translation(Vec3::new(0.0, 0.0, 1.0)), Material::unlit(red), LAYER_ALL);
-    scene.line(Vec3::new(-3.0, 1.5, 0.0), Vec3::new(3.0, 1.5, 0.0), green, 6.0, LAYER_ALL);
+    scene.mesh(
+        MeshKind::Cube,
+        Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0)) * Mat4::from_scale(Vec3::splat(2.0)),
+        Material::unlit(blue),
+        LAYER_ALL,
+    );
+    scene.mesh(
+        MeshKind::Cube,
+        Mat4::from_translation(Vec3::new(0.0, 0.0, 1.0)),
+        Material::unlit(red),
+        LAYER_ALL,
+    );
+    scene.line(
+        Vec3::new(-3.0, 1.5, 0.0),
+        Vec3::new(3.0, 1.5, 0.0),
+        green,
+        6.0,
+        LAYER_ALL,
+    );
     scene.point(Vec3::new(-1.5, -1.5, 0.0), Rgba::WHITE, 20.0, LAYER_ALL);
-    let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0)) * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
-    scene.mesh(MeshKind::Plane, translucent, Material::unlit(Rgba::WHITE.with_alpha(0.5)), LAYER_ALL);
+    let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0))
+        * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
+    scene.mesh(
+        MeshKind::Plane,
+        translucent,
+        Material::unlit(Rgba::WHITE.with_alpha(0.5)),
+        LAYER_ALL,
+    );
     let picture = gpu.render(&scene, &view, SIZE).expect("renders");
     let at = |x: f32, y: f32| pixel_of(&view, SIZE, Vec3::new(x, y, 0.0));
     assert_pixel(&picture, at(0.0, 0.0), [255, 0, 0], 1, "near cube in front");
     assert_pixel(&picture, at(0.8, 0.0), [0, 0, 255], 1, "far cube around it");
     assert_pixel(&picture, at(2.5, 1.5), [0, 255, 0], 1, "thick line");
     assert_pixel(&picture, at(-1.5, -1.5), [255, 255, 255], 1, "point marker");
-    assert_pixel(&picture, at(1.5, -1.5), [128, 128, 128], 2, "half-transparent white over black");
+    assert_pixel(
+        &picture,
+        at(1.5, -1.5),
+        [128, 128, 128],
+        2,
+        "half-transparent white over black",
+    );
 }

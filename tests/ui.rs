@@ -4,11 +4,11 @@
 
 use std::sync::atomic::Ordering;
 
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use lousa::app::LousaApp;
 use lousa::i18n::Language;
-use lousa::lesson::{registry, Lesson};
+use lousa::lesson::registry;
 use lousa::render::callback::PICTURES_DRAWN;
 
 fn harness(link: &str) -> Harness<'static, LousaApp> {
@@ -35,12 +35,19 @@ fn every_registered_lesson_opens_and_draws_its_views() {
             assert!(!lesson.title(lang).is_empty());
         }
         let title = lesson.title(Language::Pt);
-        assert!(harness.query_all_by_label(&title).count() >= 1, "title {title} not shown");
+        assert!(
+            harness.query_all_by_label(&title).count() >= 1,
+            "title {title} not shown"
+        );
         // Rendering runs the paint callbacks: every view of the lesson draws a picture.
         harness.render().expect("the app renders");
         let drawn = PICTURES_DRAWN.load(Ordering::Relaxed) - before;
         let views = lesson.views(Language::Pt).len() as u64;
-        assert!(drawn >= views, "{}: {drawn} pictures for {views} views", lesson.id());
+        assert!(
+            drawn >= views,
+            "{}: {drawn} pictures for {views} views",
+            lesson.id()
+        );
         assert!(harness.state().link_warnings().is_empty());
     }
 }
@@ -50,7 +57,11 @@ fn stepping_the_chain_with_buttons_and_keys() {
     let mut harness = harness("#perspective?step=2");
     harness.get_by_label("◀ Voltar").click();
     harness.run();
-    assert!(query(harness.state()).contains("step=1"), "{}", query(harness.state()));
+    assert!(
+        query(harness.state()).contains("step=1"),
+        "{}",
+        query(harness.state())
+    );
     harness.get_by_label("⇤ Início").click();
     harness.run();
     assert!(query(harness.state()).contains("step=0"));
@@ -65,18 +76,22 @@ fn stepping_the_chain_with_buttons_and_keys() {
     harness.run();
     assert!(query(harness.state()).contains("step=0"));
     // The caption follows the step.
-    assert!(harness.query_by_label_contains("o ponto original").is_some());
+    assert!(harness
+        .query_by_label_contains("o ponto original")
+        .is_some());
 }
 
 #[test]
 fn changing_d_updates_the_matrix_and_the_link() {
     let mut harness = harness("#perspective?d=-2");
-    harness.get_by_role_and_label(egui::accesskit::Role::Slider, "d (plano z = d)").set_value_accesskit(-4.0);
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "d (plano z = d)")
+        .set_value_accesskit(-4.0);
     harness.run();
     let link = harness.state().current_link();
     assert!(link.contains("d=-4&"), "{link}");
     // M's last row now holds 1/d = -0.25.
-    assert!(harness.query_all_by_label("-0.25").count() >= 1);
+    assert!(harness.query_all_by_label_contains("-0.25").count() >= 1);
 }
 
 #[test]
@@ -87,7 +102,12 @@ fn switching_language_changes_every_text() {
     harness.run();
     assert_eq!(harness.state().language(), Language::English);
     assert!(harness.query_by_label_contains("Parameters").is_some());
-    assert!(harness.query_all_by_label("Simple perspective projection").count() >= 1);
+    assert!(
+        harness
+            .query_all_by_label("Simple perspective projection")
+            .count()
+            >= 1
+    );
     assert!(harness.query_by_label_contains("Parâmetros").is_none());
     harness.get_by_label("Português").click();
     harness.run();
@@ -97,7 +117,12 @@ fn switching_language_changes_every_text() {
 #[test]
 fn bad_links_show_notices_and_use_defaults() {
     let mut harness = harness("#perspective?d=banana&p=1,2&step=9&zz=1");
-    assert_eq!(harness.state().link_warnings().len(), 4, "{:?}", harness.state().link_warnings());
+    assert_eq!(
+        harness.state().link_warnings().len(),
+        4,
+        "{:?}",
+        harness.state().link_warnings()
+    );
     assert!(harness.query_by_label_contains("banana").is_some());
     assert!(harness.query_by_label_contains("zz").is_some());
     assert!(query(harness.state()).starts_with("d=-2&p=1,0.5,-4&step=2"));
@@ -116,17 +141,31 @@ fn harness_for_unknown() -> Harness<'static, LousaApp> {
 
 #[test]
 fn degenerate_inputs_explain_themselves_and_never_show_nan() {
-    for link in ["#perspective?d=0", "#perspective?p=1,1,0", "#perspective?p=1,1,2", "#perspective?d=0.001&p=10,10,-0.001"] {
+    for link in [
+        "#perspective?d=0",
+        "#perspective?p=1,1,0",
+        "#perspective?p=1,1,2",
+        "#perspective?d=0.001&p=10,10,-0.001",
+    ] {
         let harness = harness(link);
         let report = harness.state().lesson().report(Language::Pt);
         if link.contains("d=0&") || link.ends_with("d=0") {
-            assert!(harness.query_by_label_contains("indefinida").is_some(), "{link}");
+            assert!(
+                harness.query_all_by_label_contains("indefinida").count() >= 1,
+                "{link}"
+            );
         }
-        assert!(!report.notices.is_empty() || link.contains("0.001"), "{link}: no notice");
+        assert!(
+            !report.notices.is_empty() || link.contains("0.001"),
+            "{link}: no notice"
+        );
         for node in harness.query_all(egui_kittest::kittest::by().recursive(true)) {
             let label = node.accesskit_node().label().unwrap_or_default();
             let words: Vec<&str> = label.split(|c: char| !c.is_alphanumeric()).collect();
-            assert!(!words.contains(&"NaN") && !words.contains(&"inf"), "{link}: {label}");
+            assert!(
+                !words.contains(&"NaN") && !words.contains(&"inf"),
+                "{link}: {label}"
+            );
         }
     }
 }

@@ -99,14 +99,33 @@ pub fn camera_entries(view: &View, aspect: f32, lang: Language) -> Vec<crate::re
     use crate::report::MatrixEntry;
     let prefix = view.id;
     vec![
-        MatrixEntry::new(format!("{prefix}.Z"), tr(lang, "matrix_depth_remap"), "Z", Ok(crate::math::wgpu_from_gl_clip()))
-            .with_cells([["1", "0", "0", "0"], ["0", "1", "0", "0"], ["0", "0", "½", "½"], ["0", "0", "0", "1"]]),
+        MatrixEntry::new(
+            format!("{prefix}.Z"),
+            tr(lang, "matrix_depth_remap"),
+            "Z",
+            Ok(crate::math::wgpu_from_gl_clip()),
+        )
+        .with_cells([
+            ["1", "0", "0", "0"],
+            ["0", "1", "0", "0"],
+            ["0", "0", "½", "½"],
+            ["0", "0", "0", "1"],
+        ]),
         MatrixEntry::new(
             format!("{prefix}.P"),
             tr(lang, "matrix_clip_from_eye"),
-            if view.camera.is_orbit() { "P = perspective(fov, aspect, n, f)" } else { "P = ortho(l, r, b, t, n, f)" },
+            if view.camera.is_orbit() {
+                "P = perspective(fov, aspect, n, f)"
+            } else {
+                "P = ortho(l, r, b, t, n, f)"
+            },
             Ok(view.camera.clip_from_eye(aspect)),
         ),
-        MatrixEntry::new(format!("{prefix}.V"), tr(lang, "matrix_eye_from_world"), "V = lookAt(eye, target, up)", Ok(view.camera.eye_from_world())),
+        MatrixEntry::new(
+            format!("{prefix}.V"),
+            tr(lang, "matrix_eye_from_world"),
+            "V = lookAt(eye, target, up)",
+            Ok(view.camera.eye_from_world()),
+        ),
     ]
 }

@@ -91,7 +91,11 @@ impl Vector3 {
         let mut changed = false;
         ui.horizontal(|ui| {
             let label_response = ui.label(label);
-            for (name, component) in [("x", &mut value.x), ("y", &mut value.y), ("z", &mut value.z)] {
+            for (name, component) in [
+                ("x", &mut value.x),
+                ("y", &mut value.y),
+                ("z", &mut value.z),
+            ] {
                 let response = ui
                     .add(
                         egui::DragValue::new(component)
@@ -138,7 +142,7 @@ mod tests {
         assert_eq!(D.settle(12.0), 10.0);
         assert_eq!(D.settle(-1.23456), -1.23);
         assert_eq!(D.settle(f32::NAN), -2.0);
-        let mut r = StateReader::new("d=3.14159");
-        assert_eq!(D.read(&mut r), 3.14);
+        let mut r = StateReader::new("d=2.71828");
+        assert_eq!(D.read(&mut r), 2.72);
     }
 }

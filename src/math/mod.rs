@@ -71,8 +71,14 @@ mod tests {
     #[test]
     fn depth_remap_maps_gl_cube_to_wgpu_range() {
         let z = wgpu_from_gl_clip();
-        assert_eq!(z * Vec4::new(0.0, 0.0, -1.0, 1.0), Vec4::new(0.0, 0.0, 0.0, 1.0));
-        assert_eq!(z * Vec4::new(0.0, 0.0, 1.0, 1.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        assert_eq!(
+            z * Vec4::new(0.0, 0.0, -1.0, 1.0),
+            Vec4::new(0.0, 0.0, 0.0, 1.0)
+        );
+        assert_eq!(
+            z * Vec4::new(0.0, 0.0, 1.0, 1.0),
+            Vec4::new(0.0, 0.0, 1.0, 1.0)
+        );
         // Composed with glam's GL projection it equals glam's [0,1]-depth projection.
         let gl = Mat4::perspective_rh_gl(0.8, 1.5, 0.1, 50.0);
         let wgpu = Mat4::perspective_rh(0.8, 1.5, 0.1, 50.0);
@@ -81,7 +87,10 @@ mod tests {
 
     #[test]
     fn division_reports_points_at_infinity() {
-        assert_eq!(divide_by_w(Vec4::new(2.0, 4.0, 6.0, 2.0)), Some(Vec3::new(1.0, 2.0, 3.0)));
+        assert_eq!(
+            divide_by_w(Vec4::new(2.0, 4.0, 6.0, 2.0)),
+            Some(Vec3::new(1.0, 2.0, 3.0))
+        );
         assert_eq!(divide_by_w(Vec4::new(2.0, 4.0, 6.0, 0.0)), None);
         assert_eq!(divide_by_w(Vec4::new(1e30, 0.0, 0.0, 1.0)), None);
         assert_eq!(divide_by_w(Vec4::new(f32::NAN, 0.0, 0.0, 1.0)), None);

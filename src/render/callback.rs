@@ -41,7 +41,11 @@ impl RenderResources {
     /// Installs the renderer into egui-wgpu's callback resources.
     pub fn install(render_state: &egui_wgpu::RenderState) {
         let resources = Self::new(&render_state.device, render_state.target_format);
-        render_state.renderer.write().callback_resources.insert(resources);
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(resources);
     }
 
     fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
@@ -169,7 +173,8 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
-            let bind_group = composite_bind_group(device, composite_layout, &uniform, &view_resources, sampler);
+            let bind_group =
+                composite_bind_group(device, composite_layout, &uniform, &view_resources, sampler);
             ViewSlot {
                 bound_size: view_resources.target.size,
                 resources: view_resources,
@@ -180,9 +185,22 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("lousa view encoder"),
         });
-        renderer.render(device, queue, &mut encoder, &mut slot.resources, &self.scene, &self.frame);
+        renderer.render(
+            device,
+            queue,
+            &mut encoder,
+            &mut slot.resources,
+            &self.scene,
+            &self.frame,
+        );
         if slot.bound_size != slot.resources.target.size {
-            slot.bind_group = composite_bind_group(device, composite_layout, &slot.uniform, &slot.resources, sampler);
+            slot.bind_group = composite_bind_group(
+                device,
+                composite_layout,
+                &slot.uniform,
+                &slot.resources,
+                sampler,
+            );
             slot.bound_size = slot.resources.target.size;
         }
         let uniform = CompositeUniform {
@@ -244,14 +262,23 @@ pub fn visible_uv_rect(rect: egui::Rect, pixels_per_point: f32, screen_px: [u32;
         (rect.min.to_vec2() * pixels_per_point).round().to_pos2(),
         (rect.max.to_vec2() * pixels_per_point).round().to_pos2(),
     );
-    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(screen_px[0] as f32, screen_px[1] as f32));
+    let screen = egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(screen_px[0] as f32, screen_px[1] as f32),
+    );
     let shown = full.intersect(screen);
-    if full.width() <= 0.0 || full.height() <= 0.0 || shown.width() <= 0.0 || shown.height() <= 0.0 {
+    if full.width() <= 0.0 || full.height() <= 0.0 || shown.width() <= 0.0 || shown.height() <= 0.0
+    {
         return [0.0, 0.0, 1.0, 1.0];
     }
     let u = |x: f32| (x - full.min.x) / full.width();
     let v = |y: f32| (y - full.min.y) / full.height();
-    [u(shown.min.x), v(shown.min.y), u(shown.max.x), v(shown.max.y)]
+    [
+        u(shown.min.x),
+        v(shown.min.y),
+        u(shown.max.x),
+        v(shown.max.y),
+    ]
 }
 
 #[cfg(test)]
@@ -263,6 +290,9 @@ mod tests {
         let rect = egui::Rect::from_min_size(egui::pos2(-50.0, 0.0), egui::vec2(100.0, 100.0));
         assert_eq!(visible_uv_rect(rect, 1.0, [800, 600]), [0.5, 0.0, 1.0, 1.0]);
         let inside = egui::Rect::from_min_size(egui::pos2(10.0, 10.0), egui::vec2(100.0, 50.0));
-        assert_eq!(visible_uv_rect(inside, 2.0, [800, 600]), [0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(
+            visible_uv_rect(inside, 2.0, [800, 600]),
+            [0.0, 0.0, 1.0, 1.0]
+        );
     }
 }

@@ -48,10 +48,14 @@ pub fn wgpu_setup() -> egui_wgpu::WgpuSetup {
 #[cfg(not(target_arch = "wasm32"))]
 pub fn software_wgpu_setup() -> egui_wgpu::WgpuSetup {
     let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.instance_descriptor.backends.remove(wgpu::Backends::BROWSER_WEBGPU);
+    setup
+        .instance_descriptor
+        .backends
+        .remove(wgpu::Backends::BROWSER_WEBGPU);
     setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
     setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
-        pick_adapter(adapters).ok_or_else(|| "no wgpu adapter found (install mesa-vulkan-drivers)".to_owned())
+        pick_adapter(adapters)
+            .ok_or_else(|| "no wgpu adapter found (install mesa-vulkan-drivers)".to_owned())
     }));
     egui_wgpu::WgpuSetup::CreateNew(setup)
 }

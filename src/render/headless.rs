@@ -18,7 +18,12 @@ pub struct HeadlessGpu {
 impl HeadlessGpu {
     /// Opens a device (backends from `WGPU_BACKEND`, default Vulkan then GL).
     pub fn new() -> Result<Self, String> {
-        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL | wgpu::Backends::METAL | wgpu::Backends::DX12);
+        let backends = wgpu::Backends::from_env().unwrap_or(
+            wgpu::Backends::VULKAN
+                | wgpu::Backends::GL
+                | wgpu::Backends::METAL
+                | wgpu::Backends::DX12,
+        );
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
             backends,
             flags: wgpu::InstanceFlags::from_build_config().with_env(),
@@ -43,15 +48,30 @@ impl HeadlessGpu {
     }
 
     /// Renders one view of a scene at `size` pixels and reads it back.
-    pub fn render(&mut self, scene: &Scene, view: &View, size: [u32; 2]) -> Result<Picture, String> {
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        view: &View,
+        size: [u32; 2],
+    ) -> Result<Picture, String> {
         let size = super::clamp_size(size);
         let frame = ViewFrame::new(view, size);
         let mut resources = ViewResources::new(&self.device, &self.renderer, size);
-        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("lousa headless"),
-        });
-        self.renderer.render(&self.device, &self.queue, &mut encoder, &mut resources, scene, &frame);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("lousa headless"),
+            });
+        self.renderer.render(
+            &self.device,
+            &self.queue,
+            &mut encoder,
+            &mut resources,
+            scene,
+            &frame,
+        );
         self.queue.submit([encoder.finish()]);
-        Readback::start(&self.device, &self.queue, &resources.target.resolved, size).wait(&self.device)
+        Readback::start(&self.device, &self.queue, &resources.target.resolved, size)
+            .wait(&self.device)
     }
 }

@@ -212,7 +212,8 @@ pub struct SceneRenderer {
     meshes: HashMap<MeshKind, GpuMesh>,
 }
 
-const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
 const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 10] = wgpu::vertex_attr_array![
     2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
     6 => Float32x3, 7 => Float32x3, 8 => Float32x3,
@@ -220,7 +221,8 @@ const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 10] = wgpu::vertex_attr_
 ];
 const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
-const POINT_ATTRIBUTES: [wgpu::VertexAttribute; 3] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32];
+const POINT_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32];
 
 fn stencil_keep() -> wgpu::StencilState {
     wgpu::StencilState::default()
@@ -479,9 +481,9 @@ impl SceneRenderer {
                     .attenuation
                     .extend(light.spot.map_or(0.0, |s| s.exponent))
                     .to_array(),
-                spot: light
-                    .spot
-                    .map_or([0.0, -1.0, 0.0, -2.0], |s| s.direction.extend(s.cos_cutoff).to_array()),
+                spot: light.spot.map_or([0.0, -1.0, 0.0, -2.0], |s| {
+                    s.direction.extend(s.cos_cutoff).to_array()
+                }),
             };
         }
         let [w, h] = resources.target.size;
@@ -498,21 +500,24 @@ impl SceneRenderer {
         // (back to front).
         let mut instances: Vec<MeshInstanceRaw> = Vec::new();
         let mut draws: Vec<MeshDraw> = Vec::new();
-        let mut push = |mesh: MeshKind, pass: MeshPass, raw: MeshInstanceRaw, draws: &mut Vec<MeshDraw>| {
-            let index = instances.len() as u32;
-            instances.push(raw);
-            match draws.last_mut() {
-                Some(last) if last.mesh == mesh && last.pass == pass && pass == MeshPass::Opaque => {
-                    last.instance_count += 1;
+        let mut push =
+            |mesh: MeshKind, pass: MeshPass, raw: MeshInstanceRaw, draws: &mut Vec<MeshDraw>| {
+                let index = instances.len() as u32;
+                instances.push(raw);
+                match draws.last_mut() {
+                    Some(last)
+                        if last.mesh == mesh && last.pass == pass && pass == MeshPass::Opaque =>
+                    {
+                        last.instance_count += 1;
+                    }
+                    _ => draws.push(MeshDraw {
+                        mesh,
+                        pass,
+                        first_instance: index,
+                        instance_count: 1,
+                    }),
                 }
-                _ => draws.push(MeshDraw {
-                    mesh,
-                    pass,
-                    first_instance: index,
-                    instance_count: 1,
-                }),
-            }
-        };
+            };
         let mut opaque: Vec<_> = scene
             .meshes
             .iter()
@@ -520,7 +525,12 @@ impl SceneRenderer {
             .collect();
         opaque.sort_by_key(|m| m.mesh);
         for m in opaque {
-            push(m.mesh, MeshPass::Opaque, mesh_raw(m.world_from_object, &m.material), &mut draws);
+            push(
+                m.mesh,
+                MeshPass::Opaque,
+                mesh_raw(m.world_from_object, &m.material),
+                &mut draws,
+            );
         }
         let mut shadows: Vec<_> = scene.shadows.iter().filter(|s| visible(s.layers)).collect();
         shadows.sort_by_key(|s| s.pass);
@@ -543,37 +553,75 @@ impl SceneRenderer {
             .collect();
         translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
         for (_, m) in translucent {
-            push(m.mesh, MeshPass::Translucent, mesh_raw(m.world_from_object, &m.material), &mut draws);
+            push(
+                m.mesh,
+                MeshPass::Translucent,
+                mesh_raw(m.world_from_object, &m.material),
+                &mut draws,
+            );
         }
         for draw in &draws {
             self.ensure_mesh(device, draw.mesh);
         }
-        resources
-            .meshes
-            .upload(device, queue, "lousa mesh instances", bytemuck::cast_slice(&instances));
+        resources.meshes.upload(
+            device,
+            queue,
+            "lousa mesh instances",
+            bytemuck::cast_slice(&instances),
+        );
 
         // Lines and points, depth-tested first, "on top" ones last.
         let mut lines: Vec<LineRaw> = Vec::new();
         for on_top in [false, true] {
-            lines.extend(scene.lines.iter().filter(|l| visible(l.layers) && l.on_top == on_top).map(|l| LineRaw {
-                start: l.start.to_array(),
-                end: l.end.to_array(),
-                color: l.color.linear_rgba(),
-                style: [l.width_px, l.dash_px],
-            }));
+            lines.extend(
+                scene
+                    .lines
+                    .iter()
+                    .filter(|l| visible(l.layers) && l.on_top == on_top)
+                    .map(|l| LineRaw {
+                        start: l.start.to_array(),
+                        end: l.end.to_array(),
+                        color: l.color.linear_rgba(),
+                        style: [l.width_px, l.dash_px],
+                    }),
+            );
         }
-        let lines_depth = scene.lines.iter().filter(|l| visible(l.layers) && !l.on_top).count() as u32;
+        let lines_depth = scene
+            .lines
+            .iter()
+            .filter(|l| visible(l.layers) && !l.on_top)
+            .count() as u32;
         let mut points: Vec<PointRaw> = Vec::new();
         for on_top in [false, true] {
-            points.extend(scene.points.iter().filter(|p| visible(p.layers) && p.on_top == on_top).map(|p| PointRaw {
-                center: p.position.to_array(),
-                color: p.color.linear_rgba(),
-                size_px: p.size_px,
-            }));
+            points.extend(
+                scene
+                    .points
+                    .iter()
+                    .filter(|p| visible(p.layers) && p.on_top == on_top)
+                    .map(|p| PointRaw {
+                        center: p.position.to_array(),
+                        color: p.color.linear_rgba(),
+                        size_px: p.size_px,
+                    }),
+            );
         }
-        let points_depth = scene.points.iter().filter(|p| visible(p.layers) && !p.on_top).count() as u32;
-        resources.lines.upload(device, queue, "lousa line instances", bytemuck::cast_slice(&lines));
-        resources.points.upload(device, queue, "lousa point instances", bytemuck::cast_slice(&points));
+        let points_depth = scene
+            .points
+            .iter()
+            .filter(|p| visible(p.layers) && !p.on_top)
+            .count() as u32;
+        resources.lines.upload(
+            device,
+            queue,
+            "lousa line instances",
+            bytemuck::cast_slice(&lines),
+        );
+        resources.points.upload(
+            device,
+            queue,
+            "lousa point instances",
+            bytemuck::cast_slice(&points),
+        );
 
         let bg = frame.background;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -634,7 +682,10 @@ impl SceneRenderer {
         draw_meshes(&mut pass, &|p| p == MeshPass::Opaque);
         let line_stride = std::mem::size_of::<LineRaw>() as u64;
         let point_stride = std::mem::size_of::<PointRaw>() as u64;
-        let draw_quads = |pass: &mut wgpu::RenderPass<'_>, buffer: &GrowingBuffer, stride: u64, range: std::ops::Range<u32>| {
+        let draw_quads = |pass: &mut wgpu::RenderPass<'_>,
+                          buffer: &GrowingBuffer,
+                          stride: u64,
+                          range: std::ops::Range<u32>| {
             if let (Some(buffer), false) = (&buffer.buffer, range.is_empty()) {
                 let start = u64::from(range.start) * stride;
                 let end = u64::from(range.end) * stride;
@@ -651,9 +702,19 @@ impl SceneRenderer {
         pass.set_pipeline(&self.mesh_translucent);
         draw_meshes(&mut pass, &|p| p == MeshPass::Translucent);
         pass.set_pipeline(&self.line_on_top);
-        draw_quads(&mut pass, &resources.lines, line_stride, lines_depth..lines.len() as u32);
+        draw_quads(
+            &mut pass,
+            &resources.lines,
+            line_stride,
+            lines_depth..lines.len() as u32,
+        );
         pass.set_pipeline(&self.point_on_top);
-        draw_quads(&mut pass, &resources.points, point_stride, points_depth..points.len() as u32);
+        draw_quads(
+            &mut pass,
+            &resources.points,
+            point_stride,
+            points_depth..points.len() as u32,
+        );
     }
 }
 
@@ -678,7 +739,10 @@ fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> MeshI
     MeshInstanceRaw {
         model: world_from_object.to_cols_array_2d(),
         normal: normal.to_cols_array_2d(),
-        ambient: material.ambient.extend(material.opacity.clamp(0.0, 1.0)).to_array(),
+        ambient: material
+            .ambient
+            .extend(material.opacity.clamp(0.0, 1.0))
+            .to_array(),
         diffuse: material.diffuse.extend(material.shading.code()).to_array(),
         specular: material.specular.extend(material.shininess).to_array(),
     }

@@ -31,7 +31,9 @@ impl Picture {
             encoder.set_depth(png::BitDepth::Eight);
             encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
             let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-            writer.write_image_data(&self.rgba).map_err(|e| e.to_string())?;
+            writer
+                .write_image_data(&self.rgba)
+                .map_err(|e| e.to_string())?;
         }
         Ok(bytes)
     }
@@ -68,7 +70,12 @@ pub struct Readback {
 
 impl Readback {
     /// Copies `texture` (RGBA8, `size` pixels) into a buffer and starts mapping it.
-    pub fn start(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture, size: [u32; 2]) -> Self {
+    pub fn start(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        texture: &wgpu::Texture,
+        size: [u32; 2],
+    ) -> Self {
         let [width, height] = size;
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let padded_row = (width * 4).div_ceil(align) * align;
@@ -105,11 +112,13 @@ impl Readback {
         queue.submit([encoder.finish()]);
         let mapped: MapResult = Arc::new(Mutex::new(None));
         let sink = Arc::clone(&mapped);
-        buffer.slice(..).map_async(wgpu::MapMode::Read, move |result| {
-            if let Ok(mut slot) = sink.lock() {
-                *slot = Some(result.map_err(|e| e.to_string()));
-            }
-        });
+        buffer
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |result| {
+                if let Ok(mut slot) = sink.lock() {
+                    *slot = Some(result.map_err(|e| e.to_string()));
+                }
+            });
         Self {
             buffer,
             width,
@@ -126,7 +135,11 @@ impl Readback {
     }
 
     fn read(&self) -> Result<Picture, String> {
-        let view = self.buffer.slice(..).get_mapped_range().map_err(|e| format!("{e:?}"))?;
+        let view = self
+            .buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| format!("{e:?}"))?;
         let row = (self.width * 4) as usize;
         let mut rgba = Vec::with_capacity(row * self.height as usize);
         for y in 0..self.height as usize {
@@ -151,6 +164,7 @@ impl Readback {
                 timeout: Some(std::time::Duration::from_secs(30)),
             })
             .map_err(|e| e.to_string())?;
-        self.try_take().unwrap_or_else(|| Err("the GPU did not finish the copy".to_owned()))
+        self.try_take()
+            .unwrap_or_else(|| Err("the GPU did not finish the copy".to_owned()))
     }
 }

@@ -36,7 +36,13 @@ pub enum Camera {
 
 impl Camera {
     /// An orthographic camera at `eye` looking at `target`, `up` pointing up on screen.
-    pub fn ortho_looking_at(eye: Vec3, target: Vec3, up: Vec3, half_height: f32, depth: f32) -> Self {
+    pub fn ortho_looking_at(
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        half_height: f32,
+        depth: f32,
+    ) -> Self {
         Camera::Ortho {
             eye_from_world: Mat4::look_at_rh(eye, target, up),
             half_height: half_height.max(1e-3),
@@ -54,7 +60,11 @@ impl Camera {
 
     /// The projection (OpenGL convention) for a view of the given width / height.
     pub fn clip_from_eye(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 1e-3 { aspect } else { 1.0 };
+        let aspect = if aspect.is_finite() && aspect > 1e-3 {
+            aspect
+        } else {
+            1.0
+        };
         match self {
             Camera::Orbit(orbit) => orbit.clip_from_eye(aspect),
             Camera::Ortho {
@@ -86,7 +96,10 @@ impl Camera {
         let world_from_eye = self.eye_from_world().inverse();
         match self {
             Camera::Orbit(_) => world_from_eye.transform_point3(Vec3::ZERO).extend(1.0),
-            Camera::Ortho { .. } => world_from_eye.transform_vector3(Vec3::Z).normalize_or(Vec3::Z).extend(0.0),
+            Camera::Ortho { .. } => world_from_eye
+                .transform_vector3(Vec3::Z)
+                .normalize_or(Vec3::Z)
+                .extend(0.0),
         }
     }
 
@@ -128,15 +141,32 @@ impl OrbitCamera {
 
     /// The camera with its angles and distance brought into range.
     pub fn clamped(mut self) -> Self {
-        self.yaw_deg = if self.yaw_deg.is_finite() { (self.yaw_deg + 180.0).rem_euclid(360.0) - 180.0 } else { 0.0 };
-        self.pitch_deg = if self.pitch_deg.is_finite() { self.pitch_deg.clamp(-Self::MAX_PITCH_DEG, Self::MAX_PITCH_DEG) } else { 0.0 };
-        self.distance = if self.distance.is_finite() { self.distance.clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE) } else { 10.0 };
+        self.yaw_deg = if self.yaw_deg.is_finite() {
+            (self.yaw_deg + 180.0).rem_euclid(360.0) - 180.0
+        } else {
+            0.0
+        };
+        self.pitch_deg = if self.pitch_deg.is_finite() {
+            self.pitch_deg
+                .clamp(-Self::MAX_PITCH_DEG, Self::MAX_PITCH_DEG)
+        } else {
+            0.0
+        };
+        self.distance = if self.distance.is_finite() {
+            self.distance.clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE)
+        } else {
+            10.0
+        };
         self
     }
 
     pub fn eye_position(&self) -> Vec3 {
         let (yaw, pitch) = (self.yaw_deg.to_radians(), self.pitch_deg.to_radians());
-        let offset = Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos());
+        let offset = Vec3::new(
+            pitch.cos() * yaw.sin(),
+            pitch.sin(),
+            pitch.cos() * yaw.cos(),
+        );
         self.target + offset * self.distance
     }
 
@@ -261,6 +291,9 @@ mod tests {
     #[test]
     fn uploaded_matrix_is_the_remap_times_the_shown_one() {
         let cam = Camera::Orbit(OrbitCamera::new(Vec3::ZERO, 0.0, 0.0, 5.0));
-        assert_eq!(cam.gpu_clip_from_world(2.0), wgpu_from_gl_clip() * cam.clip_from_eye(2.0) * cam.eye_from_world());
+        assert_eq!(
+            cam.gpu_clip_from_world(2.0),
+            wgpu_from_gl_clip() * cam.clip_from_eye(2.0) * cam.eye_from_world()
+        );
     }
 }

@@ -28,7 +28,11 @@ impl Rgba {
 
     /// Linear RGB (for lighting and blending maths).
     pub fn linear_rgb(self) -> Vec3 {
-        Vec3::new(srgb_to_linear(self.r), srgb_to_linear(self.g), srgb_to_linear(self.b))
+        Vec3::new(
+            srgb_to_linear(self.r),
+            srgb_to_linear(self.g),
+            srgb_to_linear(self.b),
+        )
     }
 
     /// Linear RGB and alpha, as uploaded to the GPU.

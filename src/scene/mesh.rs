@@ -60,7 +60,8 @@ impl MeshData {
         self.push_vertex(b, normal);
         self.push_vertex(c, normal);
         self.push_vertex(d, normal);
-        self.indices.extend_from_slice(&[i, i + 1, i + 2, i, i + 2, i + 3]);
+        self.indices
+            .extend_from_slice(&[i, i + 1, i + 2, i, i + 2, i + 3]);
     }
 }
 
@@ -132,7 +133,8 @@ fn cylinder(segments: u32) -> MeshData {
         mesh.push_vertex(b1, d1);
         mesh.push_vertex(t1, d1);
         mesh.push_vertex(t0, d0);
-        mesh.indices.extend_from_slice(&[i, i + 1, i + 2, i, i + 2, i + 3]);
+        mesh.indices
+            .extend_from_slice(&[i, i + 1, i + 2, i, i + 2, i + 3]);
         // Caps.
         mesh.push_flat_triangle(Vec3::Y * 0.5, t0, t1);
         mesh.push_flat_triangle(-Vec3::Y * 0.5, b1, b0);
@@ -163,7 +165,12 @@ fn sphere(level: u32, smooth: bool) -> MeshData {
         Vec3::new(-s, s, -s),
         Vec3::new(s, -s, -s),
     ];
-    let mut triangles = vec![[v[0], v[1], v[3]], [v[0], v[2], v[1]], [v[0], v[3], v[2]], [v[1], v[2], v[3]]];
+    let mut triangles = vec![
+        [v[0], v[1], v[3]],
+        [v[0], v[2], v[1]],
+        [v[0], v[3], v[2]],
+        [v[1], v[2], v[3]],
+    ];
     for _ in 0..level {
         let mut next = Vec::with_capacity(triangles.len() * 4);
         for [a, b, c] in triangles {
@@ -197,7 +204,10 @@ mod tests {
             let [a, b, c] = [0, 1, 2].map(|k| Vec3::from(mesh.positions[tri[k] as usize]));
             let face = (b - a).cross(c - a);
             let centroid = (a + b + c) / 3.0;
-            assert!(face.dot(centroid - center) > 0.0, "triangle faces inward: {a} {b} {c}");
+            assert!(
+                face.dot(centroid - center) > 0.0,
+                "triangle faces inward: {a} {b} {c}"
+            );
             for &i in tri {
                 let n = Vec3::from(mesh.normals[i as usize]);
                 assert!((n.length() - 1.0).abs() < 1e-4);
@@ -208,7 +218,11 @@ mod tests {
     #[test]
     fn sphere_triangle_counts_follow_four_to_the_level() {
         for level in 0..=MAX_SPHERE_LEVEL {
-            let mesh = MeshKind::Sphere { level, smooth: true }.build();
+            let mesh = MeshKind::Sphere {
+                level,
+                smooth: true,
+            }
+            .build();
             assert_eq!(mesh.triangle_count(), 4 * 4usize.pow(level));
         }
     }

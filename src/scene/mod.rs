@@ -239,14 +239,23 @@ impl Default for Scene {
             points: Vec::new(),
             labels: Vec::new(),
             handles: Vec::new(),
-            lights: vec![Light::directional(Vec3::new(0.4, 0.9, 0.6), Vec3::splat(0.9))],
+            lights: vec![Light::directional(
+                Vec3::new(0.4, 0.9, 0.6),
+                Vec3::splat(0.9),
+            )],
             ambient: Vec3::splat(0.35),
         }
     }
 }
 
 impl Scene {
-    pub fn mesh(&mut self, mesh: MeshKind, world_from_object: Mat4, material: Material, layers: Layers) {
+    pub fn mesh(
+        &mut self,
+        mesh: MeshKind,
+        world_from_object: Mat4,
+        material: Material,
+        layers: Layers,
+    ) {
         self.meshes.push(MeshInstance {
             mesh,
             world_from_object,
@@ -255,7 +264,14 @@ impl Scene {
         });
     }
 
-    pub fn line(&mut self, start: Vec3, end: Vec3, color: Rgba, width_px: f32, layers: Layers) -> &mut Line {
+    pub fn line(
+        &mut self,
+        start: Vec3,
+        end: Vec3,
+        color: Rgba,
+        width_px: f32,
+        layers: Layers,
+    ) -> &mut Line {
         self.lines.push(Line {
             start,
             end,
@@ -269,7 +285,13 @@ impl Scene {
         &mut self.lines[last]
     }
 
-    pub fn point(&mut self, position: Vec3, color: Rgba, size_px: f32, layers: Layers) -> &mut Point {
+    pub fn point(
+        &mut self,
+        position: Vec3,
+        color: Rgba,
+        size_px: f32,
+        layers: Layers,
+    ) -> &mut Point {
         self.points.push(Point {
             position,
             color,
@@ -291,7 +313,15 @@ impl Scene {
     }
 
     /// An arrow: a line plus a cone for its head (head length `head` in world units).
-    pub fn arrow(&mut self, from: Vec3, to: Vec3, color: Rgba, width_px: f32, head: f32, layers: Layers) {
+    pub fn arrow(
+        &mut self,
+        from: Vec3,
+        to: Vec3,
+        color: Rgba,
+        width_px: f32,
+        head: f32,
+        layers: Layers,
+    ) {
         let along = to - from;
         let length = along.length();
         if !length.is_finite() || length < 1e-6 {
@@ -307,7 +337,12 @@ impl Scene {
             rotation,
             base,
         );
-        self.mesh(MeshKind::Cone, world_from_cone, Material::unlit(color), layers);
+        self.mesh(
+            MeshKind::Cone,
+            world_from_cone,
+            Material::unlit(color),
+            layers,
+        );
     }
 
     /// The three coordinate axes from the origin (x red, y green, z blue), with labels.
@@ -318,18 +353,45 @@ impl Scene {
             (Vec3::Z, Rgba::AXIS_Z, "z"),
         ];
         for (direction, color, name) in axes {
-            self.arrow(Vec3::ZERO, direction * length, color, 2.0, length * 0.08, layers);
+            self.arrow(
+                Vec3::ZERO,
+                direction * length,
+                color,
+                2.0,
+                length * 0.08,
+                layers,
+            );
             self.label(direction * length * 1.08, name, color, layers);
         }
     }
 
     /// A square grid of lines in a plane through `center`, spanned by `u` and `v`.
-    pub fn grid_lines(&mut self, center: Vec3, u: Vec3, v: Vec3, half_cells: i32, color: Rgba, layers: Layers) {
+    pub fn grid_lines(
+        &mut self,
+        center: Vec3,
+        u: Vec3,
+        v: Vec3,
+        half_cells: i32,
+        color: Rgba,
+        layers: Layers,
+    ) {
         let n = half_cells as f32;
         for i in -half_cells..=half_cells {
             let t = i as f32;
-            self.line(center + u * t - v * n, center + u * t + v * n, color, 1.0, layers);
-            self.line(center + v * t - u * n, center + v * t + u * n, color, 1.0, layers);
+            self.line(
+                center + u * t - v * n,
+                center + u * t + v * n,
+                color,
+                1.0,
+                layers,
+            );
+            self.line(
+                center + v * t - u * n,
+                center + v * t + u * n,
+                color,
+                1.0,
+                layers,
+            );
         }
     }
 

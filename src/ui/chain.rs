@@ -18,7 +18,13 @@ pub struct ChainAction {
 }
 
 /// The chain card. `playing` shows the play button as "pause".
-pub fn chain_card(ui: &mut egui::Ui, lang: Language, report: &Report, chain: &ChainEntry, playing: bool) -> ChainAction {
+pub fn chain_card(
+    ui: &mut egui::Ui,
+    lang: Language,
+    report: &Report,
+    chain: &ChainEntry,
+    playing: bool,
+) -> ChainAction {
     let mut action = ChainAction::default();
     let factors = report.chain_factors(chain);
     let n = chain.factors.len();
@@ -38,10 +44,14 @@ pub fn chain_card(ui: &mut egui::Ui, lang: Language, report: &Report, chain: &Ch
                 let is_applied = i >= n - applied;
                 let mut text = RichText::new(id).monospace().size(18.0);
                 if is_applied {
-                    text = text.background_color(palette::APPLIED).color(egui::Color32::WHITE);
+                    text = text
+                        .background_color(palette::APPLIED)
+                        .color(egui::Color32::WHITE);
                 }
                 ui.label(text).on_hover_text(
-                    report.matrix(id).map_or_else(String::new, |m| format!("{} — {}", m.name, m.symbolic)),
+                    report
+                        .matrix(id)
+                        .map_or_else(String::new, |m| format!("{} — {}", m.name, m.symbolic)),
                 );
                 ui.label(RichText::new("·").monospace().size(18.0));
             }
@@ -49,22 +59,37 @@ pub fn chain_card(ui: &mut egui::Ui, lang: Language, report: &Report, chain: &Ch
             if chain.divide {
                 let mut text = RichText::new(") ÷ w").monospace().size(18.0);
                 if step > n {
-                    text = text.background_color(palette::APPLIED).color(egui::Color32::WHITE);
+                    text = text
+                        .background_color(palette::APPLIED)
+                        .color(egui::Color32::WHITE);
                 }
                 ui.label(text);
             }
         });
         ui.horizontal_wrapped(|ui| {
-            if ui.add_enabled(step > 0, egui::Button::new(tr(lang, "step_first"))).clicked() {
+            if ui
+                .add_enabled(step > 0, egui::Button::new(tr(lang, "step_first")))
+                .clicked()
+            {
                 action.step = Some(0);
             }
-            if ui.add_enabled(step > 0, egui::Button::new(tr(lang, "step_back"))).clicked() {
+            if ui
+                .add_enabled(step > 0, egui::Button::new(tr(lang, "step_back")))
+                .clicked()
+            {
                 action.step = Some(step - 1);
             }
-            if ui.add_enabled(step < steps, egui::Button::new(tr(lang, "step_forward"))).clicked() {
+            if ui
+                .add_enabled(step < steps, egui::Button::new(tr(lang, "step_forward")))
+                .clicked()
+            {
                 action.step = Some(step + 1);
             }
-            let play = if playing { tr(lang, "pause") } else { tr(lang, "play") };
+            let play = if playing {
+                tr(lang, "pause")
+            } else {
+                tr(lang, "play")
+            };
             if ui.button(play).clicked() {
                 action.toggle_play = true;
             }
@@ -75,7 +100,9 @@ pub fn chain_card(ui: &mut egui::Ui, lang: Language, report: &Report, chain: &Ch
         }
         // The product of the applied factors, and what the last step changed.
         let so_far = partial_product(&factors, applied);
-        let before = (applied > 0).then(|| partial_product(&factors, applied - 1)).and_then(Result::ok);
+        let before = (applied > 0)
+            .then(|| partial_product(&factors, applied - 1))
+            .and_then(Result::ok);
         let names = if applied == 0 {
             "I".to_owned()
         } else {
@@ -96,7 +123,12 @@ pub fn chain_card(ui: &mut egui::Ui, lang: Language, report: &Report, chain: &Ch
     action
 }
 
-fn copy_chain_menu(ui: &mut egui::Ui, lang: Language, chain: &ChainEntry, factors: &[crate::report::MatrixValue]) {
+fn copy_chain_menu(
+    ui: &mut egui::Ui,
+    lang: Language,
+    chain: &ChainEntry,
+    factors: &[crate::report::MatrixValue],
+) {
     let Ok(values) = factors.iter().cloned().collect::<Result<Vec<_>, _>>() else {
         return;
     };
@@ -110,9 +142,19 @@ fn copy_chain_menu(ui: &mut egui::Ui, lang: Language, chain: &ChainEntry, factor
                     .factors
                     .iter()
                     .zip(&values)
-                    .map(|(name, matrix)| Named { name, matrix: *matrix })
+                    .map(|(name, matrix)| Named {
+                        name,
+                        matrix: *matrix,
+                    })
                     .collect();
-                let text = export::chain(format, &named, &Named { name: &chain.id, matrix: product });
+                let text = export::chain(
+                    format,
+                    &named,
+                    &Named {
+                        name: &chain.id,
+                        matrix: product,
+                    },
+                );
                 ui.ctx().copy_text(text);
                 ui.close();
             }

@@ -23,32 +23,47 @@ pub fn cell_text(v: f32) -> String {
 }
 
 /// The grid of numbers; cells differing from `previous` get a highlight.
-pub fn number_grid(ui: &mut egui::Ui, id: impl std::hash::Hash + std::fmt::Debug, value: &Mat4, previous: Option<&Mat4>) {
+pub fn number_grid(
+    ui: &mut egui::Ui,
+    id: impl std::hash::Hash + std::fmt::Debug,
+    value: &Mat4,
+    previous: Option<&Mat4>,
+) {
     let rows = rows_of(value);
     let previous = previous.map(rows_of);
-    egui::Grid::new(("numbers", id)).spacing([4.0, 2.0]).show(ui, |ui| {
-        for (r, row) in rows.iter().enumerate() {
-            for (c, v) in row.iter().enumerate() {
-                let mut text = RichText::new(format!("{:>6}", cell_text(*v))).monospace();
-                if previous.is_some_and(|p| (p[r][c] - v).abs() > 1e-6) {
-                    text = text.background_color(palette::CHANGED).color(Color32::WHITE);
+    egui::Grid::new(("numbers", id))
+        .spacing([4.0, 2.0])
+        .show(ui, |ui| {
+            for (r, row) in rows.iter().enumerate() {
+                for (c, v) in row.iter().enumerate() {
+                    let mut text = RichText::new(format!("{:>6}", cell_text(*v))).monospace();
+                    if previous.is_some_and(|p| (p[r][c] - v).abs() > 1e-6) {
+                        text = text
+                            .background_color(palette::CHANGED)
+                            .color(Color32::WHITE);
+                    }
+                    ui.label(text);
                 }
-                ui.label(text);
+                ui.end_row();
             }
-            ui.end_row();
-        }
-    });
+        });
 }
 
-fn symbolic_grid(ui: &mut egui::Ui, id: impl std::hash::Hash + std::fmt::Debug, cells: &[[String; 4]; 4]) {
-    egui::Grid::new(("symbolic", id)).spacing([4.0, 2.0]).show(ui, |ui| {
-        for row in cells {
-            for cell in row {
-                ui.label(RichText::new(format!("{cell:>5}")).monospace().weak());
+fn symbolic_grid(
+    ui: &mut egui::Ui,
+    id: impl std::hash::Hash + std::fmt::Debug,
+    cells: &[[String; 4]; 4],
+) {
+    egui::Grid::new(("symbolic", id))
+        .spacing([4.0, 2.0])
+        .show(ui, |ui| {
+            for row in cells {
+                for cell in row {
+                    ui.label(RichText::new(format!("{cell:>5}")).monospace().weak());
+                }
+                ui.end_row();
             }
-            ui.end_row();
-        }
-    });
+        });
 }
 
 /// The "copy as" menu for one matrix.
@@ -59,7 +74,13 @@ pub fn copy_menu(ui: &mut egui::Ui, lang: Language, name: &str, value: &MatrixVa
     ui.menu_button(tr(lang, "copy_as"), |ui| {
         for format in Format::ALL {
             if ui.button(format.label()).clicked() {
-                let text = export::matrix(format, &Named { name, matrix: *matrix });
+                let text = export::matrix(
+                    format,
+                    &Named {
+                        name,
+                        matrix: *matrix,
+                    },
+                );
                 ui.ctx().copy_text(text);
                 ui.close();
             }
@@ -68,7 +89,12 @@ pub fn copy_menu(ui: &mut egui::Ui, lang: Language, name: &str, value: &MatrixVa
 }
 
 /// A whole matrix card.
-pub fn matrix_card(ui: &mut egui::Ui, lang: Language, entry: &MatrixEntry, previous: Option<&Mat4>) {
+pub fn matrix_card(
+    ui: &mut egui::Ui,
+    lang: Language,
+    entry: &MatrixEntry,
+    previous: Option<&Mat4>,
+) {
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(&entry.name).strong());
@@ -84,7 +110,11 @@ pub fn matrix_card(ui: &mut egui::Ui, lang: Language, entry: &MatrixEntry, previ
                 Ok(m) => number_grid(ui, &entry.id, m, previous),
                 Err(reason) => {
                     ui.vertical(|ui| {
-                        ui.label(RichText::new(tr(lang, "undefined")).strong().color(palette::WARNING));
+                        ui.label(
+                            RichText::new(tr(lang, "undefined"))
+                                .strong()
+                                .color(palette::WARNING),
+                        );
                         ui.label(RichText::new(reason).color(palette::WARNING));
                     });
                 }

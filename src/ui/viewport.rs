@@ -59,9 +59,16 @@ pub fn view_widget(
 ) -> Vec<ViewEvent> {
     let mut events = Vec::new();
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-    let response = response.on_hover_text_at_pointer(if view.camera.is_orbit() { tr(lang, "view_hint_orbit") } else { tr(lang, "view_hint_fixed") });
+    let response = response.on_hover_text_at_pointer(if view.camera.is_orbit() {
+        tr(lang, "view_hint_orbit")
+    } else {
+        tr(lang, "view_hint_fixed")
+    });
     let ppp = ui.ctx().pixels_per_point();
-    let size_px = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
+    let size_px = [
+        (rect.width() * ppp).round().max(1.0) as u32,
+        (rect.height() * ppp).round().max(1.0) as u32,
+    ];
     let frame = ViewFrame::new(view, size_px);
     let aspect = rect.width() / rect.height().max(1.0);
     let clip_from_world = view.camera.clip_from_world(aspect);
@@ -82,32 +89,61 @@ pub fn view_widget(
     for label in scene.labels.iter().filter(|l| l.layers & view.layers != 0) {
         if let Some(pos) = screen_of(clip_from_world, rect, label.position) {
             let [r, g, b] = label.color.to_srgb_u8();
-            painter.text(pos, egui::Align2::LEFT_BOTTOM, &label.text, font.clone(), egui::Color32::from_rgb(r, g, b));
+            painter.text(
+                pos,
+                egui::Align2::LEFT_BOTTOM,
+                &label.text,
+                font.clone(),
+                egui::Color32::from_rgb(r, g, b),
+            );
         }
     }
     // Title and export button.
     let title_pos = rect.left_top() + Vec2::new(8.0, 6.0);
-    let galley = painter.layout_no_wrap(view.title.clone(), egui::FontId::proportional(14.0), egui::Color32::WHITE);
+    let galley = painter.layout_no_wrap(
+        view.title.clone(),
+        egui::FontId::proportional(14.0),
+        egui::Color32::WHITE,
+    );
     let title_rect = Rect::from_min_size(title_pos, galley.size()).expand(4.0);
     painter.rect_filled(title_rect, 4.0, egui::Color32::from_black_alpha(150));
     painter.galley(title_pos, galley, egui::Color32::WHITE);
     // The export button is painted by hand: `ui.put` would move the layout cursor.
-    let button_rect = Rect::from_min_size(rect.right_top() + Vec2::new(-50.0, 5.0), Vec2::new(44.0, 20.0));
+    let button_rect = Rect::from_min_size(
+        rect.right_top() + Vec2::new(-50.0, 5.0),
+        Vec2::new(44.0, 20.0),
+    );
     let button = ui.interact(button_rect, key.with("png"), Sense::click());
     button.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, "PNG"));
-    let fill = if button.hovered() { egui::Color32::from_gray(90) } else { egui::Color32::from_black_alpha(150) };
+    let fill = if button.hovered() {
+        egui::Color32::from_gray(90)
+    } else {
+        egui::Color32::from_black_alpha(150)
+    };
     painter.rect_filled(button_rect, 4.0, fill);
-    painter.text(button_rect.center(), egui::Align2::CENTER_CENTER, "PNG", egui::FontId::proportional(12.0), egui::Color32::WHITE);
+    painter.text(
+        button_rect.center(),
+        egui::Align2::CENTER_CENTER,
+        "PNG",
+        egui::FontId::proportional(12.0),
+        egui::Color32::WHITE,
+    );
     if button.on_hover_text(tr(lang, "export_png")).clicked() {
         events.push(ViewEvent::ExportPng);
     }
 
     // Handles: nearest within the pick radius.
-    let handles: Vec<_> = scene.handles.iter().filter(|h| h.layers & view.layers != 0).collect();
+    let handles: Vec<_> = scene
+        .handles
+        .iter()
+        .filter(|h| h.layers & view.layers != 0)
+        .collect();
     let nearest = |pos: Pos2| {
         handles
             .iter()
-            .filter_map(|h| screen_of(clip_from_world, rect, h.position).map(|s| (s.distance(pos), *h)))
+            .filter_map(|h| {
+                screen_of(clip_from_world, rect, h.position).map(|s| (s.distance(pos), *h))
+            })
             .filter(|(d, _)| *d <= PICK_RADIUS)
             .min_by(|a, b| a.0.total_cmp(&b.0))
             .map(|(_, h)| *h)
@@ -120,9 +156,16 @@ pub fn view_widget(
     }
     if response.drag_started() {
         // Pick where the press began: the drag only starts after a few pixels of movement.
-        let pressed_at = ui.input(|i| i.pointer.press_origin()).or(response.interact_pointer_pos());
+        let pressed_at = ui
+            .input(|i| i.pointer.press_origin())
+            .or(response.interact_pointer_pos());
         let active = pressed_at.and_then(nearest).map(|h| {
-            let forward = (view.camera.eye_from_world().inverse().transform_vector3(Vec3::NEG_Z)).normalize_or(Vec3::NEG_Z);
+            let forward = (view
+                .camera
+                .eye_from_world()
+                .inverse()
+                .transform_vector3(Vec3::NEG_Z))
+            .normalize_or(Vec3::NEG_Z);
             ActiveDrag {
                 handle: h.id,
                 plane_point: h.position,
@@ -137,7 +180,9 @@ pub fn view_widget(
             (Some(drag), Some(pos)) => {
                 ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
                 if let Some((origin, direction)) = pointer_ray(clip_from_world, ndc_of(rect, pos)) {
-                    if let Some(hit) = intersect_plane(origin, direction, drag.plane_point, drag.plane_normal) {
+                    if let Some(hit) =
+                        intersect_plane(origin, direction, drag.plane_point, drag.plane_normal)
+                    {
                         events.push(ViewEvent::DragHandle {
                             handle: drag.handle,
                             point_in_world: hit,
@@ -149,7 +194,9 @@ pub fn view_widget(
                 if let Camera::Orbit(orbit) = view.camera {
                     let delta = response.drag_delta();
                     if delta != Vec2::ZERO {
-                        events.push(ViewEvent::Orbit(orbit.dragged(GVec2::new(delta.x, delta.y))));
+                        events.push(ViewEvent::Orbit(
+                            orbit.dragged(GVec2::new(delta.x, delta.y)),
+                        ));
                     }
                 }
             }

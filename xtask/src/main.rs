@@ -40,7 +40,10 @@ fn port_arg(args: &[String]) -> u16 {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default()
 }
 
 fn cargo() -> Command {
@@ -87,7 +90,10 @@ fn build_web(release: bool) -> Result<PathBuf> {
     ]);
     run(command, &format!("compiling the wasm module ({profile})"))?;
     let dir = if release { "wasm-release" } else { "debug" };
-    let wasm = root().join("target/wasm32-unknown-unknown").join(dir).join("lousa.wasm");
+    let wasm = root()
+        .join("target/wasm32-unknown-unknown")
+        .join(dir)
+        .join("lousa.wasm");
     let dist = root().join("dist");
     let _ = std::fs::remove_dir_all(&dist);
     std::fs::create_dir_all(dist.join("web")).map_err(|e| e.to_string())?;
@@ -104,10 +110,17 @@ fn build_web(release: bool) -> Result<PathBuf> {
         .generate(&dist)
         .map_err(|e| format!("wasm-bindgen: {e}"))?;
     std::fs::copy(root().join("index.html"), dist.join("index.html")).map_err(|e| e.to_string())?;
-    for entry in std::fs::read_dir(root().join("web")).map_err(|e| e.to_string())?.flatten() {
-        std::fs::copy(entry.path(), dist.join("web").join(entry.file_name())).map_err(|e| e.to_string())?;
+    for entry in std::fs::read_dir(root().join("web"))
+        .map_err(|e| e.to_string())?
+        .flatten()
+    {
+        std::fs::copy(entry.path(), dist.join("web").join(entry.file_name()))
+            .map_err(|e| e.to_string())?;
     }
-    eprintln!("xtask: dist/ ready in {:.0} s", started.elapsed().as_secs_f64());
+    eprintln!(
+        "xtask: dist/ ready in {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
     Ok(dist.join("lousa_bg.wasm"))
 }
 
@@ -127,20 +140,40 @@ fn serve(port: u16) -> Result {
     build_web(true)?;
     let dist = root().join("dist");
     let (server, port) = (port..port.saturating_add(20))
-        .find_map(|p| tiny_http::Server::http(("127.0.0.1", p)).ok().map(|s| (s, p)))
+        .find_map(|p| {
+            tiny_http::Server::http(("127.0.0.1", p))
+                .ok()
+                .map(|s| (s, p))
+        })
         .ok_or("no free port")?;
     println!("Lousa is served at http://127.0.0.1:{port}/  (Ctrl-C to stop)");
     println!("Example link: http://127.0.0.1:{port}/#perspective?d=-2&p=1,0.5,-4&step=2");
     for request in server.incoming_requests() {
-        let url = request.url().split(['?', '#']).next().unwrap_or("/").to_owned();
+        let url = request
+            .url()
+            .split(['?', '#'])
+            .next()
+            .unwrap_or("/")
+            .to_owned();
         let relative = url.trim_start_matches('/');
-        let relative = if relative.is_empty() { "index.html" } else { relative };
+        let relative = if relative.is_empty() {
+            "index.html"
+        } else {
+            relative
+        };
         let path = dist.join(relative);
-        let inside = path.canonicalize().ok().zip(dist.canonicalize().ok()).is_some_and(|(p, d)| p.starts_with(d));
+        let inside = path
+            .canonicalize()
+            .ok()
+            .zip(dist.canonicalize().ok())
+            .is_some_and(|(p, d)| p.starts_with(d));
         let response = match (inside, std::fs::read(&path)) {
             (true, Ok(bytes)) => {
-                let header = tiny_http::Header::from_bytes(&b"Content-Type"[..], content_type(&path).as_bytes())
-                    .map_err(|_| "bad header")?;
+                let header = tiny_http::Header::from_bytes(
+                    &b"Content-Type"[..],
+                    content_type(&path).as_bytes(),
+                )
+                .map_err(|_| "bad header")?;
                 tiny_http::Response::from_data(bytes).with_header(header)
             }
             _ => tiny_http::Response::from_string("not found").with_status_code(404),
@@ -153,7 +186,10 @@ fn serve(port: u16) -> Result {
 /// Debian packages the tests need: a software Vulkan driver and a browser.
 fn install_deps() -> Result {
     let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d")
-        .map(|d| d.flatten().any(|e| e.file_name().to_string_lossy().starts_with("lvp")))
+        .map(|d| {
+            d.flatten()
+                .any(|e| e.file_name().to_string_lossy().starts_with("lvp"))
+        })
         .unwrap_or(false);
     let mut missing = Vec::new();
     if !lavapipe {
@@ -166,7 +202,15 @@ fn install_deps() -> Result {
         missing.extend(["nodejs", "npm"]);
     }
     if !missing.is_empty() {
-        let sudo = if Command::new("id").arg("-u").output().is_ok_and(|o| o.stdout.starts_with(b"0")) { "" } else { "sudo " };
+        let sudo = if Command::new("id")
+            .arg("-u")
+            .output()
+            .is_ok_and(|o| o.stdout.starts_with(b"0"))
+        {
+            ""
+        } else {
+            "sudo "
+        };
         let script = format!(
             "{sudo}apt-get update -qq && DEBIAN_FRONTEND=noninteractive {sudo}apt-get install -y -qq {}",
             missing.join(" ")
@@ -176,9 +220,13 @@ fn install_deps() -> Result {
         run(command, &format!("installing {}", missing.join(", ")))?;
     }
     let browser = root().join("tests/browser");
-    if !browser.join("node_modules/playwright-core").exists() || !browser.join("node_modules/pngjs").exists() {
+    if !browser.join("node_modules/playwright-core").exists()
+        || !browser.join("node_modules/pngjs").exists()
+    {
         let mut command = Command::new("npm");
-        command.args(["ci", "--no-audit", "--no-fund"]).current_dir(&browser);
+        command
+            .args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&browser);
         run(command, "installing the browser-test packages (npm ci)")?;
     }
     Ok(())
@@ -190,21 +238,40 @@ fn test(skip_browser: bool) -> Result {
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt, "checking formatting")?;
     let mut clippy = cargo();
-    clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
+    clippy.args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]);
     run(clippy, "clippy")?;
     let mut tests = cargo();
     tests
         .args(["test", "--workspace"])
         .env("LOUSA_SOFTWARE_GPU", "1")
-        .env("WGPU_BACKEND", std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".to_owned()))
-        .env("XDG_RUNTIME_DIR", std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()));
-    run(tests, "native tests (math, links, UI, software-GPU rendering)")?;
+        .env(
+            "WGPU_BACKEND",
+            std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".to_owned()),
+        )
+        .env(
+            "XDG_RUNTIME_DIR",
+            std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()),
+        );
+    run(
+        tests,
+        "native tests (math, links, UI, software-GPU rendering)",
+    )?;
     if skip_browser {
         return Ok(());
     }
     build_web(true)?;
     let mut browser = Command::new("node");
-    browser.arg("tests/browser/run.mjs").arg("dist").current_dir(root());
+    browser
+        .arg("tests/browser/run.mjs")
+        .arg("dist")
+        .current_dir(root());
     run(browser, "browser tests (headless Chromium, WebGL2)")
 }
 
@@ -217,7 +284,10 @@ fn measure() -> Result {
         std::io::Write::write_all(&mut gz, data).map_err(|e| e.to_string())?;
         let gz = gz.finish().map_err(|e| e.to_string())?.len();
         let mut br = Vec::new();
-        let params = brotli::enc::BrotliEncoderParams { quality: 11, ..Default::default() };
+        let params = brotli::enc::BrotliEncoderParams {
+            quality: 11,
+            ..Default::default()
+        };
         brotli::BrotliCompress(&mut &data[..], &mut br, &params).map_err(|e| e.to_string())?;
         println!(
             "{name}: raw {:.2} MB, gzip -9 {:.2} MB, brotli 11 {:.2} MB",
@@ -228,6 +298,8 @@ fn measure() -> Result {
     }
     install_deps()?;
     let mut browser = Command::new("node");
-    browser.args(["tests/browser/run.mjs", "dist", "--measure"]).current_dir(root());
+    browser
+        .args(["tests/browser/run.mjs", "dist", "--measure"])
+        .current_dir(root());
     run(browser, "time to first frame in headless Chromium")
 }

@@ -104,8 +104,14 @@ mod tests {
     #[test]
     fn degenerate_inputs_are_reported_not_nan() {
         assert_eq!(simple_perspective(0.0), Err(Degenerate::PlaneThroughCentre));
-        assert_eq!(simple_perspective(-0.0004), Err(Degenerate::PlaneThroughCentre));
-        assert_eq!(simple_perspective(f32::NAN), Err(Degenerate::PlaneThroughCentre));
+        assert_eq!(
+            simple_perspective(-0.0004),
+            Err(Degenerate::PlaneThroughCentre)
+        );
+        assert_eq!(
+            simple_perspective(f32::NAN),
+            Err(Degenerate::PlaneThroughCentre)
+        );
         let at_infinity = project(Vec3::new(1.0, 2.0, 0.0), -2.0).expect("M defined");
         assert_eq!(at_infinity.side, Side::AtInfinity);
         assert_eq!(at_infinity.projected, None);

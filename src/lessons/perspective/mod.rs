@@ -15,7 +15,8 @@ use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity};
 use crate::scene::{
-    Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, View, LAYER_IMAGE, LAYER_WORLD,
+    Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, View, LAYER_IMAGE,
+    LAYER_WORLD,
 };
 use crate::url_state::{StateReader, StateWriter, Warning};
 
@@ -26,12 +27,54 @@ const LAYER_SIDE: Layers = 8;
 const LAYER_WORLD_TEXT: Layers = 16;
 const LAYER_PLANAR: Layers = LAYER_WORLD | LAYER_TOP | LAYER_SIDE;
 
-const D: Scalar = Scalar { key: "d", min: -10.0, max: 10.0, default: -2.0, step: 0.01, unit: "" };
-const P: Vector3 = Vector3 { key: "p", min: -10.0, max: 10.0, default: Vec3::new(1.0, 0.5, -4.0), step: 0.01, unit: "" };
-const O: Vector3 = Vector3 { key: "o", min: -10.0, max: 10.0, default: Vec3::new(-1.2, -0.6, -5.0), step: 0.01, unit: "" };
-const YAW: Scalar = Scalar { key: "yaw", min: -180.0, max: 180.0, default: 55.0, step: 0.1, unit: "°" };
-const PITCH: Scalar = Scalar { key: "pitch", min: -89.0, max: 89.0, default: 20.0, step: 0.1, unit: "°" };
-const DIST: Scalar = Scalar { key: "dist", min: 1.0, max: 100.0, default: 10.0, step: 0.01, unit: "" };
+const D: Scalar = Scalar {
+    key: "d",
+    min: -10.0,
+    max: 10.0,
+    default: -2.0,
+    step: 0.01,
+    unit: "",
+};
+const P: Vector3 = Vector3 {
+    key: "p",
+    min: -10.0,
+    max: 10.0,
+    default: Vec3::new(1.0, 0.5, -4.0),
+    step: 0.01,
+    unit: "",
+};
+const O: Vector3 = Vector3 {
+    key: "o",
+    min: -10.0,
+    max: 10.0,
+    default: Vec3::new(-1.2, -0.6, -5.0),
+    step: 0.01,
+    unit: "",
+};
+const YAW: Scalar = Scalar {
+    key: "yaw",
+    min: -180.0,
+    max: 180.0,
+    default: 55.0,
+    step: 0.1,
+    unit: "°",
+};
+const PITCH: Scalar = Scalar {
+    key: "pitch",
+    min: -89.0,
+    max: 89.0,
+    default: 20.0,
+    step: 0.1,
+    unit: "°",
+};
+const DIST: Scalar = Scalar {
+    key: "dist",
+    min: 1.0,
+    max: 100.0,
+    default: 10.0,
+    step: 0.01,
+    unit: "",
+};
 const STEPS: usize = 2;
 const CHAIN: &str = "Mp";
 const HANDLE_P: u32 = 0;
@@ -132,7 +175,9 @@ impl Perspective {
 
     /// Whether every cube corner is clearly in front of the centre (so its image is finite).
     fn cube_projects(&self, d: f32) -> bool {
-        self.cube_corners().iter().all(|corner| corner.z / d > MIN_CUBE_W)
+        self.cube_corners()
+            .iter()
+            .all(|corner| corner.z / d > MIN_CUBE_W)
     }
 
     fn text(&self, lang: Language, key: &'static str) -> &'static str {
@@ -188,7 +233,8 @@ impl Lesson for Perspective {
 
     fn report(&self, lang: Language) -> Report {
         let t = |key| self.text(lang, key);
-        let m = simple_perspective(self.d).map_err(|Degenerate::PlaneThroughCentre| t("undefined_d_zero").to_owned());
+        let m = simple_perspective(self.d)
+            .map_err(|Degenerate::PlaneThroughCentre| t("undefined_d_zero").to_owned());
         let matrix = MatrixEntry::new("M", t("matrix_m"), "M(d)", m.clone()).with_cells([
             ["1", "0", "0", "0"],
             ["0", "1", "0", "0"],
@@ -202,9 +248,18 @@ impl Lesson for Perspective {
             divide: true,
             step: self.step,
             vertex_name: "p".to_owned(),
-            captions: vec![t("step_0").to_owned(), t("step_1").to_owned(), t("step_2").to_owned()],
+            captions: vec![
+                t("step_0").to_owned(),
+                t("step_1").to_owned(),
+                t("step_2").to_owned(),
+            ],
         };
-        let vertex = vertex_stages(&chain, &[m.clone()], self.p.extend(1.0), t("at_infinity_short"));
+        let vertex = vertex_stages(
+            &chain,
+            std::slice::from_ref(&m),
+            self.p.extend(1.0),
+            t("at_infinity_short"),
+        );
 
         let mut notices = Vec::new();
         let mut facts = Vec::new();
@@ -279,41 +334,100 @@ impl Lesson for Perspective {
         // Axes, the centre of projection and the plane z = d.
         scene.axes(1.5, LAYER_WORLD);
         scene.point(Vec3::ZERO, Rgba::WHITE, 12.0, LAYER_PLANAR);
-        scene.label(Vec3::new(0.15, -0.35, 0.0), t("label_centre"), TEXT_COLOR, LAYER_WORLD_TEXT);
-        scene.label(Vec3::new(0.15, -0.15, 0.15), "C", TEXT_COLOR, LAYER_TOP | LAYER_SIDE);
+        scene.label(
+            Vec3::new(0.15, -0.35, 0.0),
+            t("label_centre"),
+            TEXT_COLOR,
+            LAYER_WORLD_TEXT,
+        );
+        scene.label(
+            Vec3::new(0.15, -0.15, 0.15),
+            "C",
+            TEXT_COLOR,
+            LAYER_TOP | LAYER_SIDE,
+        );
         let world_from_plane = Mat4::from_translation(Vec3::new(0.0, 0.0, d))
             * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2)
             * Mat4::from_scale(Vec3::new(2.0 * half, 1.0, 2.0 * half));
-        scene.mesh(MeshKind::Plane, world_from_plane, Material::unlit(PLANE_COLOR.with_alpha(0.22)), LAYER_WORLD);
-        let corners = [(-half, -half), (half, -half), (half, half), (-half, half)].map(|(x, y)| Vec3::new(x, y, d));
+        scene.mesh(
+            MeshKind::Plane,
+            world_from_plane,
+            Material::unlit(PLANE_COLOR.with_alpha(0.22)),
+            LAYER_WORLD,
+        );
+        let corners = [(-half, -half), (half, -half), (half, half), (-half, half)]
+            .map(|(x, y)| Vec3::new(x, y, d));
         for i in 0..4 {
-            scene.line(corners[i], corners[(i + 1) % 4], PLANE_EDGE, 2.0, LAYER_PLANAR);
+            scene.line(
+                corners[i],
+                corners[(i + 1) % 4],
+                PLANE_EDGE,
+                2.0,
+                LAYER_PLANAR,
+            );
         }
-        scene.label(Vec3::new(half, half, d), t("label_plane"), PLANE_EDGE, LAYER_WORLD_TEXT);
-        scene.label(Vec3::new(half * 0.6, half * 0.6, d - 0.1), format!("d = {}", num(d, 2)), PLANE_EDGE, LAYER_TOP | LAYER_SIDE);
+        scene.label(
+            Vec3::new(half, half, d),
+            t("label_plane"),
+            PLANE_EDGE,
+            LAYER_WORLD_TEXT,
+        );
+        scene.label(
+            Vec3::new(half * 0.6, half * 0.6, d - 0.1),
+            format!("d = {}", num(d, 2)),
+            PLANE_EDGE,
+            LAYER_TOP | LAYER_SIDE,
+        );
         // z axis in the top and side views (the optical axis).
-        scene.line(Vec3::new(0.0, 0.0, 2.0), Vec3::new(0.0, 0.0, -12.0), Rgba::AXIS_Z, 1.5, LAYER_TOP | LAYER_SIDE).dash_px = 6.0;
+        scene
+            .line(
+                Vec3::new(0.0, 0.0, 2.0),
+                Vec3::new(0.0, 0.0, -12.0),
+                Rgba::AXIS_Z,
+                1.5,
+                LAYER_TOP | LAYER_SIDE,
+            )
+            .dash_px = 6.0;
 
         // The point p (draggable) and the projector through the centre.
         scene.point(self.p, POINT_COLOR, 16.0, LAYER_PLANAR).on_top = true;
         scene.handle(HANDLE_P, self.p, None, LAYER_PLANAR);
         let p_text = if self.step == 1 {
-            format!("q = (x, y, z, z/d) = {}", crate::numfmt::vec4(self.p.extend(self.p.z / d), 2))
+            format!(
+                "q = (x, y, z, z/d) = {}",
+                crate::numfmt::vec4(self.p.extend(self.p.z / d), 2)
+            )
         } else {
             format!("p = {}", vec3(self.p, 2))
         };
-        scene.label(self.p + Vec3::new(0.2, 0.25, 0.0), p_text, POINT_COLOR, LAYER_WORLD_TEXT);
-        scene.label(self.p + Vec3::new(0.15, 0.15, -0.15), "p", POINT_COLOR, LAYER_TOP | LAYER_SIDE);
+        scene.label(
+            self.p + Vec3::new(0.2, 0.25, 0.0),
+            p_text,
+            POINT_COLOR,
+            LAYER_WORLD_TEXT,
+        );
+        scene.label(
+            self.p + Vec3::new(0.15, 0.15, -0.15),
+            "p",
+            POINT_COLOR,
+            LAYER_TOP | LAYER_SIDE,
+        );
 
         if let Some(projection) = projection {
             let projector_width = if self.step >= 1 { 3.0 } else { 1.5 };
             let projector_dash = if self.step == 0 { 8.0 } else { 0.0 };
             let projector = |scene: &mut Scene, a: Vec3, b: Vec3| {
-                scene.line(a, b, PROJECTOR_COLOR, projector_width, LAYER_PLANAR).dash_px = projector_dash;
+                scene
+                    .line(a, b, PROJECTOR_COLOR, projector_width, LAYER_PLANAR)
+                    .dash_px = projector_dash;
             };
             match (projection.side, projection.projected) {
                 (Side::InFront, Some(image)) => {
-                    let far = if image.length() > self.p.length() { image } else { self.p };
+                    let far = if image.length() > self.p.length() {
+                        image
+                    } else {
+                        self.p
+                    };
                     projector(&mut scene, Vec3::ZERO, far * 1.1);
                 }
                 (Side::Behind, Some(image)) => projector(&mut scene, self.p, image),
@@ -324,33 +438,85 @@ impl Lesson for Perspective {
                 }
             }
             if let (2, Some(image)) = (self.step, projection.projected) {
-                scene.point(image, IMAGE_COLOR, 16.0, LAYER_PLANAR | LAYER_IMAGE).on_top = true;
+                scene
+                    .point(image, IMAGE_COLOR, 16.0, LAYER_PLANAR | LAYER_IMAGE)
+                    .on_top = true;
                 scene.label(
                     image + Vec3::new(0.2, -0.35, 0.0),
                     format!("p' = {}", vec3(image, 2)),
                     IMAGE_COLOR,
                     LAYER_WORLD_TEXT | LAYER_IMAGE,
                 );
-                scene.label(image + Vec3::new(0.15, 0.15, 0.15), "p'", IMAGE_COLOR, LAYER_TOP | LAYER_SIDE);
+                scene.label(
+                    image + Vec3::new(0.15, 0.15, 0.15),
+                    "p'",
+                    IMAGE_COLOR,
+                    LAYER_TOP | LAYER_SIDE,
+                );
                 // Similar triangles: x against z, x_p against d (top); y likewise (side).
                 let helper = |scene: &mut Scene, from: Vec3, to: Vec3, layers| {
                     scene.line(from, to, HELPER_COLOR, 1.5, layers).dash_px = 4.0;
                 };
-                helper(&mut scene, self.p, Vec3::new(0.0, self.p.y, self.p.z), LAYER_TOP);
-                helper(&mut scene, image, Vec3::new(0.0, image.y, image.z), LAYER_TOP);
-                helper(&mut scene, self.p, Vec3::new(self.p.x, 0.0, self.p.z), LAYER_SIDE);
-                helper(&mut scene, image, Vec3::new(image.x, 0.0, image.z), LAYER_SIDE);
-                scene.label(Vec3::new(self.p.x * 0.5, self.p.y, self.p.z + 0.3), "x", HELPER_COLOR, LAYER_TOP);
-                scene.label(Vec3::new(image.x * 0.5, image.y, image.z + 0.3), "x_p", IMAGE_COLOR, LAYER_TOP);
-                scene.label(Vec3::new(self.p.x, self.p.y * 0.5, self.p.z + 0.3), "y", HELPER_COLOR, LAYER_SIDE);
-                scene.label(Vec3::new(image.x, image.y * 0.5, image.z + 0.3), "y_p", IMAGE_COLOR, LAYER_SIDE);
+                helper(
+                    &mut scene,
+                    self.p,
+                    Vec3::new(0.0, self.p.y, self.p.z),
+                    LAYER_TOP,
+                );
+                helper(
+                    &mut scene,
+                    image,
+                    Vec3::new(0.0, image.y, image.z),
+                    LAYER_TOP,
+                );
+                helper(
+                    &mut scene,
+                    self.p,
+                    Vec3::new(self.p.x, 0.0, self.p.z),
+                    LAYER_SIDE,
+                );
+                helper(
+                    &mut scene,
+                    image,
+                    Vec3::new(image.x, 0.0, image.z),
+                    LAYER_SIDE,
+                );
+                scene.label(
+                    Vec3::new(self.p.x * 0.5, self.p.y, self.p.z + 0.3),
+                    "x",
+                    HELPER_COLOR,
+                    LAYER_TOP,
+                );
+                scene.label(
+                    Vec3::new(image.x * 0.5, image.y, image.z + 0.3),
+                    "x_p",
+                    IMAGE_COLOR,
+                    LAYER_TOP,
+                );
+                scene.label(
+                    Vec3::new(self.p.x, self.p.y * 0.5, self.p.z + 0.3),
+                    "y",
+                    HELPER_COLOR,
+                    LAYER_SIDE,
+                );
+                scene.label(
+                    Vec3::new(image.x, image.y * 0.5, image.z + 0.3),
+                    "y_p",
+                    IMAGE_COLOR,
+                    LAYER_SIDE,
+                );
             }
         }
 
         // The cube, and (after the division) its image, drawn flat on the plane by M.
         if self.show_cube {
             let world_from_cube = self.world_from_cube();
-            scene.mesh(MeshKind::Cube, world_from_cube, Material::lit(CUBE_COLOR), LAYER_PLANAR);
+            scene.mesh(
+                MeshKind::Cube,
+                world_from_cube,
+                Material::lit(CUBE_COLOR),
+                LAYER_PLANAR,
+            );
             scene.handle(HANDLE_CUBE, self.cube_center, None, LAYER_PLANAR);
             if let (2, Ok(m)) = (self.step, simple_perspective(d)) {
                 if self.cube_projects(d) {
@@ -368,10 +534,32 @@ impl Lesson for Perspective {
 
         // The image plane as the eye sees it: axes x_p, y_p.
         let image_half = self.image_half(projection.as_ref(), d);
-        scene.line(Vec3::new(-image_half * 2.0, 0.0, d), Vec3::new(image_half * 2.0, 0.0, d), Rgba::AXIS_X, 1.5, LAYER_IMAGE);
-        scene.line(Vec3::new(0.0, -image_half * 2.0, d), Vec3::new(0.0, image_half * 2.0, d), Rgba::AXIS_Y, 1.5, LAYER_IMAGE);
-        scene.label(Vec3::new(image_half * 0.85, 0.08 * image_half, d), "x_p", Rgba::AXIS_X, LAYER_IMAGE);
-        scene.label(Vec3::new(0.04 * image_half, image_half * 0.85, d), "y_p", Rgba::AXIS_Y, LAYER_IMAGE);
+        scene.line(
+            Vec3::new(-image_half * 2.0, 0.0, d),
+            Vec3::new(image_half * 2.0, 0.0, d),
+            Rgba::AXIS_X,
+            1.5,
+            LAYER_IMAGE,
+        );
+        scene.line(
+            Vec3::new(0.0, -image_half * 2.0, d),
+            Vec3::new(0.0, image_half * 2.0, d),
+            Rgba::AXIS_Y,
+            1.5,
+            LAYER_IMAGE,
+        );
+        scene.label(
+            Vec3::new(image_half * 0.85, 0.08 * image_half, d),
+            "x_p",
+            Rgba::AXIS_X,
+            LAYER_IMAGE,
+        );
+        scene.label(
+            Vec3::new(0.04 * image_half, image_half * 0.85, d),
+            "y_p",
+            Rgba::AXIS_Y,
+            LAYER_IMAGE,
+        );
         scene
     }
 
@@ -409,24 +597,47 @@ impl Lesson for Perspective {
             background: BACKGROUND,
         };
         vec![
-            view("world", t("view_world"), Camera::Orbit(self.camera), LAYER_WORLD | LAYER_WORLD_TEXT),
+            view(
+                "world",
+                t("view_world"),
+                Camera::Orbit(self.camera),
+                LAYER_WORLD | LAYER_WORLD_TEXT,
+            ),
             view(
                 "image",
                 t("view_image"),
                 // From the centre of projection, looking down −z: screen x = x_p, y = y_p.
-                Camera::ortho_looking_at(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, image_half, d.abs() + 20.0),
+                Camera::ortho_looking_at(
+                    Vec3::ZERO,
+                    Vec3::NEG_Z,
+                    Vec3::Y,
+                    image_half,
+                    d.abs() + 20.0,
+                ),
                 LAYER_IMAGE,
             ),
             view(
                 "top",
                 t("view_top"),
-                Camera::ortho_looking_at(Vec3::new(center.x, 60.0, center.z), Vec3::new(center.x, 0.0, center.z), Vec3::NEG_Z, top_half, 200.0),
+                Camera::ortho_looking_at(
+                    Vec3::new(center.x, 60.0, center.z),
+                    Vec3::new(center.x, 0.0, center.z),
+                    Vec3::NEG_Z,
+                    top_half,
+                    200.0,
+                ),
                 LAYER_WORLD | LAYER_TOP,
             ),
             view(
                 "side",
                 t("view_side"),
-                Camera::ortho_looking_at(Vec3::new(60.0, center.y, center.z), Vec3::new(0.0, center.y, center.z), Vec3::Y, side_half, 200.0),
+                Camera::ortho_looking_at(
+                    Vec3::new(60.0, center.y, center.z),
+                    Vec3::new(0.0, center.y, center.z),
+                    Vec3::Y,
+                    side_half,
+                    200.0,
+                ),
                 LAYER_WORLD | LAYER_SIDE,
             ),
         ]
@@ -504,7 +715,10 @@ impl Perspective {
 /// The projected point of the default state, for tests that probe pixels.
 pub fn default_image_point() -> Option<Vec4> {
     let lesson = Perspective::default();
-    project(lesson.p, lesson.d).ok().and_then(|p| p.projected).map(|p| p.extend(1.0))
+    project(lesson.p, lesson.d)
+        .ok()
+        .and_then(|p| p.projected)
+        .map(|p| p.extend(1.0))
 }
 
 #[cfg(test)]
@@ -514,10 +728,14 @@ mod tests {
     #[test]
     fn state_round_trips_through_the_link() {
         let mut lesson = Perspective::default();
-        let warnings = lesson.load_state("d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20");
+        let warnings =
+            lesson.load_state("d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20");
         assert!(warnings.is_empty(), "{warnings:?}");
         let query = lesson.state_query();
-        assert_eq!(query, "d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20");
+        assert_eq!(
+            query,
+            "d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20"
+        );
         let mut again = Perspective::default();
         assert!(again.load_state(&query).is_empty());
         assert_eq!(again.state_query(), query);
@@ -543,15 +761,27 @@ mod tests {
         for lang in Language::ALL {
             let report = lesson.report(lang);
             assert!(report.matrices[0].value.is_err());
-            assert!(report.notices.iter().any(|n| n.severity == Severity::Warning));
-            assert!(report.vertex.iter().all(|s| s.homogeneous.is_none_or(|h| h.is_finite())));
+            assert!(report
+                .notices
+                .iter()
+                .any(|n| n.severity == Severity::Warning));
+            assert!(report
+                .vertex
+                .iter()
+                .all(|s| s.homogeneous.is_none_or(|h| h.is_finite())));
         }
     }
 
     #[test]
     fn every_notice_and_label_has_text_in_both_languages() {
-        assert!(catalog().mismatched_keys().is_empty(), "{:?}", catalog().mismatched_keys());
-        let states = ["", "d=0", "p=1,1,0", "p=1,1,3", "d=2", "o=0,0,1", "step=0", "step=1"];
+        assert!(
+            catalog().mismatched_keys().is_empty(),
+            "{:?}",
+            catalog().mismatched_keys()
+        );
+        let states = [
+            "", "d=0", "p=1,1,0", "p=1,1,3", "d=2", "o=0,0,1", "step=0", "step=1",
+        ];
         for state in states {
             let mut lesson = Perspective::default();
             lesson.load_state(state);
@@ -566,9 +796,15 @@ mod tests {
                     .chain(lesson.views(lang).into_iter().map(|v| v.title))
                     .chain(lesson.scene(lang).labels.into_iter().map(|l| l.text));
                 for text in texts {
-                    assert!(!text.contains('{') && !catalog().contains(&text), "{state}: {text}");
+                    assert!(
+                        !text.contains('{') && !catalog().contains(&text),
+                        "{state}: {text}"
+                    );
                     let tokens = text.split(|c: char| !c.is_alphanumeric());
-                    assert!(tokens.clone().all(|w| w != "NaN" && w != "inf"), "{state}: {text}");
+                    assert!(
+                        tokens.clone().all(|w| w != "NaN" && w != "inf"),
+                        "{state}: {text}"
+                    );
                 }
             }
         }
@@ -578,7 +814,10 @@ mod tests {
     fn the_image_drawn_is_m_applied_to_the_cube() {
         let lesson = Perspective::default();
         let scene = lesson.scene(Language::Pt);
-        let shadow = scene.shadows.first().expect("the cube's image is drawn at step 2");
+        let shadow = scene
+            .shadows
+            .first()
+            .expect("the cube's image is drawn at step 2");
         assert_eq!(Ok(shadow.shadow_from_world), simple_perspective(lesson.d));
         let report = lesson.report(Language::Pt);
         assert_eq!(report.matrices[0].value, Ok(shadow.shadow_from_world));

@@ -1,0 +1,137 @@
+//! The teachers' command line, run as a real process.
+
+use std::process::Command;
+
+fn lousa(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_lousa"))
+        .args(args)
+        .env(
+            "XDG_RUNTIME_DIR",
+            std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".into()),
+        )
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn lessons_lists_ids_and_titles() {
+    let out = lousa(&["lessons"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.lines()
+            .any(|l| l == "perspective\tProjeção perspectiva simples"),
+        "{text}"
+    );
+}
+
+#[test]
+fn matrices_prints_json_for_a_state() {
+    let out = lousa(&[
+        "matrices",
+        "perspective",
+        "--state",
+        "d=-2&p=1,0.5,-4&step=2",
+        "--lang",
+        "en",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(json["lesson"], "perspective");
+    assert!(json["state"]
+        .as_str()
+        .is_some_and(|s| s.starts_with("d=-2&p=1,0.5,-4&step=2")));
+    let m = &json["matrices"][0]["rows"];
+    assert_eq!(m[3], serde_json::json!([0.0, 0.0, -0.5, 0.0]));
+    assert_eq!(json["chains"][0]["factors"], serde_json::json!(["M"]));
+    assert_eq!(
+        json["vertex"][1]["homogeneous"],
+        serde_json::json!([1.0, 0.5, -4.0, 2.0])
+    );
+    assert_eq!(
+        json["vertex"][1]["divided"],
+        serde_json::json!([0.5, 0.25, -2.0])
+    );
+    assert!(json["warnings"].as_array().is_some_and(Vec::is_empty));
+}
+
+#[test]
+fn matrices_reports_bad_state_and_degenerate_cases_in_words() {
+    let out = lousa(&[
+        "matrices",
+        "perspective",
+        "--state",
+        "d=0&p=1,2&zz=3",
+        "--lang",
+        "en",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("NaN") && !text.contains("inf,"), "{text}");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let warnings: Vec<&str> = json["warnings"]
+        .as_array()
+        .expect("array")
+        .iter()
+        .filter_map(|w| w.as_str())
+        .collect();
+    assert!(
+        warnings.iter().any(|w| w.contains("\"zz\"")),
+        "{warnings:?}"
+    );
+    assert!(warnings.iter().any(|w| w.contains("d = 0")), "{warnings:?}");
+    assert!(json["matrices"][0]["rows"].is_null());
+    assert!(lousa(&["matrices", "nope"]).status.code() == Some(1));
+    assert!(lousa(&["bogus", "words", "here"]).status.code() == Some(2));
+}
+
+#[test]
+fn render_writes_a_png_of_the_requested_size() {
+    let dir = std::env::temp_dir().join(format!("lousa-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let out_path = dir.join("image.png");
+    let out = lousa(&[
+        "render",
+        "perspective",
+        "--state",
+        "d=-2&p=1,0.5,-4",
+        "--view",
+        "image",
+        "--size",
+        "320x240",
+        "--out",
+        out_path.to_str().expect("utf-8 path"),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let picture =
+        lousa::render::readback::Picture::decode_png(&std::fs::read(&out_path).expect("written"))
+            .expect("a PNG");
+    assert_eq!((picture.width, picture.height), (320, 240));
+    // p' = (0.5, 0.25) is drawn in magenta somewhere right of and above the centre.
+    let magenta = picture
+        .rgba
+        .chunks(4)
+        .filter(|p| p[0] > 220 && p[1] < 100 && p[2] > 200)
+        .count();
+    assert!(magenta > 50, "{magenta}");
+    let bad_view = lousa(&[
+        "render",
+        "perspective",
+        "--view",
+        "nope",
+        "--size",
+        "8x8",
+        "--out",
+        "/dev/null",
+    ]);
+    assert_eq!(bad_view.status.code(), Some(1));
+    let _ = std::fs::remove_dir_all(&dir);
+}
