@@ -247,6 +247,9 @@ fn test(skip_browser: bool) -> Result {
         "warnings",
     ]);
     run(clippy, "clippy")?;
+    let mut clippy_web = cargo();
+    clippy_web.args(["clippy", "--lib", "--target", "wasm32-unknown-unknown", "--", "-D", "warnings"]);
+    run(clippy_web, "clippy (wasm)")?;
     let mut tests = cargo();
     tests
         .args(["test", "--workspace"])
