@@ -248,7 +248,15 @@ fn test(skip_browser: bool) -> Result {
     ]);
     run(clippy, "clippy")?;
     let mut clippy_web = cargo();
-    clippy_web.args(["clippy", "--lib", "--target", "wasm32-unknown-unknown", "--", "-D", "warnings"]);
+    clippy_web.args([
+        "clippy",
+        "--lib",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--",
+        "-D",
+        "warnings",
+    ]);
     run(clippy_web, "clippy (wasm)")?;
     let mut tests = cargo();
     tests
