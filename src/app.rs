@@ -387,6 +387,7 @@ impl LousaApp {
                     handle,
                     point_in_world,
                 } => self.lesson_mut().drag_handle(handle, point_in_world),
+                ViewEvent::PickHandle(handle) => self.lesson_mut().pick_handle(handle),
                 ViewEvent::ExportPng => self.start_png(frame, scene, &views[index]),
             }
         }

@@ -7,8 +7,9 @@
 //! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
 
 use crate::i18n::{warning_text, Language};
-use crate::lesson::{camera_entries, open_link, registry};
+use crate::lesson::{camera_entries, open_link, registry, Lesson};
 use crate::math::rows_of;
+use crate::url_state::Warning;
 
 /// What the command line asked for.
 #[derive(Debug, PartialEq)]
@@ -127,6 +128,19 @@ pub fn lessons_text(lang: Language) -> String {
         .collect()
 }
 
+/// A lesson (by id) in the given state, with what could not be used of the state.
+fn lesson_in_state(
+    lesson_id: &str,
+    state: &str,
+) -> Result<(Box<dyn Lesson>, Vec<Warning>), String> {
+    let mut lessons = registry();
+    if crate::lesson::find(&lessons, lesson_id).is_none() {
+        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
+    }
+    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
+    Ok((lessons.swap_remove(index), warnings))
+}
+
 /// The `matrices` JSON for a lesson and state. Errors on an unknown lesson id.
 pub fn matrices_json(
     lesson_id: &str,
@@ -134,12 +148,7 @@ pub fn matrices_json(
     lang: Language,
     size: [u32; 2],
 ) -> Result<serde_json::Value, String> {
-    let mut lessons = registry();
-    if crate::lesson::find(&lessons, lesson_id).is_none() {
-        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
-    }
-    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
-    let lesson = &lessons[index];
+    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
     let report = lesson.report(lang);
     let warnings: Vec<String> = warnings.iter().map(|w| warning_text(lang, w)).collect();
     let mut json = report.to_json(lesson.id(), &lesson.state_query(), &warnings);
@@ -188,15 +197,10 @@ pub fn render_picture(
     view_id: Option<&str>,
     size: [u32; 2],
 ) -> Result<crate::render::readback::Picture, String> {
-    let mut lessons = registry();
-    if crate::lesson::find(&lessons, lesson_id).is_none() {
-        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
-    }
-    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
+    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
     for w in &warnings {
         eprintln!("warning: {}", warning_text(Language::English, w));
     }
-    let lesson = &lessons[index];
     let views = lesson.views(Language::Pt);
     let view = match view_id {
         None => views.first(),

@@ -160,6 +160,15 @@ impl StateReader {
         Some(self.pairs[index].1.clone())
     }
 
+    fn out_of_range(&mut self, key: &str, value: String, range: RangeInclusive<f32>) {
+        self.warnings.push(Warning::OutOfRange {
+            key: key.to_owned(),
+            value,
+            min: *range.start(),
+            max: *range.end(),
+        });
+    }
+
     fn malformed(&mut self, key: &str, value: String, expected: Expected) {
         self.warnings.push(Warning::Malformed {
             key: key.to_owned(),
@@ -179,12 +188,7 @@ impl StateReader {
                 default
             }
             Some(v) if !range.contains(&v) => {
-                self.warnings.push(Warning::OutOfRange {
-                    key: key.to_owned(),
-                    value: text,
-                    min: *range.start(),
-                    max: *range.end(),
-                });
+                self.out_of_range(key, text, range);
                 default
             }
             Some(v) => v,
@@ -203,12 +207,7 @@ impl StateReader {
                 if v.iter().all(|c| range.contains(c)) {
                     Vec3::new(v[0], v[1], v[2])
                 } else {
-                    self.warnings.push(Warning::OutOfRange {
-                        key: key.to_owned(),
-                        value: text,
-                        min: *range.start(),
-                        max: *range.end(),
-                    });
+                    self.out_of_range(key, text, range);
                     default
                 }
             }
@@ -230,12 +229,7 @@ impl StateReader {
                 default
             }
             Ok(v) if !range.contains(&v) => {
-                self.warnings.push(Warning::OutOfRange {
-                    key: key.to_owned(),
-                    value: text,
-                    min: *range.start() as f32,
-                    max: *range.end() as f32,
-                });
+                self.out_of_range(key, text, *range.start() as f32..=*range.end() as f32);
                 default
             }
             Ok(v) => v,
@@ -358,7 +352,8 @@ pub fn snap(value: f32, step: f32) -> f32 {
     }
 }
 
-fn decimals_for(step: f32) -> usize {
+/// How many decimals a step needs (0.01 → 2).
+pub fn decimals_for(step: f32) -> usize {
     let mut decimals = 0;
     let mut s = step;
     while s < 0.999 && decimals < 6 {

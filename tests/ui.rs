@@ -169,3 +169,81 @@ fn degenerate_inputs_explain_themselves_and_never_show_nan() {
         }
     }
 }
+
+#[test]
+fn matrices_copy_in_every_format() {
+    let mut harness = harness("#perspective?d=-2");
+    for (format, needle) in [
+        ("GLSL (mat4)", "mat4 M"),
+        ("LaTeX", "\\begin{bmatrix}"),
+        ("OpenGL (glMultMatrixf)", "glMultMatrixf"),
+        ("JSON", "\"rows\""),
+    ] {
+        // The matrix card's menu (the first "copy as" menu belongs to the chain's product).
+        harness
+            .get_all_by_label("Copiar como ▾")
+            .last()
+            .expect("a copy menu")
+            .click();
+        harness.run();
+        harness.get_by_label(format).click();
+        harness.step();
+        let copied: Vec<String> = harness
+            .output()
+            .platform_output
+            .commands
+            .iter()
+            .filter_map(|c| match c {
+                egui::OutputCommand::CopyText(text) => Some(text.clone()),
+                _ => None,
+            })
+            .collect();
+        assert!(
+            copied.iter().any(|t| t.contains(needle)),
+            "{format}: {copied:?}"
+        );
+        assert!(
+            copied.iter().any(|t| t.contains("-0.5")),
+            "{format}: 1/d missing in {copied:?}"
+        );
+        harness.run();
+    }
+}
+
+#[test]
+fn a_view_exports_as_png() {
+    let dir = std::env::temp_dir().join(format!("lousa-png-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    std::env::set_var("LOUSA_EXPORT_DIR", &dir);
+    let mut harness = harness("#perspective");
+    harness
+        .get_all_by_label("PNG")
+        .next()
+        .expect("a PNG button")
+        .click();
+    let file = dir.join("lousa-perspective-world.png");
+    for _ in 0..50 {
+        harness.step();
+        if file.exists() {
+            break;
+        }
+    }
+    let bytes = std::fs::read(&file).expect("the PNG was written");
+    let picture = lousa::render::readback::Picture::decode_png(&bytes).expect("a PNG");
+    assert!(
+        picture.width >= 800 && picture.height >= 400,
+        "{}x{}",
+        picture.width,
+        picture.height
+    );
+    let magenta = picture
+        .rgba
+        .chunks(4)
+        .filter(|p| p[0] > 220 && p[1] < 100 && p[2] > 200)
+        .count();
+    assert!(
+        magenta > 100,
+        "p' not in the exported picture ({magenta} pixels)"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -48,6 +48,9 @@ pub trait Lesson {
     /// A handle (see [`crate::scene::Handle`]) was dragged to a new world position.
     fn drag_handle(&mut self, _handle: u32, _point_in_world: Vec3) {}
 
+    /// A handle was clicked (e.g. to follow that vertex through the chain).
+    fn pick_handle(&mut self, _handle: u32) {}
+
     /// An orbit view was turned or zoomed.
     fn set_orbit(&mut self, _view: &str, _camera: OrbitCamera) {}
 

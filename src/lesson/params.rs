@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use crate::url_state::{snap, StateReader, StateWriter};
+use crate::url_state::{decimals_for as decimals, snap, StateReader, StateWriter};
 
 /// A number parameter.
 #[derive(Clone, Copy, Debug)]
@@ -112,16 +112,6 @@ impl Vector3 {
         *value = self.settle(*value);
         changed
     }
-}
-
-fn decimals(step: f32) -> usize {
-    let mut decimals = 0;
-    let mut s = step;
-    while s < 0.999 && decimals < 6 {
-        s *= 10.0;
-        decimals += 1;
-    }
-    decimals
 }
 
 #[cfg(test)]

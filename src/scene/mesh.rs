@@ -118,12 +118,15 @@ fn grid(divisions: u32) -> MeshData {
     mesh
 }
 
+/// The k-th of `segments` unit directions around +y, counter-clockwise seen from above.
+fn ring_direction(k: u32, segments: u32) -> Vec3 {
+    let t = k as f32 / segments as f32 * std::f32::consts::TAU;
+    Vec3::new(t.cos(), 0.0, -t.sin())
+}
+
 fn cylinder(segments: u32) -> MeshData {
     let mut mesh = MeshData::default();
-    let ring = |k: u32| {
-        let t = k as f32 / segments as f32 * std::f32::consts::TAU;
-        Vec3::new(t.cos(), 0.0, -t.sin())
-    };
+    let ring = |k: u32| ring_direction(k, segments);
     for k in 0..segments {
         let (d0, d1) = (ring(k), ring(k + 1));
         let (b0, b1) = (d0 * 0.5 - Vec3::Y * 0.5, d1 * 0.5 - Vec3::Y * 0.5);
@@ -144,10 +147,7 @@ fn cylinder(segments: u32) -> MeshData {
 
 fn cone(segments: u32) -> MeshData {
     let mut mesh = MeshData::default();
-    let ring = |k: u32| {
-        let t = k as f32 / segments as f32 * std::f32::consts::TAU;
-        Vec3::new(t.cos(), 0.0, -t.sin())
-    };
+    let ring = |k: u32| ring_direction(k, segments);
     for k in 0..segments {
         let (a, b) = (ring(k), ring(k + 1));
         mesh.push_flat_triangle(a, b, Vec3::Y);

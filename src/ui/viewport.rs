@@ -21,6 +21,7 @@ const PICK_RADIUS: f32 = 16.0;
 pub enum ViewEvent {
     Orbit(OrbitCamera),
     DragHandle { handle: u32, point_in_world: Vec3 },
+    PickHandle(u32),
     ExportPng,
 }
 
@@ -201,6 +202,11 @@ pub fn view_widget(
                 }
             }
             _ => {}
+        }
+    }
+    if response.clicked() {
+        if let Some(handle) = response.interact_pointer_pos().and_then(nearest) {
+            events.push(ViewEvent::PickHandle(handle.id));
         }
     }
     if response.drag_stopped() {

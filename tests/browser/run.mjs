@@ -270,6 +270,16 @@ await test("malformed and unknown link values fall back without breaking the pag
   assert(!(await page.evaluate(() => window.lousaHandle.hasPanicked())), "garbage made the app panic");
 });
 
+await test("nothing repaints while nothing moves", async () => {
+  await openLesson(page, DEFAULT_LINK);
+  await page.mouse.move(5, 795);
+  await page.waitForTimeout(1000);
+  const before = await page.evaluate(() => window.lousaHandle.picturesDrawn());
+  await page.waitForTimeout(2500);
+  const after = await page.evaluate(() => window.lousaHandle.picturesDrawn());
+  assert(after === before, `${after - before} pictures drawn while idle`);
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");

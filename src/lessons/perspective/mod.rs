@@ -1,7 +1,8 @@
 //! Lesson 1 — simple perspective projection (LESSONS.md §1), id `perspective`.
 //!
 //! Link keys: `d` (the plane z = d), `p` (the point x,y,z), `step` (0 = p, 1 = M·p,
-//! 2 = after ÷w), `obj` (show the cube, 1/0), `o` (cube centre x,y,z), `yaw`, `pitch`,
+//! 2 = after ÷w), `obj` (show the cube, 1/0), `o` (cube centre x,y,z), `track` (the
+//! vertex followed through the chain: `p` or a cube corner `c1`…`c8`), `yaw`, `pitch`,
 //! `dist` (world camera, degrees and units).
 
 pub mod math;
@@ -79,6 +80,20 @@ const STEPS: usize = 2;
 const CHAIN: &str = "Mp";
 const HANDLE_P: u32 = 0;
 const HANDLE_CUBE: u32 = 1;
+/// Cube corner i has handle `HANDLE_CORNER + i`.
+const HANDLE_CORNER: u32 = 10;
+/// Link names of the vertex the chain follows.
+const TRACK_OPTIONS: [(&str, Option<u8>); 9] = [
+    ("p", None),
+    ("c1", Some(0)),
+    ("c2", Some(1)),
+    ("c3", Some(2)),
+    ("c4", Some(3)),
+    ("c5", Some(4)),
+    ("c6", Some(5)),
+    ("c7", Some(6)),
+    ("c8", Some(7)),
+];
 /// Cube corners closer than this to the centre plane (in w = z/d) are not projected.
 const MIN_CUBE_W: f32 = 0.1;
 const CUBE_SIZE: f32 = 1.0;
@@ -93,6 +108,7 @@ const PLANE_COLOR: Rgba = Rgba::rgb(0.45, 0.7, 1.0);
 const PLANE_EDGE: Rgba = Rgba::rgb(0.55, 0.78, 1.0);
 const CUBE_COLOR: Rgba = Rgba::rgb(0.3, 0.75, 0.7);
 const CUBE_IMAGE_COLOR: Rgba = Rgba::rgb(0.22, 0.6, 0.56);
+const CORNER_COLOR: Rgba = Rgba::rgb(0.1, 0.3, 0.28);
 const HELPER_COLOR: Rgba = Rgba::rgb(0.7, 0.72, 0.75);
 const TEXT_COLOR: Rgba = Rgba::rgb(0.92, 0.93, 0.95);
 
@@ -109,6 +125,8 @@ pub struct Perspective {
     show_cube: bool,
     cube_center: Vec3,
     camera: OrbitCamera,
+    /// The vertex followed through the chain: p (`None`) or a cube corner.
+    tracked: Option<u8>,
     /// The last d with a defined projection: the picture keeps it while d = 0.
     last_valid_d: f32,
 }
@@ -122,6 +140,7 @@ impl Default for Perspective {
             show_cube: true,
             cube_center: O.default,
             camera: OrbitCamera::new(CAMERA_TARGET, YAW.default, PITCH.default, DIST.default),
+            tracked: None,
             last_valid_d: D.default,
         }
     }
@@ -142,6 +161,20 @@ impl Perspective {
         );
         if simple_perspective(self.d).is_ok() {
             self.last_valid_d = self.d;
+        }
+        if !self.show_cube {
+            self.tracked = None;
+        }
+    }
+
+    /// The followed vertex: its name in the chain and its position.
+    fn tracked_vertex(&self) -> (String, Vec3) {
+        match self.tracked {
+            Some(i) if self.show_cube => (
+                format!("v{}", i + 1),
+                self.cube_corners()[usize::from(i) % 8],
+            ),
+            _ => ("p".to_owned(), self.p),
         }
     }
 
@@ -211,6 +244,7 @@ impl Lesson for Perspective {
         self.step = r.int("step", 0..=STEPS as i32, STEPS as i32) as usize;
         self.show_cube = r.boolean("obj", true);
         self.cube_center = O.read(&mut r);
+        self.tracked = r.choice("track", &TRACK_OPTIONS, None);
         self.camera.yaw_deg = YAW.read(&mut r);
         self.camera.pitch_deg = PITCH.read(&mut r);
         self.camera.distance = DIST.read(&mut r);
@@ -225,6 +259,11 @@ impl Lesson for Perspective {
         w.int("step", self.step as i32);
         w.boolean("obj", self.show_cube);
         O.write(&mut w, self.cube_center);
+        let track = TRACK_OPTIONS
+            .iter()
+            .find(|(_, v)| *v == self.tracked)
+            .map_or("p", |(name, _)| name);
+        w.choice("track", track);
         YAW.write(&mut w, self.camera.yaw_deg);
         PITCH.write(&mut w, self.camera.pitch_deg);
         DIST.write(&mut w, self.camera.distance);
@@ -241,13 +280,14 @@ impl Lesson for Perspective {
             ["0", "0", "1", "0"],
             ["0", "0", "1/d", "0"],
         ]);
+        let (vertex_name, vertex_position) = self.tracked_vertex();
         let chain = ChainEntry {
             id: CHAIN.to_owned(),
             name: t("chain_name").to_owned(),
             factors: vec!["M".to_owned()],
             divide: true,
             step: self.step,
-            vertex_name: "p".to_owned(),
+            vertex_name,
             captions: vec![
                 t("step_0").to_owned(),
                 t("step_1").to_owned(),
@@ -257,7 +297,7 @@ impl Lesson for Perspective {
         let vertex = vertex_stages(
             &chain,
             std::slice::from_ref(&m),
-            self.p.extend(1.0),
+            vertex_position.extend(1.0),
             t("at_infinity_short"),
         );
 
@@ -281,7 +321,9 @@ impl Lesson for Perspective {
                     }),
                     Side::InFront => {}
                 }
-                let closed = closed_form(self.p, self.d);
+                // The check runs on the followed vertex (p or a cube corner).
+                let closed = closed_form(vertex_position, self.d);
+                let tracked = project(vertex_position, self.d).ok();
                 facts.push(Fact {
                     label: t("fact_closed_form").to_owned(),
                     value: closed.map_or_else(
@@ -291,14 +333,14 @@ impl Lesson for Perspective {
                 });
                 facts.push(Fact {
                     label: t("fact_matrix_route").to_owned(),
-                    value: projection.projected.map_or_else(
+                    value: tracked.and_then(|t| t.projected).map_or_else(
                         || t("at_infinity_short").to_owned(),
                         |p| format!("({}, {})", num(p.x, 3), num(p.y, 3)),
                     ),
                 });
                 facts.push(Fact {
                     label: "w = z/d".to_owned(),
-                    value: num(projection.q.w, 3),
+                    value: num(tracked.map_or(0.0, |t| t.q.w), 3),
                 });
             }
         }
@@ -518,6 +560,36 @@ impl Lesson for Perspective {
                 LAYER_PLANAR,
             );
             scene.handle(HANDLE_CUBE, self.cube_center, None, LAYER_PLANAR);
+            for (i, corner) in self.cube_corners().into_iter().enumerate() {
+                let tracked = self.tracked == Some(i as u8);
+                let size = if tracked { 14.0 } else { 7.0 };
+                let color = if tracked { Rgba::WHITE } else { CORNER_COLOR };
+                scene.point(corner, color, size, LAYER_PLANAR).on_top = tracked;
+                scene.handle(HANDLE_CORNER + i as u32, corner, None, LAYER_PLANAR);
+                if tracked {
+                    scene.label(
+                        corner + Vec3::new(0.12, 0.12, 0.0),
+                        format!("v{}", i + 1),
+                        Rgba::WHITE,
+                        LAYER_PLANAR,
+                    );
+                    let image = project(corner, d).ok().and_then(|p| p.projected);
+                    if let (2, Some(image), true) = (self.step, image, self.cube_projects(d)) {
+                        scene
+                            .point(image, Rgba::WHITE, 12.0, LAYER_PLANAR | LAYER_IMAGE)
+                            .on_top = true;
+                        scene
+                            .line(
+                                corner,
+                                image,
+                                Rgba::WHITE.with_alpha(0.6),
+                                1.5,
+                                LAYER_PLANAR,
+                            )
+                            .dash_px = 5.0;
+                    }
+                }
+            }
             if let (2, Ok(m)) = (self.step, simple_perspective(d)) {
                 if self.cube_projects(d) {
                     scene.shadows.push(ShadowDraw {
@@ -534,6 +606,10 @@ impl Lesson for Perspective {
 
         // The image plane as the eye sees it: axes x_p, y_p.
         let image_half = self.image_half(projection.as_ref(), d);
+        if self.step < STEPS {
+            let at = Vec3::new(-image_half * 0.9, -image_half * 0.8, d);
+            scene.label(at, t("image_after_division"), TEXT_COLOR, LAYER_IMAGE);
+        }
         scene.line(
             Vec3::new(-image_half * 2.0, 0.0, d),
             Vec3::new(image_half * 2.0, 0.0, d),
@@ -651,6 +727,16 @@ impl Lesson for Perspective {
         if self.show_cube {
             O.drag(ui, t("param_o"), &mut self.cube_center);
         }
+        egui::CollapsingHeader::new(t("camera"))
+            .id_salt("perspective_camera")
+            .show(ui, |ui| {
+                YAW.slider(ui, t("param_yaw"), &mut self.camera.yaw_deg);
+                PITCH.slider(ui, t("param_pitch"), &mut self.camera.pitch_deg);
+                DIST.slider(ui, t("param_dist"), &mut self.camera.distance);
+                if ui.button(t("camera_reset")).clicked() {
+                    self.camera = Self::default().camera;
+                }
+            });
         ui.horizontal_wrapped(|ui| {
             ui.label(t("presets"));
             let presets: [(&str, f32, Vec3); 4] = [
@@ -673,6 +759,22 @@ impl Lesson for Perspective {
         match handle {
             HANDLE_P => self.p = point_in_world,
             HANDLE_CUBE => self.cube_center = point_in_world,
+            corner if (HANDLE_CORNER..HANDLE_CORNER + 8).contains(&corner) => {
+                // Dragging a corner moves the whole cube with it.
+                let i = (corner - HANDLE_CORNER) as usize;
+                self.cube_center += point_in_world - self.cube_corners()[i];
+            }
+            _ => {}
+        }
+        self.settle();
+    }
+
+    fn pick_handle(&mut self, handle: u32) {
+        match handle {
+            HANDLE_P => self.tracked = None,
+            corner if (HANDLE_CORNER..HANDLE_CORNER + 8).contains(&corner) => {
+                self.tracked = Some((corner - HANDLE_CORNER) as u8);
+            }
             _ => {}
         }
         self.settle();
@@ -728,14 +830,11 @@ mod tests {
     #[test]
     fn state_round_trips_through_the_link() {
         let mut lesson = Perspective::default();
-        let warnings =
-            lesson.load_state("d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20");
+        let link = "d=-3.5&p=2,-1,-6&step=1&obj=1&o=1,1,-3&track=c3&yaw=10&pitch=-5&dist=20";
+        let warnings = lesson.load_state(link);
         assert!(warnings.is_empty(), "{warnings:?}");
         let query = lesson.state_query();
-        assert_eq!(
-            query,
-            "d=-3.5&p=2,-1,-6&step=1&obj=0&o=1,1,-3&yaw=10&pitch=-5&dist=20"
-        );
+        assert_eq!(query, link);
         let mut again = Perspective::default();
         assert!(again.load_state(&query).is_empty());
         assert_eq!(again.state_query(), query);
@@ -808,6 +907,21 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_picked_corner_is_followed_through_the_chain() {
+        let mut lesson = Perspective::default();
+        lesson.pick_handle(HANDLE_CORNER + 2);
+        let corner = lesson.cube_corners()[2];
+        let report = lesson.report(Language::English);
+        assert_eq!(report.chains[0].vertex_name, "v3");
+        assert_eq!(report.vertex[0].homogeneous, Some(corner.extend(1.0)));
+        let expected = project(corner, lesson.d).ok().and_then(|p| p.projected);
+        assert_eq!(report.vertex[1].divided, expected);
+        assert!(lesson.state_query().contains("track=c3"));
+        lesson.pick_handle(HANDLE_P);
+        assert!(lesson.state_query().contains("track=p"));
     }
 
     #[test]
