@@ -174,10 +174,15 @@ impl LousaApp {
             }
             ui.separator();
             for lang in Language::ALL {
-                if ui
-                    .selectable_label(self.lang == lang, lang.native_name())
-                    .clicked()
-                {
+                let name = if narrow {
+                    lang.code().to_uppercase()
+                } else {
+                    lang.native_name().to_owned()
+                };
+                let response = ui
+                    .selectable_label(self.lang == lang, name)
+                    .on_hover_text(lang.native_name());
+                if response.clicked() {
                     self.lang = lang;
                 }
             }
@@ -287,12 +292,15 @@ impl LousaApp {
         if rest > 0 {
             let per_row = if width > 900.0 {
                 rest.min(3)
-            } else {
+            } else if width > 520.0 {
                 rest.min(2)
+            } else {
+                1
             };
             let gap = ui.spacing().item_spacing.x;
             let w = ((width - gap * (per_row as f32 - 1.0)) / per_row as f32).floor();
-            let size = egui::vec2(w, (w * 0.85).floor());
+            let height = if per_row == 1 { w * 0.7 } else { w * 0.85 };
+            let size = egui::vec2(w, height.floor());
             for row in (1..views.len()).collect::<Vec<_>>().chunks(per_row) {
                 ui.horizontal(|ui| {
                     for &i in row {

@@ -101,11 +101,14 @@ pub fn view_widget(
     }
     // Title and export button.
     let title_pos = rect.left_top() + Vec2::new(8.0, 6.0);
-    let galley = painter.layout_no_wrap(
+    // One line, cut with "…" so that it never runs under the export button.
+    let mut job = egui::text::LayoutJob::simple_singleline(
         view.title.clone(),
         egui::FontId::proportional(14.0),
         egui::Color32::WHITE,
     );
+    job.wrap = egui::text::TextWrapping::truncate_at_width((rect.width() - 76.0).max(20.0));
+    let galley = painter.layout_job(job);
     let title_rect = Rect::from_min_size(title_pos, galley.size()).expand(4.0);
     painter.rect_filled(title_rect, 4.0, egui::Color32::from_black_alpha(150));
     painter.galley(title_pos, galley, egui::Color32::WHITE);
