@@ -286,6 +286,7 @@ fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
         color: Rgba::BLACK.with_alpha(0.5),
         pass,
         layers: LAYER_ALL,
+        only_on_receivers: false,
     };
     let mut scene = Scene::default();
     scene.mesh(

@@ -60,7 +60,10 @@ pub trait Lesson {
 
 /// Every lesson, in course order. Each call gives fresh lessons in their default state.
 pub fn registry() -> Vec<Box<dyn Lesson>> {
-    vec![Box::new(crate::lessons::perspective::Perspective::default())]
+    vec![
+        Box::new(crate::lessons::perspective::Perspective::default()),
+        Box::new(crate::lessons::shadow::ShadowLesson::default()),
+    ]
 }
 
 /// Looks a lesson up by id.

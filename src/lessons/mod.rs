@@ -1,3 +1,4 @@
 //! The lessons, one module each (see [`crate::lesson::registry`]).
 
 pub mod perspective;
+pub mod shadow;

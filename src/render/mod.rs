@@ -188,9 +188,22 @@ pub fn clamp_size(size: [u32; 2]) -> [u32; 2] {
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum MeshPass {
     Opaque,
-    Shadow { stencil_reference: u32 },
+    /// Opaque, and marks its pixels as shadow receivers in the stencil.
+    Receiver,
+    Shadow {
+        stencil_reference: u32,
+        only_on_receivers: bool,
+    },
     Translucent,
 }
+
+// The stencil: bit 7 set = "not a shadow receiver" (the clear value), the low 7 bits hold
+// the last shadow pass that darkened the pixel. A shadow of pass k (reference k + 1) draws
+// where `k + 1 > stencil` — on receivers only (all 8 bits compared) or anywhere (7 bits) —
+// and writes k + 1 into the low bits, so a pixel is darkened at most once per pass.
+const STENCIL_CLEAR: u32 = 0x80;
+const STENCIL_RECEIVER_BIT: u32 = 0x80;
+const STENCIL_PASS_BITS: u32 = 0x7f;
 
 struct MeshDraw {
     mesh: MeshKind,
@@ -203,8 +216,10 @@ struct MeshDraw {
 pub struct SceneRenderer {
     frame_layout: wgpu::BindGroupLayout,
     mesh_opaque: wgpu::RenderPipeline,
+    mesh_receiver: wgpu::RenderPipeline,
     mesh_translucent: wgpu::RenderPipeline,
-    shadow: wgpu::RenderPipeline,
+    shadow_anywhere: wgpu::RenderPipeline,
+    shadow_on_receivers: wgpu::RenderPipeline,
     line_depth: wgpu::RenderPipeline,
     line_on_top: wgpu::RenderPipeline,
     point_depth: wgpu::RenderPipeline,
@@ -329,10 +344,28 @@ impl SceneRenderer {
         };
         let no_bias = wgpu::DepthBiasState::default();
         let shadow_face = wgpu::StencilFaceState {
-            compare: wgpu::CompareFunction::NotEqual,
+            compare: wgpu::CompareFunction::Greater,
             fail_op: wgpu::StencilOperation::Keep,
             depth_fail_op: wgpu::StencilOperation::Keep,
             pass_op: wgpu::StencilOperation::Replace,
+        };
+        let shadow_stencil = |read_mask| wgpu::StencilState {
+            front: shadow_face,
+            back: shadow_face,
+            read_mask,
+            write_mask: STENCIL_PASS_BITS,
+        };
+        let receiver_face = wgpu::StencilFaceState {
+            compare: wgpu::CompareFunction::Always,
+            fail_op: wgpu::StencilOperation::Keep,
+            depth_fail_op: wgpu::StencilOperation::Keep,
+            pass_op: wgpu::StencilOperation::Replace,
+        };
+        // Pulls shadows towards the eye so they never fight with their floor.
+        let shadow_bias = wgpu::DepthBiasState {
+            constant: -8,
+            slope_scale: -2.0,
+            clamp: 0.0,
         };
         Self {
             mesh_opaque: make(Spec {
@@ -357,7 +390,24 @@ impl SceneRenderer {
                 stencil: stencil_keep(),
                 bias: no_bias,
             }),
-            shadow: make(Spec {
+            mesh_receiver: make(Spec {
+                label: "lousa mesh receiving shadows",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: false,
+                depth_write: true,
+                depth_compare: wgpu::CompareFunction::Less,
+                // Reference 0 through the receiver bit: clears "not a receiver".
+                stencil: wgpu::StencilState {
+                    front: receiver_face,
+                    back: receiver_face,
+                    read_mask: 0xff,
+                    write_mask: STENCIL_RECEIVER_BIT,
+                },
+                bias: no_bias,
+            }),
+            shadow_anywhere: make(Spec {
                 label: "lousa planar shadow",
                 vs: "vs_mesh",
                 fs: "fs_mesh",
@@ -365,18 +415,19 @@ impl SceneRenderer {
                 blend: true,
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: wgpu::StencilState {
-                    front: shadow_face,
-                    back: shadow_face,
-                    read_mask: 0xff,
-                    write_mask: 0xff,
-                },
-                // Pulls the shadow towards the eye so it never fights with its floor.
-                bias: wgpu::DepthBiasState {
-                    constant: -8,
-                    slope_scale: -2.0,
-                    clamp: 0.0,
-                },
+                stencil: shadow_stencil(STENCIL_PASS_BITS),
+                bias: shadow_bias,
+            }),
+            shadow_on_receivers: make(Spec {
+                label: "lousa planar shadow on receivers",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: true,
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: shadow_stencil(0xff),
+                bias: shadow_bias,
             }),
             line_depth: make(Spec {
                 label: "lousa lines",
@@ -427,11 +478,20 @@ impl SceneRenderer {
         }
     }
 
-    fn ensure_mesh(&mut self, device: &wgpu::Device, kind: MeshKind) {
+    fn ensure_mesh(&mut self, device: &wgpu::Device, kind: MeshKind, scene: &Scene) {
         if self.meshes.contains_key(&kind) {
             return;
         }
-        let data: MeshData = kind.build();
+        let data: MeshData = match kind {
+            MeshKind::Custom(key) => match scene.custom_meshes.get(&key) {
+                Some(data) => (**data).clone(),
+                None => return,
+            },
+            _ => kind.build(),
+        };
+        if data.indices.is_empty() {
+            return;
+        }
         let vertices: Vec<VertexRaw> = data
             .positions
             .iter()
@@ -506,7 +566,9 @@ impl SceneRenderer {
                 instances.push(raw);
                 match draws.last_mut() {
                     Some(last)
-                        if last.mesh == mesh && last.pass == pass && pass == MeshPass::Opaque =>
+                        if last.mesh == mesh
+                            && last.pass == pass
+                            && matches!(pass, MeshPass::Opaque | MeshPass::Receiver) =>
                     {
                         last.instance_count += 1;
                     }
@@ -523,11 +585,16 @@ impl SceneRenderer {
             .iter()
             .filter(|m| visible(m.layers) && !m.material.is_translucent())
             .collect();
-        opaque.sort_by_key(|m| m.mesh);
+        opaque.sort_by_key(|m| (m.receives_shadows, m.mesh));
         for m in opaque {
+            let pass = if m.receives_shadows {
+                MeshPass::Receiver
+            } else {
+                MeshPass::Opaque
+            };
             push(
                 m.mesh,
-                MeshPass::Opaque,
+                pass,
                 mesh_raw(m.world_from_object, &m.material),
                 &mut draws,
             );
@@ -539,7 +606,8 @@ impl SceneRenderer {
             push(
                 s.mesh,
                 MeshPass::Shadow {
-                    stencil_reference: u32::from(s.pass) + 1,
+                    stencil_reference: u32::from(s.pass.min(crate::scene::MAX_SHADOW_PASS)) + 1,
+                    only_on_receivers: s.only_on_receivers,
                 },
                 mesh_raw(s.shadow_from_world * s.world_from_object, &material),
                 &mut draws,
@@ -560,8 +628,19 @@ impl SceneRenderer {
                 &mut draws,
             );
         }
+        // Lesson-made meshes change with the state: forget the ones this scene no longer has.
+        let stale = self
+            .meshes
+            .keys()
+            .filter(
+                |k| matches!(k, MeshKind::Custom(key) if !scene.custom_meshes.contains_key(key)),
+            )
+            .count();
+        if stale > 32 {
+            self.meshes.retain(|k, _| !matches!(k, MeshKind::Custom(key) if !scene.custom_meshes.contains_key(key)));
+        }
         for draw in &draws {
-            self.ensure_mesh(device, draw.mesh);
+            self.ensure_mesh(device, draw.mesh, scene);
         }
         resources.meshes.upload(
             device,
@@ -648,7 +727,7 @@ impl SceneRenderer {
                     store: wgpu::StoreOp::Discard,
                 }),
                 stencil_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(0),
+                    load: wgpu::LoadOp::Clear(STENCIL_CLEAR),
                     store: wgpu::StoreOp::Discard,
                 }),
             }),
@@ -666,7 +745,16 @@ impl SceneRenderer {
                 let Some(mesh) = self.meshes.get(&draw.mesh) else {
                     continue;
                 };
-                if let MeshPass::Shadow { stencil_reference } = draw.pass {
+                if let MeshPass::Shadow {
+                    stencil_reference,
+                    only_on_receivers,
+                } = draw.pass
+                {
+                    pass.set_pipeline(if only_on_receivers {
+                        &self.shadow_on_receivers
+                    } else {
+                        &self.shadow_anywhere
+                    });
                     pass.set_stencil_reference(stencil_reference);
                 }
                 // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.
@@ -680,6 +768,9 @@ impl SceneRenderer {
         };
         pass.set_pipeline(&self.mesh_opaque);
         draw_meshes(&mut pass, &|p| p == MeshPass::Opaque);
+        pass.set_pipeline(&self.mesh_receiver);
+        pass.set_stencil_reference(0);
+        draw_meshes(&mut pass, &|p| p == MeshPass::Receiver);
         let line_stride = std::mem::size_of::<LineRaw>() as u64;
         let point_stride = std::mem::size_of::<PointRaw>() as u64;
         let draw_quads = |pass: &mut wgpu::RenderPass<'_>,
@@ -697,7 +788,7 @@ impl SceneRenderer {
         draw_quads(&mut pass, &resources.lines, line_stride, 0..lines_depth);
         pass.set_pipeline(&self.point_depth);
         draw_quads(&mut pass, &resources.points, point_stride, 0..points_depth);
-        pass.set_pipeline(&self.shadow);
+        // Each shadow draw picks its pipeline (anywhere / on receivers) and stencil reference.
         draw_meshes(&mut pass, &|p| matches!(p, MeshPass::Shadow { .. }));
         pass.set_pipeline(&self.mesh_translucent);
         draw_meshes(&mut pass, &|p| p == MeshPass::Translucent);

@@ -21,6 +21,9 @@ pub enum MeshKind {
     Cone,
     /// Unit sphere by recursive subdivision of a tetrahedron (`4 · 4^level` triangles).
     Sphere { level: u32, smooth: bool },
+    /// Geometry made by a lesson, found in [`crate::scene::Scene::custom_meshes`] by key
+    /// (e.g. the part of an object below a light). Equal keys must mean equal data.
+    Custom(u64),
 }
 
 /// Highest sphere subdivision level (4 · 4⁷ = 65 536 triangles).
@@ -37,6 +40,34 @@ pub struct MeshData {
 impl MeshData {
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
+    }
+
+    /// The same mesh with every vertex moved by `world_from_object` (an affine matrix).
+    pub fn transformed(&self, world_from_object: glam::Mat4) -> MeshData {
+        let normal_matrix = glam::Mat3::from_mat4(world_from_object)
+            .inverse()
+            .transpose();
+        MeshData {
+            positions: self
+                .positions
+                .iter()
+                .map(|p| {
+                    world_from_object
+                        .transform_point3(Vec3::from(*p))
+                        .to_array()
+                })
+                .collect(),
+            normals: self
+                .normals
+                .iter()
+                .map(|n| {
+                    (normal_matrix * Vec3::from(*n))
+                        .normalize_or_zero()
+                        .to_array()
+                })
+                .collect(),
+            indices: self.indices.clone(),
+        }
     }
 
     fn push_vertex(&mut self, position: Vec3, normal: Vec3) -> u32 {
@@ -75,6 +106,8 @@ impl MeshKind {
             MeshKind::Cylinder { segments } => cylinder(segments.clamp(3, 256)),
             MeshKind::Cone => cone(24),
             MeshKind::Sphere { level, smooth } => sphere(level.min(MAX_SPHERE_LEVEL), smooth),
+            // Custom geometry comes with the scene, not from here.
+            MeshKind::Custom(_) => MeshData::default(),
         }
     }
 }

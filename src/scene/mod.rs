@@ -107,6 +107,9 @@ pub struct MeshInstance {
     pub world_from_object: Mat4,
     pub material: Material,
     pub layers: Layers,
+    /// Planar shadows marked [`ShadowDraw::only_on_receivers`] fall only on such surfaces
+    /// (e.g. the floor), so no shadow is drawn beyond the floor's edge.
+    pub receives_shadows: bool,
 }
 
 /// A planar shadow: the mesh drawn again with `shadow_from_world · world_from_object`,
@@ -120,10 +123,15 @@ pub struct ShadowDraw {
     pub world_from_object: Mat4,
     pub shadow_from_world: Mat4,
     pub color: Rgba,
-    /// Pass index 0..=254; pixels are darkened at most once per pass.
+    /// Pass index 0..=[`MAX_SHADOW_PASS`]; pixels are darkened at most once per pass.
     pub pass: u8,
     pub layers: Layers,
+    /// Draw only over surfaces that receive shadows (opaque meshes with `receives_shadows`).
+    pub only_on_receivers: bool,
 }
+
+/// Highest shadow pass index (the stencil keeps 7 bits for it).
+pub const MAX_SHADOW_PASS: u8 = 126;
 
 /// A line segment with a width in pixels.
 #[derive(Clone, Copy, Debug)]
@@ -228,6 +236,8 @@ pub struct Scene {
     pub lights: Vec<Light>,
     /// Ambient light intensity (linear RGB).
     pub ambient: Vec3,
+    /// Geometry for [`MeshKind::Custom`] keys.
+    pub custom_meshes: std::collections::HashMap<u64, std::sync::Arc<mesh::MeshData>>,
 }
 
 impl Default for Scene {
@@ -244,6 +254,7 @@ impl Default for Scene {
                 Vec3::splat(0.9),
             )],
             ambient: Vec3::splat(0.35),
+            custom_meshes: std::collections::HashMap::new(),
         }
     }
 }
@@ -255,13 +266,22 @@ impl Scene {
         world_from_object: Mat4,
         material: Material,
         layers: Layers,
-    ) {
+    ) -> &mut MeshInstance {
         self.meshes.push(MeshInstance {
             mesh,
             world_from_object,
             material,
             layers,
+            receives_shadows: false,
         });
+        let last = self.meshes.len() - 1;
+        &mut self.meshes[last]
+    }
+
+    /// Registers lesson-made geometry under `key`; draw it with [`MeshKind::Custom`].
+    pub fn custom_mesh(&mut self, key: u64, data: std::sync::Arc<mesh::MeshData>) -> MeshKind {
+        self.custom_meshes.insert(key, data);
+        MeshKind::Custom(key)
     }
 
     pub fn line(

@@ -599,6 +599,7 @@ impl Lesson for Perspective {
                         color: CUBE_IMAGE_COLOR.with_alpha(0.85),
                         pass: 0,
                         layers: LAYER_WORLD | LAYER_IMAGE,
+                        only_on_receivers: false,
                     });
                 }
             }

@@ -1,0 +1,282 @@
+//! Perspective shadows (LESSONS.md §2): the shadow of p cast by a point light L on the
+//! plane y = 0 is `q = T(L) · M · T(−L) · p`, followed by the division by w, with
+//! `M = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,−1/y_l,0,0]]`.
+//!
+//! Closed form: `q_x = x_l − (p_x − x_l)/((p_y − y_l)/y_l)`, `q_y = 0`,
+//! `q_z = z_l − (p_z − z_l)/((p_y − y_l)/y_l)`.
+
+use glam::{Mat4, Vec3, Vec4};
+
+use crate::math::{divide_by_w, mat4_from_rows};
+use crate::scene::mesh::MeshData;
+
+/// |y_l| below this counts as a light on the plane.
+pub const LIGHT_HEIGHT_EPSILON: f32 = 1e-3;
+
+/// Geometry this close below the light's height (or above it) casts no shadow that can be
+/// drawn: its shadow is at (or beyond) infinity.
+pub const ABOVE_LIGHT_MARGIN: f32 = 1e-3;
+
+/// Why there is no shadow matrix.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Degenerate {
+    /// y_l = 0: the light lies in the floor's plane; M needs −1/y_l.
+    LightOnPlane,
+}
+
+/// `T(v)`.
+pub fn translation(v: Vec3) -> Mat4 {
+    Mat4::from_translation(v)
+}
+
+/// M: the perspective projection from the origin onto the plane y = −y_l.
+pub fn projection_from_light(y_l: f32) -> Result<Mat4, Degenerate> {
+    if !y_l.is_finite() || y_l.abs() < LIGHT_HEIGHT_EPSILON {
+        return Err(Degenerate::LightOnPlane);
+    }
+    Ok(mat4_from_rows([
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, -1.0 / y_l, 0.0, 0.0],
+    ]))
+}
+
+/// The three factors, left to right as written: `[T(L), M, T(−L)]`.
+pub fn factors(light: Vec3) -> Result<[Mat4; 3], Degenerate> {
+    Ok([
+        translation(light),
+        projection_from_light(light.y)?,
+        translation(-light),
+    ])
+}
+
+/// The shadow matrix `T(L) · M · T(−L)`.
+pub fn shadow_matrix(light: Vec3) -> Result<Mat4, Degenerate> {
+    let [t_l, m, t_minus_l] = factors(light)?;
+    Ok(t_l * m * t_minus_l)
+}
+
+/// Where a point's shadow is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shadow {
+    /// A point of the floor y = 0.
+    OnFloor(Vec3),
+    /// The point is at or above the light's height: its "shadow" by the raw matrix lies on
+    /// the far side of the light (an anti-shadow) or at infinity; there is no real shadow.
+    NoneAboveLight,
+}
+
+/// The homogeneous `S · p` (before the division).
+pub fn shadow_homogeneous(light: Vec3, p: Vec3) -> Result<Vec4, Degenerate> {
+    Ok(shadow_matrix(light)? * p.extend(1.0))
+}
+
+/// The shadow of `p` by the matrix route. Assumes the light is above the floor.
+pub fn shadow_of(light: Vec3, p: Vec3) -> Result<Shadow, Degenerate> {
+    let q = shadow_homogeneous(light, p)?;
+    if p.y >= light.y - ABOVE_LIGHT_MARGIN {
+        return Ok(Shadow::NoneAboveLight);
+    }
+    Ok(divide_by_w(q).map_or(Shadow::NoneAboveLight, Shadow::OnFloor))
+}
+
+/// The closed form from the lecture, computed independently of the matrices.
+pub fn closed_form(light: Vec3, p: Vec3) -> Option<Vec3> {
+    if light.y.abs() < LIGHT_HEIGHT_EPSILON || p.y >= light.y - ABOVE_LIGHT_MARGIN {
+        return None;
+    }
+    let k = (p.y - light.y) / light.y;
+    let q = Vec3::new(
+        light.x - (p.x - light.x) / k,
+        0.0,
+        light.z - (p.z - light.z) / k,
+    );
+    q.is_finite().then_some(q)
+}
+
+/// Whether any vertex reaches the light's height (then only the part below casts a shadow).
+pub fn reaches_light(light_y: f32, points: impl IntoIterator<Item = Vec3>) -> bool {
+    points
+        .into_iter()
+        .any(|p| p.y >= light_y - ABOVE_LIGHT_MARGIN)
+}
+
+/// The part of a world-space triangle mesh strictly below `max_y` (triangles cut by the
+/// plane y = max_y, Sutherland–Hodgman). Only that part has a real shadow; feeding the rest
+/// to the shadow matrix would draw an anti-shadow.
+pub fn clip_below(mesh: &MeshData, max_y: f32) -> MeshData {
+    let mut out = MeshData::default();
+    for triangle in mesh.indices.chunks(3) {
+        let [a, b, c] = [0, 1, 2].map(|k| {
+            let i = triangle[k] as usize;
+            (Vec3::from(mesh.positions[i]), Vec3::from(mesh.normals[i]))
+        });
+        let polygon = clip_polygon(&[a, b, c], max_y);
+        for k in 1..polygon.len().saturating_sub(1) {
+            for (p, n) in [polygon[0], polygon[k], polygon[k + 1]] {
+                out.positions.push(p.to_array());
+                out.normals.push(n.to_array());
+                out.indices.push(out.indices.len() as u32);
+            }
+        }
+    }
+    out
+}
+
+fn clip_polygon(vertices: &[(Vec3, Vec3)], max_y: f32) -> Vec<(Vec3, Vec3)> {
+    let inside = |v: &(Vec3, Vec3)| v.0.y <= max_y;
+    let mut out = Vec::with_capacity(vertices.len() + 2);
+    for (i, current) in vertices.iter().enumerate() {
+        let next = &vertices[(i + 1) % vertices.len()];
+        if inside(current) {
+            out.push(*current);
+        }
+        if inside(current) != inside(next) {
+            let t = (max_y - current.0.y) / (next.0.y - current.0.y);
+            out.push((current.0.lerp(next.0, t), current.1.lerp(next.1, t)));
+        }
+    }
+    out
+}
+
+/// Light positions for a soft shadow: `n` points over a horizontal disc of `radius` around
+/// `light` (a golden-angle spiral, deterministic). `n = 1` gives the light itself.
+pub fn area_light_samples(light: Vec3, radius: f32, n: usize) -> Vec<Vec3> {
+    let n = n.max(1);
+    if n == 1 || radius <= 0.0 {
+        return vec![light; n];
+    }
+    let golden = std::f32::consts::PI * (3.0 - 5f32.sqrt());
+    (0..n)
+        .map(|i| {
+            let r = radius * ((i as f32 + 0.5) / n as f32).sqrt();
+            let angle = i as f32 * golden;
+            light + Vec3::new(r * angle.cos(), 0.0, r * angle.sin())
+        })
+        .collect()
+}
+
+/// The opacity of each of `n` passes so that where all overlap the floor is exactly as dark
+/// as one hard shadow of `opacity`: `1 − (1 − opacity)^(1/n)`.
+pub fn pass_opacity(opacity: f32, n: usize) -> f32 {
+    1.0 - (1.0 - opacity.clamp(0.0, 0.999)).powf(1.0 / n.max(1) as f32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn m_has_minus_one_over_y_l_in_row_four_column_two() {
+        let m = projection_from_light(4.0).expect("defined");
+        assert_eq!(m.row(3), Vec4::new(0.0, -0.25, 0.0, 0.0));
+        assert_eq!(projection_from_light(0.0), Err(Degenerate::LightOnPlane));
+        assert_eq!(
+            shadow_matrix(Vec3::new(1.0, 0.0, 1.0)),
+            Err(Degenerate::LightOnPlane)
+        );
+    }
+
+    #[test]
+    fn the_product_has_the_closed_symbolic_form() {
+        // S = [[1, −x_l/y_l, 0, 0], [0, 0, 0, 0], [0, −z_l/y_l, 1, 0], [0, −1/y_l, 0, 1]].
+        let (x, y, z) = (2.0, 4.0, -1.0);
+        let s = shadow_matrix(Vec3::new(x, y, z)).expect("defined");
+        let expected = mat4_from_rows([
+            [1.0, -x / y, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0],
+            [0.0, -z / y, 1.0, 0.0],
+            [0.0, -1.0 / y, 0.0, 1.0],
+        ]);
+        assert!(s.abs_diff_eq(expected, 1e-6), "{s:?}");
+    }
+
+    #[test]
+    fn points_at_or_above_the_light_have_no_shadow() {
+        let light = Vec3::new(0.0, 3.0, 0.0);
+        assert_eq!(
+            shadow_of(light, Vec3::new(1.0, 3.0, 0.0)),
+            Ok(Shadow::NoneAboveLight)
+        );
+        assert_eq!(
+            shadow_of(light, Vec3::new(1.0, 5.0, 0.0)),
+            Ok(Shadow::NoneAboveLight)
+        );
+        assert_eq!(closed_form(light, Vec3::new(1.0, 5.0, 0.0)), None);
+        // The raw matrix would put that point's "shadow" on the far side: an anti-shadow.
+        let q = shadow_homogeneous(light, Vec3::new(1.0, 5.0, 0.0)).expect("defined");
+        assert!(q.w < 0.0);
+        assert!(divide_by_w(q).is_some_and(|a| a.x < 0.0));
+    }
+
+    #[test]
+    fn clipping_keeps_only_the_part_below_the_light() {
+        let cube = crate::scene::MeshKind::Cube.build();
+        let world = MeshData {
+            positions: cube
+                .positions
+                .iter()
+                .map(|p| [p[0], p[1] + 1.0, p[2]])
+                .collect(),
+            ..cube
+        };
+        let clipped = clip_below(&world, 1.2);
+        assert!(clipped.triangle_count() > 0);
+        assert!(clipped.positions.iter().all(|p| p[1] <= 1.2 + 1e-6));
+        assert!(clipped.positions.iter().any(|p| (p[1] - 1.2).abs() < 1e-6));
+        assert_eq!(clip_below(&world, 0.0).triangle_count(), 0);
+        assert_eq!(
+            clip_below(&world, 9.0).triangle_count(),
+            world.triangle_count()
+        );
+    }
+
+    #[test]
+    fn area_samples_stay_on_the_disc_and_pass_opacities_compose() {
+        let light = Vec3::new(1.0, 5.0, 2.0);
+        let samples = area_light_samples(light, 0.5, 16);
+        assert_eq!(samples.len(), 16);
+        for s in &samples {
+            assert_eq!(s.y, light.y);
+            assert!((*s - light).length() <= 0.5 + 1e-5);
+        }
+        assert_eq!(area_light_samples(light, 0.5, 1), vec![light]);
+        let beta = pass_opacity(0.6, 8);
+        assert!(((1.0 - beta).powi(8) - 0.4).abs() < 1e-5);
+        assert_eq!(pass_opacity(0.6, 1), 0.6);
+    }
+
+    proptest! {
+        #[test]
+        fn shadows_lie_on_the_floor_on_the_ray_and_match_the_closed_form(
+            lx in -5.0f32..5.0, ly in 0.5f32..10.0, lz in -5.0f32..5.0,
+            px in -5.0f32..5.0, fy in 0.0f32..0.95, pz in -5.0f32..5.0,
+        ) {
+            let light = Vec3::new(lx, ly, lz);
+            let p = Vec3::new(px, fy * ly, pz);
+            let Ok(Shadow::OnFloor(q)) = shadow_of(light, p) else {
+                return Err(TestCaseError::fail("a point below the light has a shadow"));
+            };
+            let scale = 1.0 + q.abs().max_element();
+            prop_assert!(q.y.abs() <= 1e-4 * scale, "not on the floor: {q}");
+            // Collinear with L and p: (p − L) × (q − L) = 0.
+            let cross = (p - light).cross(q - light);
+            prop_assert!(cross.length() <= 1e-3 * scale * (1.0 + (p - light).length()), "not on the ray: {cross}");
+            let closed = closed_form(light, p).expect("below the light");
+            prop_assert!((q - closed).length() <= 1e-3 * scale, "{q} vs {closed}");
+            // The product equals the factors applied one by one.
+            let [t_l, m, t_minus_l] = factors(light).expect("defined");
+            let step_by_step = t_l * (m * (t_minus_l * p.extend(1.0)));
+            let product = shadow_matrix(light).expect("defined") * p.extend(1.0);
+            prop_assert!((step_by_step - product).length() <= 1e-3 * (1.0 + product.length()));
+        }
+
+        #[test]
+        fn degenerate_lights_are_reported_not_nan(lx in -5.0f32..5.0, lz in -5.0f32..5.0, tiny in -0.0009f32..0.0009) {
+            prop_assert_eq!(shadow_matrix(Vec3::new(lx, tiny, lz)), Err(Degenerate::LightOnPlane));
+            prop_assert_eq!(closed_form(Vec3::new(lx, tiny, lz), Vec3::ONE), None);
+        }
+    }
+}
