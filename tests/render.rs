@@ -223,6 +223,7 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
             shininess: 20.0,
             opacity: 1.0,
             shading,
+            grid_spacing: 0.0,
         };
         scene.mesh(sphere, Mat4::IDENTITY, material, LAYER_ALL);
         let picture = gpu.render(&scene, &view, SIZE).expect("renders");
@@ -381,4 +382,220 @@ fn depth_lines_points_and_translucency() {
         2,
         "half-transparent white over black",
     );
+}
+
+// ---------------------------------------------------------------------------------------
+// The shadow lesson.
+
+fn shadow_lesson(state: &str) -> Box<dyn Lesson> {
+    let mut lessons = registry();
+    let (index, warnings) = open_link(&mut lessons, &format!("#shadow?{state}"));
+    assert!(warnings.is_empty(), "{warnings:?}");
+    lessons.swap_remove(index)
+}
+
+/// The top view of the floor with and without the shadows, for darkening ratios.
+fn floor_with_and_without_shadows(
+    gpu: &mut HeadlessGpu,
+    lesson: &dyn Lesson,
+) -> (Picture, Picture, View) {
+    let view = lesson
+        .views(Language::Pt)
+        .into_iter()
+        .find(|v| v.id == "top")
+        .expect("top view");
+    let mut scene = lesson.scene(Language::Pt);
+    let with = gpu.render(&scene, &view, SIZE).expect("renders");
+    scene.shadows.clear();
+    let without = gpu.render(&scene, &view, SIZE).expect("renders");
+    (with, without, view)
+}
+
+/// How much darker a floor point is with the shadows than without (1 = not at all).
+fn darkening(with: &Picture, without: &Picture, (x, y): (u32, u32)) -> f32 {
+    let a = with.pixel(x, y).expect("inside");
+    let b = without.pixel(x, y).expect("inside");
+    let sum = |p: [u8; 4]| f32::from(p[0]) + f32::from(p[1]) + f32::from(p[2]);
+    sum(a) / sum(b).max(1.0)
+}
+
+fn floor_pixel(view: &View, xz: glam::Vec2) -> (u32, u32) {
+    pixel_of(view, SIZE, Vec3::new(xz.x, 0.0, xz.y))
+}
+
+/// Convex hull of a few points (gift wrapping), counter-clockwise.
+fn convex_hull(points: &[glam::Vec2]) -> Vec<glam::Vec2> {
+    let Some(start) = points.iter().copied().min_by(|a, b| a.x.total_cmp(&b.x)) else {
+        return Vec::new();
+    };
+    let mut hull = vec![start];
+    loop {
+        let current = hull[hull.len() - 1];
+        let mut next = points[0];
+        for &p in points {
+            let turn = (next - current).perp_dot(p - current);
+            if next == current
+                || turn < 0.0
+                || (turn == 0.0 && (p - current).length() > (next - current).length())
+            {
+                next = p;
+            }
+        }
+        if next == start || hull.len() > points.len() {
+            break;
+        }
+        hull.push(next);
+    }
+    hull
+}
+
+#[test]
+fn the_hard_shadow_lands_where_the_closed_form_says() {
+    use lousa::lessons::shadow::{cube_shadow_points, shadow_point_of};
+    let mut gpu = gpu();
+    let state = "light=4,3,1&n=1&sphere=-5,0.8,-5&rot=20&track=c8";
+    let lesson = shadow_lesson(state);
+    let (with, without, view) = floor_with_and_without_shadows(&mut gpu, lesson.as_ref());
+    let (corners, center) = cube_shadow_points(state);
+    assert_eq!(corners.len(), 8, "every corner is below the light");
+    let hull = convex_hull(&corners);
+    let centroid = hull.iter().copied().sum::<glam::Vec2>() / hull.len() as f32;
+    let cube = glam::Vec2::new(0.0, 0.0);
+    let mut probed = 0;
+    for vertex in &hull {
+        // Only where the cube itself does not hide the floor from above.
+        if (*vertex - cube).length() < 1.3 {
+            continue;
+        }
+        let inside = vertex.lerp(centroid, 0.2);
+        let outside = centroid + (*vertex - centroid) * 1.3;
+        let d_in = darkening(&with, &without, floor_pixel(&view, inside));
+        let d_out = darkening(&with, &without, floor_pixel(&view, outside));
+        assert!(
+            (d_in - 0.45).abs() < 0.04,
+            "inside the shadow near {vertex}: {d_in}"
+        );
+        assert!(
+            (d_out - 1.0).abs() < 0.02,
+            "outside the shadow near {vertex}: {d_out}"
+        );
+        probed += 1;
+    }
+    assert!(probed >= 2, "too few visible shadow corners ({probed})");
+    // The followed vertex's shadow point q is marked where the closed form puts it.
+    let q = shadow_point_of(state).expect("below the light");
+    assert_pixel(
+        &with,
+        pixel_of(&view, SIZE, q),
+        [242, 77, 217],
+        12,
+        "q marker",
+    );
+    assert!((center - centroid).length() < 2.0);
+}
+
+#[test]
+fn the_soft_shadow_has_a_penumbra_and_the_hard_one_has_none() {
+    let mut gpu = gpu();
+    let mut intermediate = Vec::new();
+    for n in [1, 32] {
+        let state = format!("light=3.5,3,0.5&n={n}&r=1.2&sphere=-5,0.8,-5&rot=0");
+        let lesson = shadow_lesson(&state);
+        let (with, without, view) = floor_with_and_without_shadows(&mut gpu, lesson.as_ref());
+        // Walk along −x, away from the light, across the far edge of the cube's shadow.
+        let (x0, y) = floor_pixel(&view, glam::Vec2::new(-1.0, 0.0));
+        let (x1, _) = floor_pixel(&view, glam::Vec2::new(-5.0, 0.0));
+        let ratios: Vec<f32> = (x1..x0)
+            .map(|x| darkening(&with, &without, (x, y)))
+            .collect();
+        assert!(
+            ratios.iter().any(|r| (r - 0.45).abs() < 0.05),
+            "n = {n}: no umbra on the path"
+        );
+        assert!(
+            ratios.iter().any(|r| (r - 1.0).abs() < 0.02),
+            "n = {n}: no lit floor on the path"
+        );
+        intermediate.push(ratios.iter().filter(|r| **r > 0.5 && **r < 0.95).count());
+    }
+    assert!(
+        intermediate[0] <= 2,
+        "the hard shadow has a soft edge ({} pixels)",
+        intermediate[0]
+    );
+    assert!(
+        intermediate[1] >= 6,
+        "the soft shadow has no penumbra ({} pixels)",
+        intermediate[1]
+    );
+}
+
+#[test]
+fn no_anti_shadow_for_parts_above_the_light() {
+    let mut gpu = gpu();
+    // The cube's top (1.2) is above the light (1.0): only its lower part casts a shadow.
+    let lesson = shadow_lesson("light=2.5,1,0&n=1&sphere=-5,0.8,-5&rot=0");
+    let (with, without, view) = floor_with_and_without_shadows(&mut gpu, lesson.as_ref());
+    for x in [3.2f32, 4.0, 5.0, 6.0] {
+        let d = darkening(&with, &without, floor_pixel(&view, glam::Vec2::new(x, 0.0)));
+        assert!((d - 1.0).abs() < 0.02, "anti-shadow at x = {x}: {d}");
+    }
+    for x in [-1.5f32, -3.0, -5.0] {
+        let d = darkening(&with, &without, floor_pixel(&view, glam::Vec2::new(x, 0.0)));
+        assert!(
+            (d - 0.45).abs() < 0.04,
+            "no shadow behind the cube at x = {x}: {d}"
+        );
+    }
+}
+
+#[test]
+fn shadows_marked_for_receivers_fall_only_on_receivers() {
+    let mut gpu = gpu();
+    let view = View {
+        camera: Camera::ortho_looking_at(
+            Vec3::new(0.0, 10.0, 0.0),
+            Vec3::ZERO,
+            Vec3::NEG_Z,
+            3.0,
+            50.0,
+        ),
+        ..front_view(3.0)
+    };
+    let grey = Rgba::rgb(0.8, 0.8, 0.8);
+    let half = |x: f32| {
+        Mat4::from_translation(Vec3::new(x, 0.0, 0.0)) * Mat4::from_scale(Vec3::new(3.0, 1.0, 4.0))
+    };
+    let mut scene = Scene::default();
+    scene
+        .mesh(
+            MeshKind::Plane,
+            half(-1.5),
+            Material::unlit(grey),
+            LAYER_ALL,
+        )
+        .receives_shadows = true;
+    scene.mesh(MeshKind::Plane, half(1.5), Material::unlit(grey), LAYER_ALL);
+    scene.shadows.push(ShadowDraw {
+        mesh: MeshKind::Cube,
+        world_from_object: Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0))
+            * Mat4::from_scale(Vec3::splat(2.0)),
+        shadow_from_world: Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0)),
+        color: Rgba::BLACK.with_alpha(0.5),
+        pass: 0,
+        layers: LAYER_ALL,
+        only_on_receivers: true,
+    });
+    let picture = gpu.render(&scene, &view, SIZE).expect("renders");
+    let at = |x: f32| pixel_of(&view, SIZE, Vec3::new(x, 0.0, 0.0));
+    let floor = srgb_bytes(grey);
+    assert_pixel(
+        &picture,
+        at(-0.5),
+        floor.map(|c| (f32::from(c) * 0.5).round() as u8),
+        2,
+        "on the receiver",
+    );
+    assert_pixel(&picture, at(0.5), floor, 1, "on the other surface");
+    assert_pixel(&picture, at(2.8), floor, 1, "outside the shadow");
 }

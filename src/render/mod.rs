@@ -76,6 +76,7 @@ struct MeshInstanceRaw {
     ambient: [f32; 4],
     diffuse: [f32; 4],
     specular: [f32; 4],
+    grid: [f32; 4],
 }
 
 #[repr(C)]
@@ -229,10 +230,11 @@ pub struct SceneRenderer {
 
 const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 10] = wgpu::vertex_attr_array![
+const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_array![
     2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
     6 => Float32x3, 7 => Float32x3, 8 => Float32x3,
-    9 => Float32x4, 10 => Float32x4, 11 => Float32x4
+    9 => Float32x4, 10 => Float32x4, 11 => Float32x4,
+    12 => Float32x4
 ];
 const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
@@ -836,5 +838,6 @@ fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> MeshI
             .to_array(),
         diffuse: material.diffuse.extend(material.shading.code()).to_array(),
         specular: material.specular.extend(material.shininess).to_array(),
+        grid: [material.grid_spacing.max(0.0), 0.45, 0.0, 0.0],
     }
 }

@@ -60,6 +60,9 @@ pub struct Material {
     /// 1 = opaque; below 1 the surface is drawn blended, after the opaque ones.
     pub opacity: f32,
     pub shading: Shading,
+    /// Grid lines painted on the surface every `grid_spacing` units along world x and z
+    /// (0 = none). Being part of the surface, they are shadowed with it.
+    pub grid_spacing: f32,
 }
 
 impl Material {
@@ -73,6 +76,7 @@ impl Material {
             shininess: 32.0,
             opacity: color.a,
             shading: Shading::Phong,
+            grid_spacing: 0.0,
         }
     }
 
@@ -85,6 +89,7 @@ impl Material {
             shininess: 1.0,
             opacity: color.a,
             shading: Shading::Unlit,
+            grid_spacing: 0.0,
         }
     }
 

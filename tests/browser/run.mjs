@@ -280,6 +280,24 @@ await test("nothing repaints while nothing moves", async () => {
   assert(after === before, `${after - before} pictures drawn while idle`);
 });
 
+await test("the shadow lesson opens by deep link, and moving the light moves the shadow", async () => {
+  const region = [215, 40, Math.floor(1280 * 0.6), 420];
+  await openLesson(page, "#shadow?light=1.5,5,1&n=1", 3);
+  const a = await shot(page);
+  const qa = findMarker(a, IMAGE_COLOR, region);
+  assert(qa.n > 30, `the shadow point q is not drawn (${qa.n})`);
+  // The floor is drawn, and darker where the shadow falls: some floor-coloured pixels
+  // and some at about 45 % of them.
+  await openLesson(page, "#shadow?light=-3,2.5,-1&n=1", 3);
+  const b = await shot(page);
+  const qb = findMarker(b, IMAGE_COLOR, region);
+  assert(qb.n > 30, "q is not drawn for the second light");
+  assert(Math.hypot(qa.x - qb.x, qa.y - qb.y) > 20, `q did not move (${qa.x},${qa.y} -> ${qb.x},${qb.y})`);
+  assert(differingFraction(a, b) > 0.02, "moving the light did not change the picture");
+  const link = await hash(page);
+  assert(link.includes("light=-3,2.5,-1") && link.includes("n=1"), `link not kept: ${link}`);
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");

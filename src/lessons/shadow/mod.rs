@@ -142,7 +142,6 @@ const DEFAULT_TRACK: u8 = 7;
 
 const BACKGROUND: Rgba = Rgba::rgb(0.12, 0.15, 0.18);
 const FLOOR_COLOR: Rgba = Rgba::rgb(0.78, 0.78, 0.74);
-const GRID_COLOR: Rgba = Rgba::rgb(0.6, 0.6, 0.57);
 const CUBE_COLOR: Rgba = Rgba::rgb(0.3, 0.62, 0.85);
 const SPHERE_COLOR: Rgba = Rgba::rgb(0.85, 0.42, 0.35);
 const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
@@ -518,6 +517,7 @@ impl Lesson for ShadowLesson {
         let floor_from_plane = Mat4::from_scale(Vec3::new(2.0 * FLOOR_HALF, 1.0, 2.0 * FLOOR_HALF));
         let floor = Material {
             specular: Vec3::splat(0.05),
+            grid_spacing: 1.0,
             ..Material::lit(FLOOR_COLOR)
         };
         scene
@@ -528,14 +528,6 @@ impl Lesson for ShadowLesson {
                 LAYER_WORLD,
             )
             .receives_shadows = true;
-        scene.grid_lines(
-            Vec3::new(0.0, 0.003, 0.0),
-            Vec3::X,
-            Vec3::Z,
-            FLOOR_HALF as i32,
-            GRID_COLOR,
-            LAYER_WORLD,
-        );
         scene.point(light, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
         scene.handle(HANDLE_LIGHT, light, None, LAYER_WORLD);
         scene.label(

@@ -96,6 +96,8 @@ struct MeshIn {
     @location(10) diffuse: vec4<f32>,
     // rgb + shininess
     @location(11) specular: vec4<f32>,
+    // grid spacing (0 = none), darkening of the grid lines
+    @location(12) grid: vec4<f32>,
 }
 
 struct MeshOut {
@@ -106,6 +108,7 @@ struct MeshOut {
     @location(3) @interpolate(flat) ambient: vec4<f32>,
     @location(4) @interpolate(flat) diffuse: vec4<f32>,
     @location(5) @interpolate(flat) specular: vec4<f32>,
+    @location(6) @interpolate(flat) grid: vec4<f32>,
 }
 
 @vertex
@@ -122,6 +125,7 @@ fn vs_mesh(in: MeshIn) -> MeshOut {
     out.ambient = in.ambient;
     out.diffuse = in.diffuse;
     out.specular = in.specular;
+    out.grid = in.grid;
     out.gouraud = vec3<f32>(0.0);
     if (in.diffuse.w > 1.5 && in.diffuse.w < 2.5) {
         let n = normalize(out.world_normal);
@@ -153,6 +157,13 @@ fn fs_mesh(in: MeshOut, @builtin(front_facing) front: bool) -> @location(0) vec4
             n = -n;
         }
         color = phong(in.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
+    }
+    if (in.grid.x > 0.0) {
+        // Anti-aliased lines every `grid.x` units along world x and z.
+        let cell = in.world_position.xz / in.grid.x;
+        let distance = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2<f32>(1e-6));
+        let on_line = 1.0 - min(min(distance.x, distance.y), 1.0);
+        color = color * (1.0 - in.grid.y * on_line);
     }
     return vec4<f32>(srgb_from_linear(color), in.ambient.a);
 }
