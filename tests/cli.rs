@@ -135,3 +135,45 @@ fn render_writes_a_png_of_the_requested_size() {
     assert_eq!(bad_view.status.code(), Some(1));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn matrices_prints_the_shadow_chain_and_the_tracked_vertex() {
+    let out = lousa(&[
+        "matrices",
+        "shadow",
+        "--state",
+        "light=2,4,-1&track=c8&step=3",
+        "--lang",
+        "en",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(
+        json["chains"][0]["factors"],
+        serde_json::json!(["T(L)", "M", "T(−L)"])
+    );
+    let ids: Vec<&str> = json["matrices"]
+        .as_array()
+        .expect("array")
+        .iter()
+        .filter_map(|m| m["id"].as_str())
+        .collect();
+    assert_eq!(ids, ["T(−L)", "M", "T(L)", "S"]);
+    // M has −1/y_l in row 4, column 2.
+    assert_eq!(json["matrices"][1]["rows"][3][1], -0.25);
+    // The tracked vertex: after the whole chain and ÷w it lies on the floor.
+    let stages = json["vertex"].as_array().expect("array");
+    assert_eq!(stages.len(), 4);
+    let last = &stages[3]["divided"];
+    assert!(last[1].as_f64().is_some_and(|y| y.abs() < 1e-5), "{last}");
+    let facts = json["facts"].as_array().expect("array");
+    assert_eq!(facts.len(), 2);
+    assert_eq!(
+        facts[0]["value"], facts[1]["value"],
+        "chain and closed form disagree"
+    );
+}

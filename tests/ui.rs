@@ -247,3 +247,35 @@ fn a_view_exports_as_png() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn shadow_lesson_presets_samples_and_the_light_on_the_floor() {
+    let mut harness = harness("#shadow");
+    assert_eq!(harness.state().lesson().id(), "shadow");
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "amostras N (1 = dura)")
+        .set_value_accesskit(1.0);
+    harness.run();
+    assert!(
+        query(harness.state()).contains("n=1&"),
+        "{}",
+        query(harness.state())
+    );
+    harness.get_by_label("◀ Voltar").click();
+    harness.run();
+    assert!(query(harness.state()).contains("step=2"));
+    // The light on the floor: M is undefined, and the notice says why.
+    harness.get_by_label("no chão (y_l = 0)").click();
+    harness.run();
+    assert!(query(harness.state()).starts_with("light=2,0,1&"));
+    assert!(
+        harness.query_all_by_label_contains("indefinida").count() >= 2,
+        "M and S undefined"
+    );
+    assert!(harness
+        .query_by_label_contains("último estado válido")
+        .is_some());
+    harness
+        .render()
+        .expect("still draws the last valid picture");
+}

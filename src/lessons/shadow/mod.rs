@@ -44,6 +44,8 @@ const LAYER_RAY: Layers = 32;
 const LAYER_TEXT: Layers = 64;
 /// Short labels for the top view.
 const LAYER_TOP_TEXT: Layers = 128;
+/// The solid floor (replaced by a see-through one while the chain is half applied).
+const LAYER_FLOOR: Layers = 256;
 
 const LIGHT: Vector3 = Vector3 {
     key: "light",
@@ -525,7 +527,7 @@ impl Lesson for ShadowLesson {
                 MeshKind::Grid { divisions: 28 },
                 floor_from_plane,
                 floor,
-                LAYER_WORLD,
+                LAYER_FLOOR,
             )
             .receives_shadows = true;
         scene.point(light, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
@@ -622,6 +624,17 @@ impl Lesson for ShadowLesson {
         if let (Ok(factor_values), 1..=2) = (factors(light), self.step) {
             let values: Vec<_> = factor_values.iter().map(|m| Ok(*m)).collect();
             if let Ok(so_far) = partial_product(&values, self.step) {
+                // The floor, see-through so that what moved below it stays visible.
+                let glass = Material {
+                    opacity: 0.3,
+                    ..floor
+                };
+                scene.mesh(
+                    MeshKind::Grid { divisions: 28 },
+                    floor_from_plane,
+                    glass,
+                    LAYER_STEPS,
+                );
                 // The floor and the light moved along: the floor becomes the plane y = −y_l.
                 let moved_floor = Mat4::from_translation(-light) * floor_from_plane;
                 scene.mesh(
@@ -642,6 +655,23 @@ impl Lesson for ShadowLesson {
                 scene
                     .line(light, Vec3::ZERO, LIGHT_COLOR, 1.5, LAYER_STEPS)
                     .dash_px = 6.0;
+                // The followed vertex after the factors applied so far.
+                let (name, vertex) = self.tracked_vertex();
+                let moved = so_far * vertex.extend(1.0);
+                if let Some(moved) = crate::math::divide_by_w(moved) {
+                    scene.point(moved, VERTEX_COLOR, 12.0, LAYER_STEPS).on_top = true;
+                    let applied = if self.step == 1 {
+                        "T(−L)"
+                    } else {
+                        "M·T(−L)"
+                    };
+                    scene.label(
+                        moved + Vec3::new(0.12, 0.12, 0.0),
+                        format!("{applied}·{name}"),
+                        VERTEX_COLOR,
+                        LAYER_STEPS,
+                    );
+                }
                 for object in self.objects() {
                     if self.step == 1 {
                         let ghost = Material::lit(GHOST_COLOR).with_opacity(0.55);
@@ -705,11 +735,24 @@ impl Lesson for ShadowLesson {
 
     fn views(&self, lang: Language) -> Vec<View> {
         let t = |key| self.text(lang, key).to_owned();
-        let final_step = self.step == STEPS;
+        // The world view shows the chain's progress: nothing, the half-applied steps, or the
+        // shadows with the ray to q.
         let world_layers = LAYER_WORLD
             | LAYER_TEXT
-            | LAYER_RAY
-            | if final_step { LAYER_SOFT } else { LAYER_STEPS };
+            | match self.step {
+                0 => LAYER_FLOOR,
+                STEPS => LAYER_FLOOR | LAYER_SOFT | LAYER_RAY,
+                _ => LAYER_STEPS,
+            };
+        // Half-way, the scene reaches down to y = −y_l: the camera looks at the middle.
+        let light = self.picture_light();
+        let world_camera = match self.step {
+            1 | 2 if light.y > 0.0 => OrbitCamera {
+                target: Vec3::new(0.0, (CAMERA_TARGET.y - light.y) * 0.5, 0.0),
+                ..self.camera
+            },
+            _ => self.camera,
+        };
         let soft_title = if self.samples > 1 && self.area_radius > 0.0 {
             catalog().fill(lang, "view_world_soft", &[("n", self.samples.to_string())])
         } else {
@@ -726,14 +769,14 @@ impl Lesson for ShadowLesson {
             view(
                 "world",
                 soft_title,
-                Camera::Orbit(self.camera),
+                Camera::Orbit(world_camera),
                 world_layers,
             ),
             view(
                 "hard",
                 t("view_hard"),
                 Camera::Orbit(self.camera),
-                LAYER_WORLD | LAYER_HARD,
+                LAYER_WORLD | LAYER_FLOOR | LAYER_HARD,
             ),
             view(
                 "top",
@@ -745,7 +788,7 @@ impl Lesson for ShadowLesson {
                     FLOOR_HALF,
                     60.0,
                 ),
-                LAYER_WORLD | LAYER_SOFT | LAYER_RAY | LAYER_TOP_TEXT,
+                LAYER_WORLD | LAYER_FLOOR | LAYER_SOFT | LAYER_RAY | LAYER_TOP_TEXT,
             ),
         ]
     }
