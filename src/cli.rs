@@ -32,6 +32,13 @@ pub enum Command {
         size: [u32; 2],
         out: String,
     },
+    Bench {
+        lesson: String,
+        state: String,
+        view: Option<String>,
+        size: [u32; 2],
+        frames: usize,
+    },
     Help,
 }
 
@@ -45,6 +52,8 @@ usage:
                                           every matrix, chain and tracked vertex as JSON
   lousa render <lesson> [--state S] [--view ID] --size WxH --out FILE.png
                                           render a view headlessly (software GPU is fine)
+  lousa bench <lesson> [--state S] [--view ID] [--size WxH] [--frames N]
+                                          time the rendering of a view (ms per frame)
 
 S is the state part of a link, e.g. 'd=-2&p=1,0.5,-4&step=2'.";
 
@@ -57,6 +66,7 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
     let mut out = None;
     let mut view = None;
     let mut link = None;
+    let mut frames = 30;
     let mut i = 0;
     while i < args.len() {
         let arg = args[i].as_str();
@@ -77,6 +87,13 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             "--out" => out = Some(value()?),
             "--view" => view = Some(value()?),
             "--link" => link = Some(value()?),
+            "--frames" => {
+                frames = value()?
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| (1..=10_000).contains(n))
+                    .ok_or("--frames needs a number from 1 to 10000")?;
+            }
             "-h" | "--help" | "help" => return Ok(Command::Help),
             _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
             _ => positional.push(arg.to_owned()),
@@ -99,6 +116,13 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             view,
             size: size.ok_or("render needs --size WxH")?,
             out: out.ok_or("render needs --out FILE.png")?,
+        }),
+        [cmd, lesson] if cmd == "bench" => Ok(Command::Bench {
+            lesson: lesson.clone(),
+            state,
+            view,
+            size: size.unwrap_or([1280, 720]),
+            frames,
         }),
         _ => Err(format!("cannot understand: {}", positional.join(" "))),
     }
@@ -189,6 +213,65 @@ pub fn render_png(
     Ok(format!("wrote {out} ({}x{})", size[0], size[1]))
 }
 
+/// A lesson's scene and one of its views (the first when `view_id` is `None`).
+fn scene_and_view(
+    lesson_id: &str,
+    state: &str,
+    view_id: Option<&str>,
+) -> Result<(crate::scene::Scene, crate::scene::View), String> {
+    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
+    for w in &warnings {
+        eprintln!("warning: {}", warning_text(Language::English, w));
+    }
+    let views = lesson.views(Language::Pt);
+    let ids: Vec<&str> = views.iter().map(|v| v.id).collect();
+    let message = format!("no such view; this lesson has: {}", ids.join(", "));
+    let view = match view_id {
+        None => views.into_iter().next(),
+        Some(id) => views.into_iter().find(|v| v.id == id),
+    }
+    .ok_or(message)?;
+    Ok((lesson.scene(Language::Pt), view))
+}
+
+/// Times the rendering of a lesson view; returns a report line.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn bench(
+    lesson_id: &str,
+    state: &str,
+    view_id: Option<&str>,
+    size: [u32; 2],
+    frames: usize,
+) -> Result<String, String> {
+    let (scene, view) = scene_and_view(lesson_id, state, view_id)?;
+    let mut gpu = crate::render::headless::HeadlessGpu::new()?;
+    let mut times = gpu.time_frames(&scene, &view, size, frames)?;
+    times.sort();
+    let ms = |d: std::time::Duration| d.as_secs_f64() * 1000.0;
+    let mean = times.iter().map(|d| ms(*d)).sum::<f64>() / times.len().max(1) as f64;
+    let triangles: usize = scene
+        .meshes
+        .iter()
+        .filter(|m| m.layers & view.layers != 0)
+        .map(|m| match m.mesh {
+            crate::scene::MeshKind::Custom(key) => scene
+                .custom_meshes
+                .get(&key)
+                .map_or(0, |d| d.triangle_count()),
+            kind => kind.build().triangle_count(),
+        })
+        .sum();
+    Ok(format!(
+        "{lesson_id} [{state}] view {} at {}x{} on {}: {triangles} mesh triangles, median {:.2} ms, mean {:.2} ms per frame ({frames} frames)",
+        view.id,
+        size[0],
+        size[1],
+        gpu.adapter_info.name,
+        ms(times[times.len() / 2]),
+        mean
+    ))
+}
+
 /// Renders a lesson view headlessly.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn render_picture(
@@ -197,21 +280,9 @@ pub fn render_picture(
     view_id: Option<&str>,
     size: [u32; 2],
 ) -> Result<crate::render::readback::Picture, String> {
-    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
-    for w in &warnings {
-        eprintln!("warning: {}", warning_text(Language::English, w));
-    }
-    let views = lesson.views(Language::Pt);
-    let view = match view_id {
-        None => views.first(),
-        Some(id) => views.iter().find(|v| v.id == id),
-    }
-    .ok_or_else(|| {
-        let ids: Vec<&str> = views.iter().map(|v| v.id).collect();
-        format!("no such view; this lesson has: {}", ids.join(", "))
-    })?;
+    let (scene, view) = scene_and_view(lesson_id, state, view_id)?;
     let mut gpu = crate::render::headless::HeadlessGpu::new()?;
-    gpu.render(&lesson.scene(Language::Pt), view, size)
+    gpu.render(&scene, &view, size)
 }
 
 /// Runs a command; returns the process exit code.
@@ -246,6 +317,13 @@ pub fn run(command: Command) -> i32 {
         } => {
             render_png(&lesson, &state, view.as_deref(), size, &out).map(|line| eprintln!("{line}"))
         }
+        Command::Bench {
+            lesson,
+            state,
+            view,
+            size,
+            frames,
+        } => bench(&lesson, &state, view.as_deref(), size, frames).map(|line| println!("{line}")),
         Command::App { link } => crate::native::run_app(link),
     };
     match result {

@@ -269,6 +269,17 @@ impl StateReader {
         }
     }
 
+    /// The raw text of a key, for values with a shape of their own (the caller parses it and
+    /// reports a bad one with [`StateReader::reject`]).
+    pub fn raw(&mut self, key: &str) -> Option<String> {
+        self.take(key)
+    }
+
+    /// Records that a raw value could not be used.
+    pub fn reject(&mut self, key: &str, value: String, expected: Expected) {
+        self.malformed(key, value, expected);
+    }
+
     /// The warnings, including one for every key nobody asked for.
     pub fn finish(mut self) -> Vec<Warning> {
         for ((key, _), used) in self.pairs.iter().zip(&self.used) {

@@ -51,6 +51,10 @@ pub trait Lesson {
     /// A handle was clicked (e.g. to follow that vertex through the chain).
     fn pick_handle(&mut self, _handle: u32) {}
 
+    /// A view was clicked away from any handle: the world-space ray under the pointer
+    /// (e.g. to pick a point on a surface).
+    fn click(&mut self, _view: &str, _ray_origin: Vec3, _ray_direction: Vec3) {}
+
     /// An orbit view was turned or zoomed.
     fn set_orbit(&mut self, _view: &str, _camera: OrbitCamera) {}
 
@@ -63,6 +67,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(crate::lessons::perspective::Perspective::default()),
         Box::new(crate::lessons::shadow::ShadowLesson::default()),
+        Box::new(crate::lessons::shading::Shading7::default()),
     ]
 }
 

@@ -27,6 +27,11 @@ impl Scalar {
         writer.scalar(self.key, value);
     }
 
+    /// Like [`Scalar::read`], falling back to `fallback` instead of the default.
+    pub fn read_or(&self, reader: &mut StateReader, fallback: f32) -> f32 {
+        self.settle(reader.scalar(self.key, self.min..=self.max, fallback))
+    }
+
     /// Clamped to the limits and rounded to the step; a non-finite value becomes the default.
     pub fn settle(&self, value: f32) -> f32 {
         if value.is_finite() {
@@ -69,6 +74,11 @@ impl Vector3 {
 
     pub fn write(&self, writer: &mut StateWriter, value: Vec3) {
         writer.vec3(self.key, value);
+    }
+
+    /// Like [`Vector3::read`], falling back to `fallback` instead of the default.
+    pub fn read_or(&self, reader: &mut StateReader, fallback: Vec3) -> Vec3 {
+        self.settle(reader.vec3(self.key, self.min..=self.max, fallback))
     }
 
     pub fn settle(&self, value: Vec3) -> Vec3 {

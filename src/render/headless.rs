@@ -47,6 +47,48 @@ impl HeadlessGpu {
         })
     }
 
+    /// Renders `frames` frames of one view and returns how long each took, from recording
+    /// to the GPU finishing (no readback). The first frame (mesh uploads) is not counted.
+    pub fn time_frames(
+        &mut self,
+        scene: &Scene,
+        view: &View,
+        size: [u32; 2],
+        frames: usize,
+    ) -> Result<Vec<std::time::Duration>, String> {
+        let size = super::clamp_size(size);
+        let frame = ViewFrame::new(view, size);
+        let mut resources = ViewResources::new(&self.device, &self.renderer, size);
+        let mut times = Vec::with_capacity(frames);
+        for i in 0..=frames {
+            let started = std::time::Instant::now();
+            let mut encoder = self
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("lousa bench"),
+                });
+            self.renderer.render(
+                &self.device,
+                &self.queue,
+                &mut encoder,
+                &mut resources,
+                scene,
+                &frame,
+            );
+            self.queue.submit([encoder.finish()]);
+            self.device
+                .poll(wgpu::PollType::Wait {
+                    submission_index: None,
+                    timeout: Some(std::time::Duration::from_secs(60)),
+                })
+                .map_err(|e| e.to_string())?;
+            if i > 0 {
+                times.push(started.elapsed());
+            }
+        }
+        Ok(times)
+    }
+
     /// Renders one view of a scene at `size` pixels and reads it back.
     pub fn render(
         &mut self,

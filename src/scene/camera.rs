@@ -125,7 +125,7 @@ pub struct OrbitCamera {
 
 impl OrbitCamera {
     pub const MAX_PITCH_DEG: f32 = 89.0;
-    pub const MIN_DISTANCE: f32 = 1.0;
+    pub const MIN_DISTANCE: f32 = 0.2;
     pub const MAX_DISTANCE: f32 = 100.0;
 
     pub fn new(target: Vec3, yaw_deg: f32, pitch_deg: f32, distance: f32) -> Self {

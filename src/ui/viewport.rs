@@ -20,8 +20,16 @@ const PICK_RADIUS: f32 = 16.0;
 #[derive(Debug, PartialEq)]
 pub enum ViewEvent {
     Orbit(OrbitCamera),
-    DragHandle { handle: u32, point_in_world: Vec3 },
+    DragHandle {
+        handle: u32,
+        point_in_world: Vec3,
+    },
     PickHandle(u32),
+    /// A click away from the handles: the ray under the pointer.
+    Click {
+        origin: Vec3,
+        direction: Vec3,
+    },
     ExportPng,
 }
 
@@ -208,8 +216,17 @@ pub fn view_widget(
         }
     }
     if response.clicked() {
-        if let Some(handle) = response.interact_pointer_pos().and_then(nearest) {
-            events.push(ViewEvent::PickHandle(handle.id));
+        if let Some(pos) = response.interact_pointer_pos() {
+            match nearest(pos) {
+                Some(handle) => events.push(ViewEvent::PickHandle(handle.id)),
+                None => {
+                    if let Some((origin, direction)) =
+                        pointer_ray(clip_from_world, ndc_of(rect, pos))
+                    {
+                        events.push(ViewEvent::Click { origin, direction });
+                    }
+                }
+            }
         }
     }
     if response.drag_stopped() {

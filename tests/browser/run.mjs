@@ -298,6 +298,21 @@ await test("the shadow lesson opens by deep link, and moving the light moves the
   assert(link.includes("light=-3,2.5,-1") && link.includes("n=1"), `link not kept: ${link}`);
 });
 
+await test("the shading lesson opens by deep link, and a link with a directional light changes it", async () => {
+  await openLesson(page, "#shading?level=4&mode=phong&pick=sphere,0,-60", 4);
+  const one = await shot(page);
+  await openLesson(page, "#shading?level=4&mode=phong&pick=sphere,0,-60&l1=point&l2=dir&l2d=-1,0.2,0.3", 4);
+  const two = await shot(page);
+  const brightness = (png) => {
+    let sum = 0;
+    for (let i = 0; i < png.data.length; i += 4) sum += png.data[i] + png.data[i + 1] + png.data[i + 2];
+    return sum;
+  };
+  assert(differingFraction(one, two) > 0.02, "the directional light did not change the picture");
+  assert(brightness(two) > brightness(one), "the directional light did not brighten the picture");
+  assert((await hash(page)).includes("l2=dir"), "the light is not in the link");
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");

@@ -20,8 +20,9 @@ fn main() {
         Some("test") => test(args.iter().any(|a| a == "--skip-browser")),
         Some("measure") => measure(),
         Some("install-deps") => install_deps(),
+        Some("bench") => bench(),
         _ => {
-            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | measure | install-deps>");
+            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | measure | bench | install-deps>");
             Err("no task given".to_owned())
         }
     };
@@ -284,6 +285,32 @@ fn test(skip_browser: bool) -> Result {
         .arg("dist")
         .current_dir(root());
     run(browser, "browser tests (headless Chromium, WebGL2)")
+}
+
+/// Frame cost of the lessons' main views, natively (release build, any adapter; set
+/// `WGPU_BACKEND` to choose), including the shading lesson at every subdivision level.
+fn bench() -> Result {
+    let mut build = cargo();
+    build.args(["build", "--release", "--bin", "lousa"]);
+    run(build, "building the native binary (release)")?;
+    let binary = root().join("target/release/lousa");
+    let mut cases: Vec<(String, String)> = vec![
+        ("perspective".to_owned(), String::new()),
+        ("shadow".to_owned(), "n=1".to_owned()),
+        ("shadow".to_owned(), "n=16".to_owned()),
+        ("shadow".to_owned(), "n=64".to_owned()),
+    ];
+    for level in 0..=7 {
+        cases.push(("shading".to_owned(), format!("level={level}")));
+    }
+    for (lesson, state) in cases {
+        let mut command = Command::new(&binary);
+        command.args([
+            "bench", &lesson, "--state", &state, "--size", "1280x720", "--frames", "30",
+        ]);
+        run(command, &format!("bench {lesson} {state}"))?;
+    }
+    Ok(())
 }
 
 fn measure() -> Result {
