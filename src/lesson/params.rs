@@ -56,10 +56,17 @@ impl Scalar {
     }
 }
 
-/// A point or vector parameter, written `x,y,z` in links.
+/// Component names of a point or direction.
+pub const XYZ: [&str; 3] = ["x", "y", "z"];
+/// Component names of a colour or colour coefficient.
+pub const RGB: [&str; 3] = ["r", "g", "b"];
+
+/// A point, vector or colour parameter, written `x,y,z` in links.
 #[derive(Clone, Copy, Debug)]
 pub struct Vector3 {
     pub key: &'static str,
+    /// What the three components are called on screen.
+    pub names: [&'static str; 3],
     pub min: f32,
     pub max: f32,
     pub default: Vec3,

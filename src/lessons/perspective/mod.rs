@@ -11,7 +11,7 @@ use glam::{Mat4, Vec3, Vec4};
 
 use self::math::{closed_form, project, simple_perspective, Degenerate, Projection, Side};
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3};
+use crate::lesson::params::{Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity};
@@ -38,6 +38,7 @@ const D: Scalar = Scalar {
 };
 const P: Vector3 = Vector3 {
     key: "p",
+    names: XYZ,
     min: -10.0,
     max: 10.0,
     default: Vec3::new(1.0, 0.5, -4.0),
@@ -46,6 +47,7 @@ const P: Vector3 = Vector3 {
 };
 const O: Vector3 = Vector3 {
     key: "o",
+    names: XYZ,
     min: -10.0,
     max: 10.0,
     default: Vec3::new(-1.2, -0.6, -5.0),

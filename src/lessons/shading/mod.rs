@@ -15,7 +15,7 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use self::phong::{encode, phong, Terms};
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3};
+use crate::lesson::params::{Scalar, Vector3, RGB, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report, Severity};
@@ -37,6 +37,7 @@ const LAYER_MARKS: Layers = 16;
 
 const KA: Vector3 = Vector3 {
     key: "ka",
+    names: RGB,
     min: 0.0,
     max: 1.0,
     default: Vec3::new(0.1, 0.02, 0.02),
@@ -45,6 +46,7 @@ const KA: Vector3 = Vector3 {
 };
 const KD: Vector3 = Vector3 {
     key: "kd",
+    names: RGB,
     min: 0.0,
     max: 1.0,
     default: Vec3::new(0.8, 0.15, 0.15),
@@ -53,6 +55,7 @@ const KD: Vector3 = Vector3 {
 };
 const KS: Vector3 = Vector3 {
     key: "ks",
+    names: RGB,
     min: 0.0,
     max: 1.0,
     default: Vec3::new(0.6, 0.6, 0.6),
@@ -69,6 +72,7 @@ const ALPHA: Scalar = Scalar {
 };
 const AMBIENT: Vector3 = Vector3 {
     key: "amb",
+    names: RGB,
     min: 0.0,
     max: 2.0,
     default: Vec3::splat(0.2),
@@ -77,6 +81,7 @@ const AMBIENT: Vector3 = Vector3 {
 };
 const POSITION: Vector3 = Vector3 {
     key: "p",
+    names: XYZ,
     min: -20.0,
     max: 20.0,
     default: Vec3::new(3.0, 3.5, 4.0),
@@ -85,6 +90,7 @@ const POSITION: Vector3 = Vector3 {
 };
 const DIRECTION: Vector3 = Vector3 {
     key: "d",
+    names: XYZ,
     min: -1.0,
     max: 1.0,
     default: Vec3::new(-0.6, 0.7, 0.4),
@@ -93,6 +99,7 @@ const DIRECTION: Vector3 = Vector3 {
 };
 const COLOR: Vector3 = Vector3 {
     key: "c",
+    names: RGB,
     min: 0.0,
     max: 2.0,
     default: Vec3::splat(0.9),
@@ -101,6 +108,7 @@ const COLOR: Vector3 = Vector3 {
 };
 const ATTENUATION: Vector3 = Vector3 {
     key: "k",
+    names: ["a", "b", "c"],
     min: 0.0,
     max: 2.0,
     default: Vec3::new(1.0, 0.0, 0.0),

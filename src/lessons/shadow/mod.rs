@@ -19,7 +19,7 @@ use self::math::{
     shadow_matrix, shadow_of, Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
 };
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3};
+use crate::lesson::params::{Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{
@@ -49,6 +49,7 @@ const LAYER_FLOOR: Layers = 256;
 
 const LIGHT: Vector3 = Vector3 {
     key: "light",
+    names: XYZ,
     min: -10.0,
     max: 10.0,
     default: Vec3::new(1.5, 5.0, 1.0),
@@ -57,6 +58,7 @@ const LIGHT: Vector3 = Vector3 {
 };
 const CUBE: Vector3 = Vector3 {
     key: "cube",
+    names: XYZ,
     min: -6.0,
     max: 6.0,
     default: Vec3::new(0.0, 0.6, 0.0),
@@ -73,6 +75,7 @@ const ROT: Scalar = Scalar {
 };
 const SPHERE: Vector3 = Vector3 {
     key: "sphere",
+    names: XYZ,
     min: -6.0,
     max: 6.0,
     default: Vec3::new(-1.8, 0.8, 1.4),
