@@ -279,3 +279,37 @@ fn shadow_lesson_presets_samples_and_the_light_on_the_floor() {
         .render()
         .expect("still draws the last valid picture");
 }
+
+#[test]
+fn shading_lesson_adds_a_directional_light_in_two_clicks() {
+    let mut harness = harness("#shading");
+    assert!(!query(harness.state()).contains("l2="));
+    harness.get_by_label("Adicionar luz ▾").click();
+    harness.run();
+    harness.get_by_label("direcional").click();
+    harness.run();
+    let link = query(harness.state());
+    assert!(
+        link.contains("l2=dir&") && link.contains("l2on=1"),
+        "{link}"
+    );
+    harness.get_by_label("Gouraud").click();
+    harness.run();
+    assert!(query(harness.state()).contains("mode=gouraud"));
+    // Switch every light off: the notice explains that only ambient light is left.
+    for index in 0..2 {
+        harness
+            .get_all_by_label("ligada")
+            .nth(index)
+            .expect("a light switch")
+            .click();
+        harness.run();
+    }
+    let report = harness.state().lesson().report(Language::Pt);
+    assert!(
+        report.notices.iter().any(|n| n.text.contains("ambiente")),
+        "{:?}",
+        report.notices
+    );
+    harness.render().expect("draws with ambient light only");
+}
