@@ -67,6 +67,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(crate::lessons::perspective::Perspective::default()),
         Box::new(crate::lessons::shadow::ShadowLesson::default()),
+        Box::new(crate::lessons::robot::Robot::default()),
         Box::new(crate::lessons::shading::Shading7::default()),
     ]
 }

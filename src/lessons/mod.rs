@@ -1,5 +1,7 @@
 //! The lessons, one module each (see [`crate::lesson::registry`]).
 
+pub mod hierarchy;
 pub mod perspective;
+pub mod robot;
 pub mod shading;
 pub mod shadow;

@@ -4,6 +4,7 @@
 pub mod chain;
 pub mod matrix_view;
 pub mod prose;
+pub mod tree;
 pub mod vertex;
 pub mod viewport;
 
