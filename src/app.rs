@@ -511,6 +511,10 @@ impl eframe::App for LousaApp {
             }
         }
         self.handle_keys_and_play(&ctx);
+        let dt = ctx.input(|i| i.stable_dt);
+        if self.lesson_mut().tick(dt) {
+            ctx.request_repaint();
+        }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
 
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui, narrow));

@@ -58,6 +58,12 @@ pub trait Lesson {
     /// An orbit view was turned or zoomed.
     fn set_orbit(&mut self, _view: &str, _camera: OrbitCamera) {}
 
+    /// Time passed (seconds); returns whether the lesson is animating (then the app keeps
+    /// repainting; otherwise nothing repaints while nothing moves).
+    fn tick(&mut self, _dt: f32) -> bool {
+        false
+    }
+
     /// A chain was stepped (0 = nothing applied).
     fn set_step(&mut self, _chain: &str, _step: usize) {}
 }
@@ -67,6 +73,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(crate::lessons::perspective::Perspective::default()),
         Box::new(crate::lessons::shadow::ShadowLesson::default()),
+        Box::new(crate::lessons::instances::Instances::default()),
         Box::new(crate::lessons::robot::Robot::default()),
         Box::new(crate::lessons::shading::Shading7::default()),
     ]

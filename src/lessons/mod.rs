@@ -1,6 +1,7 @@
 //! The lessons, one module each (see [`crate::lesson::registry`]).
 
 pub mod hierarchy;
+pub mod instances;
 pub mod perspective;
 pub mod robot;
 pub mod shading;

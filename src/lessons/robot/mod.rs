@@ -47,7 +47,7 @@ const PSI: Scalar = Scalar {
     key: "psi",
     min: -170.0,
     max: 170.0,
-    default: -70.0,
+    default: -80.0,
     step: 0.1,
     unit: "°",
 };
@@ -71,7 +71,7 @@ const DIST: Scalar = Scalar {
     key: "dist",
     min: 1.0,
     max: 100.0,
-    default: 26.0,
+    default: 21.0,
     step: 0.01,
     unit: "",
 };

@@ -1,0 +1,134 @@
+//! Instances (LESSONS.md §5): a symbol drawn many times, each instance placed by
+//! `M = T · R · S`, with `R = R_z(θ_z) · R_y(θ_y) · R_x(θ_x)` (x first, then y, then z, on
+//! column vectors); and the car, whose wheels roll without slipping: distance = r · angle.
+
+use glam::{EulerRot, Mat4, Quat, Vec3};
+
+/// One row of the symbol–instance table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Instance {
+    pub symbol: Symbol,
+    pub scale: Vec3,
+    /// Degrees about x, y and z.
+    pub rotation_deg: Vec3,
+    pub translation: Vec3,
+}
+
+/// The shapes an instance can be.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Symbol {
+    Cube,
+    Cylinder,
+    Sphere,
+    Cone,
+}
+
+pub const SYMBOLS: [(&str, Symbol); 4] = [
+    ("cube", Symbol::Cube),
+    ("cylinder", Symbol::Cylinder),
+    ("sphere", Symbol::Sphere),
+    ("cone", Symbol::Cone),
+];
+
+impl Symbol {
+    pub fn name(self) -> &'static str {
+        SYMBOLS
+            .iter()
+            .find(|(_, s)| *s == self)
+            .map_or("cube", |(n, _)| n)
+    }
+}
+
+/// `S(s_x, s_y, s_z)`.
+pub fn scale(s: Vec3) -> Mat4 {
+    Mat4::from_scale(s)
+}
+
+/// `R = R_z · R_y · R_x` from degrees about x, y, z.
+pub fn rotation(deg: Vec3) -> Mat4 {
+    Mat4::from_euler(
+        EulerRot::ZYX,
+        deg.z.to_radians(),
+        deg.y.to_radians(),
+        deg.x.to_radians(),
+    )
+}
+
+/// `T(d_x, d_y, d_z)`.
+pub fn translation(d: Vec3) -> Mat4 {
+    Mat4::from_translation(d)
+}
+
+impl Instance {
+    /// `M = T · R · S`.
+    pub fn matrix(&self) -> Mat4 {
+        translation(self.translation) * rotation(self.rotation_deg) * scale(self.scale)
+    }
+}
+
+/// Reads a `T · R · S` matrix back as scale, rotation (degrees about x, y, z) and translation.
+/// Exact for positive scales and |θ_y| < 90°.
+pub fn decompose(m: Mat4) -> (Vec3, Vec3, Vec3) {
+    let (s, q, t): (Vec3, Quat, Vec3) = m.to_scale_rotation_translation();
+    let (z, y, x) = q.to_euler(EulerRot::ZYX);
+    (
+        s,
+        Vec3::new(x.to_degrees(), y.to_degrees(), z.to_degrees()),
+        t,
+    )
+}
+
+/// Rolling without slipping: the distance covered by a wheel of radius `r` turned by
+/// `angle_deg`.
+pub fn rolled_distance(radius: f32, angle_deg: f32) -> f32 {
+    radius * angle_deg.to_radians()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn trs_applies_scale_first() {
+        let i = Instance {
+            symbol: Symbol::Cube,
+            scale: Vec3::new(2.0, 1.0, 1.0),
+            rotation_deg: Vec3::new(0.0, 0.0, 90.0),
+            translation: Vec3::new(0.0, 0.0, 5.0),
+        };
+        // (1, 0, 0) → scaled to (2, 0, 0) → turned to (0, 2, 0) → moved to (0, 2, 5).
+        assert!((i.matrix().transform_point3(Vec3::X) - Vec3::new(0.0, 2.0, 5.0)).length() < 1e-5);
+    }
+
+    #[test]
+    fn rotation_order_is_x_then_y_then_z() {
+        let r = rotation(Vec3::new(30.0, 40.0, 50.0));
+        let by_hand = Mat4::from_rotation_z(50f32.to_radians())
+            * Mat4::from_rotation_y(40f32.to_radians())
+            * Mat4::from_rotation_x(30f32.to_radians());
+        assert!(r.abs_diff_eq(by_hand, 1e-6));
+    }
+
+    #[test]
+    fn rolling_one_turn_covers_the_circumference() {
+        assert!((rolled_distance(0.5, 360.0) - std::f32::consts::PI).abs() < 1e-6);
+        assert_eq!(rolled_distance(0.5, 0.0), 0.0);
+        assert!(rolled_distance(0.5, -90.0) < 0.0);
+    }
+
+    proptest! {
+        #[test]
+        fn instance_matrices_decompose_back_to_the_table(
+            sx in 0.1f32..5.0, sy in 0.1f32..5.0, sz in 0.1f32..5.0,
+            rx in -179.0f32..179.0, ry in -85.0f32..85.0, rz in -179.0f32..179.0,
+            tx in -10.0f32..10.0, ty in -10.0f32..10.0, tz in -10.0f32..10.0,
+        ) {
+            let row = Instance { symbol: Symbol::Cone, scale: Vec3::new(sx, sy, sz), rotation_deg: Vec3::new(rx, ry, rz), translation: Vec3::new(tx, ty, tz) };
+            let (s, r, t) = decompose(row.matrix());
+            prop_assert!((s - row.scale).abs().max_element() < 1e-3, "{s} vs {}", row.scale);
+            prop_assert!((t - row.translation).abs().max_element() < 1e-4);
+            prop_assert!((r - row.rotation_deg).abs().max_element() < 0.05, "{r} vs {}", row.rotation_deg);
+        }
+    }
+}
