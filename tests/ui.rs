@@ -313,3 +313,69 @@ fn shading_lesson_adds_a_directional_light_in_two_clicks() {
     );
     harness.render().expect("draws with ambient light only");
 }
+
+#[test]
+fn instance_table_rows_are_added_removed_and_selected() {
+    let mut harness = harness("#instances");
+    let rows = |h: &Harness<'static, LousaApp>| {
+        query(h.state())
+            .split('&')
+            .filter(|kv| kv.starts_with('i'))
+            .count()
+    };
+    let before = rows(&harness);
+    // The panel is taller than the window: act through AccessKit, not by pointer position.
+    harness.get_by_label("Acrescentar linha").click_accesskit();
+    harness.run();
+    assert_eq!(rows(&harness), before + 1, "{}", query(harness.state()));
+    assert!(query(harness.state()).contains(&format!("sel={}", before + 1)));
+    harness
+        .get_all_by_label("×")
+        .last()
+        .expect("a remove button")
+        .click_accesskit();
+    harness.run();
+    assert_eq!(rows(&harness), before);
+    harness.get_by_label("#3").click_accesskit();
+    harness.run();
+    assert!(
+        query(harness.state()).contains("sel=3"),
+        "{}",
+        query(harness.state())
+    );
+    // The selected row's M = T·R·S is in the panel.
+    assert!(harness.query_by_label_contains("Instância #3").is_some());
+}
+
+#[test]
+fn robot_tree_nodes_select_parts_and_the_traversal_steps() {
+    let mut harness = harness("#robot");
+    harness.get_by_label("braço inferior").click();
+    harness.run();
+    assert!(
+        query(harness.state()).contains("sel=lower"),
+        "{}",
+        query(harness.state())
+    );
+    assert!(
+        harness
+            .query_all_by_label_contains("M_lower = R_b·T_lu·R_lu")
+            .count()
+            >= 1
+    );
+    harness
+        .get_all_by_label("◀ Voltar")
+        .next()
+        .expect("traversal back")
+        .click();
+    harness.run();
+    assert!(
+        query(harness.state()).contains("trav=9"),
+        "{}",
+        query(harness.state())
+    );
+    harness.get_by_label("cilindro").click();
+    harness.run();
+    assert!(query(harness.state()).contains("shape=cyl"));
+    harness.render().expect("draws with cylinders");
+}

@@ -313,6 +313,28 @@ await test("the shading lesson opens by deep link, and a link with a directional
   assert((await hash(page)).includes("l2=dir"), "the light is not in the link");
 });
 
+await test("the instances and robot lessons open by deep link, draw, and keep their whole state", async () => {
+  const links = [
+    "#instances?part=table&i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=sphere,0.5,0.5,0.5,0,0,0,-1,2,0&sel=2&angle=0&speed=90&play=0&r=0.45&model=tree&x0=-3&dx=0&yaw=30&pitch=25&dist=13",
+    "#instances?part=car&angle=500&speed=90&play=0&r=0.5&model=flat&x0=-3&dx=1.5&yaw=30&pitch=25&dist=13",
+    "#robot?theta=-40&phi=50&psi=-60&shape=cyl&axes=1&sel=upper&step=5&trav=10&slide=0&yaw=40&pitch=18&dist=21",
+  ];
+  let previous = null;
+  for (const link of links) {
+    await openLesson(page, link, 2);
+    const picture = await shot(page);
+    if (previous) assert(differingFraction(previous, picture) > 0.02, `${link} looks like the previous lesson`);
+    previous = picture;
+    const now = await hash(page);
+    const expected = link.includes("part=car") ? link.replace(/i1=[^&]*&i2=[^&]*&/, "") : link;
+    // The car link has no rows, so the default table rows are written back: compare the keys given.
+    for (const pair of expected.slice(expected.indexOf("?") + 1).split("&")) {
+      assert(now.includes(pair), `${pair} lost: ${now}`);
+    }
+  }
+  assert(findColor(previous, IMAGE_COLOR).count > 40, "the robot's end effector is not drawn");
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
