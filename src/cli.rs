@@ -214,6 +214,7 @@ pub fn render_png(
 }
 
 /// A lesson's scene and one of its views (the first when `view_id` is `None`).
+#[cfg(not(target_arch = "wasm32"))]
 fn scene_and_view(
     lesson_id: &str,
     state: &str,

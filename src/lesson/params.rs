@@ -3,6 +3,9 @@
 
 use glam::Vec3;
 
+use crate::i18n::{tr, Language};
+use crate::scene::OrbitCamera;
+
 use crate::url_state::{decimals_for as decimals, snap, StateReader, StateWriter};
 
 /// A number parameter.
@@ -128,6 +131,100 @@ impl Vector3 {
         });
         *value = self.settle(*value);
         changed
+    }
+}
+
+/// An orbit camera's link keys (`yaw`, `pitch`, `dist`), limits, defaults and controls.
+#[derive(Clone, Copy, Debug)]
+pub struct OrbitParams {
+    pub target: Vec3,
+    pub yaw_deg: f32,
+    pub pitch_deg: f32,
+    pub distance: f32,
+    pub min_distance: f32,
+}
+
+impl OrbitParams {
+    fn yaw(&self) -> Scalar {
+        Scalar {
+            key: "yaw",
+            min: -180.0,
+            max: 180.0,
+            default: self.yaw_deg,
+            step: 0.1,
+            unit: "°",
+        }
+    }
+
+    fn pitch(&self) -> Scalar {
+        let max = OrbitCamera::MAX_PITCH_DEG;
+        Scalar {
+            key: "pitch",
+            min: -max,
+            max,
+            default: self.pitch_deg,
+            step: 0.1,
+            unit: "°",
+        }
+    }
+
+    fn dist(&self) -> Scalar {
+        Scalar {
+            key: "dist",
+            min: self.min_distance,
+            max: OrbitCamera::MAX_DISTANCE,
+            default: self.distance,
+            step: 0.01,
+            unit: "",
+        }
+    }
+
+    /// The camera in its default pose.
+    pub fn default_camera(&self) -> OrbitCamera {
+        OrbitCamera::new(self.target, self.yaw_deg, self.pitch_deg, self.distance)
+    }
+
+    pub fn read(&self, reader: &mut StateReader) -> OrbitCamera {
+        OrbitCamera::new(
+            self.target,
+            self.yaw().read(reader),
+            self.pitch().read(reader),
+            self.dist().read(reader),
+        )
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, camera: &OrbitCamera) {
+        self.yaw().write(writer, camera.yaw_deg);
+        self.pitch().write(writer, camera.pitch_deg);
+        self.dist().write(writer, camera.distance);
+    }
+
+    /// Within the limits and rounded, looking at the lesson's target.
+    pub fn settle(&self, camera: OrbitCamera) -> OrbitCamera {
+        OrbitCamera::new(
+            self.target,
+            self.yaw().settle(camera.yaw_deg),
+            self.pitch().settle(camera.pitch_deg),
+            self.dist().settle(camera.distance),
+        )
+    }
+
+    /// Sliders for the camera, folded away, with a reset button.
+    pub fn ui(&self, ui: &mut egui::Ui, lang: Language, camera: &mut OrbitCamera) {
+        egui::CollapsingHeader::new(tr(lang, "camera"))
+            .id_salt("lesson_camera")
+            .show(ui, |ui| {
+                self.yaw()
+                    .slider(ui, tr(lang, "param_yaw"), &mut camera.yaw_deg);
+                self.pitch()
+                    .slider(ui, tr(lang, "param_pitch"), &mut camera.pitch_deg);
+                self.dist()
+                    .slider(ui, tr(lang, "param_dist"), &mut camera.distance);
+                if ui.button(tr(lang, "camera_reset")).clicked() {
+                    *camera = self.default_camera();
+                }
+            });
+        *camera = self.settle(*camera);
     }
 }
 

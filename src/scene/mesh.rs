@@ -29,6 +29,15 @@ pub enum MeshKind {
 /// Highest sphere subdivision level (4 · 4⁷ = 65 536 triangles).
 pub const MAX_SPHERE_LEVEL: u32 = 7;
 
+/// The eight corners of the unit cube placed by `world_from_cube` (corner i has x, y, z
+/// from bits 0, 1, 2 of i: 0 = −0.5, 1 = +0.5).
+pub fn cube_corners(world_from_cube: glam::Mat4) -> [Vec3; 8] {
+    std::array::from_fn(|i| {
+        let half = |bit: usize| if i & (1 << bit) == 0 { -0.5 } else { 0.5 };
+        world_from_cube.transform_point3(Vec3::new(half(0), half(1), half(2)))
+    })
+}
+
 /// Triangle mesh data: positions, normals and triangle indices.
 #[derive(Clone, Debug, Default)]
 pub struct MeshData {

@@ -283,6 +283,23 @@ impl Scene {
         &mut self.meshes[last]
     }
 
+    /// A floor on y = 0 from −half to half in x and z, with grid lines every unit.
+    pub fn floor(&mut self, half: f32, color: Rgba, layers: Layers) -> &mut MeshInstance {
+        let material = Material {
+            specular: Vec3::splat(0.05),
+            grid_spacing: 1.0,
+            ..Material::lit(color)
+        };
+        let divisions = (2.0 * half).round().clamp(1.0, 256.0) as u32;
+        let world_from_plane = Mat4::from_scale(Vec3::new(2.0 * half, 1.0, 2.0 * half));
+        self.mesh(
+            MeshKind::Grid { divisions },
+            world_from_plane,
+            material,
+            layers,
+        )
+    }
+
     /// Registers lesson-made geometry under `key`; draw it with [`MeshKind::Custom`].
     pub fn custom_mesh(&mut self, key: u64, data: std::sync::Arc<mesh::MeshData>) -> MeshKind {
         self.custom_meshes.insert(key, data);

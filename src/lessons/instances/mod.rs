@@ -16,7 +16,7 @@ use self::math::{
     decompose, rolled_distance, rotation, scale, translation, Instance, Symbol, SYMBOLS,
 };
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3, XYZ};
+use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::lessons::hierarchy::Node;
 use crate::numfmt::{num, vec3};
@@ -94,30 +94,6 @@ const OFFSET: Scalar = Scalar {
     step: 0.01,
     unit: "",
 };
-const YAW: Scalar = Scalar {
-    key: "yaw",
-    min: -180.0,
-    max: 180.0,
-    default: 30.0,
-    step: 0.1,
-    unit: "°",
-};
-const PITCH: Scalar = Scalar {
-    key: "pitch",
-    min: -89.0,
-    max: 89.0,
-    default: 25.0,
-    step: 0.1,
-    unit: "°",
-};
-const DIST: Scalar = Scalar {
-    key: "dist",
-    min: 1.0,
-    max: 100.0,
-    default: 13.0,
-    step: 0.01,
-    unit: "",
-};
 
 const CHASSIS_SIZE: Vec3 = Vec3::new(3.0, 0.7, 1.6);
 const WHEEL_WIDTH: f32 = 0.3;
@@ -159,6 +135,15 @@ pub enum Model {
 
 const PARTS: [(&str, Part); 2] = [("table", Part::Table), ("car", Part::Car)];
 const MODELS: [(&str, Model); 2] = [("tree", Model::Tree), ("flat", Model::Flat)];
+
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::new(0.0, 1.0, 0.0),
+    yaw_deg: 30.0,
+    pitch_deg: 25.0,
+    distance: 13.0,
+    min_distance: 1.0,
+};
 
 fn catalog() -> &'static Catalog {
     static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
@@ -270,12 +255,7 @@ impl Default for Instances {
             model: Model::Tree,
             start_x: START.default,
             chassis_offset: OFFSET.default,
-            camera: OrbitCamera::new(
-                Vec3::new(0.0, 1.0, 0.0),
-                YAW.default,
-                PITCH.default,
-                DIST.default,
-            ),
+            camera: CAMERA.default_camera(),
         }
     }
 }
@@ -302,12 +282,7 @@ impl Instances {
         self.wheel_radius = RADIUS.settle(self.wheel_radius);
         self.start_x = START.settle(self.start_x);
         self.chassis_offset = OFFSET.settle(self.chassis_offset);
-        self.camera = OrbitCamera::new(
-            Vec3::new(0.0, 1.0, 0.0),
-            YAW.settle(self.camera.yaw_deg),
-            PITCH.settle(self.camera.pitch_deg),
-            DIST.settle(self.camera.distance),
-        );
+        self.camera = CAMERA.settle(self.camera);
     }
 
     /// How far the car has rolled: r · angle.
@@ -482,9 +457,7 @@ impl Lesson for Instances {
         self.model = r.choice("model", &MODELS, Model::Tree);
         self.start_x = START.read(&mut r);
         self.chassis_offset = OFFSET.read(&mut r);
-        self.camera.yaw_deg = YAW.read(&mut r);
-        self.camera.pitch_deg = PITCH.read(&mut r);
-        self.camera.distance = DIST.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
     }
@@ -515,9 +488,7 @@ impl Lesson for Instances {
         );
         START.write(&mut w, self.start_x);
         OFFSET.write(&mut w, self.chassis_offset);
-        YAW.write(&mut w, self.camera.yaw_deg);
-        PITCH.write(&mut w, self.camera.pitch_deg);
-        DIST.write(&mut w, self.camera.distance);
+        CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
 
@@ -642,17 +613,7 @@ impl Lesson for Instances {
             ambient: Vec3::splat(0.3),
             ..Scene::default()
         };
-        let floor = Material {
-            grid_spacing: 1.0,
-            specular: Vec3::ZERO,
-            ..Material::lit(FLOOR_COLOR)
-        };
-        scene.mesh(
-            MeshKind::Grid { divisions: 20 },
-            scale(Vec3::new(20.0, 1.0, 20.0)),
-            floor,
-            LAYER_WORLD,
-        );
+        scene.floor(10.0, FLOOR_COLOR, LAYER_WORLD);
         match self.part {
             Part::Table => {
                 for (i, row) in self.rows.iter().enumerate() {
@@ -774,6 +735,7 @@ impl Lesson for Instances {
             Part::Table => self.table_ui(ui, lang),
             Part::Car => self.car_ui(ui, lang),
         }
+        CAMERA.ui(ui, lang, &mut self.camera);
         self.settle();
     }
 

@@ -11,7 +11,7 @@ use glam::{Mat4, Vec3, Vec4};
 
 use self::math::{closed_form, project, simple_perspective, Degenerate, Projection, Side};
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3, XYZ};
+use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity};
@@ -54,30 +54,6 @@ const O: Vector3 = Vector3 {
     step: 0.01,
     unit: "",
 };
-const YAW: Scalar = Scalar {
-    key: "yaw",
-    min: -180.0,
-    max: 180.0,
-    default: 55.0,
-    step: 0.1,
-    unit: "°",
-};
-const PITCH: Scalar = Scalar {
-    key: "pitch",
-    min: -89.0,
-    max: 89.0,
-    default: 20.0,
-    step: 0.1,
-    unit: "°",
-};
-const DIST: Scalar = Scalar {
-    key: "dist",
-    min: 1.0,
-    max: 100.0,
-    default: 10.0,
-    step: 0.01,
-    unit: "",
-};
 const STEPS: usize = 2;
 const CHAIN: &str = "Mp";
 const HANDLE_P: u32 = 0;
@@ -114,6 +90,15 @@ const CORNER_COLOR: Rgba = Rgba::rgb(0.1, 0.3, 0.28);
 const HELPER_COLOR: Rgba = Rgba::rgb(0.7, 0.72, 0.75);
 const TEXT_COLOR: Rgba = Rgba::rgb(0.92, 0.93, 0.95);
 
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+const CAMERA: OrbitParams = OrbitParams {
+    target: CAMERA_TARGET,
+    yaw_deg: 55.0,
+    pitch_deg: 20.0,
+    distance: 10.0,
+    min_distance: 1.0,
+};
+
 fn catalog() -> &'static Catalog {
     static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
     CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/perspective.toml")))
@@ -141,7 +126,7 @@ impl Default for Perspective {
             step: STEPS,
             show_cube: true,
             cube_center: O.default,
-            camera: OrbitCamera::new(CAMERA_TARGET, YAW.default, PITCH.default, DIST.default),
+            camera: CAMERA.default_camera(),
             tracked: None,
             last_valid_d: D.default,
         }
@@ -155,12 +140,7 @@ impl Perspective {
         self.p = P.settle(self.p);
         self.cube_center = O.settle(self.cube_center);
         self.step = self.step.min(STEPS);
-        self.camera = OrbitCamera::new(
-            CAMERA_TARGET,
-            YAW.settle(self.camera.yaw_deg),
-            PITCH.settle(self.camera.pitch_deg),
-            DIST.settle(self.camera.distance),
-        );
+        self.camera = CAMERA.settle(self.camera);
         if simple_perspective(self.d).is_ok() {
             self.last_valid_d = self.d;
         }
@@ -197,15 +177,7 @@ impl Perspective {
 
     /// The cube's eight corners in world space.
     fn cube_corners(&self) -> [Vec3; 8] {
-        let world_from_cube = self.world_from_cube();
-        std::array::from_fn(|i| {
-            let corner = Vec3::new(
-                if i & 1 == 0 { -0.5 } else { 0.5 },
-                if i & 2 == 0 { -0.5 } else { 0.5 },
-                if i & 4 == 0 { -0.5 } else { 0.5 },
-            );
-            world_from_cube.transform_point3(corner)
-        })
+        crate::scene::mesh::cube_corners(self.world_from_cube())
     }
 
     /// Whether every cube corner is clearly in front of the centre (so its image is finite).
@@ -247,9 +219,7 @@ impl Lesson for Perspective {
         self.show_cube = r.boolean("obj", true);
         self.cube_center = O.read(&mut r);
         self.tracked = r.choice("track", &TRACK_OPTIONS, None);
-        self.camera.yaw_deg = YAW.read(&mut r);
-        self.camera.pitch_deg = PITCH.read(&mut r);
-        self.camera.distance = DIST.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
     }
@@ -266,9 +236,7 @@ impl Lesson for Perspective {
             .find(|(_, v)| *v == self.tracked)
             .map_or("p", |(name, _)| name);
         w.choice("track", track);
-        YAW.write(&mut w, self.camera.yaw_deg);
-        PITCH.write(&mut w, self.camera.pitch_deg);
-        DIST.write(&mut w, self.camera.distance);
+        CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
 
@@ -730,16 +698,7 @@ impl Lesson for Perspective {
         if self.show_cube {
             O.drag(ui, t("param_o"), &mut self.cube_center);
         }
-        egui::CollapsingHeader::new(t("camera"))
-            .id_salt("perspective_camera")
-            .show(ui, |ui| {
-                YAW.slider(ui, t("param_yaw"), &mut self.camera.yaw_deg);
-                PITCH.slider(ui, t("param_pitch"), &mut self.camera.pitch_deg);
-                DIST.slider(ui, t("param_dist"), &mut self.camera.distance);
-                if ui.button(t("camera_reset")).clicked() {
-                    self.camera = Self::default().camera;
-                }
-            });
+        CAMERA.ui(ui, lang, &mut self.camera);
         ui.horizontal_wrapped(|ui| {
             ui.label(t("presets"));
             let presets: [(&str, f32, Vec3); 4] = [

@@ -15,7 +15,7 @@ use self::math::{
     Reach, BASE_HEIGHT, BASE_RADIUS, LOWER_LENGTH, LOWER_WIDTH, UPPER_LENGTH, UPPER_WIDTH,
 };
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::Scalar;
+use crate::lesson::params::{OrbitParams, Scalar};
 use crate::lesson::Lesson;
 use crate::lessons::hierarchy::{traversal, Node, StackOp};
 use crate::numfmt::vec3;
@@ -50,30 +50,6 @@ const PSI: Scalar = Scalar {
     default: -80.0,
     step: 0.1,
     unit: "°",
-};
-const YAW: Scalar = Scalar {
-    key: "yaw",
-    min: -180.0,
-    max: 180.0,
-    default: 40.0,
-    step: 0.1,
-    unit: "°",
-};
-const PITCH: Scalar = Scalar {
-    key: "pitch",
-    min: -89.0,
-    max: 89.0,
-    default: 18.0,
-    step: 0.1,
-    unit: "°",
-};
-const DIST: Scalar = Scalar {
-    key: "dist",
-    min: 1.0,
-    max: 100.0,
-    default: 21.0,
-    step: 0.01,
-    unit: "",
 };
 const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 5.0, 0.0);
 const CHAIN: &str = "M_upper";
@@ -110,6 +86,15 @@ const SELECTIONS: [(&str, Option<usize>); 4] = [
     ("upper", Some(2)),
 ];
 
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+const CAMERA: OrbitParams = OrbitParams {
+    target: CAMERA_TARGET,
+    yaw_deg: 40.0,
+    pitch_deg: 18.0,
+    distance: 21.0,
+    min_distance: 1.0,
+};
+
 fn catalog() -> &'static Catalog {
     static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
     CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/robot.toml")))
@@ -144,7 +129,7 @@ impl Default for Robot {
             step: FACTOR_IDS.len(),
             trav: usize::MAX,
             slide_axes: false,
-            camera: OrbitCamera::new(CAMERA_TARGET, YAW.default, PITCH.default, DIST.default),
+            camera: CAMERA.default_camera(),
             last_reach: Reach::Exact,
         }
     }
@@ -165,12 +150,7 @@ impl Robot {
         };
         self.step = self.step.min(FACTOR_IDS.len());
         self.trav = self.trav.min(traversal(&self.tree()).len());
-        self.camera = OrbitCamera::new(
-            CAMERA_TARGET,
-            YAW.settle(self.camera.yaw_deg),
-            PITCH.settle(self.camera.pitch_deg),
-            DIST.settle(self.camera.distance),
-        );
+        self.camera = CAMERA.settle(self.camera);
     }
 
     /// The relationship tree: base → lower arm → upper arm, local matrices from the factors.
@@ -265,9 +245,7 @@ impl Lesson for Robot {
         self.step = r.int("step", 0..=FACTOR_IDS.len() as i32, FACTOR_IDS.len() as i32) as usize;
         self.trav = r.int("trav", 0..=99, 99) as usize;
         self.slide_axes = r.boolean("slide", false);
-        self.camera.yaw_deg = YAW.read(&mut r);
-        self.camera.pitch_deg = PITCH.read(&mut r);
-        self.camera.distance = DIST.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
     }
@@ -295,9 +273,7 @@ impl Lesson for Robot {
         w.int("step", self.step as i32);
         w.int("trav", self.trav as i32);
         w.boolean("slide", self.slide_axes);
-        YAW.write(&mut w, self.camera.yaw_deg);
-        PITCH.write(&mut w, self.camera.pitch_deg);
-        DIST.write(&mut w, self.camera.distance);
+        CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
 
@@ -426,17 +402,7 @@ impl Lesson for Robot {
             ambient: Vec3::splat(0.3),
             ..Scene::default()
         };
-        let floor = Material {
-            grid_spacing: 1.0,
-            specular: Vec3::ZERO,
-            ..Material::lit(FLOOR_COLOR)
-        };
-        scene.mesh(
-            MeshKind::Grid { divisions: 20 },
-            Mat4::from_scale(Vec3::new(20.0, 1.0, 20.0)),
-            floor,
-            LAYER_WORLD,
-        );
+        scene.floor(10.0, FLOOR_COLOR, LAYER_WORLD);
         // The parts, drawn with the matrices of the tree. Parts the traversal has not drawn yet
         // are faint.
         let drawn: Vec<String> = traversal(&self.tree())
@@ -577,6 +543,7 @@ impl Lesson for Robot {
         });
         ui.checkbox(&mut self.axes, t("param_axes"));
         ui.checkbox(&mut self.slide_axes, t("param_slide"));
+        CAMERA.ui(ui, lang, &mut self.camera);
 
         ui.add_space(6.0);
         ui.label(egui::RichText::new(t("tree_title")).strong());

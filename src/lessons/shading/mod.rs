@@ -15,7 +15,7 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use self::phong::{encode, phong, Terms};
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3, RGB, XYZ};
+use crate::lesson::params::{OrbitParams, Scalar, Vector3, RGB, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report, Severity};
@@ -129,30 +129,6 @@ const EXPONENT: Scalar = Scalar {
     max: 128.0,
     default: 8.0,
     step: 0.1,
-    unit: "",
-};
-const YAW: Scalar = Scalar {
-    key: "yaw",
-    min: -180.0,
-    max: 180.0,
-    default: 25.0,
-    step: 0.1,
-    unit: "°",
-};
-const PITCH: Scalar = Scalar {
-    key: "pitch",
-    min: -89.0,
-    max: 89.0,
-    default: 18.0,
-    step: 0.1,
-    unit: "°",
-};
-const DIST: Scalar = Scalar {
-    key: "dist",
-    min: 0.3,
-    max: 100.0,
-    default: 7.5,
-    step: 0.01,
     unit: "",
 };
 const DEFAULT_LEVEL: i32 = 4;
@@ -350,6 +326,15 @@ pub enum Picked {
     Floor { x: f32, z: f32 },
 }
 
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::ZERO,
+    yaw_deg: 25.0,
+    pitch_deg: 18.0,
+    distance: 7.5,
+    min_distance: 0.3,
+};
+
 fn catalog() -> &'static Catalog {
     static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
     CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/shading.toml")))
@@ -385,7 +370,7 @@ impl Default for Shading7 {
                 lat_deg: 25.0,
                 lon_deg: 30.0,
             },
-            camera: OrbitCamera::new(Vec3::ZERO, YAW.default, PITCH.default, DIST.default),
+            camera: CAMERA.default_camera(),
         }
     }
 }
@@ -424,13 +409,7 @@ impl Shading7 {
                 z: crate::url_state::snap(z.clamp(-FLOOR_HALF, FLOOR_HALF), 0.01),
             },
         };
-        self.camera = OrbitCamera::new(
-            Vec3::ZERO,
-            YAW.settle(self.camera.yaw_deg),
-            PITCH.settle(self.camera.pitch_deg),
-            DIST.settle(self.camera.distance),
-        );
-        self.camera.distance = DIST.settle(self.camera.distance);
+        self.camera = CAMERA.settle(self.camera);
     }
 
     /// The material of the sphere (and the main colour of the lesson).
@@ -759,9 +738,7 @@ impl Lesson for Shading7 {
                 ),
             }
         }
-        self.camera.yaw_deg = YAW.read(&mut r);
-        self.camera.pitch_deg = PITCH.read(&mut r);
-        self.camera.distance = DIST.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
     }
@@ -812,9 +789,7 @@ impl Lesson for Shading7 {
                 ),
             ),
         };
-        YAW.write(&mut w, self.camera.yaw_deg);
-        PITCH.write(&mut w, self.camera.pitch_deg);
-        DIST.write(&mut w, self.camera.distance);
+        CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
 
@@ -1225,13 +1200,7 @@ impl Lesson for Shading7 {
                     });
                 });
             });
-        egui::CollapsingHeader::new(t("camera"))
-            .id_salt("shading_camera")
-            .show(ui, |ui| {
-                YAW.slider(ui, t("param_yaw"), &mut self.camera.yaw_deg);
-                PITCH.slider(ui, t("param_pitch"), &mut self.camera.pitch_deg);
-                DIST.slider(ui, t("param_dist"), &mut self.camera.distance);
-            });
+        CAMERA.ui(ui, lang, &mut self.camera);
         self.settle();
     }
 
@@ -1283,7 +1252,6 @@ impl Lesson for Shading7 {
 
     fn set_orbit(&mut self, _view: &str, camera: OrbitCamera) {
         self.camera = camera;
-        self.camera.distance = camera.distance.max(DIST.min);
         self.settle();
     }
 }

@@ -19,7 +19,7 @@ use self::math::{
     shadow_matrix, shadow_of, Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
 };
 use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Scalar, Vector3, XYZ};
+use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{
@@ -90,30 +90,6 @@ const RADIUS: Scalar = Scalar {
     step: 0.01,
     unit: "",
 };
-const YAW: Scalar = Scalar {
-    key: "yaw",
-    min: -180.0,
-    max: 180.0,
-    default: 35.0,
-    step: 0.1,
-    unit: "°",
-};
-const PITCH: Scalar = Scalar {
-    key: "pitch",
-    min: -89.0,
-    max: 89.0,
-    default: 28.0,
-    step: 0.1,
-    unit: "°",
-};
-const DIST: Scalar = Scalar {
-    key: "dist",
-    min: 1.0,
-    max: 100.0,
-    default: 15.0,
-    step: 0.01,
-    unit: "",
-};
 const MAX_SAMPLES: i32 = 64;
 const DEFAULT_SAMPLES: i32 = 16;
 const STEPS: usize = 3;
@@ -155,6 +131,15 @@ const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
 pub const SHADOW_POINT_COLOR: Rgba = Rgba::rgb(0.95, 0.3, 0.85);
 const VERTEX_COLOR: Rgba = Rgba::WHITE;
 
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+const CAMERA: OrbitParams = OrbitParams {
+    target: CAMERA_TARGET,
+    yaw_deg: 35.0,
+    pitch_deg: 28.0,
+    distance: 15.0,
+    min_distance: 1.0,
+};
+
 fn catalog() -> &'static Catalog {
     static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
     CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/shadow.toml")))
@@ -186,7 +171,7 @@ impl Default for ShadowLesson {
             samples: DEFAULT_SAMPLES as usize,
             area_radius: RADIUS.default,
             tracked: DEFAULT_TRACK,
-            camera: OrbitCamera::new(CAMERA_TARGET, YAW.default, PITCH.default, DIST.default),
+            camera: CAMERA.default_camera(),
             last_valid_light: LIGHT.default,
         }
     }
@@ -210,12 +195,7 @@ impl ShadowLesson {
         self.samples = self.samples.clamp(1, MAX_SAMPLES as usize);
         self.step = self.step.min(STEPS);
         self.tracked %= 8;
-        self.camera = OrbitCamera::new(
-            CAMERA_TARGET,
-            YAW.settle(self.camera.yaw_deg),
-            PITCH.settle(self.camera.pitch_deg),
-            DIST.settle(self.camera.distance),
-        );
+        self.camera = CAMERA.settle(self.camera);
         if shadow_matrix(self.light).is_ok() {
             self.last_valid_light = self.light;
         }
@@ -255,15 +235,7 @@ impl ShadowLesson {
     }
 
     fn cube_corners(&self) -> [Vec3; 8] {
-        let world_from_cube = self.world_from_cube();
-        std::array::from_fn(|i| {
-            let corner = Vec3::new(
-                if i & 1 == 0 { -0.5 } else { 0.5 },
-                if i & 2 == 0 { -0.5 } else { 0.5 },
-                if i & 4 == 0 { -0.5 } else { 0.5 },
-            );
-            world_from_cube.transform_point3(corner)
-        })
+        crate::scene::mesh::cube_corners(self.world_from_cube())
     }
 
     fn tracked_vertex(&self) -> (String, Vec3) {
@@ -345,9 +317,7 @@ impl Lesson for ShadowLesson {
         self.samples = r.int("n", 1..=MAX_SAMPLES, DEFAULT_SAMPLES) as usize;
         self.area_radius = RADIUS.read(&mut r);
         self.tracked = r.choice("track", &TRACK_OPTIONS, DEFAULT_TRACK);
-        self.camera.yaw_deg = YAW.read(&mut r);
-        self.camera.pitch_deg = PITCH.read(&mut r);
-        self.camera.distance = DIST.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
     }
@@ -362,9 +332,7 @@ impl Lesson for ShadowLesson {
         w.int("n", self.samples as i32);
         RADIUS.write(&mut w, self.area_radius);
         w.choice("track", TRACK_OPTIONS[usize::from(self.tracked) % 8].0);
-        YAW.write(&mut w, self.camera.yaw_deg);
-        PITCH.write(&mut w, self.camera.pitch_deg);
-        DIST.write(&mut w, self.camera.distance);
+        CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
 
@@ -833,16 +801,7 @@ impl Lesson for ShadowLesson {
                 ROT.slider(ui, t("param_rot"), &mut self.cube_turn_deg);
                 SPHERE.drag(ui, t("param_sphere"), &mut self.sphere_center);
             });
-        egui::CollapsingHeader::new(t("camera"))
-            .id_salt("shadow_camera")
-            .show(ui, |ui| {
-                YAW.slider(ui, t("param_yaw"), &mut self.camera.yaw_deg);
-                PITCH.slider(ui, t("param_pitch"), &mut self.camera.pitch_deg);
-                DIST.slider(ui, t("param_dist"), &mut self.camera.distance);
-                if ui.button(t("camera_reset")).clicked() {
-                    self.camera = Self::default().camera;
-                }
-            });
+        CAMERA.ui(ui, lang, &mut self.camera);
         self.settle();
     }
 
