@@ -111,10 +111,24 @@ impl Catalog {
     }
 }
 
+/// A bundled catalog from `lessons/<file>`, parsed once: `bundled_catalog!("shadow.toml")`.
+#[macro_export]
+macro_rules! bundled_catalog {
+    ($file:literal) => {{
+        static CATALOG: std::sync::OnceLock<$crate::i18n::Catalog> = std::sync::OnceLock::new();
+        CATALOG.get_or_init(|| {
+            $crate::i18n::Catalog::bundled(include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/lessons/",
+                $file
+            )))
+        })
+    }};
+}
+
 /// The shell's own texts (menus, buttons, warnings).
 pub fn shell() -> &'static Catalog {
-    static SHELL: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    SHELL.get_or_init(|| Catalog::bundled(include_str!("../lessons/shell.toml")))
+    crate::bundled_catalog!("shell.toml")
 }
 
 /// Shorthand for a shell text.

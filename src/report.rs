@@ -170,6 +170,15 @@ pub struct Fact {
     pub value: String,
 }
 
+impl Fact {
+    pub fn new(label: impl Into<String>, value: impl Into<String>) -> Self {
+        Self {
+            label: label.into(),
+            value: value.into(),
+        }
+    }
+}
+
 /// Everything a lesson shows beside its views for one state.
 #[derive(Clone, Debug, Default)]
 pub struct Report {

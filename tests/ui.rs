@@ -379,3 +379,35 @@ fn robot_tree_nodes_select_parts_and_the_traversal_steps() {
     assert!(query(harness.state()).contains("shape=cyl"));
     harness.render().expect("draws with cylinders");
 }
+
+#[test]
+fn ortho_lesson_shows_the_slide_errata_beside_the_correct_matrix() {
+    let mut harness = harness("#ortho");
+    assert!(
+        harness
+            .query_all_by_label_contains("P como no slide (errado)")
+            .count()
+            >= 1
+    );
+    assert!(
+        harness
+            .query_all_by_label_contains("glOrtho (glam)")
+            .count()
+            >= 1
+    );
+    assert!(harness
+        .query_by_label_contains("Erratas do slide")
+        .is_some());
+    // A flat volume: S is undefined and the notice says why.
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "right")
+        .set_value_accesskit(-2.0);
+    harness.run();
+    assert!(
+        query(harness.state()).contains("r=-2&"),
+        "{}",
+        query(harness.state())
+    );
+    assert!(harness.query_by_label_contains("left = right").is_some());
+    harness.render().expect("draws the last valid volume");
+}

@@ -73,6 +73,8 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(crate::lessons::perspective::Perspective::default()),
         Box::new(crate::lessons::shadow::ShadowLesson::default()),
+        Box::new(crate::lessons::ortho::Ortho::default()),
+        Box::new(crate::lessons::oblique::Oblique::default()),
         Box::new(crate::lessons::instances::Instances::default()),
         Box::new(crate::lessons::robot::Robot::default()),
         Box::new(crate::lessons::shading::Shading7::default()),
@@ -133,10 +135,10 @@ pub fn camera_entries(view: &View, aspect: f32, lang: Language) -> Vec<crate::re
         MatrixEntry::new(
             format!("{prefix}.P"),
             tr(lang, "matrix_clip_from_eye"),
-            if view.camera.is_orbit() {
-                "P = perspective(fov, aspect, n, f)"
-            } else {
-                "P = ortho(l, r, b, t, n, f)"
+            match view.camera {
+                crate::scene::Camera::Orbit(_) => "P = perspective(fov, aspect, n, f)",
+                crate::scene::Camera::Ortho { .. } => "P = ortho(l, r, b, t, n, f)",
+                crate::scene::Camera::Projection { .. } => "P (the lesson's own matrix)",
             },
             Ok(view.camera.clip_from_eye(aspect)),
         ),

@@ -2,6 +2,8 @@
 
 pub mod hierarchy;
 pub mod instances;
+pub mod oblique;
+pub mod ortho;
 pub mod perspective;
 pub mod robot;
 pub mod shading;

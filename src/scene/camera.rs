@@ -32,6 +32,12 @@ pub enum Camera {
         near: f32,
         far: f32,
     },
+    /// A lesson's own projection, used exactly as given (the view stretches it to its shape,
+    /// as a viewport does).
+    Projection {
+        eye_from_world: Mat4,
+        clip_from_eye: Mat4,
+    },
 }
 
 impl Camera {
@@ -55,6 +61,7 @@ impl Camera {
         match self {
             Camera::Orbit(orbit) => orbit.eye_from_world(),
             Camera::Ortho { eye_from_world, .. } => *eye_from_world,
+            Camera::Projection { eye_from_world, .. } => *eye_from_world,
         }
     }
 
@@ -77,6 +84,7 @@ impl Camera {
                 let w = h * aspect;
                 Mat4::orthographic_rh_gl(-w, w, -h, h, *near, *far)
             }
+            Camera::Projection { clip_from_eye, .. } => *clip_from_eye,
         }
     }
 
@@ -100,6 +108,15 @@ impl Camera {
                 .transform_vector3(Vec3::Z)
                 .normalize_or(Vec3::Z)
                 .extend(0.0),
+            // An affine projection (w stays 1) looks along a direction; a perspective one
+            // from a point.
+            Camera::Projection { clip_from_eye, .. } if clip_from_eye.row(3) == Vec4::W => {
+                world_from_eye
+                    .transform_vector3(Vec3::Z)
+                    .normalize_or(Vec3::Z)
+                    .extend(0.0)
+            }
+            Camera::Projection { .. } => world_from_eye.transform_point3(Vec3::ZERO).extend(1.0),
         }
     }
 

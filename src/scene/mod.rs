@@ -5,6 +5,7 @@
 //! each [`View`] shows the layers in its mask through its own camera.
 
 pub mod camera;
+pub mod clip;
 pub mod color;
 pub mod mesh;
 

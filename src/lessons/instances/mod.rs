@@ -146,8 +146,7 @@ const CAMERA: OrbitParams = OrbitParams {
 };
 
 fn catalog() -> &'static Catalog {
-    static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/instances.toml")))
+    crate::bundled_catalog!("instances.toml")
 }
 
 fn row(symbol: Symbol, s: [f32; 3], r: [f32; 3], t: [f32; 3]) -> Instance {

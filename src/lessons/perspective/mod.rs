@@ -100,8 +100,7 @@ const CAMERA: OrbitParams = OrbitParams {
 };
 
 fn catalog() -> &'static Catalog {
-    static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/perspective.toml")))
+    crate::bundled_catalog!("perspective.toml")
 }
 
 /// The lesson and its state.

@@ -96,8 +96,7 @@ const CAMERA: OrbitParams = OrbitParams {
 };
 
 fn catalog() -> &'static Catalog {
-    static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/robot.toml")))
+    crate::bundled_catalog!("robot.toml")
 }
 
 /// The lesson and its state.

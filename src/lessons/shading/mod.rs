@@ -336,8 +336,7 @@ const CAMERA: OrbitParams = OrbitParams {
 };
 
 fn catalog() -> &'static Catalog {
-    static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/shading.toml")))
+    crate::bundled_catalog!("shading.toml")
 }
 
 /// The lesson and its state.
@@ -837,10 +836,10 @@ impl Lesson for Shading7 {
             notices.push(info(t("notice_color_only").to_owned()));
         }
 
-        let mut facts = vec![Fact {
-            label: t("fact_triangles").to_owned(),
-            value: format!("{} (4 · 4^{})", 4usize * 4usize.pow(self.level), self.level),
-        }];
+        let mut facts = vec![Fact::new(
+            t("fact_triangles"),
+            format!("{} (4 · 4^{})", 4usize * 4usize.pow(self.level), self.level),
+        )];
         if let Some((hit, mesh, world_from_object, material)) = self.picked_hit() {
             let lights = self.active_lights();
             let at = reference_at(
@@ -852,62 +851,29 @@ impl Lesson for Shading7 {
                 self.ambient,
                 self.eye(),
             );
-            facts.push(Fact {
-                label: t("fact_point").to_owned(),
-                value: vec3(at.position, 3),
-            });
-            facts.push(Fact {
-                label: "n".to_owned(),
-                value: vec3(at.normal, 3),
-            });
-            facts.push(Fact {
-                label: "v".to_owned(),
-                value: vec3(at.terms.v, 3),
-            });
+            facts.push(Fact::new(t("fact_point"), vec3(at.position, 3)));
+            facts.push(Fact::new("n", vec3(at.normal, 3)));
+            facts.push(Fact::new("v", vec3(at.terms.v, 3)));
             for (i, share) in at.terms.lights.iter().enumerate() {
                 let n = i + 1;
-                facts.push(Fact {
-                    label: format!("l{n}"),
-                    value: vec3(share.l, 3),
-                });
-                facts.push(Fact {
-                    label: format!("r{n}"),
-                    value: vec3(share.r, 3),
-                });
-                facts.push(Fact {
-                    label: format!("l{n}·n"),
-                    value: num(share.l_dot_n, 3),
-                });
-                facts.push(Fact {
-                    label: format!("r{n}·v"),
-                    value: num(share.r_dot_v, 3),
-                });
-                facts.push(Fact {
-                    label: format!("cos^α φ ({n})"),
-                    value: num(share.cos_alpha, 4),
-                });
-                facts.push(Fact {
-                    label: fill("fact_factor", &[("n", n.to_string())]),
-                    value: num(share.factor, 3),
-                });
+                facts.push(Fact::new(format!("l{n}"), vec3(share.l, 3)));
+                facts.push(Fact::new(format!("r{n}"), vec3(share.r, 3)));
+                facts.push(Fact::new(format!("l{n}·n"), num(share.l_dot_n, 3)));
+                facts.push(Fact::new(format!("r{n}·v"), num(share.r_dot_v, 3)));
+                facts.push(Fact::new(format!("cos^α φ ({n})"), num(share.cos_alpha, 4)));
+                facts.push(Fact::new(
+                    fill("fact_factor", &[("n", n.to_string())]),
+                    num(share.factor, 3),
+                ));
             }
-            facts.push(Fact {
-                label: t("term_ambient").to_owned(),
-                value: vec3(at.terms.ambient, 3),
-            });
-            facts.push(Fact {
-                label: t("term_diffuse").to_owned(),
-                value: vec3(at.terms.diffuse, 3),
-            });
-            facts.push(Fact {
-                label: t("term_specular").to_owned(),
-                value: vec3(at.terms.specular, 3),
-            });
+            facts.push(Fact::new(t("term_ambient"), vec3(at.terms.ambient, 3)));
+            facts.push(Fact::new(t("term_diffuse"), vec3(at.terms.diffuse, 3)));
+            facts.push(Fact::new(t("term_specular"), vec3(at.terms.specular, 3)));
             let [r, g, b] = encode(at.color);
-            facts.push(Fact {
-                label: fill("fact_color", &[("mode", t(mode_key(self.mode)).to_owned())]),
-                value: format!("{} → #{r:02x}{g:02x}{b:02x}", vec3(at.color, 3)),
-            });
+            facts.push(Fact::new(
+                fill("fact_color", &[("mode", t(mode_key(self.mode)).to_owned())]),
+                format!("{} → #{r:02x}{g:02x}{b:02x}", vec3(at.color, 3)),
+            ));
         }
 
         // The cylinder is scaled unevenly: its normals need (M⁻¹)ᵀ, not M.

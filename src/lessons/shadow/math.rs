@@ -102,42 +102,11 @@ pub fn reaches_light(light_y: f32, points: impl IntoIterator<Item = Vec3>) -> bo
         .any(|p| p.y >= light_y - ABOVE_LIGHT_MARGIN)
 }
 
-/// The part of a world-space triangle mesh strictly below `max_y` (triangles cut by the
-/// plane y = max_y, Sutherland–Hodgman). Only that part has a real shadow; feeding the rest
-/// to the shadow matrix would draw an anti-shadow.
+/// The part of a world-space triangle mesh at or below `max_y` (triangles cut by the plane
+/// y = max_y). Only that part has a real shadow; feeding the rest to the shadow matrix would
+/// draw an anti-shadow.
 pub fn clip_below(mesh: &MeshData, max_y: f32) -> MeshData {
-    let mut out = MeshData::default();
-    for triangle in mesh.indices.chunks(3) {
-        let [a, b, c] = [0, 1, 2].map(|k| {
-            let i = triangle[k] as usize;
-            (Vec3::from(mesh.positions[i]), Vec3::from(mesh.normals[i]))
-        });
-        let polygon = clip_polygon(&[a, b, c], max_y);
-        for k in 1..polygon.len().saturating_sub(1) {
-            for (p, n) in [polygon[0], polygon[k], polygon[k + 1]] {
-                out.positions.push(p.to_array());
-                out.normals.push(n.to_array());
-                out.indices.push(out.indices.len() as u32);
-            }
-        }
-    }
-    out
-}
-
-fn clip_polygon(vertices: &[(Vec3, Vec3)], max_y: f32) -> Vec<(Vec3, Vec3)> {
-    let inside = |v: &(Vec3, Vec3)| v.0.y <= max_y;
-    let mut out = Vec::with_capacity(vertices.len() + 2);
-    for (i, current) in vertices.iter().enumerate() {
-        let next = &vertices[(i + 1) % vertices.len()];
-        if inside(current) {
-            out.push(*current);
-        }
-        if inside(current) != inside(next) {
-            let t = (max_y - current.0.y) / (next.0.y - current.0.y);
-            out.push((current.0.lerp(next.0, t), current.1.lerp(next.1, t)));
-        }
-    }
-    out
+    crate::scene::clip::clip_mesh(mesh, &[crate::scene::clip::HalfSpace::new(Vec3::Y, max_y)])
 }
 
 /// Light positions for a soft shadow: `n` points over a horizontal disc of `radius` around

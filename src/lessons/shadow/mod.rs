@@ -141,8 +141,7 @@ const CAMERA: OrbitParams = OrbitParams {
 };
 
 fn catalog() -> &'static Catalog {
-    static CATALOG: std::sync::OnceLock<Catalog> = std::sync::OnceLock::new();
-    CATALOG.get_or_init(|| Catalog::bundled(include_str!("../../../lessons/shadow.toml")))
+    crate::bundled_catalog!("shadow.toml")
 }
 
 /// The lesson and its state.
