@@ -163,6 +163,24 @@ pub struct Notice {
     pub text: String,
 }
 
+impl Notice {
+    /// Worth knowing.
+    pub fn info(text: impl Into<String>) -> Self {
+        Self {
+            severity: Severity::Info,
+            text: text.into(),
+        }
+    }
+
+    /// Something is undefined or was not drawn.
+    pub fn warning(text: impl Into<String>) -> Self {
+        Self {
+            severity: Severity::Warning,
+            text: text.into(),
+        }
+    }
+}
+
 /// A named value worth showing beside the matrices (e.g. a closed-form check).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fact {

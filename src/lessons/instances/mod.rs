@@ -20,7 +20,7 @@ use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::lessons::hierarchy::Node;
 use crate::numfmt::{num, vec3};
-use crate::report::{Fact, MatrixEntry, Notice, Report, Severity};
+use crate::report::{Fact, MatrixEntry, Notice, Report};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, View, LAYER_WORLD,
 };
@@ -541,10 +541,7 @@ impl Lesson for Instances {
                     ];
                 }
                 if self.rows.is_empty() {
-                    report.notices.push(Notice {
-                        severity: Severity::Info,
-                        text: t("notice_empty").to_owned(),
-                    });
+                    report.notices.push(Notice::info(t("notice_empty")));
                 }
             }
             Part::Car => {
@@ -586,15 +583,11 @@ impl Lesson for Instances {
                     },
                 ];
                 if self.model == Model::Flat {
-                    report.notices.push(Notice {
-                        severity: Severity::Info,
-                        text: t("notice_flat").to_owned(),
-                    });
+                    report.notices.push(Notice::info(t("notice_flat")));
                     if self.chassis_offset.abs() > 0.01 {
-                        report.notices.push(Notice {
-                            severity: Severity::Warning,
-                            text: t("notice_flat_broken").to_owned(),
-                        });
+                        report
+                            .notices
+                            .push(Notice::warning(t("notice_flat_broken")));
                     }
                 }
             }

@@ -311,10 +311,7 @@ impl Lesson for Oblique {
             }),
         }
         if (self.theta_deg - 90.0).abs() < 0.01 && (self.phi_deg - 90.0).abs() < 0.01 {
-            notices.push(Notice {
-                severity: Severity::Info,
-                text: t("notice_orthographic").to_owned(),
-            });
+            notices.push(Notice::info(t("notice_orthographic")));
         }
         Report {
             matrices,

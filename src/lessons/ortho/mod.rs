@@ -417,15 +417,9 @@ impl Lesson for Ortho {
             "",
         );
         let mut facts = Vec::new();
-        let mut notices = vec![Notice {
-            severity: Severity::Info,
-            text: t("notice_errata").to_owned(),
-        }];
+        let mut notices = vec![Notice::info(t("notice_errata"))];
         match v.check() {
-            Err(d) => notices.push(Notice {
-                severity: Severity::Warning,
-                text: t(degenerate_key(d)).to_owned(),
-            }),
+            Err(d) => notices.push(Notice::warning(t(degenerate_key(d)))),
             Ok(()) => {
                 if let Ok(p) = normalization(v) {
                     // The view pipeline of the followed vertex.
@@ -457,16 +451,10 @@ impl Lesson for Ortho {
                     });
                 }
                 if v.near < 0.0 {
-                    notices.push(Notice {
-                        severity: Severity::Info,
-                        text: t("notice_near_negative").to_owned(),
-                    });
+                    notices.push(Notice::info(t("notice_near_negative")));
                 }
                 if v.far < v.near {
-                    notices.push(Notice {
-                        severity: Severity::Info,
-                        text: t("notice_far_before_near").to_owned(),
-                    });
+                    notices.push(Notice::info(t("notice_far_before_near")));
                 }
             }
         }

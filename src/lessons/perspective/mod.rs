@@ -14,7 +14,7 @@ use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
-use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity};
+use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, View, LAYER_IMAGE,
     LAYER_WORLD,
@@ -274,20 +274,14 @@ impl Lesson for Perspective {
         let mut facts = Vec::new();
         let fill = |key, args: &[(&str, String)]| catalog().fill(lang, key, args);
         match project(self.p, self.d) {
-            Err(Degenerate::PlaneThroughCentre) => notices.push(Notice {
-                severity: Severity::Warning,
-                text: fill("notice_d_zero", &[("d", num(self.last_valid_d, 2))]),
-            }),
+            Err(Degenerate::PlaneThroughCentre) => notices.push(Notice::warning(fill(
+                "notice_d_zero",
+                &[("d", num(self.last_valid_d, 2))],
+            ))),
             Ok(projection) => {
                 match projection.side {
-                    Side::AtInfinity => notices.push(Notice {
-                        severity: Severity::Warning,
-                        text: t("notice_at_infinity").to_owned(),
-                    }),
-                    Side::Behind => notices.push(Notice {
-                        severity: Severity::Warning,
-                        text: t("notice_behind").to_owned(),
-                    }),
+                    Side::AtInfinity => notices.push(Notice::warning(t("notice_at_infinity"))),
+                    Side::Behind => notices.push(Notice::warning(t("notice_behind"))),
                     Side::InFront => {}
                 }
                 // The check runs on the followed vertex (p or a cube corner).
@@ -314,16 +308,10 @@ impl Lesson for Perspective {
             }
         }
         if self.d > 0.0 {
-            notices.push(Notice {
-                severity: Severity::Info,
-                text: t("notice_d_positive").to_owned(),
-            });
+            notices.push(Notice::info(t("notice_d_positive")));
         }
         if self.show_cube && !self.cube_projects(self.picture_d()) {
-            notices.push(Notice {
-                severity: Severity::Info,
-                text: t("notice_cube_not_projected").to_owned(),
-            });
+            notices.push(Notice::info(t("notice_cube_not_projected")));
         }
         Report {
             matrices: vec![matrix],
@@ -787,6 +775,7 @@ pub fn default_image_point() -> Option<Vec4> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::report::Severity;
 
     #[test]
     fn state_round_trips_through_the_link() {

@@ -20,7 +20,7 @@ use crate::lesson::Lesson;
 use crate::lessons::hierarchy::{traversal, Node, StackOp};
 use crate::numfmt::vec3;
 use crate::report::{
-    partial_product, vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity,
+    partial_product, vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report,
 };
 use crate::scene::{
     Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, View, LAYER_WORLD,
@@ -361,26 +361,14 @@ impl Lesson for Robot {
                 value: vec3(end_effector_by_formula(self.angles), 3),
             });
         }
-        let mut notices = vec![Notice {
-            severity: Severity::Info,
-            text: t("notice_erratum").to_owned(),
-        }];
+        let mut notices = vec![Notice::info(t("notice_erratum"))];
         if self.slide_axes {
-            notices.push(Notice {
-                severity: Severity::Warning,
-                text: t("notice_slide_axes").to_owned(),
-            });
+            notices.push(Notice::warning(t("notice_slide_axes")));
         }
         match self.last_reach {
             Reach::Exact => {}
-            Reach::TooFar => notices.push(Notice {
-                severity: Severity::Warning,
-                text: t("notice_too_far").to_owned(),
-            }),
-            Reach::TooClose => notices.push(Notice {
-                severity: Severity::Warning,
-                text: t("notice_too_close").to_owned(),
-            }),
+            Reach::TooFar => notices.push(Notice::warning(t("notice_too_far"))),
+            Reach::TooClose => notices.push(Notice::warning(t("notice_too_close"))),
         }
         Report {
             matrices,
@@ -686,6 +674,7 @@ impl Lesson for Robot {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::report::Severity;
 
     #[test]
     fn state_round_trips_through_the_link() {

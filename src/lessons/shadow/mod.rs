@@ -447,25 +447,19 @@ impl Lesson for ShadowLesson {
                     )));
                 }
                 if self.objects_reach_light(light) {
-                    notices.push(Notice {
-                        severity: Severity::Info,
-                        text: t("notice_clipped").to_owned(),
-                    });
+                    notices.push(Notice::info(t("notice_clipped")));
                 }
             }
         }
         if self.samples > 1 && self.area_radius > 0.0 {
-            notices.push(Notice {
-                severity: Severity::Info,
-                text: catalog().fill(
-                    lang,
-                    "notice_soft",
-                    &[
-                        ("n", self.samples.to_string()),
-                        ("alpha", num(pass_opacity(SHADOW_OPACITY, self.samples), 3)),
-                    ],
-                ),
-            });
+            notices.push(Notice::info(catalog().fill(
+                lang,
+                "notice_soft",
+                &[
+                    ("n", self.samples.to_string()),
+                    ("alpha", num(pass_opacity(SHADOW_OPACITY, self.samples), 3)),
+                ],
+            )));
         }
         Report {
             matrices: vec![t_minus_l, m, t_l, product],
