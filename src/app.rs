@@ -565,7 +565,8 @@ impl eframe::App for LousaApp {
                     });
                     ui.separator();
                     ui.vertical(|ui| {
-                        egui::ScrollArea::vertical()
+                        // Both ways: wide tables (the vertex tracker) scroll instead of being cut.
+                        egui::ScrollArea::both()
                             .id_salt("matrix_column")
                             .show(ui, |ui| {
                                 self.matrix_panel(ui, &report, &views);

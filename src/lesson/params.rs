@@ -111,11 +111,8 @@ impl Vector3 {
         let mut changed = false;
         ui.horizontal(|ui| {
             let label_response = ui.label(label);
-            for (name, component) in [
-                ("x", &mut value.x),
-                ("y", &mut value.y),
-                ("z", &mut value.z),
-            ] {
+            let [a, b, c] = self.names;
+            for (name, component) in [(a, &mut value.x), (b, &mut value.y), (c, &mut value.z)] {
                 let response = ui
                     .add(
                         egui::DragValue::new(component)
