@@ -70,8 +70,44 @@ fn have(program: &str) -> bool {
         .is_ok_and(|s| s.success())
 }
 
+/// Makes sure the Rust pieces the tasks need are installed: the wasm target, clippy and
+/// rustfmt (`rust-toolchain.toml` names them, but rustup may be told not to auto-install).
+fn ensure_rust_parts() -> Result {
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .current_dir(root())
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+        .unwrap_or_default();
+    if !installed
+        .lines()
+        .any(|l| l.trim() == "wasm32-unknown-unknown")
+    {
+        let mut command = Command::new("rustup");
+        command
+            .args(["target", "add", "wasm32-unknown-unknown"])
+            .current_dir(root());
+        run(command, "adding the wasm32-unknown-unknown target")?;
+    }
+    for (tool, component) in [("clippy", "clippy"), ("fmt", "rustfmt")] {
+        let works = cargo()
+            .args([tool, "--version"])
+            .output()
+            .is_ok_and(|o| o.status.success());
+        if !works {
+            let mut command = Command::new("rustup");
+            command
+                .args(["component", "add", component])
+                .current_dir(root());
+            run(command, &format!("adding the {component} component"))?;
+        }
+    }
+    Ok(())
+}
+
 /// Builds the browser app into `dist/` and returns the path of the wasm file.
 fn build_web(release: bool) -> Result<PathBuf> {
+    ensure_rust_parts()?;
     let started = Instant::now();
     let profile = if release { "wasm-release" } else { "dev" };
     let mut command = cargo();
@@ -235,6 +271,7 @@ fn install_deps() -> Result {
 
 fn test(skip_browser: bool) -> Result {
     install_deps()?;
+    ensure_rust_parts()?;
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt, "checking formatting")?;
