@@ -10,7 +10,8 @@ use lousa::render::readback::Picture;
 use lousa::scene::camera::world_to_ndc;
 use lousa::scene::color::linear_to_srgb;
 use lousa::scene::{
-    Camera, Light, Material, MeshKind, Rgba, Scene, Shading, ShadowDraw, View, LAYER_ALL,
+    Camera, Light, Material, MeshKind, Rgba, Scene, Shading, ShadowDraw, ShadowPaint, View,
+    LAYER_ALL,
 };
 
 const SIZE: [u32; 2] = [400, 300];
@@ -266,7 +267,7 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
 }
 
 #[test]
-fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
+fn planar_shadows_darken_once_per_pass_add_up_and_do_not_fight_the_floor() {
     let mut gpu = gpu();
     let view = View {
         camera: Camera::ortho_looking_at(
@@ -280,11 +281,11 @@ fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
     };
     let floor_color = Rgba::rgb(0.8, 0.8, 0.8);
     let flatten = Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0));
-    let shadow = |x: f32, pass: u8| ShadowDraw {
+    let shadow = |x: f32, pass: u8, paint: ShadowPaint| ShadowDraw {
         mesh: MeshKind::Cube,
         world_from_object: Mat4::from_translation(Vec3::new(x, 1.0, 0.0)),
         shadow_from_world: flatten,
-        color: Rgba::BLACK.with_alpha(0.5),
+        paint,
         pass,
         layers: LAYER_ALL,
         only_on_receivers: false,
@@ -296,22 +297,32 @@ fn planar_shadows_darken_once_per_pass_and_do_not_fight_the_floor() {
         Material::unlit(floor_color),
         LAYER_ALL,
     );
-    // Two overlapping shadows in pass 0, and one more in pass 1 over the right one.
-    scene.shadows.push(shadow(-0.3, 0));
-    scene.shadows.push(shadow(0.3, 0));
-    scene.shadows.push(shadow(0.6, 1));
+    // Two overlapping darkening shadows in pass 0, one more in pass 1 over the right one,
+    // and a tinted one (plain blending) on its own.
+    let darken = ShadowPaint::Darken(0.25);
+    scene.shadows.push(shadow(-0.3, 0, darken));
+    scene.shadows.push(shadow(0.3, 0, darken));
+    scene.shadows.push(shadow(0.6, 1, darken));
+    scene.shadows.push(shadow(
+        -2.0,
+        0,
+        ShadowPaint::Tint(Rgba::BLACK.with_alpha(0.5)),
+    ));
     let picture = gpu.render(&scene, &view, SIZE).expect("renders");
     let floor = srgb_bytes(floor_color);
-    let once = floor.map(|c| (f32::from(c) * 0.5).round() as u8);
-    let twice = floor.map(|c| (f32::from(c) * 0.25).round() as u8);
+    let scaled = |k: f32| floor.map(|c| (f32::from(c) * k).round() as u8);
+    let once = scaled(0.75);
+    // Passes add up (1 − 0.25 − 0.25), they do not multiply (0.75² = 0.5625).
+    let twice = scaled(0.5);
     let at = |x: f32, z: f32| pixel_of(&view, SIZE, Vec3::new(x, 0.0, z));
     assert_pixel(
         &picture,
-        at(-2.5, 0.0),
+        at(2.5, 0.0),
         floor,
         1,
         "floor outside the shadows",
     );
+    assert_pixel(&picture, at(-2.0, 0.0), scaled(0.5), 2, "tinted shadow");
     assert_pixel(&picture, at(-0.6, 0.0), once, 2, "one shadow");
     assert_pixel(
         &picture,
@@ -498,6 +509,7 @@ fn the_hard_shadow_lands_where_the_closed_form_says() {
 fn the_soft_shadow_has_a_penumbra_and_the_hard_one_has_none() {
     let mut gpu = gpu();
     let mut intermediate = Vec::new();
+    let mut umbra = Vec::new();
     for n in [1, 32] {
         let state = format!("light=3.5,3,0.5&n={n}&r=1.2&sphere=-5,0.8,-5&rot=0");
         let lesson = shadow_lesson(&state);
@@ -517,7 +529,15 @@ fn the_soft_shadow_has_a_penumbra_and_the_hard_one_has_none() {
             "n = {n}: no lit floor on the path"
         );
         intermediate.push(ratios.iter().filter(|r| **r > 0.5 && **r < 0.95).count());
+        umbra.push(ratios.iter().copied().fold(f32::INFINITY, f32::min));
     }
+    // The passes' darkening adds up to exactly the hard shadow's where all of them overlap.
+    assert!(
+        (umbra[0] - umbra[1]).abs() < 0.01,
+        "umbra {} (soft) vs {} (hard)",
+        umbra[1],
+        umbra[0]
+    );
     assert!(
         intermediate[0] <= 2,
         "the hard shadow has a soft edge ({} pixels)",
@@ -581,7 +601,7 @@ fn shadows_marked_for_receivers_fall_only_on_receivers() {
         world_from_object: Mat4::from_translation(Vec3::new(0.0, 1.0, 0.0))
             * Mat4::from_scale(Vec3::splat(2.0)),
         shadow_from_world: Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0)),
-        color: Rgba::BLACK.with_alpha(0.5),
+        paint: ShadowPaint::Darken(0.5),
         pass: 0,
         layers: LAYER_ALL,
         only_on_receivers: true,

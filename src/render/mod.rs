@@ -20,7 +20,7 @@ use glam::{Mat3, Mat4, Vec4};
 use wgpu::util::DeviceExt;
 
 use crate::scene::mesh::MeshData;
-use crate::scene::{Layers, MeshKind, Rgba, Scene, View, MAX_LIGHTS};
+use crate::scene::{Layers, MeshKind, Rgba, Scene, ShadowPaint, View, MAX_LIGHTS};
 pub use target::ViewTarget;
 
 /// Everything about one view that the GPU needs besides the scene.
@@ -194,6 +194,9 @@ enum MeshPass {
     Shadow {
         stencil_reference: u32,
         only_on_receivers: bool,
+        /// [`crate::scene::ShadowPaint::Darken`]: subtracts from the alpha (see
+        /// `darkening_resolve`) instead of blending a colour.
+        darkens: bool,
     },
     Translucent,
 }
@@ -221,6 +224,10 @@ pub struct SceneRenderer {
     mesh_translucent: wgpu::RenderPipeline,
     shadow_anywhere: wgpu::RenderPipeline,
     shadow_on_receivers: wgpu::RenderPipeline,
+    darken_anywhere: wgpu::RenderPipeline,
+    darken_on_receivers: wgpu::RenderPipeline,
+    /// Scales the colour by the alpha that darkening shadows left, and resets the alpha.
+    darkening_resolve: wgpu::RenderPipeline,
     line_depth: wgpu::RenderPipeline,
     line_on_top: wgpu::RenderPipeline,
     point_depth: wgpu::RenderPipeline,
@@ -298,7 +305,7 @@ impl SceneRenderer {
             vs: &'a str,
             fs: &'a str,
             buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
-            blend: bool,
+            blend: Option<wgpu::BlendState>,
             depth_write: bool,
             depth_compare: wgpu::CompareFunction,
             stencil: wgpu::StencilState,
@@ -336,7 +343,7 @@ impl SceneRenderer {
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: gpu::PICTURE_FORMAT,
-                        blend: spec.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        blend: spec.blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -369,13 +376,68 @@ impl SceneRenderer {
             slope_scale: -2.0,
             clamp: 0.0,
         };
+        // Darkening: the colour stays, the alpha loses the shadow's fraction (dst − src).
+        let darken_blend = wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::Zero,
+                dst_factor: wgpu::BlendFactor::One,
+                operation: wgpu::BlendOperation::Add,
+            },
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::One,
+                operation: wgpu::BlendOperation::ReverseSubtract,
+            },
+        };
+        // The resolve: colour × destination alpha, alpha back to 1.
+        let resolve_blend = wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::Zero,
+                dst_factor: wgpu::BlendFactor::DstAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+            alpha: wgpu::BlendComponent::REPLACE,
+        };
         Self {
+            darken_anywhere: make(Spec {
+                label: "lousa planar shadow darkening",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: Some(darken_blend),
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: shadow_stencil(STENCIL_PASS_BITS),
+                bias: shadow_bias,
+            }),
+            darken_on_receivers: make(Spec {
+                label: "lousa planar shadow darkening receivers",
+                vs: "vs_mesh",
+                fs: "fs_mesh",
+                buffers: &mesh_buffers,
+                blend: Some(darken_blend),
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                stencil: shadow_stencil(0xff),
+                bias: shadow_bias,
+            }),
+            darkening_resolve: make(Spec {
+                label: "lousa darkening resolve",
+                vs: "vs_fullscreen",
+                fs: "fs_darkening_resolve",
+                buffers: &[],
+                blend: Some(resolve_blend),
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::Always,
+                stencil: stencil_keep(),
+                bias: no_bias,
+            }),
             mesh_opaque: make(Spec {
                 label: "lousa mesh opaque",
                 vs: "vs_mesh",
                 fs: "fs_mesh",
                 buffers: &mesh_buffers,
-                blend: false,
+                blend: None,
                 depth_write: true,
                 depth_compare: wgpu::CompareFunction::Less,
                 stencil: stencil_keep(),
@@ -386,7 +448,7 @@ impl SceneRenderer {
                 vs: "vs_mesh",
                 fs: "fs_mesh",
                 buffers: &mesh_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::Less,
                 stencil: stencil_keep(),
@@ -397,7 +459,7 @@ impl SceneRenderer {
                 vs: "vs_mesh",
                 fs: "fs_mesh",
                 buffers: &mesh_buffers,
-                blend: false,
+                blend: None,
                 depth_write: true,
                 depth_compare: wgpu::CompareFunction::Less,
                 // Reference 0 through the receiver bit: clears "not a receiver".
@@ -414,7 +476,7 @@ impl SceneRenderer {
                 vs: "vs_mesh",
                 fs: "fs_mesh",
                 buffers: &mesh_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 stencil: shadow_stencil(STENCIL_PASS_BITS),
@@ -425,7 +487,7 @@ impl SceneRenderer {
                 vs: "vs_mesh",
                 fs: "fs_mesh",
                 buffers: &mesh_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 stencil: shadow_stencil(0xff),
@@ -436,7 +498,7 @@ impl SceneRenderer {
                 vs: "vs_line",
                 fs: "fs_line",
                 buffers: &line_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: true,
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 stencil: stencil_keep(),
@@ -447,7 +509,7 @@ impl SceneRenderer {
                 vs: "vs_line",
                 fs: "fs_line",
                 buffers: &line_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::Always,
                 stencil: stencil_keep(),
@@ -458,7 +520,7 @@ impl SceneRenderer {
                 vs: "vs_point",
                 fs: "fs_point",
                 buffers: &point_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: true,
                 depth_compare: wgpu::CompareFunction::LessEqual,
                 stencil: stencil_keep(),
@@ -469,7 +531,7 @@ impl SceneRenderer {
                 vs: "vs_point",
                 fs: "fs_point",
                 buffers: &point_buffers,
-                blend: true,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::Always,
                 stencil: stencil_keep(),
@@ -601,15 +663,23 @@ impl SceneRenderer {
                 &mut draws,
             );
         }
+        // Darkening shadows first (their resolve follows them), then tinted ones.
         let mut shadows: Vec<_> = scene.shadows.iter().filter(|s| visible(s.layers)).collect();
-        shadows.sort_by_key(|s| s.pass);
+        shadows.sort_by_key(|s| (matches!(s.paint, ShadowPaint::Tint(_)), s.pass));
         for s in shadows {
-            let material = crate::scene::Material::unlit(s.color);
+            let (material, darkens) = match s.paint {
+                ShadowPaint::Tint(color) => (crate::scene::Material::unlit(color), false),
+                ShadowPaint::Darken(fraction) => (
+                    crate::scene::Material::unlit(Rgba::BLACK.with_alpha(fraction)),
+                    true,
+                ),
+            };
             push(
                 s.mesh,
                 MeshPass::Shadow {
                     stencil_reference: u32::from(s.pass.min(crate::scene::MAX_SHADOW_PASS)) + 1,
                     only_on_receivers: s.only_on_receivers,
+                    darkens,
                 },
                 mesh_raw(s.shadow_from_world * s.world_from_object, &material),
                 &mut draws,
@@ -750,12 +820,14 @@ impl SceneRenderer {
                 if let MeshPass::Shadow {
                     stencil_reference,
                     only_on_receivers,
+                    darkens,
                 } = draw.pass
                 {
-                    pass.set_pipeline(if only_on_receivers {
-                        &self.shadow_on_receivers
-                    } else {
-                        &self.shadow_anywhere
+                    pass.set_pipeline(match (darkens, only_on_receivers) {
+                        (false, true) => &self.shadow_on_receivers,
+                        (false, false) => &self.shadow_anywhere,
+                        (true, true) => &self.darken_on_receivers,
+                        (true, false) => &self.darken_anywhere,
                     });
                     pass.set_stencil_reference(stencil_reference);
                 }
@@ -790,8 +862,17 @@ impl SceneRenderer {
         draw_quads(&mut pass, &resources.lines, line_stride, 0..lines_depth);
         pass.set_pipeline(&self.point_depth);
         draw_quads(&mut pass, &resources.points, point_stride, 0..points_depth);
-        // Each shadow draw picks its pipeline (anywhere / on receivers) and stencil reference.
-        draw_meshes(&mut pass, &|p| matches!(p, MeshPass::Shadow { .. }));
+        // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
+        // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
+        let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
+        if draws.iter().any(|d| darkens(d.pass)) {
+            draw_meshes(&mut pass, &darkens);
+            pass.set_pipeline(&self.darkening_resolve);
+            pass.draw(0..3, 0..1);
+        }
+        draw_meshes(&mut pass, &|p| {
+            matches!(p, MeshPass::Shadow { darkens: false, .. })
+        });
         pass.set_pipeline(&self.mesh_translucent);
         draw_meshes(&mut pass, &|p| p == MeshPass::Translucent);
         pass.set_pipeline(&self.line_on_top);

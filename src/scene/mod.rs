@@ -119,16 +119,17 @@ pub struct MeshInstance {
 }
 
 /// A planar shadow: the mesh drawn again with `shadow_from_world · world_from_object`,
-/// in a blended colour, never darkening a pixel twice within one `pass`.
+/// never painting a pixel twice within one `pass`.
 ///
-/// Several passes (e.g. from jittered light positions) accumulate, which is how soft
-/// shadows are emulated without an accumulation buffer.
+/// Several [`ShadowPaint::Darken`] passes (e.g. from jittered light positions) add up to
+/// the average of their hard shadows, which is how soft shadows are emulated without an
+/// accumulation buffer.
 #[derive(Clone, Debug)]
 pub struct ShadowDraw {
     pub mesh: MeshKind,
     pub world_from_object: Mat4,
     pub shadow_from_world: Mat4,
-    pub color: Rgba,
+    pub paint: ShadowPaint,
     /// Pass index 0..=[`MAX_SHADOW_PASS`]; pixels are darkened at most once per pass.
     pub pass: u8,
     pub layers: Layers,
@@ -138,6 +139,36 @@ pub struct ShadowDraw {
 
 /// Highest shadow pass index (the stencil keeps 7 bits for it).
 pub const MAX_SHADOW_PASS: u8 = 126;
+
+/// How a planar shadow paints the pixels it covers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShadowPaint {
+    /// Blended over what is there in this colour (a flattened, coloured copy of the mesh).
+    Tint(Rgba),
+    /// Takes away this fraction (0..=1) of the brightness of what is there. The fractions
+    /// of different passes add up, they do not multiply: a pixel covered by k passes of
+    /// fraction f keeps 1 − k·f of its colour, the average of the passes' hard shadows
+    /// (what an accumulation buffer gives). The picture keeps the sum in steps of
+    /// 1/[`DARKENING_STEPS`]; [`darkening_per_pass`] splits a total into such steps.
+    Darken(f32),
+}
+
+/// The precision of the darkening a pixel accumulates (it lives in the picture's 8-bit alpha).
+pub const DARKENING_STEPS: u32 = 255;
+
+/// Splits `total` darkening into `passes` fractions that are whole steps of
+/// 1/[`DARKENING_STEPS`] (so no rounding builds up pass after pass) and add up to `total`
+/// rounded to a step; the fractions differ from `total / passes` by less than one step.
+pub fn darkening_per_pass(total: f32, passes: usize) -> Vec<f32> {
+    let passes = passes.max(1);
+    let steps = (total.clamp(0.0, 1.0) * DARKENING_STEPS as f32).round() as usize;
+    (0..passes)
+        .map(|i| {
+            let taken = (i + 1) * steps / passes - i * steps / passes;
+            taken as f32 / DARKENING_STEPS as f32
+        })
+        .collect()
+}
 
 /// A line segment with a width in pixels.
 #[derive(Clone, Copy, Debug)]
@@ -445,5 +476,33 @@ impl Scene {
             plane_normal,
             layers,
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn darkening_per_pass_adds_up_in_whole_steps() {
+        for (total, passes) in [(0.55, 1), (0.55, 16), (0.55, 64), (0.3, 7), (1.0, 3)] {
+            let fractions = darkening_per_pass(total, passes);
+            assert_eq!(fractions.len(), passes);
+            let steps: Vec<f32> = fractions
+                .iter()
+                .map(|f| f * DARKENING_STEPS as f32)
+                .collect();
+            assert!(steps.iter().all(|s| (s - s.round()).abs() < 1e-3));
+            let sum: f32 = fractions.iter().sum();
+            assert!((sum - total).abs() <= 0.5 / DARKENING_STEPS as f32 + 1e-5);
+            let even = total / passes as f32;
+            assert!(fractions
+                .iter()
+                .all(|f| (f - even).abs() < 1.0 / DARKENING_STEPS as f32));
+        }
+        assert_eq!(darkening_per_pass(0.5, 0).len(), 1);
+        assert!(darkening_per_pass(f32::NAN, 4)
+            .iter()
+            .all(|f| f.is_finite()));
     }
 }

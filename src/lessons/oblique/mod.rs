@@ -20,7 +20,7 @@ use crate::report::{
     partial_product, vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity,
 };
 use crate::scene::{
-    Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, View, LAYER_WORLD,
+    Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View, LAYER_WORLD,
 };
 use crate::url_state::{StateReader, StateWriter, Warning};
 
@@ -396,7 +396,7 @@ impl Lesson for Oblique {
                 mesh,
                 world_from_object,
                 shadow_from_world: along,
-                color,
+                paint: ShadowPaint::Tint(color),
                 pass: 0,
                 layers: LAYER_DIRECT | LAYER_3D,
                 only_on_receivers: false,

@@ -16,8 +16,8 @@ use crate::lesson::Lesson;
 use crate::numfmt::{num, vec3};
 use crate::report::{vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report};
 use crate::scene::{
-    Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, View, LAYER_IMAGE,
-    LAYER_WORLD,
+    Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, ShadowPaint, View,
+    LAYER_IMAGE, LAYER_WORLD,
 };
 use crate::url_state::{StateReader, StateWriter, Warning};
 
@@ -553,7 +553,7 @@ impl Lesson for Perspective {
                         mesh: MeshKind::Cube,
                         world_from_object: world_from_cube,
                         shadow_from_world: m,
-                        color: CUBE_IMAGE_COLOR.with_alpha(0.85),
+                        paint: ShadowPaint::Tint(CUBE_IMAGE_COLOR.with_alpha(0.85)),
                         pass: 0,
                         layers: LAYER_WORLD | LAYER_IMAGE,
                         only_on_receivers: false,

@@ -126,12 +126,6 @@ pub fn area_light_samples(light: Vec3, radius: f32, n: usize) -> Vec<Vec3> {
         .collect()
 }
 
-/// The opacity of each of `n` passes so that where all overlap the floor is exactly as dark
-/// as one hard shadow of `opacity`: `1 − (1 − opacity)^(1/n)`.
-pub fn pass_opacity(opacity: f32, n: usize) -> f32 {
-    1.0 - (1.0 - opacity.clamp(0.0, 0.999)).powf(1.0 / n.max(1) as f32)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -203,7 +197,7 @@ mod tests {
     }
 
     #[test]
-    fn area_samples_stay_on_the_disc_and_pass_opacities_compose() {
+    fn area_samples_stay_on_the_disc() {
         let light = Vec3::new(1.0, 5.0, 2.0);
         let samples = area_light_samples(light, 0.5, 16);
         assert_eq!(samples.len(), 16);
@@ -212,9 +206,6 @@ mod tests {
             assert!((*s - light).length() <= 0.5 + 1e-5);
         }
         assert_eq!(area_light_samples(light, 0.5, 1), vec![light]);
-        let beta = pass_opacity(0.6, 8);
-        assert!(((1.0 - beta).powi(8) - 0.4).abs() < 1e-5);
-        assert_eq!(pass_opacity(0.6, 1), 0.6);
     }
 
     proptest! {

@@ -15,8 +15,8 @@ use std::sync::Arc;
 use glam::{Mat4, Vec2, Vec3};
 
 use self::math::{
-    area_light_samples, clip_below, closed_form, factors, pass_opacity, reaches_light,
-    shadow_matrix, shadow_of, Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
+    area_light_samples, clip_below, closed_form, factors, reaches_light, shadow_matrix, shadow_of,
+    Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
 };
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
@@ -25,10 +25,11 @@ use crate::numfmt::{num, vec3};
 use crate::report::{
     partial_product, vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report, Severity,
 };
+use crate::scene::darkening_per_pass;
 use crate::scene::mesh::MeshData;
 use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, View,
-    LAYER_WORLD,
+    Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadowDraw, ShadowPaint,
+    View, LAYER_WORLD,
 };
 use crate::url_state::{StateReader, StateWriter, Warning};
 
@@ -457,7 +458,7 @@ impl Lesson for ShadowLesson {
                 "notice_soft",
                 &[
                     ("n", self.samples.to_string()),
-                    ("alpha", num(pass_opacity(SHADOW_OPACITY, self.samples), 3)),
+                    ("alpha", num(SHADOW_OPACITY / self.samples as f32, 3)),
                 ],
             )));
         }
@@ -550,7 +551,8 @@ impl Lesson for ShadowLesson {
                     );
                 }
             }
-            let soft_alpha = pass_opacity(SHADOW_OPACITY, samples.len());
+            let darkening = darkening_per_pass(SHADOW_OPACITY, samples.len());
+            let hard_darkening = darkening_per_pass(SHADOW_OPACITY, 1)[0];
             for object in self.objects() {
                 let Some((mesh, world_from_object)) =
                     self.shadow_caster(&mut scene, &object, light.y)
@@ -563,7 +565,7 @@ impl Lesson for ShadowLesson {
                             mesh,
                             world_from_object,
                             shadow_from_world,
-                            color: Rgba::BLACK.with_alpha(soft_alpha),
+                            paint: ShadowPaint::Darken(darkening[pass]),
                             pass: pass as u8,
                             layers: LAYER_SOFT,
                             only_on_receivers: true,
@@ -575,7 +577,7 @@ impl Lesson for ShadowLesson {
                         mesh,
                         world_from_object,
                         shadow_from_world,
-                        color: Rgba::BLACK.with_alpha(SHADOW_OPACITY),
+                        paint: ShadowPaint::Darken(hard_darkening),
                         pass: 0,
                         layers: LAYER_HARD,
                         only_on_receivers: true,
@@ -652,7 +654,7 @@ impl Lesson for ShadowLesson {
                             mesh,
                             world_from_object,
                             shadow_from_world: so_far,
-                            color: GHOST_COLOR.with_alpha(0.8),
+                            paint: ShadowPaint::Tint(GHOST_COLOR.with_alpha(0.8)),
                             pass: 0,
                             layers: LAYER_STEPS,
                             only_on_receivers: false,
