@@ -426,10 +426,19 @@ impl Shading7 {
 
     /// The lights that shine (on, and well defined), as the renderer receives them.
     pub fn active_lights(&self) -> Vec<Light> {
+        self.numbered_active_lights()
+            .into_iter()
+            .map(|(_, light)| light)
+            .collect()
+    }
+
+    /// [`Self::active_lights`] with each one's number in the lights panel (1-based).
+    fn numbered_active_lights(&self) -> Vec<(usize, Light)> {
         self.lights
             .iter()
-            .filter(|l| l.on)
-            .filter_map(|l| l.to_light().ok())
+            .enumerate()
+            .filter(|(_, l)| l.on)
+            .filter_map(|(i, l)| Some((i + 1, l.to_light().ok()?)))
             .collect()
     }
 
@@ -854,8 +863,8 @@ impl Lesson for Shading7 {
             facts.push(Fact::new(t("fact_point"), vec3(at.position, 3)));
             facts.push(Fact::new("n", vec3(at.normal, 3)));
             facts.push(Fact::new("v", vec3(at.terms.v, 3)));
-            for (i, share) in at.terms.lights.iter().enumerate() {
-                let n = i + 1;
+            let numbers = self.numbered_active_lights();
+            for (share, (n, _)) in at.terms.lights.iter().zip(numbers) {
                 facts.push(Fact::new(format!("l{n}"), vec3(share.l, 3)));
                 facts.push(Fact::new(format!("r{n}"), vec3(share.r, 3)));
                 facts.push(Fact::new(format!("l{n}·n"), num(share.l_dot_n, 3)));
@@ -1041,9 +1050,17 @@ impl Lesson for Shading7 {
             };
             vector(at.normal, Rgba::rgb(0.4, 0.7, 1.0), "n");
             vector(at.terms.v, Rgba::rgb(0.9, 0.9, 0.9), "v");
-            if let Some(first) = at.terms.lights.first() {
-                vector(first.l, Rgba::rgb(1.0, 0.85, 0.3), "l");
-                vector(first.r, Rgba::rgb(0.95, 0.4, 0.85), "r");
+            // l and r for every light, numbered as in the panel when there are several.
+            let several = at.terms.lights.len() > 1;
+            let numbers = self.numbered_active_lights();
+            for (share, (n, _)) in at.terms.lights.iter().zip(numbers) {
+                let n = if several {
+                    n.to_string()
+                } else {
+                    String::new()
+                };
+                vector(share.l, Rgba::rgb(1.0, 0.85, 0.3), &format!("l{n}"));
+                vector(share.r, Rgba::rgb(0.95, 0.4, 0.85), &format!("r{n}"));
             }
         }
         scene
@@ -1290,6 +1307,26 @@ mod tests {
         let mut lesson = Shading7::default();
         lesson.load_state("level=1");
         assert_eq!(lesson.lights.len(), 1);
+    }
+
+    #[test]
+    fn the_picked_points_vectors_carry_the_panels_light_numbers() {
+        let mut lesson = Shading7::default();
+        let link = "l1=point&l1on=0&l2=dir&l2d=-1,1,1&l3=point&l3p=0,4,3&pick=sphere,20,30";
+        assert!(lesson.load_state(link).is_empty());
+        let report = lesson.report(Language::English);
+        let names: Vec<&str> = report.facts.iter().map(|f| f.label.as_str()).collect();
+        assert!(
+            names.contains(&"l2") && names.contains(&"r3·v"),
+            "{names:?}"
+        );
+        assert!(!names.contains(&"l1"), "light 1 is off: {names:?}");
+        let scene = lesson.scene(Language::English);
+        let labels: Vec<&str> = scene.labels.iter().map(|l| l.text.as_str()).collect();
+        for name in ["n", "v", "l2", "r2", "l3", "r3"] {
+            assert!(labels.contains(&name), "no arrow {name}: {labels:?}");
+        }
+        assert!(!labels.contains(&"l1"));
     }
 
     #[test]
