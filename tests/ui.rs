@@ -222,11 +222,14 @@ fn a_view_exports_as_png() {
         .expect("a PNG button")
         .click();
     let file = dir.join("lousa-perspective-world.png");
-    for _ in 0..50 {
+    // The readback is asynchronous: give a slow software GPU up to a minute (it usually
+    // takes a few frames).
+    for _ in 0..6000 {
         harness.step();
         if file.exists() {
             break;
         }
+        std::thread::sleep(std::time::Duration::from_millis(10));
     }
     let bytes = std::fs::read(&file).expect("the PNG was written");
     let picture = lousa::render::readback::Picture::decode_png(&bytes).expect("a PNG");
