@@ -83,6 +83,12 @@ pub enum Reach {
     TooFar,
     /// Closer to the shoulder than the arms can fold: the closest pose is used.
     TooClose,
+    /// Solvable, but the pose needs a joint beyond its limits (the lesson's sliders):
+    /// the angles are clamped and the tip stops short.
+    BeyondJointLimits,
+    /// With the slide's axes (all three about y) the arm cannot bend, so no angles move
+    /// the tip: nothing is solved.
+    SlideAxes,
 }
 
 /// Two-link inverse kinematics: angles that put the end effector at `target`, or the closest

@@ -134,6 +134,9 @@ impl Default for Robot {
     }
 }
 
+/// How far from a dragged target the tip may stop and still count as on it.
+const TIP_TOLERANCE: f32 = 0.01;
+
 /// `T(0, h/2, 0) · S(w, h, w)`: a unit shape standing on its frame's origin.
 fn standing(width: f32, height: f32) -> Mat4 {
     Mat4::from_translation(Vec3::new(0.0, height * 0.5, 0.0))
@@ -369,6 +372,8 @@ impl Lesson for Robot {
             Reach::Exact => {}
             Reach::TooFar => notices.push(Notice::warning(t("notice_too_far"))),
             Reach::TooClose => notices.push(Notice::warning(t("notice_too_close"))),
+            Reach::BeyondJointLimits => notices.push(Notice::warning(t("notice_joint_limits"))),
+            Reach::SlideAxes => notices.push(Notice::warning(t("notice_slide_drag"))),
         }
         Report {
             matrices,
@@ -636,10 +641,17 @@ impl Lesson for Robot {
 
     fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
         match handle {
+            HANDLE_TIP if self.slide_axes => self.last_reach = Reach::SlideAxes,
             HANDLE_TIP => {
                 let (angles, reach) = inverse_kinematics(point_in_world, self.angles);
                 self.angles = angles;
-                self.last_reach = reach;
+                self.settle();
+                let missed = (end_effector(self.angles, false) - point_in_world).length();
+                self.last_reach = if reach == Reach::Exact && missed > TIP_TOLERANCE {
+                    Reach::BeyondJointLimits
+                } else {
+                    reach
+                };
             }
             HANDLE_ELBOW => {
                 // The elbow moves on a sphere around the shoulder: set θ and φ, keep ψ.
@@ -719,6 +731,35 @@ mod tests {
             .notices
             .iter()
             .any(|n| n.severity == Severity::Warning));
+    }
+
+    #[test]
+    fn a_target_beyond_the_joint_limits_or_with_the_slides_axes_is_reported() {
+        let warned = |robot: &Robot, key: &str| {
+            let text = catalog().get(Language::English, key);
+            robot
+                .report(Language::English)
+                .notices
+                .iter()
+                .any(|n| n.text == text)
+        };
+        // Next to the shoulder the elbow would fold to ψ ≈ −179°; ψ stops at −170°.
+        let mut robot = Robot::default();
+        let shoulder = Vec3::new(0.0, BASE_HEIGHT, 0.0);
+        robot.drag_handle(HANDLE_TIP, shoulder + Vec3::new(0.1, 0.0, 0.0));
+        assert_eq!(robot.last_reach, Reach::BeyondJointLimits);
+        assert!(robot.angles.psi_deg >= -170.0);
+        assert!(warned(&robot, "notice_joint_limits"));
+        // A reachable one clears it.
+        robot.drag_handle(HANDLE_TIP, Vec3::new(4.0, 6.0, -3.0));
+        assert_eq!(robot.last_reach, Reach::Exact);
+        assert!(!warned(&robot, "notice_joint_limits"));
+        // The slide's axes: nothing is solved, and the lesson says why.
+        robot.slide_axes = true;
+        let before = robot.angles;
+        robot.drag_handle(HANDLE_TIP, Vec3::new(2.0, 3.0, 1.0));
+        assert_eq!(robot.angles, before);
+        assert!(warned(&robot, "notice_slide_drag"));
     }
 
     #[test]

@@ -11,6 +11,9 @@
 pub mod phong;
 pub mod pick;
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use self::phong::{encode, phong, Terms};
@@ -351,6 +354,17 @@ pub struct Shading7 {
     lights: Vec<LightSetting>,
     picked: Picked,
     camera: OrbitCamera,
+    /// The last picked-point search, reused while the pick and its mesh stay the same
+    /// (the report and the scene both ask every frame; a level-7 sphere has 65 536 triangles).
+    pick_cache: RefCell<Option<PickSearch>>,
+}
+
+/// One picked-point search: what was searched, and what was found.
+struct PickSearch {
+    picked: Picked,
+    mesh_kind: MeshKind,
+    world_from_object: Mat4,
+    found: Option<(pick::Hit, Rc<MeshData>)>,
 }
 
 impl Default for Shading7 {
@@ -370,6 +384,7 @@ impl Default for Shading7 {
                 lon_deg: 30.0,
             },
             camera: CAMERA.default_camera(),
+            pick_cache: RefCell::new(None),
         }
     }
 }
@@ -488,7 +503,7 @@ impl Shading7 {
     }
 
     /// The picked point: its triangle on the mesh it lies on, and that mesh.
-    fn picked_hit(&self) -> Option<(pick::Hit, MeshData, Mat4, Material)> {
+    fn picked_hit(&self) -> Option<(pick::Hit, Rc<MeshData>, Mat4, Material)> {
         let objects = self.objects();
         let (object, origin, direction) = match self.picked {
             Picked::Sphere { lat_deg, lon_deg } => {
@@ -498,8 +513,24 @@ impl Shading7 {
             }
             Picked::Floor { x, z } => (&objects[1], Vec3::new(x, FLOOR_Y + 5.0, z), Vec3::NEG_Y),
         };
-        let mesh = object.mesh.build();
-        let hit = pick::ray_mesh(&mesh, object.world_from_object, origin, direction)?;
+        let mut cache = self.pick_cache.borrow_mut();
+        let fresh = cache.as_ref().is_some_and(|c| {
+            c.picked == self.picked
+                && c.mesh_kind == object.mesh
+                && c.world_from_object == object.world_from_object
+        });
+        if !fresh {
+            let mesh = Rc::new(object.mesh.build());
+            let found = pick::ray_mesh(&mesh, object.world_from_object, origin, direction)
+                .map(|hit| (hit, mesh));
+            *cache = Some(PickSearch {
+                picked: self.picked,
+                mesh_kind: object.mesh,
+                world_from_object: object.world_from_object,
+                found,
+            });
+        }
+        let (hit, mesh) = cache.as_ref()?.found.clone()?;
         let material = if matches!(self.picked, Picked::Sphere { .. }) {
             self.material()
         } else {
