@@ -69,13 +69,34 @@ fn latex_number(v: f32) -> String {
     }
 }
 
-/// An identifier that is valid in GLSL/WGSL/Rust made from a display name.
+/// The non-ASCII symbols the lessons' names use, as identifier text and as LaTeX.
+const SYMBOLS: [(char, &str, &str); 12] = [
+    ('−', "neg", "-"),
+    ('θ', "theta", "\\theta "),
+    ('φ', "phi", "\\varphi "),
+    ('ψ', "psi", "\\psi "),
+    ('α', "alpha", "\\alpha "),
+    ('·', "_", " \\cdot "),
+    ('×', "_", " \\times "),
+    ('÷', "_", " \\div "),
+    ('°', "deg", "^{\\circ}"),
+    ('ᵀ', "T", "^{T}"),
+    ('⁻', "neg", "^{-}"),
+    ('¹', "1", "^{1}"),
+];
+
+/// An identifier that is valid in GLSL/WGSL/Rust made from a display name
+/// (`T(−L)` → `T_negL`, `R_y(θ)` → `R_y_theta`).
 pub fn identifier(name: &str) -> String {
-    let mut id: String = name
-        .replace('-', "neg")
-        .chars()
-        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
-        .collect();
+    let mut id = String::new();
+    for c in name.chars() {
+        match SYMBOLS.iter().find(|(symbol, _, _)| *symbol == c) {
+            Some((_, text, _)) => id.push_str(text),
+            None if c == '-' => id.push_str("neg"),
+            None if c.is_ascii_alphanumeric() => id.push(c),
+            None => id.push('_'),
+        }
+    }
     while id.contains("__") {
         id = id.replace("__", "_");
     }
@@ -117,7 +138,11 @@ fn columns(m: &Mat4) -> Vec<String> {
 
 /// One matrix in the given format.
 pub fn matrix(format: Format, named: &Named) -> String {
-    let id = identifier(named.name);
+    matrix_as(format, named, &identifier(named.name))
+}
+
+/// One matrix in the given format, declared as `id` in the languages that declare it.
+fn matrix_as(format: Format, named: &Named, id: &str) -> String {
     let m = &named.matrix;
     match format {
         Format::Latex => format!("{} = {}", latex_name(named.name), latex_matrix(m)),
@@ -174,10 +199,39 @@ pub fn matrix(format: Format, named: &Named) -> String {
 }
 
 fn latex_name(name: &str) -> String {
-    // `T(-L)` and friends read well in math mode as they are; escape the few specials.
-    name.replace('_', "\\_")
-        .replace('·', " \\cdot ")
-        .replace('#', "\\#")
+    // `T(-L)` and friends read well in math mode as they are: escape the few specials, spell
+    // the lessons' symbols as LaTeX, and wrap anything else non-ASCII in \text{} (pdfLaTeX).
+    let mut out = String::new();
+    for c in name.chars() {
+        match SYMBOLS.iter().find(|(symbol, _, _)| *symbol == c) {
+            Some((_, _, latex)) => out.push_str(latex),
+            None if c == '_' || c == '#' => {
+                out.push('\\');
+                out.push(c);
+            }
+            None if c.is_ascii() => out.push(c),
+            None => out.push_str(&format!("\\text{{{c}}}")),
+        }
+    }
+    out
+}
+
+/// Identifiers for a chain's factors and product, made unique with `_2`, `_3`… where two
+/// names would otherwise give the same identifier.
+fn unique_identifiers<'a>(names: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut taken: Vec<String> = Vec::new();
+    for name in names {
+        let base = identifier(name);
+        let mut id = base.clone();
+        let mut k = 2;
+        // Case-insensitively: the Rust export lower-cases its names.
+        while taken.iter().any(|t| t.eq_ignore_ascii_case(&id)) {
+            id = format!("{base}_{k}");
+            k += 1;
+        }
+        taken.push(id);
+    }
+    taken
 }
 
 /// A chain `A · B · C = P`: the factors and their product in the given format.
@@ -202,20 +256,26 @@ pub fn chain(format: Format, factors: &[Named], product: &Named) -> String {
         Format::LegacyGl => {
             // The fixed-function way: multiply the factors in the order written.
             let mut out = String::from("/* glMultMatrixf post-multiplies: call the factors left to right */\nglMatrixMode(GL_MODELVIEW);\n");
-            for f in factors {
-                out.push_str(&matrix(format, f));
+            let ids = unique_identifiers(factors.iter().map(|f| f.name));
+            for (f, id) in factors.iter().zip(&ids) {
+                out.push_str(&matrix_as(format, f, id));
                 out.push('\n');
             }
             out
         }
         Format::Glsl | Format::Wgsl | Format::Glam => {
+            let mut ids = unique_identifiers(
+                factors
+                    .iter()
+                    .map(|f| f.name)
+                    .chain(std::iter::once(product.name)),
+            );
+            let product_id = ids.pop().unwrap_or_default();
             let mut out = String::new();
-            for f in factors {
-                out.push_str(&matrix(format, f));
+            for (f, id) in factors.iter().zip(&ids) {
+                out.push_str(&matrix_as(format, f, id));
                 out.push_str("\n\n");
             }
-            let ids: Vec<String> = factors.iter().map(|f| identifier(f.name)).collect();
-            let product_id = identifier(product.name);
             out.push_str(&match format {
                 Format::Glsl => format!("mat4 {product_id} = {};", ids.join(" * ")),
                 Format::Wgsl => format!("const {product_id} = {};", ids.join(" * ")),
@@ -315,9 +375,56 @@ mod tests {
         };
         assert!(chain(Format::Glsl, &[a, b], &p).ends_with("mat4 P = T_L * M;"));
         assert_eq!(identifier("T(-L)"), "T_negL");
+        assert_eq!(identifier("T(−L)"), "T_negL");
+        assert_eq!(identifier("R_y(θ)"), "R_y_theta");
+        assert_eq!(identifier("H(θ, φ)"), "H_theta_phi");
         assert_eq!(identifier("T(L)"), "T_L");
         assert_eq!(identifier("3x"), "m_3x");
         assert_eq!(float_literal(-0.0), "0.0");
         assert_eq!(float_literal(2.0), "2.0");
+    }
+
+    #[test]
+    fn chains_with_the_lessons_symbols_export_distinct_names_and_plain_latex() {
+        let names = ["T(L)", "M", "T(−L)"];
+        let factors: Vec<Named> = names
+            .iter()
+            .map(|name| Named {
+                name,
+                matrix: sample(),
+            })
+            .collect();
+        let product = Named {
+            name: "S",
+            matrix: sample(),
+        };
+        let glsl = chain(Format::Glsl, &factors, &product);
+        assert!(glsl.contains("mat4 T_L = "), "{glsl}");
+        assert!(glsl.contains("mat4 T_negL = "), "{glsl}");
+        assert!(glsl.ends_with("mat4 S = T_L * M * T_negL;"), "{glsl}");
+        let glam = chain(Format::Glam, &factors, &product);
+        assert!(glam.ends_with("let s = t_l * m * t_negl;"), "{glam}");
+        // Two names that would give one identifier are told apart.
+        let twins = [
+            Named {
+                name: "R(θ)",
+                matrix: sample(),
+            },
+            Named {
+                name: "R_theta",
+                matrix: sample(),
+            },
+        ];
+        let wgsl = chain(Format::Wgsl, &twins, &product);
+        assert!(wgsl.ends_with("const S = R_theta * R_theta_2;"), "{wgsl}");
+        // LaTeX (pdfLaTeX) gets ASCII only: − as -, θ as \theta.
+        let latex = chain(Format::Latex, &factors, &product);
+        assert!(latex.is_ascii(), "{latex}");
+        assert!(
+            latex.starts_with("T(L) \\cdot M \\cdot T(-L) = "),
+            "{latex}"
+        );
+        let theta = matrix(Format::Latex, &twins[0]);
+        assert!(theta.starts_with("R(\\theta ) = "), "{theta}");
     }
 }
