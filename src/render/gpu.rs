@@ -13,21 +13,25 @@ pub const SAMPLE_COUNT: u32 = 4;
 /// Largest picture side we render (within `max_texture_dimension_2d`).
 pub const MAX_PICTURE_SIDE: u32 = 4096;
 
-/// The limits Lousa runs under on every backend.
-pub fn required_limits() -> wgpu::Limits {
+/// The limits Lousa runs under on every backend: WebGL2's, except that textures may be as
+/// large as the adapter allows up to 8192 (4k screens; WebGL2 itself promises only 2048,
+/// and pictures are clamped to what the device has, see `render::clamp_size`).
+pub fn required_limits(adapter_limits: &wgpu::Limits) -> wgpu::Limits {
+    let webgl2 = wgpu::Limits::downlevel_webgl2_defaults();
     wgpu::Limits {
-        // Large enough for 4k screens and PNG export; WebGL2 implementations all allow it.
-        max_texture_dimension_2d: 8192,
-        ..wgpu::Limits::downlevel_webgl2_defaults()
+        max_texture_dimension_2d: adapter_limits
+            .max_texture_dimension_2d
+            .clamp(webgl2.max_texture_dimension_2d, 8192),
+        ..webgl2
     }
 }
 
 /// The device request used by the app, the tests and the headless renderer.
-pub fn device_descriptor() -> wgpu::DeviceDescriptor<'static> {
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
     wgpu::DeviceDescriptor {
         label: Some("lousa device"),
         required_features: wgpu::Features::empty(),
-        required_limits: required_limits(),
+        required_limits: required_limits(&adapter.limits()),
         ..Default::default()
     }
 }
@@ -40,7 +44,7 @@ pub fn wgpu_setup() -> egui_wgpu::WgpuSetup {
         return software_wgpu_setup();
     }
     let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
+    setup.device_descriptor = Arc::new(device_descriptor);
     egui_wgpu::WgpuSetup::CreateNew(setup)
 }
 
@@ -52,7 +56,7 @@ pub fn software_wgpu_setup() -> egui_wgpu::WgpuSetup {
         .instance_descriptor
         .backends
         .remove(wgpu::Backends::BROWSER_WEBGPU);
-    setup.device_descriptor = Arc::new(|_adapter| device_descriptor());
+    setup.device_descriptor = Arc::new(device_descriptor);
     setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
         pick_adapter(adapters)
             .ok_or_else(|| "no wgpu adapter found (install mesa-vulkan-drivers)".to_owned())
@@ -70,4 +74,32 @@ pub fn pick_adapter(adapters: &[wgpu::Adapter]) -> Option<wgpu::Adapter> {
         _ => 2,
     });
     adapters.first().map(|a| (*a).clone())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_ask_no_more_than_the_adapter_has() {
+        let with_side = |side| wgpu::Limits {
+            max_texture_dimension_2d: side,
+            ..wgpu::Limits::default()
+        };
+        assert_eq!(
+            required_limits(&with_side(4096)).max_texture_dimension_2d,
+            4096
+        );
+        assert_eq!(
+            required_limits(&with_side(16384)).max_texture_dimension_2d,
+            8192
+        );
+        let webgl2 = wgpu::Limits::downlevel_webgl2_defaults();
+        let limits = required_limits(&with_side(4096));
+        assert_eq!(
+            limits.max_uniform_buffer_binding_size,
+            webgl2.max_uniform_buffer_binding_size
+        );
+        assert_eq!(limits.max_storage_buffers_per_shader_stage, 0);
+    }
 }

@@ -36,8 +36,9 @@ impl HeadlessGpu {
             "no GPU adapter found (install mesa-vulkan-drivers for a software one)".to_owned()
         })?;
         let adapter_info = adapter.get_info();
-        let (device, queue) = pollster::block_on(adapter.request_device(&gpu::device_descriptor()))
-            .map_err(|e| format!("could not open the GPU device: {e}"))?;
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&gpu::device_descriptor(&adapter)))
+                .map_err(|e| format!("could not open the GPU device: {e}"))?;
         let renderer = SceneRenderer::new(&device);
         Ok(Self {
             device,
@@ -56,7 +57,7 @@ impl HeadlessGpu {
         size: [u32; 2],
         frames: usize,
     ) -> Result<Vec<std::time::Duration>, String> {
-        let size = super::clamp_size(size);
+        let size = super::clamp_size(&self.device, size);
         let frame = ViewFrame::new(view, size);
         let mut resources = ViewResources::new(&self.device, &self.renderer, size);
         let mut times = Vec::with_capacity(frames);
@@ -96,7 +97,7 @@ impl HeadlessGpu {
         view: &View,
         size: [u32; 2],
     ) -> Result<Picture, String> {
-        let size = super::clamp_size(size);
+        let size = super::clamp_size(&self.device, size);
         let frame = ViewFrame::new(view, size);
         let mut resources = ViewResources::new(&self.device, &self.renderer, size);
         let mut encoder = self

@@ -162,7 +162,7 @@ impl ViewResources {
             }],
         });
         Self {
-            target: ViewTarget::new(device, size),
+            target: ViewTarget::new(device, clamp_size(device, size)),
             frame_uniform,
             frame_bind_group,
             meshes: GrowingBuffer::default(),
@@ -173,16 +173,18 @@ impl ViewResources {
 
     /// Recreates the picture when the view changed size.
     pub fn ensure_size(&mut self, device: &wgpu::Device, size: [u32; 2]) {
-        let size = clamp_size(size);
+        let size = clamp_size(device, size);
         if self.target.size != size {
             self.target = ViewTarget::new(device, size);
         }
     }
 }
 
-/// A picture size within the limits (at least 1×1, at most [`gpu::MAX_PICTURE_SIDE`]).
-pub fn clamp_size(size: [u32; 2]) -> [u32; 2] {
-    size.map(|s| s.clamp(1, gpu::MAX_PICTURE_SIDE))
+/// A picture size within the limits: at least 1×1, at most [`gpu::MAX_PICTURE_SIDE`] and
+/// the device's largest texture.
+pub fn clamp_size(device: &wgpu::Device, size: [u32; 2]) -> [u32; 2] {
+    let largest = gpu::MAX_PICTURE_SIDE.min(device.limits().max_texture_dimension_2d);
+    size.map(|s| s.clamp(1, largest.max(1)))
 }
 
 /// Which pipeline a mesh draw uses.
