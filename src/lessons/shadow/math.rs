@@ -102,11 +102,28 @@ pub fn reaches_light(light_y: f32, points: impl IntoIterator<Item = Vec3>) -> bo
         .any(|p| p.y >= light_y - ABOVE_LIGHT_MARGIN)
 }
 
-/// The part of a world-space triangle mesh at or below `max_y` (triangles cut by the plane
-/// y = max_y). Only that part has a real shadow; feeding the rest to the shadow matrix would
-/// draw an anti-shadow.
-pub fn clip_below(mesh: &MeshData, max_y: f32) -> MeshData {
-    crate::scene::clip::clip_mesh(mesh, &[crate::scene::clip::HalfSpace::new(Vec3::Y, max_y)])
+/// Whether any vertex is under the floor y = 0 (the floor hides that part from the light,
+/// so it casts no shadow on the floor).
+pub fn dips_below_floor(points: impl IntoIterator<Item = Vec3>) -> bool {
+    points.into_iter().any(|p| p.y < -BELOW_FLOOR_MARGIN)
+}
+
+/// How far under the floor a vertex must be to count as below it (rounding noise aside).
+pub const BELOW_FLOOR_MARGIN: f32 = 1e-4;
+
+/// The part of a world-space triangle mesh between the floor and `max_y` (triangles cut by
+/// the planes y = 0 and y = max_y): what really casts a shadow on the floor. Feeding the
+/// part above the light to the shadow matrix would draw an anti-shadow; the part under the
+/// floor is hidden from the light by the floor itself.
+pub fn clip_to_shadow_casting(mesh: &MeshData, max_y: f32) -> MeshData {
+    use crate::scene::clip::{clip_mesh, HalfSpace};
+    clip_mesh(
+        mesh,
+        &[
+            HalfSpace::new(Vec3::Y, max_y),
+            HalfSpace::new(Vec3::NEG_Y, 0.0),
+        ],
+    )
 }
 
 /// Light positions for a soft shadow: `n` points over a horizontal disc of `radius` around
@@ -175,7 +192,7 @@ mod tests {
     }
 
     #[test]
-    fn clipping_keeps_only_the_part_below_the_light() {
+    fn clipping_keeps_only_the_part_between_the_floor_and_the_light() {
         let cube = crate::scene::MeshKind::Cube.build();
         let world = MeshData {
             positions: cube
@@ -185,15 +202,37 @@ mod tests {
                 .collect(),
             ..cube
         };
-        let clipped = clip_below(&world, 1.2);
+        // The cube spans 0.5 ≤ y ≤ 1.5.
+        let clipped = clip_to_shadow_casting(&world, 1.2);
         assert!(clipped.triangle_count() > 0);
         assert!(clipped.positions.iter().all(|p| p[1] <= 1.2 + 1e-6));
         assert!(clipped.positions.iter().any(|p| (p[1] - 1.2).abs() < 1e-6));
-        assert_eq!(clip_below(&world, 0.0).triangle_count(), 0);
+        assert_eq!(clip_to_shadow_casting(&world, 0.4).triangle_count(), 0);
         assert_eq!(
-            clip_below(&world, 9.0).triangle_count(),
+            clip_to_shadow_casting(&world, 9.0).triangle_count(),
             world.triangle_count()
         );
+        // Sunk to −0.5 ≤ y ≤ 0.5: only the part above the floor is kept.
+        let sunk = MeshData {
+            positions: world
+                .positions
+                .iter()
+                .map(|p| [p[0], p[1] - 1.0, p[2]])
+                .collect(),
+            ..world.clone()
+        };
+        assert!(dips_below_floor(
+            sunk.positions.iter().map(|p| Vec3::from(*p))
+        ));
+        assert!(!dips_below_floor(
+            world.positions.iter().map(|p| Vec3::from(*p))
+        ));
+        let above = clip_to_shadow_casting(&sunk, 9.0);
+        assert!(above.triangle_count() > 0);
+        assert!(above
+            .positions
+            .iter()
+            .all(|p| p[1] >= -1e-6 && p[1] <= 0.5 + 1e-6));
     }
 
     #[test]

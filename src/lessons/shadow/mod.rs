@@ -15,8 +15,8 @@ use std::sync::Arc;
 use glam::{Mat4, Vec2, Vec3};
 
 use self::math::{
-    area_light_samples, clip_below, closed_form, factors, reaches_light, shadow_matrix, shadow_of,
-    Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
+    area_light_samples, clip_to_shadow_casting, closed_form, dips_below_floor, factors,
+    reaches_light, shadow_matrix, shadow_of, Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
 };
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
@@ -245,9 +245,18 @@ impl ShadowLesson {
 
     /// Whether any part of any object is at or above the light (no shadow for that part).
     fn objects_reach_light(&self, light: Vec3) -> bool {
+        self.any_object_vertex(|points| reaches_light(light.y, points))
+    }
+
+    /// Whether any part of any object is under the floor (no shadow for that part).
+    fn objects_below_floor(&self) -> bool {
+        self.any_object_vertex(|points| dips_below_floor(points))
+    }
+
+    fn any_object_vertex(&self, test: impl Fn(&mut dyn Iterator<Item = Vec3>) -> bool) -> bool {
         self.objects().iter().any(|o| {
             let mesh = o.mesh.build().transformed(o.world_from_object);
-            reaches_light(light.y, mesh.positions.iter().map(|p| Vec3::from(*p)))
+            test(&mut mesh.positions.iter().map(|p| Vec3::from(*p)))
         })
     }
 
@@ -261,10 +270,11 @@ impl ShadowLesson {
         light_y: f32,
     ) -> Option<(MeshKind, Mat4)> {
         let world = object.mesh.build().transformed(object.world_from_object);
-        if !reaches_light(light_y, world.positions.iter().map(|p| Vec3::from(*p))) {
+        let points = || world.positions.iter().map(|p| Vec3::from(*p));
+        if !reaches_light(light_y, points()) && !dips_below_floor(points()) {
             return Some((object.mesh, object.world_from_object));
         }
-        let below: MeshData = clip_below(&world, light_y - 2.0 * ABOVE_LIGHT_MARGIN);
+        let below: MeshData = clip_to_shadow_casting(&world, light_y - 2.0 * ABOVE_LIGHT_MARGIN);
         if below.indices.is_empty() {
             return None;
         }
@@ -449,6 +459,9 @@ impl Lesson for ShadowLesson {
                 }
                 if self.objects_reach_light(light) {
                     notices.push(Notice::info(t("notice_clipped")));
+                }
+                if self.objects_below_floor() {
+                    notices.push(Notice::info(t("notice_below_floor")));
                 }
             }
         }
@@ -955,6 +968,44 @@ mod tests {
             .notices
             .iter()
             .any(|n| n.severity == Severity::Info));
+    }
+
+    #[test]
+    fn parts_under_the_floor_cast_no_shadow_on_it() {
+        let mut lesson = ShadowLesson::default();
+        assert!(lesson
+            .load_state("light=2,5,1&n=1&cube=0,-0.2,0&sphere=-2,-3,2")
+            .is_empty());
+        let scene = lesson.scene(Language::English);
+        // The cube (−0.8 ≤ y ≤ 0.4) casts from its part above the floor only (in the soft
+        // and the hard view); the sphere, wholly under the floor, casts nothing.
+        let casters: Vec<_> = scene
+            .shadows
+            .iter()
+            .filter(|s| s.only_on_receivers)
+            .collect();
+        assert!(!casters.is_empty());
+        for caster in casters {
+            let MeshKind::Custom(key) = caster.mesh else {
+                panic!("a shadow not cut at the floor: {:?}", caster.mesh);
+            };
+            let part = &scene.custom_meshes[&key];
+            assert!(part.triangle_count() > 0);
+            assert!(part.positions.iter().all(|p| p[1] >= -1e-5 && p[1] <= 0.4 + 1e-5));
+        }
+        let below = catalog().get(Language::English, "notice_below_floor");
+        assert!(lesson
+            .report(Language::English)
+            .notices
+            .iter()
+            .any(|n| n.text == below));
+        // Standing on the floor (the default) needs no cut and no notice.
+        let lesson = ShadowLesson::default();
+        assert!(!lesson
+            .report(Language::English)
+            .notices
+            .iter()
+            .any(|n| n.text == below));
     }
 
     #[test]
