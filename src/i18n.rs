@@ -182,6 +182,21 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
                 ("max", crate::url_state::format_number(*max)),
             ],
         ),
+        Warning::Rounded {
+            key,
+            value,
+            used,
+            step,
+        } => s.fill(
+            lang,
+            "warn_rounded",
+            &[
+                ("key", key.clone()),
+                ("value", value.clone()),
+                ("used", used.clone()),
+                ("step", crate::url_state::format_number(*step)),
+            ],
+        ),
     }
 }
 
@@ -229,6 +244,12 @@ mod tests {
                 value: "99".into(),
                 min: -1.0,
                 max: 1.0,
+            },
+            Warning::Rounded {
+                key: "d".into(),
+                value: "-2.345".into(),
+                used: "-2.35".into(),
+                step: 0.01,
             },
         ];
         for lang in Language::ALL {

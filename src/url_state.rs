@@ -63,6 +63,13 @@ pub enum Warning {
         min: f32,
         max: f32,
     },
+    /// A number between the parameter's steps, rounded to the nearest one.
+    Rounded {
+        key: String,
+        value: String,
+        used: String,
+        step: f32,
+    },
 }
 
 /// What a key's value should look like, used in [`Warning::Malformed`].
@@ -278,6 +285,16 @@ impl StateReader {
     /// Records that a raw value could not be used.
     pub fn reject(&mut self, key: &str, value: String, expected: Expected) {
         self.malformed(key, value, expected);
+    }
+
+    /// Records that a value read from `key` was rounded to a step before use.
+    pub fn rounded(&mut self, key: &str, value: String, used: String, step: f32) {
+        self.warnings.push(Warning::Rounded {
+            key: key.to_owned(),
+            value,
+            used,
+            step,
+        });
     }
 
     /// The warnings, including one for every key nobody asked for.

@@ -6,7 +6,7 @@ use glam::Vec3;
 use crate::i18n::{tr, Language};
 use crate::scene::OrbitCamera;
 
-use crate::url_state::{decimals_for as decimals, snap, StateReader, StateWriter};
+use crate::url_state::{decimals_for as decimals, format_number, snap, StateReader, StateWriter};
 
 /// A number parameter.
 #[derive(Clone, Copy, Debug)]
@@ -21,18 +21,38 @@ pub struct Scalar {
     pub unit: &'static str,
 }
 
+/// Says so in the link's warnings when a value read from a link was moved to a step.
+fn note_rounding(reader: &mut StateReader, key: &str, read: &[f32], used: &[f32], step: f32) {
+    if read != used {
+        let text = |values: &[f32]| {
+            values
+                .iter()
+                .map(|v| format_number(*v))
+                .collect::<Vec<_>>()
+                .join(",")
+        };
+        reader.rounded(key, text(read), text(used), step);
+    }
+}
+
 impl Scalar {
     pub fn read(&self, reader: &mut StateReader) -> f32 {
-        self.settle(reader.scalar(self.key, self.min..=self.max, self.default))
+        self.read_or(reader, self.default)
     }
 
+    /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
     pub fn write(&self, writer: &mut StateWriter, value: f32) {
-        writer.scalar(self.key, value);
+        writer.scalar(self.key, self.settle(value));
     }
 
     /// Like [`Scalar::read`], falling back to `fallback` instead of the default.
     pub fn read_or(&self, reader: &mut StateReader, fallback: f32) -> f32 {
-        self.settle(reader.scalar(self.key, self.min..=self.max, fallback))
+        let read = reader.scalar(self.key, self.min..=self.max, fallback);
+        let used = self.settle(read);
+        if read != fallback {
+            note_rounding(reader, self.key, &[read], &[used], self.step);
+        }
+        used
     }
 
     /// Clamped to the limits and rounded to the step; a non-finite value becomes the default.
@@ -79,16 +99,28 @@ pub struct Vector3 {
 
 impl Vector3 {
     pub fn read(&self, reader: &mut StateReader) -> Vec3 {
-        self.settle(reader.vec3(self.key, self.min..=self.max, self.default))
+        self.read_or(reader, self.default)
     }
 
+    /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
     pub fn write(&self, writer: &mut StateWriter, value: Vec3) {
-        writer.vec3(self.key, value);
+        writer.vec3(self.key, self.settle(value));
     }
 
     /// Like [`Vector3::read`], falling back to `fallback` instead of the default.
     pub fn read_or(&self, reader: &mut StateReader, fallback: Vec3) -> Vec3 {
-        self.settle(reader.vec3(self.key, self.min..=self.max, fallback))
+        let read = reader.vec3(self.key, self.min..=self.max, fallback);
+        let used = self.settle(read);
+        if read != fallback {
+            note_rounding(
+                reader,
+                self.key,
+                &read.to_array(),
+                &used.to_array(),
+                self.step,
+            );
+        }
+        used
     }
 
     pub fn settle(&self, value: Vec3) -> Vec3 {
@@ -245,5 +277,41 @@ mod tests {
         assert_eq!(D.settle(f32::NAN), -2.0);
         let mut r = StateReader::new("d=2.71828");
         assert_eq!(D.read(&mut r), 2.72);
+    }
+
+    #[test]
+    fn a_value_between_steps_is_rounded_and_said_to_be() {
+        let mut r = StateReader::new("d=-2.345");
+        assert_eq!(D.read(&mut r), -2.35);
+        assert_eq!(
+            r.finish(),
+            vec![crate::url_state::Warning::Rounded {
+                key: "d".into(),
+                value: "-2.345".into(),
+                used: "-2.35".into(),
+                step: 0.01,
+            }]
+        );
+        // On a step (however written), or absent: nothing to say.
+        for link in ["d=-2.35", "d=-2.350", "d=3", ""] {
+            let mut r = StateReader::new(link);
+            D.read(&mut r);
+            assert!(r.finish().is_empty(), "{link}");
+        }
+        const P: Vector3 = Vector3 {
+            key: "p",
+            names: XYZ,
+            min: -10.0,
+            max: 10.0,
+            default: Vec3::ZERO,
+            step: 0.1,
+            unit: "",
+        };
+        let mut r = StateReader::new("p=1,0.25,-3");
+        assert_eq!(P.read(&mut r), Vec3::new(1.0, 0.3, -3.0));
+        assert!(matches!(
+            r.finish().as_slice(),
+            [crate::url_state::Warning::Rounded { used, .. }] if used == "1,0.3,-3"
+        ));
     }
 }

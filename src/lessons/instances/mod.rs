@@ -276,7 +276,13 @@ impl Instances {
             row.translation = TRANSLATION.settle(row.translation);
         }
         self.selected = self.selected.min(self.rows.len().saturating_sub(1));
-        self.wheel_angle_deg = ANGLE.settle(self.wheel_angle_deg);
+        // Within the limits but not rounded to the slider's step: a slow car turns its
+        // wheels by less than a step per frame (the link rounds when it is written).
+        self.wheel_angle_deg = if self.wheel_angle_deg.is_finite() {
+            self.wheel_angle_deg.clamp(ANGLE.min, ANGLE.max)
+        } else {
+            ANGLE.default
+        };
         self.speed_deg_s = SPEED.settle(self.speed_deg_s);
         self.wheel_radius = RADIUS.settle(self.wheel_radius);
         self.start_x = START.settle(self.start_x);
@@ -364,9 +370,15 @@ impl Instances {
     }
 }
 
+/// `i1=none`: the link of an emptied table (no `i…` key at all means the default table).
+const NO_ROW: &str = "none";
+
 fn read_row(r: &mut StateReader, index: usize) -> Option<Instance> {
     let key = format!("i{index}");
     let text = r.raw(&key)?;
+    if text.trim().eq_ignore_ascii_case(NO_ROW) {
+        return None;
+    }
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     let symbol = parts
         .first()
@@ -472,6 +484,9 @@ impl Lesson for Instances {
         );
         for (i, row) in self.rows.iter().enumerate() {
             write_row(&mut w, i + 1, row);
+        }
+        if self.rows.is_empty() {
+            w.choice("i1", NO_ROW);
         }
         w.int("sel", self.selected as i32 + 1);
         ANGLE.write(&mut w, self.wheel_angle_deg);
@@ -778,7 +793,7 @@ impl Lesson for Instances {
             let turns = span / rolled_distance(self.wheel_radius, circumference_deg);
             self.wheel_angle_deg -= self.car_x().signum() * turns * circumference_deg;
         }
-        self.wheel_angle_deg = ANGLE.settle(self.wheel_angle_deg);
+        self.settle();
         true
     }
 }
@@ -960,6 +975,19 @@ mod tests {
     }
 
     #[test]
+    fn an_emptied_table_round_trips_as_i1_none() {
+        let mut lesson = Instances::default();
+        lesson.rows.clear();
+        lesson.settle();
+        let link = lesson.state_query();
+        assert!(link.contains("i1=none"), "{link}");
+        let mut reopened = Instances::default();
+        assert!(reopened.load_state(&link).is_empty());
+        assert!(reopened.rows.is_empty());
+        assert_eq!(reopened.state_query(), link);
+    }
+
+    #[test]
     fn bad_rows_are_reported_and_skipped() {
         let mut lesson = Instances::default();
         let warnings = lesson.load_state("i1=cube,1,1,1,0,0,0,0,0,0&i2=teapot,1,1,1,0,0,0,0,0,0&i3=cube,1,2&i4=cube,0,1,1,0,0,0,0,0,0");
@@ -1030,6 +1058,23 @@ mod tests {
         assert!((car.car_x() - 0.5 * angle.to_radians()).abs() < 1e-4);
         car.load_state("part=table&play=1");
         assert!(!car.tick(0.1));
+        // Slowly (1°/s, far below the slider's 0.1° step per frame) it still rolls, and
+        // as much as it should.
+        car.load_state("part=car&play=1&speed=1&angle=0&x0=0&r=0.5");
+        for _ in 0..120 {
+            assert!(car.tick(1.0 / 60.0));
+            car.settle();
+        }
+        assert!(
+            (car.wheel_angle_deg - 2.0).abs() < 1e-3,
+            "{}",
+            car.wheel_angle_deg
+        );
+        assert!(
+            car.state_query().contains("angle=2&"),
+            "{}",
+            car.state_query()
+        );
     }
 
     #[test]

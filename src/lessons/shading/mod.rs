@@ -653,9 +653,16 @@ impl Preset {
     }
 }
 
+/// `l1=none`: the link of a scene whose lights were all removed (no `l…` key at all means
+/// the default light).
+const NO_LIGHT: &str = "none";
+
 fn read_light(r: &mut StateReader, index: usize) -> Option<LightSetting> {
     let prefix = format!("l{index}");
     let kind_text = r.raw(&prefix)?;
+    if kind_text.trim().eq_ignore_ascii_case(NO_LIGHT) {
+        return None;
+    }
     let Some(kind) = KIND_OPTIONS
         .iter()
         .find(|(n, _)| n.eq_ignore_ascii_case(kind_text.trim()))
@@ -664,7 +671,13 @@ fn read_light(r: &mut StateReader, index: usize) -> Option<LightSetting> {
         r.reject(
             &prefix,
             kind_text,
-            Expected::OneOf(KIND_OPTIONS.iter().map(|(n, _)| *n).collect()),
+            Expected::OneOf(
+                KIND_OPTIONS
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .chain([NO_LIGHT])
+                    .collect(),
+            ),
         );
         return None;
     };
@@ -809,6 +822,9 @@ impl Lesson for Shading7 {
         AMBIENT.write(&mut w, self.ambient);
         for (i, light) in self.lights.iter().enumerate() {
             write_light(&mut w, i + 1, light);
+        }
+        if self.lights.is_empty() {
+            w.choice("l1", NO_LIGHT);
         }
         match self.picked {
             Picked::Sphere { lat_deg, lon_deg } => w.choice(
@@ -1334,10 +1350,17 @@ mod tests {
             assert!(warnings.is_empty(), "{warnings:?}");
             assert_eq!(lesson.state_query(), link);
         }
-        // No light keys: the default light. An explicit empty set is possible by turning off.
+        // No light keys: the default light; every light removed: `l1=none`.
         let mut lesson = Shading7::default();
         lesson.load_state("level=1");
         assert_eq!(lesson.lights.len(), 1);
+        lesson.lights.clear();
+        let link = lesson.state_query();
+        assert!(link.contains("l1=none"), "{link}");
+        let mut reopened = Shading7::default();
+        assert!(reopened.load_state(&link).is_empty());
+        assert!(reopened.lights.is_empty());
+        assert_eq!(reopened.state_query(), link);
     }
 
     #[test]

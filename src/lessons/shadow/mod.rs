@@ -991,7 +991,10 @@ mod tests {
             };
             let part = &scene.custom_meshes[&key];
             assert!(part.triangle_count() > 0);
-            assert!(part.positions.iter().all(|p| p[1] >= -1e-5 && p[1] <= 0.4 + 1e-5));
+            assert!(part
+                .positions
+                .iter()
+                .all(|p| p[1] >= -1e-5 && p[1] <= 0.4 + 1e-5));
         }
         let below = catalog().get(Language::English, "notice_below_floor");
         assert!(lesson
