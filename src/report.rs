@@ -23,6 +23,19 @@ pub struct MatrixEntry {
     pub value: MatrixValue,
 }
 
+/// The reason given to a matrix with an infinite or NaN entry; [`reason_text`] puts it in
+/// words.
+pub const NON_FINITE: &str = "non-finite";
+
+/// A matrix's reason for being undefined, as shown on screen.
+pub fn reason_text(lang: crate::i18n::Language, reason: &str) -> String {
+    if reason == NON_FINITE {
+        crate::i18n::tr(lang, "undefined_non_finite").to_owned()
+    } else {
+        reason.to_owned()
+    }
+}
+
 impl MatrixEntry {
     pub fn new(
         id: impl Into<String>,
@@ -34,7 +47,7 @@ impl MatrixEntry {
             if is_displayable(&m) {
                 Ok(m)
             } else {
-                Err("non-finite".to_owned())
+                Err(NON_FINITE.to_owned())
             }
         });
         Self {

@@ -138,7 +138,7 @@ pub fn camera_entries(view: &View, aspect: f32, lang: Language) -> Vec<crate::re
             match view.camera {
                 crate::scene::Camera::Orbit(_) => "P = perspective(fov, aspect, n, f)",
                 crate::scene::Camera::Ortho { .. } => "P = ortho(l, r, b, t, n, f)",
-                crate::scene::Camera::Projection { .. } => "P (the lesson's own matrix)",
+                crate::scene::Camera::Projection { .. } => tr(lang, "symbolic_lesson_projection"),
             },
             Ok(view.camera.clip_from_eye(aspect)),
         ),

@@ -116,7 +116,9 @@ pub fn chain_card(
         match &so_far {
             Ok(m) => number_grid(ui, ("chain", &chain.id), m, before.as_ref()),
             Err(reason) => {
-                ui.label(RichText::new(reason).color(palette::WARNING));
+                ui.label(
+                    RichText::new(crate::report::reason_text(lang, reason)).color(palette::WARNING),
+                );
             }
         }
     });

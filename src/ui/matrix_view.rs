@@ -115,7 +115,10 @@ pub fn matrix_card(
                                 .strong()
                                 .color(palette::WARNING),
                         );
-                        ui.label(RichText::new(reason).color(palette::WARNING));
+                        ui.label(
+                            RichText::new(crate::report::reason_text(lang, reason))
+                                .color(palette::WARNING),
+                        );
                     });
                 }
             }

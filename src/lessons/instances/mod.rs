@@ -555,6 +555,18 @@ impl Lesson for Instances {
                         },
                     ];
                 }
+                // Every other row's instance matrix too, in table order.
+                for (i, row) in self.rows.iter().enumerate() {
+                    if i != self.selected {
+                        let n = i + 1;
+                        report.matrices.push(MatrixEntry::new(
+                            format!("M{n}"),
+                            catalog().fill(lang, "matrix_m", &[("n", n.to_string())]),
+                            "M = T·R·S",
+                            Ok(row.matrix()),
+                        ));
+                    }
+                }
                 if self.rows.is_empty() {
                     report.notices.push(Notice::info(t("notice_empty")));
                 }
@@ -972,6 +984,28 @@ mod tests {
         let mut lesson = Instances::default();
         assert!(lesson.load_state(link).is_empty());
         assert_eq!(lesson.state_query(), link);
+    }
+
+    #[test]
+    fn every_rows_instance_matrix_is_in_the_panel() {
+        let mut lesson = Instances::default();
+        assert!(lesson
+            .load_state("i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=cone,0.35,0.8,0.35,10,0,-20,0.6,1.7,0.2&i3=sphere,1,1,1,0,0,0,-2,0.5,1&sel=2")
+            .is_empty());
+        let report = lesson.report(Language::English);
+        let m = |id: &str| {
+            report
+                .matrices
+                .iter()
+                .find(|e| e.id == id)
+                .and_then(|e| e.value.clone().ok())
+        };
+        // The selected row's as "M" (with its T, R, S), the others as M1, M3.
+        assert_eq!(m("M"), Some(lesson.rows[1].matrix()));
+        assert_eq!(m("M1"), Some(lesson.rows[0].matrix()));
+        assert_eq!(m("M3"), Some(lesson.rows[2].matrix()));
+        assert_eq!(m("M2"), None);
+        assert_eq!(report.matrices.len(), 4 + 2);
     }
 
     #[test]
