@@ -187,6 +187,11 @@ pub fn clamp_size(device: &wgpu::Device, size: [u32; 2]) -> [u32; 2] {
     size.map(|s| s.clamp(1, largest.max(1)))
 }
 
+/// The scene shader: the lighting guards shared with the CPU reference, then the WGSL file.
+fn scene_shader_source() -> String {
+    crate::scene::lighting::wgsl() + include_str!("shaders/scene.wgsl")
+}
+
 /// Which pipeline a mesh draw uses.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum MeshPass {
@@ -258,7 +263,7 @@ impl SceneRenderer {
     pub fn new(device: &wgpu::Device) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("lousa scene shader"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/scene.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(scene_shader_source().into()),
         });
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lousa frame layout"),
@@ -922,5 +927,32 @@ fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> MeshI
         diffuse: material.diffuse.extend(material.shading.code()).to_array(),
         specular: material.specular.extend(material.shininess).to_array(),
         grid: [material.grid_spacing.max(0.0), 0.45, 0.0, 0.0],
+    }
+}
+
+#[cfg(test)]
+mod shader_source_tests {
+    use super::*;
+
+    #[test]
+    fn the_shader_uses_the_shared_lighting_guards() {
+        let source = scene_shader_source();
+        for name in [
+            "MIN_DISTANCE",
+            "MIN_ATTENUATION",
+            "MIN_COSINE",
+            "MIN_SHININESS",
+            "MAX_LIGHTS",
+        ] {
+            assert!(
+                source.contains(&format!("const {name}")),
+                "{name} not declared"
+            );
+            assert!(
+                include_str!("shaders/scene.wgsl").contains(name),
+                "{name} not used by the shader"
+            );
+        }
+        assert!(source.starts_with(&crate::scene::lighting::wgsl()));
     }
 }

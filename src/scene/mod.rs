@@ -260,6 +260,31 @@ impl Light {
 /// The renderer supports this many lights at once (WebGL2 uniform budget).
 pub const MAX_LIGHTS: usize = 4;
 
+/// The guards of the lighting formula: one definition for the shader (the renderer puts
+/// [`lighting::wgsl`] in front of its source) and for the CPU reference of the shading lesson.
+pub mod lighting {
+    /// Smallest distance to a point light that l is divided by.
+    pub const MIN_DISTANCE: f32 = 1e-6;
+    /// Smallest value of the attenuation a + b·d + c·d².
+    pub const MIN_ATTENUATION: f32 = 1e-6;
+    /// Smallest cosine raised to a power (spot exponent, shininess).
+    pub const MIN_COSINE: f32 = 1e-6;
+    /// Smallest shininess α.
+    pub const MIN_SHININESS: f32 = 1e-3;
+
+    /// These constants (and [`super::MAX_LIGHTS`]) as WGSL declarations.
+    pub fn wgsl() -> String {
+        format!(
+            "const MIN_DISTANCE: f32 = {MIN_DISTANCE:e};\n\
+             const MIN_ATTENUATION: f32 = {MIN_ATTENUATION:e};\n\
+             const MIN_COSINE: f32 = {MIN_COSINE:e};\n\
+             const MIN_SHININESS: f32 = {MIN_SHININESS:e};\n\
+             const MAX_LIGHTS: i32 = {};\n",
+            super::MAX_LIGHTS
+        )
+    }
+}
+
 /// Everything a lesson draws.
 #[derive(Clone, Debug)]
 pub struct Scene {

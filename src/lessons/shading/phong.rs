@@ -11,11 +11,8 @@ use glam::{Vec3, Vec4};
 use crate::scene::color::linear_to_srgb;
 use crate::scene::{Light, Material};
 
-/// Constants shared with the shader.
-pub const MIN_DISTANCE: f32 = 1e-6;
-pub const MIN_ATTENUATION: f32 = 1e-6;
-pub const MIN_COSINE: f32 = 1e-6;
-pub const MIN_SHININESS: f32 = 1e-3;
+// The guards shared with the shader (which gets them from the same definitions).
+pub use crate::scene::lighting::{MIN_ATTENUATION, MIN_COSINE, MIN_DISTANCE, MIN_SHININESS};
 
 /// One light's share at a surface point.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -23,7 +23,7 @@ struct Frame {
     viewport: vec4<f32>,
     // Ambient light rgb; number of lights in w.
     ambient: vec4<f32>,
-    lights: array<Light, 4>,
+    lights: array<Light, MAX_LIGHTS>,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -36,7 +36,8 @@ fn srgb_from_linear(c: vec3<f32>) -> vec3<f32> {
 }
 
 // The Phong model: ambient + Σ attenuation · spot · I · (kd (l·n) + ks (r·v)^α).
-// The CPU reference in the shading lesson implements the same formula.
+// The CPU reference in the shading lesson implements the same formula; the MIN_* guards
+// and MAX_LIGHTS are put in front of this file from `scene::lighting`.
 fn phong(position: vec3<f32>, normal: vec3<f32>, ka: vec3<f32>, kd: vec3<f32>, ks: vec3<f32>, shininess: f32) -> vec3<f32> {
     var color = ka * frame.ambient.rgb;
     var v = normalize(frame.eye.xyz);
@@ -44,7 +45,7 @@ fn phong(position: vec3<f32>, normal: vec3<f32>, ka: vec3<f32>, kd: vec3<f32>, k
         v = normalize(frame.eye.xyz - position);
     }
     let count = i32(frame.ambient.w);
-    for (var i = 0; i < 4; i = i + 1) {
+    for (var i = 0; i < MAX_LIGHTS; i = i + 1) {
         if (i >= count) {
             break;
         }
@@ -54,23 +55,23 @@ fn phong(position: vec3<f32>, normal: vec3<f32>, ka: vec3<f32>, kd: vec3<f32>, k
         if (light.position.w > 0.5) {
             let to_light = light.position.xyz - position;
             let dist = length(to_light);
-            l = to_light / max(dist, 1e-6);
+            l = to_light / max(dist, MIN_DISTANCE);
             let a = light.attenuation;
-            factor = 1.0 / max(a.x + a.y * dist + a.z * dist * dist, 1e-6);
+            factor = 1.0 / max(a.x + a.y * dist + a.z * dist * dist, MIN_ATTENUATION);
         }
         if (light.spot.w > -1.5) {
             let cos_angle = dot(-l, normalize(light.spot.xyz));
             if (cos_angle < light.spot.w) {
                 factor = 0.0;
             } else {
-                factor = factor * pow(max(cos_angle, 1e-6), light.attenuation.w);
+                factor = factor * pow(max(cos_angle, MIN_COSINE), light.attenuation.w);
             }
         }
         let l_dot_n = max(dot(l, normal), 0.0);
         var specular = 0.0;
         if (l_dot_n > 0.0) {
             let r = reflect(-l, normal);
-            specular = pow(max(dot(r, v), 1e-6), max(shininess, 1e-3));
+            specular = pow(max(dot(r, v), MIN_COSINE), max(shininess, MIN_SHININESS));
         }
         color = color + factor * light.color.rgb * (kd * l_dot_n + ks * specular);
     }
