@@ -357,6 +357,8 @@ pub struct Shading7 {
     /// The last picked-point search, reused while the pick and its mesh stay the same
     /// (the report and the scene both ask every frame; a level-7 sphere has 65 536 triangles).
     pick_cache: RefCell<Option<PickSearch>>,
+    /// The last click landed on the cylinder (which cannot be picked); not in the link.
+    clicked_cylinder: bool,
 }
 
 /// One picked-point search: what was searched, and what was found.
@@ -385,6 +387,7 @@ impl Default for Shading7 {
             },
             camera: CAMERA.default_camera(),
             pick_cache: RefCell::new(None),
+            clicked_cylinder: false,
         }
     }
 }
@@ -547,8 +550,8 @@ impl Shading7 {
 /// What the reference says about the picked point in the current mode.
 pub struct PointReport {
     pub position: Vec3,
-    /// The normal the mode lights with (None in colour-only and Gouraud modes, where no
-    /// normal is used at the pixel).
+    /// The normal the mode lights with at the point (the interpolated one in colour-only
+    /// and Gouraud modes, where the pixel itself is not lit with it).
     pub normal: Vec3,
     pub terms: Terms,
     /// The colour the GPU should write, in linear RGB.
@@ -891,6 +894,9 @@ impl Lesson for Shading7 {
         if self.mode == Shading::Unlit {
             notices.push(info(t("notice_color_only").to_owned()));
         }
+        if self.clicked_cylinder {
+            notices.push(info(t("notice_cylinder_not_pickable").to_owned()));
+        }
 
         let mut facts = vec![Fact::new(
             t("fact_triangles"),
@@ -930,6 +936,9 @@ impl Lesson for Shading7 {
                 fill("fact_color", &[("mode", t(mode_key(self.mode)).to_owned())]),
                 format!("{} → #{r:02x}{g:02x}{b:02x}", vec3(at.color, 3)),
             ));
+            if self.mode == Shading::Gouraud {
+                facts.push(Fact::new(t("fact_gouraud_note"), t("fact_gouraud_why")));
+            }
         }
 
         // The cylinder is scaled unevenly: its normals need (M⁻¹)ᵀ, not M.
@@ -1261,6 +1270,22 @@ impl Lesson for Shading7 {
             origin,
             direction,
         );
+        let cylinder = pick::ray_mesh(
+            &objects[2].mesh.build(),
+            objects[2].world_from_object,
+            origin,
+            direction,
+        );
+        // The cylinder hides what is behind it, and is not pickable itself.
+        let nearest_other = [sphere, floor]
+            .iter()
+            .flatten()
+            .map(|h| h.t)
+            .reduce(f32::min);
+        self.clicked_cylinder = cylinder.is_some_and(|c| nearest_other.is_none_or(|t| c.t < t));
+        if self.clicked_cylinder {
+            return;
+        }
         match (sphere, floor) {
             (Some(s), f) if f.is_none_or(|f| s.t <= f.t) => {
                 let d = s.position.normalize_or(Vec3::Y);
@@ -1381,6 +1406,31 @@ mod tests {
             assert!(labels.contains(&name), "no arrow {name}: {labels:?}");
         }
         assert!(!labels.contains(&"l1"));
+    }
+
+    #[test]
+    fn the_cylinder_hides_what_is_behind_it_from_a_click() {
+        let mut lesson = Shading7::default();
+        let before = lesson.picked;
+        let cylinder = lesson.objects()[2]
+            .world_from_object
+            .transform_point3(Vec3::ZERO);
+        // From in front of the cylinder, straight through it towards the sphere and floor.
+        let origin = cylinder + Vec3::new(0.0, 0.0, 8.0);
+        let direction = (cylinder - origin).normalize();
+        lesson.click("world", origin, direction);
+        assert_eq!(lesson.picked, before, "picked through the cylinder");
+        let text = catalog().get(Language::English, "notice_cylinder_not_pickable");
+        let notices = lesson.report(Language::English).notices;
+        assert!(notices.iter().any(|n| n.text == text));
+        // A click on the sphere picks it and clears the notice.
+        lesson.click("world", Vec3::new(0.0, 0.0, 8.0), Vec3::NEG_Z);
+        assert!(matches!(lesson.picked, Picked::Sphere { .. }));
+        assert!(!lesson
+            .report(Language::English)
+            .notices
+            .iter()
+            .any(|n| n.text == text));
     }
 
     #[test]
