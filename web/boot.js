@@ -90,8 +90,6 @@ async function main() {
       loading.classList.add("hidden");
     } else if (!handle.hasPanicked()) {
       requestAnimationFrame(waitForFirstPicture);
-  // A lesson without 3D views (or an app that reports "no GPU" itself) must not stay hidden.
-  setTimeout(() => loading.classList.add("hidden"), 8000);
     }
   };
   requestAnimationFrame(waitForFirstPicture);

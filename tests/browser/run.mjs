@@ -7,6 +7,7 @@
 // different pictures, dragging updates the link, bad links do not break anything, and the
 // page explains itself when the app panics, when the GPU context is lost, and when the
 // browser has no WebGL2. With --measure it reports the time to the first drawn frame.
+// LOUSA_SHOTS=<dir> keeps every screenshot the checks look at (for debugging a failure).
 
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
@@ -119,6 +120,34 @@ function differingFraction(a, b) {
   return differing / (a.width * a.height);
 }
 
+// The edges of hard shadows on a grey floor (as in the shadow lesson): pairs of grey pixels
+// 3 px apart (across the anti-aliased edge) where every channel of the darker one is at
+// `ratio` (± 0.04) of the lighter one — the floor's lighting hardly changes over 3 px, so
+// only the shadow's darkening gives that ratio (grid lines darken by 0.55). Returns how many
+// and where they are on average.
+function shadowEdges(picture, region, ratio) {
+  const [x0, y0, x1, y1] = region;
+  const d = picture.data;
+  const at = (x, y) => (y * picture.width + x) * 4;
+  const grey = (i) => d[i] > 100 && Math.abs(d[i] - d[i + 1]) < 14 && Math.abs(d[i + 1] - d[i + 2]) < 18;
+  const darkened = (lit, dark) => [0, 1, 2].every((c) => Math.abs(d[dark + c] / d[lit + c] - ratio) < 0.04);
+  let n = 0, sx = 0, sy = 0;
+  for (let y = y0; y < y1 - 3; y++) {
+    for (let x = x0; x < x1 - 3; x++) {
+      const i = at(x, y);
+      for (const j of [at(x + 3, y), at(x, y + 3)]) {
+        const [lit, dark] = d[i] > d[j] ? [i, j] : [j, i];
+        if (grey(lit) && darkened(lit, dark)) {
+          n++;
+          sx += x;
+          sy += y;
+        }
+      }
+    }
+  }
+  return { n, x: n ? sx / n : 0, y: n ? sy / n : 0 };
+}
+
 // ---------------------------------------------------------------------------------------
 // Harness
 
@@ -167,7 +196,9 @@ async function openLesson(page, link, pictures = 4) {
 }
 
 async function shot(page) {
-  return decode(await page.screenshot());
+  const bytes = await page.screenshot();
+  if (process.env.LOUSA_SHOTS) fs.writeFileSync(`${process.env.LOUSA_SHOTS}/${Date.now()}.png`, bytes);
+  return decode(bytes);
 }
 
 async function hash(page) {
@@ -286,10 +317,19 @@ await test("the shadow lesson opens by deep link, and moving the light moves the
   const a = await shot(page);
   const qa = findMarker(a, IMAGE_COLOR, region);
   assert(qa.n > 30, `the shadow point q is not drawn (${qa.n})`);
-  // The floor is drawn, and darker where the shadow falls: some floor-coloured pixels
-  // and some at about 45 % of them.
   await openLesson(page, "#shadow?light=-3,2.5,-1&n=1", 3);
   const b = await shot(page);
+  // Both pictures have hard shadows that darken the floor to 1 − 0.55 of its colour (the
+  // WebGL2 darkening pass), and their edges moved with the light.
+  // The world view only (the views below start at y ≈ 410).
+  const world = [215, 60, Math.floor(1280 * 0.6), 400];
+  const edgesA = shadowEdges(a, world, 0.45);
+  const edgesB = shadowEdges(b, world, 0.45);
+  assert(edgesA.n > 100 && edgesB.n > 100, `no 45 % shadow edges on the floor (${edgesA.n}, ${edgesB.n})`);
+  assert(
+    Math.hypot(edgesA.x - edgesB.x, edgesA.y - edgesB.y) > 20,
+    `the shadow did not move (${edgesA.x},${edgesA.y} -> ${edgesB.x},${edgesB.y})`,
+  );
   const qb = findMarker(b, IMAGE_COLOR, region);
   assert(qb.n > 30, "q is not drawn for the second light");
   assert(Math.hypot(qa.x - qb.x, qa.y - qb.y) > 20, `q did not move (${qa.x},${qa.y} -> ${qb.x},${qb.y})`);
