@@ -3,7 +3,6 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::sync::atomic::Ordering;
 
 use wasm_bindgen::prelude::*;
 
@@ -75,7 +74,7 @@ impl WebHandle {
     /// How many 3D view pictures have been drawn (the page's "first frame" signal).
     #[wasm_bindgen(js_name = picturesDrawn)]
     pub fn pictures_drawn(&self) -> f64 {
-        crate::render::callback::PICTURES_DRAWN.load(Ordering::Relaxed) as f64
+        crate::render::callback::pictures_drawn() as f64
     }
 
     /// Stops the app.

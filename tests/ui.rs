@@ -2,14 +2,12 @@
 //! interactions a student uses (stepping the chain, changing d, switching language,
 //! opening bad links) work, found by their accessible role and label.
 
-use std::sync::atomic::Ordering;
-
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use lousa::app::LousaApp;
 use lousa::i18n::Language;
 use lousa::lesson::registry;
-use lousa::render::callback::PICTURES_DRAWN;
+use lousa::render::callback::pictures_drawn;
 
 fn harness(link: &str) -> Harness<'static, LousaApp> {
     let link = link.to_owned();
@@ -28,7 +26,7 @@ fn query(app: &LousaApp) -> String {
 #[test]
 fn every_registered_lesson_opens_and_draws_its_views() {
     for lesson in registry() {
-        let before = PICTURES_DRAWN.load(Ordering::Relaxed);
+        let before = pictures_drawn();
         let mut harness = harness(&format!("#{}", lesson.id()));
         assert_eq!(harness.state().lesson().id(), lesson.id());
         for lang in Language::ALL {
@@ -41,7 +39,7 @@ fn every_registered_lesson_opens_and_draws_its_views() {
         );
         // Rendering runs the paint callbacks: every view of the lesson draws a picture.
         harness.render().expect("the app renders");
-        let drawn = PICTURES_DRAWN.load(Ordering::Relaxed) - before;
+        let drawn = pictures_drawn() - before;
         let views = lesson.views(Language::Pt).len() as u64;
         assert!(
             drawn >= views,
@@ -348,6 +346,23 @@ fn instance_table_rows_are_added_removed_and_selected() {
     );
     // The selected row's M = T·R·S is in the panel.
     assert!(harness.query_by_label_contains("Instância #3").is_some());
+    // Change a value: row 1's translation d_x (the first of the "T" drag values). Editing
+    // a row selects it, and the link carries the new value.
+    harness
+        .get_all_by_label("T")
+        .next()
+        .expect("a translation drag value")
+        .set_value_accesskit(2.5);
+    harness.run();
+    let link = query(harness.state());
+    let row1: Vec<&str> = link
+        .split('&')
+        .find_map(|kv| kv.strip_prefix("i1="))
+        .expect("row 1 in the link")
+        .split(',')
+        .collect();
+    assert_eq!(row1.get(7), Some(&"2.5"), "{link}");
+    assert!(link.contains("sel=1&"), "{link}");
 }
 
 #[test]

@@ -2,7 +2,6 @@
 //! `paint` (egui's pass has no depth buffer, and its viewport is clamped when panels scroll).
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
@@ -11,8 +10,15 @@ use egui_wgpu::wgpu;
 use super::{SceneRenderer, ViewFrame, ViewResources};
 use crate::scene::Scene;
 
-/// Counts pictures drawn, so the web page (and tests) can tell the first frame arrived.
-pub static PICTURES_DRAWN: AtomicU64 = AtomicU64::new(0);
+thread_local! {
+    static PICTURES_DRAWN: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// How many 3D view pictures this thread has drawn, so the web page (and tests) can tell
+/// the first frame arrived. Per thread, so that tests running side by side count their own.
+pub fn pictures_drawn() -> u64 {
+    PICTURES_DRAWN.with(|n| n.get())
+}
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -207,7 +213,7 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             uv_rect: visible_uv_rect(self.rect, screen.pixels_per_point, screen.size_in_pixels),
         };
         queue.write_buffer(&slot.uniform, 0, bytemuck::bytes_of(&uniform));
-        PICTURES_DRAWN.fetch_add(1, Ordering::Relaxed);
+        PICTURES_DRAWN.with(|n| n.set(n.get() + 1));
         vec![encoder.finish()]
     }
 
