@@ -411,12 +411,23 @@ impl Lesson for ShadowLesson {
             m_value,
             Ok(math::translation(-light)),
         ];
-        let stages = vertex_stages(
+        let mut stages = vertex_stages(
             &chain,
             &chain_factors,
             vertex.extend(1.0),
             t("no_shadow_short"),
         );
+        // A vertex at or above the light (or a light under the floor) has no shadow: after
+        // the projection the tracker shows the homogeneous result (w says why) but no point.
+        let no_real_shadow =
+            light.y < 0.0 || matches!(shadow_of(light, vertex), Ok(Shadow::NoneAboveLight));
+        if no_real_shadow {
+            for stage in stages.iter_mut().skip(2) {
+                if stage.divided.take().is_some() {
+                    stage.note = Some(t("not_a_shadow_short").to_owned());
+                }
+            }
+        }
 
         let mut notices = Vec::new();
         let mut facts = Vec::new();
@@ -1009,6 +1020,25 @@ mod tests {
             .notices
             .iter()
             .any(|n| n.text == below));
+    }
+
+    #[test]
+    fn the_tracker_shows_no_point_for_a_vertex_without_a_shadow() {
+        for link in ["light=2,1,0&cube=0,0.6,0&track=c8", "light=2,-1,0"] {
+            let mut lesson = ShadowLesson::default();
+            assert!(lesson.load_state(link).is_empty(), "{link}");
+            let report = lesson.report(Language::English);
+            let note = catalog().get(Language::English, "not_a_shadow_short");
+            for stage in &report.vertex[2..] {
+                assert_eq!(stage.divided, None, "{link}: {}", stage.label);
+                assert_eq!(stage.note.as_deref(), Some(note), "{link}");
+            }
+            assert!(report.vertex[1].divided.is_some());
+        }
+        // Below the light the last stage is the shadow point.
+        let lesson = ShadowLesson::default();
+        let report = lesson.report(Language::English);
+        assert!(report.vertex.last().is_some_and(|s| s.divided.is_some()));
     }
 
     #[test]
