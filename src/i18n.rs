@@ -102,7 +102,20 @@ impl Catalog {
     pub fn contains(&self, key: &str) -> bool {
         self.pt.contains_key(key) && self.en.contains_key(key)
     }
+}
 
+/// Whether a text shown on screen looks like a catalog key itself (`notice_light_below`):
+/// what [`Catalog::get`] returns for a key it does not have. Tests scan displayed texts
+/// with it.
+pub fn looks_like_a_key(text: &str) -> bool {
+    text.len() > 4
+        && text.contains('_')
+        && text
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+}
+
+impl Catalog {
     /// All texts of one language (for tests that scan the prose).
     pub fn texts(&self, lang: Language) -> impl Iterator<Item = (&str, &str)> {
         self.table(lang)
@@ -226,6 +239,15 @@ mod tests {
         );
         assert_eq!(c.get(Language::Pt, "nope"), "nope");
         assert!(Catalog::parse("[pt]\n").is_err());
+    }
+
+    #[test]
+    fn a_missing_key_is_recognised_on_screen() {
+        let c = Catalog::parse("[pt]\na = \"x\"\n[en]\na = \"x\"\n").expect("parses");
+        assert!(looks_like_a_key(c.get(Language::Pt, "notice_light_below")));
+        for shown in ["x_l", "M_orth", "Luz abaixo do chão", "v8", "T(−L)·v8"] {
+            assert!(!looks_like_a_key(shown), "{shown}");
+        }
     }
 
     #[test]

@@ -846,7 +846,7 @@ mod tests {
                     .chain(lesson.scene(lang).labels.into_iter().map(|l| l.text));
                 for text in texts {
                     assert!(
-                        !text.contains('{') && !catalog().contains(&text),
+                        !text.contains('{') && !crate::i18n::looks_like_a_key(&text),
                         "{state}: {text}"
                     );
                     let tokens = text.split(|c: char| !c.is_alphanumeric());

@@ -1444,22 +1444,33 @@ mod tests {
 
     #[test]
     fn degenerate_lights_and_materials_explain_themselves() {
+        // Each case and the notice that must explain it.
         let cases = [
-            "l1=dir&l1d=0,0,0",
-            "l1=spot&l1d=0,0,0",
-            "l1=spot&l1cut=0",
-            "l1=spot&l1cut=180",
-            "alpha=0",
-            "l1=point&l1p=0.2,0,0",
-            "l1=point&l1on=0",
-            "dist=0.5",
+            ("l1=dir&l1d=0,0,0", "notice_zero_direction"),
+            ("l1=spot&l1d=0,0,0", "notice_zero_direction"),
+            ("l1=spot&l1cut=0", "notice_cutoff_zero"),
+            ("l1=spot&l1cut=180", "notice_cutoff_full"),
+            ("alpha=0", "notice_alpha_zero"),
+            ("l1=point&l1p=0.2,0,0", "notice_light_inside"),
+            ("l1=point&l1on=0", "notice_all_off"),
+            ("dist=0.5", "notice_inside_sphere"),
         ];
-        for case in cases {
+        for (case, key) in cases {
             let mut lesson = Shading7::default();
             assert!(lesson.load_state(case).is_empty(), "{case}");
             for lang in Language::ALL {
                 let report = lesson.report(lang);
-                assert!(!report.notices.is_empty(), "{case}: no notice");
+                // The text up to its first placeholder (e.g. the light's number).
+                let expected = catalog()
+                    .get(lang, key)
+                    .split('{')
+                    .next()
+                    .unwrap_or_default();
+                assert!(
+                    report.notices.iter().any(|n| n.text.starts_with(expected)),
+                    "{case}: no {key} in {:?}",
+                    report.notices
+                );
                 for text in report
                     .notices
                     .iter()
@@ -1471,7 +1482,10 @@ mod tests {
                         !words.contains(&"NaN") && !words.contains(&"inf"),
                         "{case}: {text}"
                     );
-                    assert!(!catalog().contains(text), "{case}: missing text {text}");
+                    assert!(
+                        !crate::i18n::looks_like_a_key(text),
+                        "{case}: missing text {text}"
+                    );
                 }
             }
             let scene = lesson.scene(Language::Pt);

@@ -930,7 +930,7 @@ mod tests {
                 assert!(!report.notices.is_empty(), "{state}: no notice");
                 for text in report.notices.iter().map(|n| &n.text) {
                     assert!(
-                        !text.contains('{') && !catalog().contains(text),
+                        !text.contains('{') && !crate::i18n::looks_like_a_key(text),
                         "{state}: {text}"
                     );
                 }
