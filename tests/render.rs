@@ -341,6 +341,36 @@ fn planar_shadows_darken_once_per_pass_add_up_and_do_not_fight_the_floor() {
         }
     }
     assert_eq!(rows_checked, 10);
+    // Seen at a low angle through a perspective camera (where the floor's depth changes
+    // fast across the picture and fighting would show as speckles), every pixel of the
+    // single shadow's interior is still darkened exactly once.
+    let low = View {
+        camera: Camera::Orbit(lousa::scene::OrbitCamera {
+            target: Vec3::new(-0.6, 0.0, 0.0),
+            yaw_deg: 20.0,
+            pitch_deg: 12.0,
+            distance: 9.0,
+            fov_y_deg: 45.0,
+        }),
+        ..front_view(3.0)
+    };
+    let picture = gpu.render(&scene, &low, SIZE).expect("renders");
+    let mut probed = 0;
+    for z in [-0.35f32, -0.2, -0.05, 0.1, 0.25, 0.35] {
+        for x in [-0.75f32, -0.68, -0.62, -0.55] {
+            let at = pixel_of(&low, SIZE, Vec3::new(x, 0.0, z));
+            assert_pixel(&picture, at, once, 2, "shadow interior at a low angle");
+            probed += 1;
+        }
+    }
+    assert_eq!(probed, 24);
+    assert_pixel(
+        &picture,
+        pixel_of(&low, SIZE, Vec3::new(-0.6, 0.0, 1.5)),
+        floor,
+        1,
+        "floor beside the shadow at a low angle",
+    );
 }
 
 #[test]
