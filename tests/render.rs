@@ -800,6 +800,33 @@ fn the_robot_end_effector_is_drawn_where_the_math_says() {
                 12,
                 &format!("{state}: tip in {}", view.id),
             );
+            // The arms themselves are drawn by their own matrices: the middle of each arm
+            // (a point of its frame) shows that arm's colour — orange, then blue.
+            let [_, lower, upper] = lousa::lessons::robot::math::part_matrices(
+                Angles {
+                    theta_deg: theta,
+                    phi_deg: phi,
+                    psi_deg: psi,
+                },
+                false,
+            );
+            use lousa::lessons::robot::math::{LOWER_LENGTH, UPPER_LENGTH};
+            for (name, frame, length, orange) in [
+                ("lower arm", lower, LOWER_LENGTH, true),
+                ("upper arm", upper, UPPER_LENGTH, false),
+            ] {
+                let middle = frame.transform_point3(Vec3::new(0.0, length * 0.5, 0.0));
+                let (x, y) = pixel_of(&view, SIZE, middle);
+                let p = picture.pixel(x, y).expect("inside the picture");
+                let (r, b) = (i32::from(p[0]), i32::from(p[2]));
+                let hue_ok = if orange { r > b + 60 } else { b > r + 60 };
+                assert!(
+                    hue_ok,
+                    "{state}: the {name}'s middle in {} is {:?}",
+                    view.id,
+                    &p[..3]
+                );
+            }
         }
     }
 }
