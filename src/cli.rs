@@ -250,6 +250,18 @@ pub fn bench(
     times.sort();
     let ms = |d: std::time::Duration| d.as_secs_f64() * 1000.0;
     let mean = times.iter().map(|d| ms(*d)).sum::<f64>() / times.len().max(1) as f64;
+    // What the app also does every frame on the CPU: the lesson's report and scene.
+    let (lesson, _) = lesson_in_state(lesson_id, state)?;
+    let mut cpu: Vec<std::time::Duration> = (0..frames.max(1))
+        .map(|_| {
+            let started = std::time::Instant::now();
+            let report = lesson.report(Language::Pt);
+            let scene = lesson.scene(Language::Pt);
+            std::hint::black_box((report, scene));
+            started.elapsed()
+        })
+        .collect();
+    cpu.sort();
     let triangles: usize = scene
         .meshes
         .iter()
@@ -263,13 +275,14 @@ pub fn bench(
         })
         .sum();
     Ok(format!(
-        "{lesson_id} [{state}] view {} at {}x{} on {}: {triangles} mesh triangles, median {:.2} ms, mean {:.2} ms per frame ({frames} frames)",
+        "{lesson_id} [{state}] view {} at {}x{} on {}: {triangles} mesh triangles, median {:.2} ms, mean {:.2} ms per frame ({frames} frames); lesson report + scene on the CPU: median {:.2} ms",
         view.id,
         size[0],
         size[1],
         gpu.adapter_info.name,
         ms(times[times.len() / 2]),
-        mean
+        mean,
+        ms(cpu[cpu.len() / 2])
     ))
 }
 
