@@ -215,11 +215,12 @@ pub fn render_png(
 
 /// A lesson's scene and one of its views (the first when `view_id` is `None`).
 #[cfg(not(target_arch = "wasm32"))]
+/// The lesson in `state`, its scene and the chosen view (the first one by default).
 fn scene_and_view(
     lesson_id: &str,
     state: &str,
     view_id: Option<&str>,
-) -> Result<(crate::scene::Scene, crate::scene::View), String> {
+) -> Result<(Box<dyn Lesson>, crate::scene::Scene, crate::scene::View), String> {
     let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
     for w in &warnings {
         eprintln!("warning: {}", warning_text(Language::English, w));
@@ -232,7 +233,8 @@ fn scene_and_view(
         Some(id) => views.into_iter().find(|v| v.id == id),
     }
     .ok_or(message)?;
-    Ok((lesson.scene(Language::Pt), view))
+    let scene = lesson.scene(Language::Pt);
+    Ok((lesson, scene, view))
 }
 
 /// Times the rendering of a lesson view; returns a report line.
@@ -244,14 +246,13 @@ pub fn bench(
     size: [u32; 2],
     frames: usize,
 ) -> Result<String, String> {
-    let (scene, view) = scene_and_view(lesson_id, state, view_id)?;
+    let (lesson, scene, view) = scene_and_view(lesson_id, state, view_id)?;
     let mut gpu = crate::render::headless::HeadlessGpu::new()?;
     let mut times = gpu.time_frames(&scene, &view, size, frames)?;
     times.sort();
     let ms = |d: std::time::Duration| d.as_secs_f64() * 1000.0;
     let mean = times.iter().map(|d| ms(*d)).sum::<f64>() / times.len().max(1) as f64;
     // What the app also does every frame on the CPU: the lesson's report and scene.
-    let (lesson, _) = lesson_in_state(lesson_id, state)?;
     let mut cpu: Vec<std::time::Duration> = (0..frames.max(1))
         .map(|_| {
             let started = std::time::Instant::now();
@@ -294,7 +295,7 @@ pub fn render_picture(
     view_id: Option<&str>,
     size: [u32; 2],
 ) -> Result<crate::render::readback::Picture, String> {
-    let (scene, view) = scene_and_view(lesson_id, state, view_id)?;
+    let (_, scene, view) = scene_and_view(lesson_id, state, view_id)?;
     let mut gpu = crate::render::headless::HeadlessGpu::new()?;
     gpu.render(&scene, &view, size)
 }

@@ -89,7 +89,7 @@ const SYMBOLS: [(char, &str, &str); 12] = [
 /// (`T(−L)` → `T_negL`, `R_y(θ)` → `R_y_theta`).
 pub fn identifier(name: &str) -> String {
     let mut id = String::new();
-    for c in name.chars() {
+    for c in name.replace("⁻¹", "inv").chars() {
         match SYMBOLS.iter().find(|(symbol, _, _)| *symbol == c) {
             Some((_, text, _)) => id.push_str(text),
             None if c == '-' => id.push_str("neg"),
@@ -202,7 +202,8 @@ fn latex_name(name: &str) -> String {
     // `T(-L)` and friends read well in math mode as they are: escape the few specials, spell
     // the lessons' symbols as LaTeX, and wrap anything else non-ASCII in \text{} (pdfLaTeX).
     let mut out = String::new();
-    for c in name.chars() {
+    // `M⁻¹` is one superscript, not two.
+    for c in name.replace("⁻¹", "^{-1}").chars() {
         match SYMBOLS.iter().find(|(symbol, _, _)| *symbol == c) {
             Some((_, _, latex)) => out.push_str(latex),
             None if c == '_' || c == '#' => {
@@ -426,5 +427,8 @@ mod tests {
         );
         let theta = matrix(Format::Latex, &twins[0]);
         assert!(theta.starts_with("R(\\theta ) = "), "{theta}");
+        // The normal matrix's name: one superscript −1 (LaTeX rejects a double one).
+        assert_eq!(latex_name("(M⁻¹)^T"), "(M^{-1})^T");
+        assert_eq!(identifier("(M⁻¹)ᵀ"), "Minv_T");
     }
 }

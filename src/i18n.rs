@@ -102,6 +102,13 @@ impl Catalog {
     pub fn contains(&self, key: &str) -> bool {
         self.pt.contains_key(key) && self.en.contains_key(key)
     }
+
+    /// All texts of one language (for tests that scan the prose).
+    pub fn texts(&self, lang: Language) -> impl Iterator<Item = (&str, &str)> {
+        self.table(lang)
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.as_str()))
+    }
 }
 
 /// Whether a text shown on screen looks like a catalog key itself (`notice_light_below`):
@@ -113,15 +120,6 @@ pub fn looks_like_a_key(text: &str) -> bool {
         && text
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
-}
-
-impl Catalog {
-    /// All texts of one language (for tests that scan the prose).
-    pub fn texts(&self, lang: Language) -> impl Iterator<Item = (&str, &str)> {
-        self.table(lang)
-            .iter()
-            .map(|(k, v)| (k.as_str(), v.as_str()))
-    }
 }
 
 /// A bundled catalog from `lessons/<file>`, parsed once: `bundled_catalog!("shadow.toml")`.

@@ -308,6 +308,13 @@ fn planar_shadows_darken_once_per_pass_add_up_and_do_not_fight_the_floor() {
         0,
         ShadowPaint::Tint(Rgba::BLACK.with_alpha(0.5)),
     ));
+    // A tinted shadow over a darkening one of the same pass: both apply.
+    scene.shadows.push(shadow(2.0, 0, darken));
+    scene.shadows.push(shadow(
+        2.0,
+        0,
+        ShadowPaint::Tint(Rgba::BLACK.with_alpha(0.5)),
+    ));
     let picture = gpu.render(&scene, &view, SIZE).expect("renders");
     let floor = srgb_bytes(floor_color);
     let scaled = |k: f32| floor.map(|c| (f32::from(c) * k).round() as u8);
@@ -317,12 +324,19 @@ fn planar_shadows_darken_once_per_pass_add_up_and_do_not_fight_the_floor() {
     let at = |x: f32, z: f32| pixel_of(&view, SIZE, Vec3::new(x, 0.0, z));
     assert_pixel(
         &picture,
-        at(2.5, 0.0),
+        at(1.3, 0.0),
         floor,
         1,
         "floor outside the shadows",
     );
     assert_pixel(&picture, at(-2.0, 0.0), scaled(0.5), 2, "tinted shadow");
+    assert_pixel(
+        &picture,
+        at(2.0, 0.0),
+        scaled(0.75 * 0.5),
+        2,
+        "a tinted shadow over a darkening one",
+    );
     assert_pixel(&picture, at(-0.6, 0.0), once, 2, "one shadow");
     assert_pixel(
         &picture,

@@ -671,20 +671,34 @@ impl SceneRenderer {
             );
         }
         // Darkening shadows first (their resolve follows them), then tinted ones.
+        // Tinted ones take stencil references above the darkening ones' (the stencil keeps
+        // the highest reference drawn), so a darkening shadow never hides a tinted one.
         let mut shadows: Vec<_> = scene.shadows.iter().filter(|s| visible(s.layers)).collect();
         shadows.sort_by_key(|s| (matches!(s.paint, ShadowPaint::Tint(_)), s.pass));
+        let reference_of = |pass: u8| u32::from(pass.min(crate::scene::MAX_SHADOW_PASS)) + 1;
+        let darkening_references = shadows
+            .iter()
+            .filter(|s| matches!(s.paint, ShadowPaint::Darken(_)))
+            .map(|s| reference_of(s.pass))
+            .max()
+            .unwrap_or(0);
         for s in shadows {
-            let (material, darkens) = match s.paint {
-                ShadowPaint::Tint(color) => (crate::scene::Material::unlit(color), false),
+            let (material, darkens, stencil_reference) = match s.paint {
+                ShadowPaint::Tint(color) => (
+                    crate::scene::Material::unlit(color),
+                    false,
+                    (darkening_references + reference_of(s.pass)).min(STENCIL_PASS_BITS),
+                ),
                 ShadowPaint::Darken(fraction) => (
                     crate::scene::Material::unlit(Rgba::BLACK.with_alpha(fraction)),
                     true,
+                    reference_of(s.pass),
                 ),
             };
             push(
                 s.mesh,
                 MeshPass::Shadow {
-                    stencil_reference: u32::from(s.pass.min(crate::scene::MAX_SHADOW_PASS)) + 1,
+                    stencil_reference,
                     only_on_receivers: s.only_on_receivers,
                     darkens,
                 },
@@ -937,22 +951,27 @@ mod shader_source_tests {
     #[test]
     fn the_shader_uses_the_shared_lighting_guards() {
         let source = scene_shader_source();
+        assert!(source.starts_with(&crate::scene::lighting::wgsl()));
+        let file = include_str!("shaders/scene.wgsl");
+        // The lighting function, from its signature to its closing brace.
+        let start = file.find("fn phong(").expect("phong() in the shader");
+        let length = file[start..].find("\n}\n").expect("the end of phong()");
+        let phong = &file[start..start + length];
         for name in [
             "MIN_DISTANCE",
             "MIN_ATTENUATION",
             "MIN_COSINE",
             "MIN_SHININESS",
-            "MAX_LIGHTS",
         ] {
             assert!(
                 source.contains(&format!("const {name}")),
                 "{name} not declared"
             );
-            assert!(
-                include_str!("shaders/scene.wgsl").contains(name),
-                "{name} not used by the shader"
-            );
+            assert!(phong.contains(name), "{name} not used by phong()");
         }
-        assert!(source.starts_with(&crate::scene::lighting::wgsl()));
+        assert!(!phong.contains("1e-"), "a literal guard is back in phong()");
+        assert!(phong.contains("i < MAX_LIGHTS"));
+        assert!(file.contains("array<Light, MAX_LIGHTS>"));
+        assert!(!file.contains("array<Light, 4>"));
     }
 }

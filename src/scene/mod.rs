@@ -137,7 +137,8 @@ pub struct ShadowDraw {
     pub only_on_receivers: bool,
 }
 
-/// Highest shadow pass index (the stencil keeps 7 bits for it).
+/// Highest shadow pass index (the stencil keeps 7 bits for it; darkening and tinted
+/// shadows in one view share them, so together they should stay below it).
 pub const MAX_SHADOW_PASS: u8 = 126;
 
 /// How a planar shadow paints the pixels it covers.

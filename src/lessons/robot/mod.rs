@@ -153,6 +153,9 @@ impl Robot {
         self.step = self.step.min(FACTOR_IDS.len());
         self.trav = self.trav.min(traversal(&self.tree()).len());
         self.camera = CAMERA.settle(self.camera);
+        if !self.slide_axes && self.last_reach == Reach::SlideAxes {
+            self.last_reach = Reach::Exact;
+        }
     }
 
     /// The relationship tree: base → lower arm → upper arm, local matrices from the factors.
@@ -760,6 +763,10 @@ mod tests {
         robot.drag_handle(HANDLE_TIP, Vec3::new(2.0, 3.0, 1.0));
         assert_eq!(robot.angles, before);
         assert!(warned(&robot, "notice_slide_drag"));
+        // Back to the correct axes, the advice to do so goes away.
+        robot.slide_axes = false;
+        robot.settle();
+        assert!(!warned(&robot, "notice_slide_drag"));
     }
 
     #[test]

@@ -1415,9 +1415,21 @@ mod tests {
         let cylinder = lesson.objects()[2]
             .world_from_object
             .transform_point3(Vec3::ZERO);
-        // From in front of the cylinder, straight through it towards the sphere and floor.
-        let origin = cylinder + Vec3::new(0.0, 0.0, 8.0);
+        // From above and in front, down through the cylinder's centre: the floor is behind
+        // it, and without the cylinder the click would pick the floor there.
+        let origin = cylinder + Vec3::new(0.0, 6.0, 6.0);
         let direction = (cylinder - origin).normalize();
+        let floor = &lesson.objects()[1];
+        let behind = pick::ray_mesh(
+            &floor.mesh.build(),
+            floor.world_from_object,
+            origin,
+            direction,
+        );
+        assert!(
+            behind.is_some(),
+            "the ray must reach the floor behind the cylinder"
+        );
         lesson.click("world", origin, direction);
         assert_eq!(lesson.picked, before, "picked through the cylinder");
         let text = catalog().get(Language::English, "notice_cylinder_not_pickable");

@@ -243,21 +243,17 @@ impl ShadowLesson {
         (format!("v{}", i + 1), self.cube_corners()[i])
     }
 
-    /// Whether any part of any object is at or above the light (no shadow for that part).
-    fn objects_reach_light(&self, light: Vec3) -> bool {
-        self.any_object_vertex(|points| reaches_light(light.y, points))
-    }
-
-    /// Whether any part of any object is under the floor (no shadow for that part).
-    fn objects_below_floor(&self) -> bool {
-        self.any_object_vertex(|points| dips_below_floor(points))
-    }
-
-    fn any_object_vertex(&self, test: impl Fn(&mut dyn Iterator<Item = Vec3>) -> bool) -> bool {
-        self.objects().iter().any(|o| {
-            let mesh = o.mesh.build().transformed(o.world_from_object);
-            test(&mut mesh.positions.iter().map(|p| Vec3::from(*p)))
-        })
+    /// Whether any part of any object is at or above the light, and whether any part is
+    /// under the floor (no shadow on the floor for those parts).
+    fn objects_reach_light_or_floor(&self, light: Vec3) -> (bool, bool) {
+        let (mut reach, mut below) = (false, false);
+        for object in self.objects() {
+            let mesh = object.mesh.build().transformed(object.world_from_object);
+            let points = || mesh.positions.iter().map(|p| Vec3::from(*p));
+            reach |= reaches_light(light.y, points());
+            below |= dips_below_floor(points());
+        }
+        (reach, below)
     }
 
     /// The geometry whose shadow is drawn, with the model matrix to draw it with: the object
@@ -468,10 +464,11 @@ impl Lesson for ShadowLesson {
                         &[("v", vertex_name.clone())],
                     )));
                 }
-                if self.objects_reach_light(light) {
+                let (reach_light, below_floor) = self.objects_reach_light_or_floor(light);
+                if reach_light {
                     notices.push(Notice::info(t("notice_clipped")));
                 }
-                if self.objects_below_floor() {
+                if below_floor {
                     notices.push(Notice::info(t("notice_below_floor")));
                 }
             }
