@@ -161,6 +161,11 @@ impl StateReader {
         }
     }
 
+    /// Whether the link has `key` at all (without using it).
+    pub fn has(&self, key: &str) -> bool {
+        self.pairs.iter().any(|(k, _)| k == key)
+    }
+
     fn take(&mut self, key: &str) -> Option<String> {
         let index = self.pairs.iter().position(|(k, _)| k == key)?;
         self.used[index] = true;

@@ -38,6 +38,23 @@ pub fn cube_corners(world_from_cube: glam::Mat4) -> [Vec3; 8] {
     })
 }
 
+/// The twelve edges of a box whose corners are numbered as in [`cube_corners`] (bits 0, 1,
+/// 2 of the index = x, y, z): corner pairs that differ in one bit.
+pub const CUBE_EDGES: [(usize, usize); 12] = [
+    (0, 1),
+    (2, 3),
+    (4, 5),
+    (6, 7),
+    (0, 2),
+    (1, 3),
+    (4, 6),
+    (5, 7),
+    (0, 4),
+    (1, 5),
+    (2, 6),
+    (3, 7),
+];
+
 /// Triangle mesh data: positions, normals and triangle indices.
 #[derive(Clone, Debug, Default)]
 pub struct MeshData {
@@ -240,6 +257,21 @@ fn sphere(level: u32, smooth: bool) -> MeshData {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cube_edges_join_corners_one_unit_apart() {
+        let corners = cube_corners(glam::Mat4::IDENTITY);
+        for (a, b) in CUBE_EDGES {
+            assert!(
+                ((corners[a] - corners[b]).length() - 1.0).abs() < 1e-6,
+                "{a}-{b}"
+            );
+        }
+        let mut unique = CUBE_EDGES.to_vec();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), 12);
+    }
 
     fn assert_outward_and_unit(mesh: &MeshData, center: Vec3) {
         for tri in mesh.indices.chunks(3) {

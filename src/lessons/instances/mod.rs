@@ -447,18 +447,9 @@ impl Lesson for Instances {
         *self = Self::default();
         let mut r = StateReader::new(query);
         self.part = r.choice("part", &PARTS, Part::Table);
-        let mut rows = Vec::new();
-        let mut any_row_key = false;
-        for i in 1..=MAX_ROWS {
-            any_row_key |= query
-                .split('&')
-                .any(|kv| kv.trim().starts_with(&format!("i{i}=")));
-            if let Some(row) = read_row(&mut r, i) {
-                rows.push(row);
-            }
-        }
-        if any_row_key {
-            self.rows = rows;
+        // No row key: the default table; any row key: exactly the rows the link lists.
+        if (1..=MAX_ROWS).any(|i| r.has(&format!("i{i}"))) {
+            self.rows = (1..=MAX_ROWS).filter_map(|i| read_row(&mut r, i)).collect();
         }
         self.selected = (r.int("sel", 1..=MAX_ROWS as i32, 1) - 1) as usize;
         self.wheel_angle_deg = ANGLE.read(&mut r);

@@ -341,20 +341,7 @@ impl Lesson for Oblique {
         let volume_corners = VOLUME
             .corners()
             .map(|c| transform.transform_point3(h.inverse().transform_point3(c)));
-        let edges = [
-            (0, 1),
-            (2, 3),
-            (4, 5),
-            (6, 7),
-            (0, 2),
-            (1, 3),
-            (4, 6),
-            (5, 7),
-            (0, 4),
-            (1, 5),
-            (2, 6),
-            (3, 7),
-        ];
+        let edges = crate::scene::mesh::CUBE_EDGES;
         for (a, b) in edges {
             scene.line(
                 volume_corners[a],

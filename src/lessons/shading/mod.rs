@@ -756,18 +756,11 @@ impl Lesson for Shading7 {
         self.ks = KS.read_or(&mut r, self.ks);
         self.alpha = ALPHA.read_or(&mut r, self.alpha);
         self.ambient = AMBIENT.read(&mut r);
-        let mut lights = Vec::new();
-        let mut any_light_key = false;
-        for i in 1..=MAX_LIGHTS {
-            any_light_key |= query
-                .split('&')
-                .any(|kv| kv.trim().starts_with(&format!("l{i}=")));
-            if let Some(light) = read_light(&mut r, i) {
-                lights.push(light);
-            }
-        }
-        if any_light_key {
-            self.lights = lights;
+        // No light key: the default light; any light key: exactly the lights it lists.
+        if (1..=MAX_LIGHTS).any(|i| r.has(&format!("l{i}"))) {
+            self.lights = (1..=MAX_LIGHTS)
+                .filter_map(|i| read_light(&mut r, i))
+                .collect();
         }
         if let Some(text) = r.raw("pick") {
             let parts: Vec<&str> = text.split(',').map(str::trim).collect();
