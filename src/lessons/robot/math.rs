@@ -91,9 +91,19 @@ pub enum Reach {
     SlideAxes,
 }
 
+/// Which of the two poses that reach a target: the two arms and the line shoulder → target
+/// form a triangle, and the elbow can sit on either side of that line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Elbow {
+    /// ψ ≤ 0 in the convention above (the elbow above the line for a target ahead).
+    Up,
+    /// ψ ≥ 0: the mirror pose.
+    Down,
+}
+
 /// Two-link inverse kinematics: angles that put the end effector at `target`, or the closest
-/// reachable pose (the elbow bends "up", ψ ≤ 0 in the convention above).
-pub fn inverse_kinematics(target: Vec3, current: Angles) -> (Angles, Reach) {
+/// reachable pose, with the elbow on the chosen side.
+pub fn inverse_kinematics(target: Vec3, current: Angles, elbow: Elbow) -> (Angles, Reach) {
     let r = Vec3::new(target.x, 0.0, target.z).length();
     // θ turns the arm's plane towards the target: x = r cos θ, z = −r sin θ (see the formula).
     let theta = if r > 1e-4 {
@@ -112,9 +122,13 @@ pub fn inverse_kinematics(target: Vec3, current: Angles) -> (Angles, Reach) {
     } else {
         (d, Reach::Exact)
     };
-    let a2 = ((d_used * d_used - l1 * l1 - l2 * l2) / (2.0 * l1 * l2))
+    let bend = ((d_used * d_used - l1 * l1 - l2 * l2) / (2.0 * l1 * l2))
         .clamp(-1.0, 1.0)
         .acos();
+    let a2 = match elbow {
+        Elbow::Up => bend,
+        Elbow::Down => -bend,
+    };
     let a1 = r.atan2(h) - (l2 * a2.sin()).atan2(l1 + l2 * a2.cos());
     let wrap = |deg: f32| (deg + 180.0).rem_euclid(360.0) - 180.0;
     (
@@ -175,9 +189,20 @@ mod tests {
             if Vec3::new(target.x, 0.0, target.z).length() < 0.5 {
                 target = Vec3::new(far, BASE_HEIGHT + 1.0, 0.0);
             }
-            let (solved, reach) = inverse_kinematics(target, pose);
-            prop_assert_eq!(reach, Reach::Exact);
-            prop_assert!((end_effector(solved, false) - target).length() < 2e-3, "{:?} -> {}", solved, end_effector(solved, false));
+            for elbow in [Elbow::Up, Elbow::Down] {
+                let (solved, reach) = inverse_kinematics(target, pose, elbow);
+                prop_assert_eq!(reach, Reach::Exact);
+                prop_assert!((end_effector(solved, false) - target).length() < 2e-3, "{:?} -> {}", solved, end_effector(solved, false));
+                // The elbow is on the chosen side: ψ ≤ 0 up, ψ ≥ 0 down.
+                match elbow {
+                    Elbow::Up => prop_assert!(solved.psi_deg <= 1e-3, "{:?}", solved),
+                    Elbow::Down => prop_assert!(solved.psi_deg >= -1e-3, "{:?}", solved),
+                }
+            }
+            // The two poses are mirror images about the line shoulder → target.
+            let (up, _) = inverse_kinematics(target, pose, Elbow::Up);
+            let (down, _) = inverse_kinematics(target, pose, Elbow::Down);
+            prop_assert!((up.psi_deg + down.psi_deg).abs() < 1e-2, "{:?} {:?}", up, down);
         }
     }
 
@@ -188,7 +213,7 @@ mod tests {
             phi_deg: 0.0,
             psi_deg: 0.0,
         };
-        let (pose, reach) = inverse_kinematics(Vec3::new(20.0, 2.0, 0.0), start);
+        let (pose, reach) = inverse_kinematics(Vec3::new(20.0, 2.0, 0.0), start, Elbow::Up);
         assert_eq!(reach, Reach::TooFar);
         let tip = end_effector(pose, false);
         // Stretched towards the target.
@@ -196,7 +221,7 @@ mod tests {
         assert!(tip.x > 9.9);
         // Equal arms fold all the way back: the shoulder itself is reachable.
         let shoulder = Vec3::new(0.0, BASE_HEIGHT, 0.0);
-        let (pose, reach) = inverse_kinematics(shoulder, start);
+        let (pose, reach) = inverse_kinematics(shoulder, start, Elbow::Up);
         assert_eq!(reach, Reach::Exact);
         assert!((end_effector(pose, false) - shoulder).length() < 1e-3);
     }

@@ -12,7 +12,7 @@ use glam::{Mat4, Vec3};
 
 use self::math::{
     end_effector, end_effector_by_formula, factors, inverse_kinematics, part_matrices, Angles,
-    Reach, BASE_HEIGHT, BASE_RADIUS, LOWER_LENGTH, LOWER_WIDTH, UPPER_LENGTH, UPPER_WIDTH,
+    Elbow, Reach, BASE_HEIGHT, BASE_RADIUS, LOWER_LENGTH, LOWER_WIDTH, UPPER_LENGTH, UPPER_WIDTH,
 };
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar};
@@ -79,6 +79,7 @@ pub enum Shape {
 }
 
 const SHAPES: [(&str, Shape); 2] = [("box", Shape::Box), ("cyl", Shape::Cylinder)];
+const ELBOWS: [(&str, Elbow); 2] = [("up", Elbow::Up), ("down", Elbow::Down)];
 const SELECTIONS: [(&str, Option<usize>); 4] = [
     ("none", None),
     ("base", Some(0)),
@@ -109,6 +110,8 @@ pub struct Robot {
     /// How many traversal steps are shown (all by default).
     trav: usize,
     slide_axes: bool,
+    /// Which of the two solutions dragging the tip picks (and switching re-solves).
+    elbow: Elbow,
     camera: OrbitCamera,
     /// Whether the last dragged target was out of reach (not part of the link).
     last_reach: Reach,
@@ -128,6 +131,7 @@ impl Default for Robot {
             step: FACTOR_IDS.len(),
             trav: usize::MAX,
             slide_axes: false,
+            elbow: Elbow::Up,
             camera: CAMERA.default_camera(),
             last_reach: Reach::Exact,
         }
@@ -155,6 +159,19 @@ impl Robot {
         self.camera = CAMERA.settle(self.camera);
         if !self.slide_axes && self.last_reach == Reach::SlideAxes {
             self.last_reach = Reach::Exact;
+        }
+    }
+
+    /// Chooses the other inverse-kinematics solution: the tip stays where it is and the
+    /// elbow moves to the other side (nothing to solve with the slide's axes).
+    fn switch_elbow(&mut self, elbow: Elbow) {
+        if self.elbow == elbow {
+            return;
+        }
+        self.elbow = elbow;
+        if !self.slide_axes {
+            let tip = end_effector(self.angles, false);
+            self.drag_handle(HANDLE_TIP, tip);
         }
     }
 
@@ -250,6 +267,7 @@ impl Lesson for Robot {
         self.step = r.int("step", 0..=FACTOR_IDS.len() as i32, FACTOR_IDS.len() as i32) as usize;
         self.trav = r.int("trav", 0..=99, 99) as usize;
         self.slide_axes = r.boolean("slide", false);
+        self.elbow = r.choice("elbow", &ELBOWS, Elbow::Up);
         self.camera = CAMERA.read(&mut r);
         self.settle();
         r.finish()
@@ -278,6 +296,13 @@ impl Lesson for Robot {
         w.int("step", self.step as i32);
         w.int("trav", self.trav as i32);
         w.boolean("slide", self.slide_axes);
+        w.choice(
+            "elbow",
+            ELBOWS
+                .iter()
+                .find(|(_, e)| *e == self.elbow)
+                .map_or("up", |(n, _)| n),
+        );
         CAMERA.write(&mut w, &self.camera);
         w.finish()
     }
@@ -538,6 +563,14 @@ impl Lesson for Robot {
         });
         ui.checkbox(&mut self.axes, t("param_axes"));
         ui.checkbox(&mut self.slide_axes, t("param_slide"));
+        ui.horizontal_wrapped(|ui| {
+            ui.label(t("param_elbow"));
+            for (elbow, key) in [(Elbow::Up, "elbow_up"), (Elbow::Down, "elbow_down")] {
+                if ui.selectable_label(self.elbow == elbow, t(key)).clicked() {
+                    self.switch_elbow(elbow);
+                }
+            }
+        });
         CAMERA.ui(ui, lang, &mut self.camera);
 
         ui.add_space(6.0);
@@ -646,7 +679,7 @@ impl Lesson for Robot {
         match handle {
             HANDLE_TIP if self.slide_axes => self.last_reach = Reach::SlideAxes,
             HANDLE_TIP => {
-                let (angles, reach) = inverse_kinematics(point_in_world, self.angles);
+                let (angles, reach) = inverse_kinematics(point_in_world, self.angles, self.elbow);
                 self.angles = angles;
                 self.settle();
                 let missed = (end_effector(self.angles, false) - point_in_world).length();
@@ -693,7 +726,7 @@ mod tests {
 
     #[test]
     fn state_round_trips_through_the_link() {
-        let link = "theta=-20&phi=45&psi=-90&shape=cyl&axes=0&sel=lower&step=3&trav=4&slide=0&yaw=10&pitch=20&dist=30";
+        let link = "theta=-20&phi=45&psi=-90&shape=cyl&axes=0&sel=lower&step=3&trav=4&slide=0&elbow=down&yaw=10&pitch=20&dist=30";
         let mut robot = Robot::default();
         assert!(robot.load_state(link).is_empty());
         assert_eq!(robot.state_query(), link);
@@ -767,6 +800,24 @@ mod tests {
         robot.slide_axes = false;
         robot.settle();
         assert!(!warned(&robot, "notice_slide_drag"));
+    }
+
+    #[test]
+    fn switching_the_elbow_keeps_the_tip_and_mirrors_the_arm() {
+        let mut robot = Robot::default();
+        robot.drag_handle(HANDLE_TIP, Vec3::new(5.0, 5.0, 2.0));
+        let tip = end_effector(robot.angles, false);
+        let up = robot.angles;
+        assert!(up.psi_deg < 0.0);
+        robot.switch_elbow(Elbow::Down);
+        assert!(robot.state_query().contains("elbow=down"));
+        assert!(robot.angles.psi_deg > 0.0, "{:?}", robot.angles);
+        assert!((robot.angles.psi_deg + up.psi_deg).abs() < 0.05);
+        assert!((end_effector(robot.angles, false) - tip).length() < 0.05);
+        // Dragging now solves on the chosen side.
+        robot.drag_handle(HANDLE_TIP, Vec3::new(4.0, 6.0, -3.0));
+        assert!(robot.angles.psi_deg > 0.0);
+        assert!((end_effector(robot.angles, false) - Vec3::new(4.0, 6.0, -3.0)).length() < 0.05);
     }
 
     #[test]
