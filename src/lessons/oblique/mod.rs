@@ -98,21 +98,29 @@ fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("oblique.toml")
 }
 
+/// The objects, placed inside the oblique view volume for the presets (orthographic,
+/// cavalier, cabinet): their images fall inside the window, whose projectors lean towards
+/// +x and +y the farther a point is from the plane.
 fn objects() -> [(MeshKind, Mat4, Rgba); 2] {
     [
         (
             MeshKind::Cube,
-            Mat4::from_translation(Vec3::new(-1.0, 0.0, -3.0)) * Mat4::from_scale(Vec3::splat(1.4)),
+            Mat4::from_translation(Vec3::new(-1.5, -1.2, -2.5))
+                * Mat4::from_scale(Vec3::splat(1.4)),
             OBJECT_COLORS[0],
         ),
         (
             MeshKind::Cylinder { segments: 32 },
-            Mat4::from_translation(Vec3::new(1.4, -0.3, -4.5))
-                * Mat4::from_scale(Vec3::new(1.2, 2.0, 1.2)),
+            Mat4::from_translation(Vec3::new(0.5, -1.1, -2.0))
+                * Mat4::from_scale(Vec3::new(1.2, 1.6, 1.2)),
             OBJECT_COLORS[1],
         ),
     ]
 }
+
+/// How much more than the window the two image views show (so that what falls outside the
+/// window, and is clipped by glOrtho, is seen too).
+const IMAGE_VIEW_MARGIN: f32 = 1.5;
 
 /// The lesson and its state.
 pub struct Oblique {
@@ -170,12 +178,14 @@ impl Oblique {
     }
 
     /// The orthographic camera of the two comparison views, deep enough to keep everything.
+    /// The image views' camera: the window (the volume's front, z = 0) and a margin around it.
     fn image_projection() -> Mat4 {
+        let m = IMAGE_VIEW_MARGIN;
         Mat4::orthographic_rh_gl(
-            VOLUME.left,
-            VOLUME.right,
-            VOLUME.bottom,
-            VOLUME.top,
+            VOLUME.left * m,
+            VOLUME.right * m,
+            VOLUME.bottom * m,
+            VOLUME.top * m,
             -30.0,
             30.0,
         )
@@ -396,6 +406,30 @@ impl Lesson for Oblique {
                 LAYER_SHEARED,
             );
         }
+        // The window on the plane z = 0, in both image views: what falls outside is clipped.
+        let window = [
+            Vec3::new(VOLUME.left, VOLUME.bottom, 0.0),
+            Vec3::new(VOLUME.right, VOLUME.bottom, 0.0),
+            Vec3::new(VOLUME.right, VOLUME.top, 0.0),
+            Vec3::new(VOLUME.left, VOLUME.top, 0.0),
+        ];
+        for k in 0..4 {
+            scene
+                .line(
+                    window[k],
+                    window[(k + 1) % 4],
+                    VOLUME_COLOR,
+                    2.0,
+                    LAYER_DIRECT | LAYER_SHEARED,
+                )
+                .on_top = true;
+        }
+        scene.label(
+            window[3] + Vec3::new(0.1, 0.15, 0.0),
+            t("label_window"),
+            VOLUME_COLOR,
+            LAYER_DIRECT | LAYER_SHEARED,
+        );
         // The projectors of the cube's corners (parallel, along d), down to z = 0.
         for corner in crate::scene::mesh::cube_corners(objects()[0].1) {
             let image = along.transform_point3(corner);
