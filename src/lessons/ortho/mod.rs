@@ -268,6 +268,17 @@ fn degenerate_key(d: Degenerate) -> &'static str {
     }
 }
 
+/// The top view (x across, −z up the screen), fitted to what the morph passes through: the
+/// view volume, the canonical cube it becomes, and the eye at the origin.
+fn top_camera(volume: &Volume) -> Camera {
+    let (x0, x1) = (volume.left.min(-1.0), volume.right.max(1.0));
+    let (z0, z1) = ((-volume.far).min(-1.0), (-volume.near).max(1.0).max(0.0));
+    let center = Vec3::new((x0 + x1) * 0.5, 0.0, (z0 + z1) * 0.5);
+    // Views are about 4:3; leave a margin for the labels.
+    let half = ((z1 - z0) * 0.5).max((x1 - x0) * 0.5 / 1.3) * 1.15 + 0.3;
+    Camera::ortho_looking_at(center + Vec3::Y * 30.0, center, Vec3::NEG_Z, half, 60.0)
+}
+
 impl Lesson for Ortho {
     fn id(&self) -> &'static str {
         "ortho"
@@ -587,13 +598,7 @@ impl Lesson for Ortho {
             View {
                 id: "top",
                 title: t("view_top"),
-                camera: Camera::ortho_looking_at(
-                    Vec3::new(0.0, 30.0, -4.5),
-                    Vec3::new(0.0, 0.0, -4.5),
-                    Vec3::NEG_Z,
-                    5.0,
-                    60.0,
-                ),
+                camera: top_camera(&volume),
                 layers: LAYER_MORPH,
                 background: BACKGROUND,
             },
