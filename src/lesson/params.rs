@@ -57,8 +57,14 @@ impl Scalar {
 
     /// Clamped to the limits and rounded to the step; a non-finite value becomes the default.
     pub fn settle(&self, value: f32) -> f32 {
+        snap(self.limit(value), self.step)
+    }
+
+    /// Clamped to the limits but not rounded (for values that move by less than a step, such
+    /// as an animation's); a non-finite value becomes the default.
+    pub fn limit(&self, value: f32) -> f32 {
         if value.is_finite() {
-            snap(value.clamp(self.min, self.max), self.step)
+            value.clamp(self.min, self.max)
         } else {
             self.default
         }

@@ -278,11 +278,7 @@ impl Instances {
         self.selected = self.selected.min(self.rows.len().saturating_sub(1));
         // Within the limits but not rounded to the slider's step: a slow car turns its
         // wheels by less than a step per frame (the link rounds when it is written).
-        self.wheel_angle_deg = if self.wheel_angle_deg.is_finite() {
-            self.wheel_angle_deg.clamp(ANGLE.min, ANGLE.max)
-        } else {
-            ANGLE.default
-        };
+        self.wheel_angle_deg = ANGLE.limit(self.wheel_angle_deg);
         self.speed_deg_s = SPEED.settle(self.speed_deg_s);
         self.wheel_radius = RADIUS.settle(self.wheel_radius);
         self.start_x = START.settle(self.start_x);
