@@ -362,6 +362,20 @@ impl StateWriter {
         self
     }
 
+    /// The name of `value` among `options` (the list [`StateReader::choice`] reads with);
+    /// nothing when it is not listed, so the reader falls back to its default.
+    pub fn option<T: PartialEq>(
+        &mut self,
+        key: &str,
+        options: &[(&'static str, T)],
+        value: &T,
+    ) -> &mut Self {
+        if let Some((name, _)) = options.iter().find(|(_, v)| v == value) {
+            self.choice(key, name);
+        }
+        self
+    }
+
     pub fn boolean(&mut self, key: &str, value: bool) -> &mut Self {
         self.parts.push(format!("{key}={}", u8::from(value)));
         self

@@ -462,13 +462,7 @@ impl Lesson for Instances {
 
     fn state_query(&self) -> String {
         let mut w = StateWriter::new();
-        w.choice(
-            "part",
-            PARTS
-                .iter()
-                .find(|(_, p)| *p == self.part)
-                .map_or("table", |(n, _)| n),
-        );
+        w.option("part", &PARTS, &self.part);
         for (i, row) in self.rows.iter().enumerate() {
             write_row(&mut w, i + 1, row);
         }
@@ -480,13 +474,7 @@ impl Lesson for Instances {
         SPEED.write(&mut w, self.speed_deg_s);
         w.boolean("play", self.playing);
         RADIUS.write(&mut w, self.wheel_radius);
-        w.choice(
-            "model",
-            MODELS
-                .iter()
-                .find(|(_, m)| *m == self.model)
-                .map_or("tree", |(n, _)| n),
-        );
+        w.option("model", &MODELS, &self.model);
         START.write(&mut w, self.start_x);
         OFFSET.write(&mut w, self.chassis_offset);
         CAMERA.write(&mut w, &self.camera);

@@ -278,31 +278,13 @@ impl Lesson for Robot {
         THETA.write(&mut w, self.angles.theta_deg);
         PHI.write(&mut w, self.angles.phi_deg);
         PSI.write(&mut w, self.angles.psi_deg);
-        w.choice(
-            "shape",
-            SHAPES
-                .iter()
-                .find(|(_, s)| *s == self.shape)
-                .map_or("box", |(n, _)| n),
-        );
+        w.option("shape", &SHAPES, &self.shape);
         w.boolean("axes", self.axes);
-        w.choice(
-            "sel",
-            SELECTIONS
-                .iter()
-                .find(|(_, s)| *s == self.selected)
-                .map_or("none", |(n, _)| n),
-        );
+        w.option("sel", &SELECTIONS, &self.selected);
         w.int("step", self.step as i32);
         w.int("trav", self.trav as i32);
         w.boolean("slide", self.slide_axes);
-        w.choice(
-            "elbow",
-            ELBOWS
-                .iter()
-                .find(|(_, e)| *e == self.elbow)
-                .map_or("up", |(n, _)| n),
-        );
+        w.option("elbow", &ELBOWS, &self.elbow);
         CAMERA.write(&mut w, &self.camera);
         w.finish()
     }

@@ -794,13 +794,7 @@ impl Lesson for Shading7 {
     fn state_query(&self) -> String {
         let mut w = StateWriter::new();
         w.int("level", self.level as i32);
-        w.choice(
-            "mode",
-            MODE_OPTIONS
-                .iter()
-                .find(|(_, m)| *m == self.mode)
-                .map_or("phong", |(n, _)| n),
-        );
+        w.option("mode", &MODE_OPTIONS, &self.mode);
         match PRESETS
             .iter()
             .find(|p| p.settled() == (self.ka, self.kd, self.ks, self.alpha))
