@@ -7,10 +7,12 @@ use std::sync::Arc;
 use egui::RichText;
 
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{camera_entries, link_of, open_link, registry, Lesson};
+use crate::lesson::{link_of, open_link, Lesson};
+use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
 use crate::render::readback::Readback;
+use crate::report::camera_entries;
 use crate::report::Severity;
 use crate::ui::viewport::{view_widget, ViewEvent};
 use crate::ui::{

@@ -7,8 +7,10 @@
 //! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
 
 use crate::i18n::{warning_text, Language};
-use crate::lesson::{camera_entries, open_link, registry, Lesson};
+use crate::lesson::{open_link, Lesson};
+use crate::lessons::registry;
 use crate::math::rows_of;
+use crate::report::camera_entries;
 use crate::url_state::Warning;
 
 /// What the command line asked for.
@@ -223,7 +225,7 @@ fn scene_and_view(
 ) -> Result<(Box<dyn Lesson>, crate::scene::Scene, crate::scene::View), String> {
     let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
     for w in &warnings {
-        eprintln!("warning: {}", warning_text(Language::English, w));
+        eprintln!("warning: {}", warning_text(Language::En, w));
     }
     let views = lesson.views(Language::Pt);
     let ids: Vec<&str> = views.iter().map(|v| v.id).collect();
@@ -367,7 +369,7 @@ mod tests {
             Ok(Command::Matrices {
                 lesson: "perspective".into(),
                 state: "d=-2".into(),
-                lang: Language::English,
+                lang: Language::En,
                 size: [800, 600]
             })
         );
@@ -382,7 +384,7 @@ mod tests {
         let json = matrices_json(
             "perspective",
             "d=-2&p=1,0.5,-4&step=2",
-            Language::English,
+            Language::En,
             [800, 600],
         )
         .expect("known lesson");
@@ -396,7 +398,7 @@ mod tests {
             .is_some_and(|m| m.len() == 3));
         assert!(matrices_json("nope", "", Language::Pt, [1, 1]).is_err());
         let degenerate =
-            matrices_json("perspective", "d=0", Language::English, [8, 6]).expect("known lesson");
+            matrices_json("perspective", "d=0", Language::En, [8, 6]).expect("known lesson");
         assert!(degenerate["matrices"][0]["rows"].is_null());
         assert!(!degenerate.to_string().contains("NaN"));
     }

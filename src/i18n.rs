@@ -14,17 +14,17 @@ pub enum Language {
     /// Portuguese, the lecture's language and the default.
     #[default]
     Pt,
-    English,
+    En,
 }
 
 impl Language {
-    pub const ALL: [Language; 2] = [Language::Pt, Language::English];
+    pub const ALL: [Language; 2] = [Language::Pt, Language::En];
 
     /// Short code used on the command line (`pt`, `en`).
     pub fn code(self) -> &'static str {
         match self {
             Language::Pt => "pt",
-            Language::English => "en",
+            Language::En => "en",
         }
     }
 
@@ -32,7 +32,7 @@ impl Language {
     pub fn native_name(self) -> &'static str {
         match self {
             Language::Pt => "Português",
-            Language::English => "English",
+            Language::En => "English",
         }
     }
 
@@ -74,7 +74,7 @@ impl Catalog {
     fn table(&self, lang: Language) -> &BTreeMap<String, String> {
         match lang {
             Language::Pt => &self.pt,
-            Language::English => &self.en,
+            Language::En => &self.en,
         }
     }
 
@@ -108,6 +108,26 @@ impl Catalog {
         self.table(lang)
             .iter()
             .map(|(k, v)| (k.as_str(), v.as_str()))
+    }
+}
+
+/// One catalog in one language, as a lesson's code reads it: `text.get("title")`,
+/// `text.fill("notice_d_zero", &[("d", ...)])`.
+#[derive(Clone, Copy)]
+pub struct Text {
+    pub catalog: &'static Catalog,
+    pub lang: Language,
+}
+
+impl Text {
+    /// The text for `key` (the key itself when it is missing).
+    pub fn get(self, key: &str) -> &str {
+        self.catalog.get(self.lang, key)
+    }
+
+    /// The text for `key` with its `{name}` placeholders filled.
+    pub fn fill(self, key: &str, args: &[(&str, String)]) -> String {
+        self.catalog.fill(self.lang, key, args)
     }
 }
 
@@ -231,10 +251,7 @@ mod tests {
     #[test]
     fn fill_replaces_placeholders_and_missing_keys_show_themselves() {
         let c = Catalog::parse("[pt]\na = \"x={x}\"\n[en]\na = \"x is {x}\"\n").expect("parses");
-        assert_eq!(
-            c.fill(Language::English, "a", &[("x", "3".into())]),
-            "x is 3"
-        );
+        assert_eq!(c.fill(Language::En, "a", &[("x", "3".into())]), "x is 3");
         assert_eq!(c.get(Language::Pt, "nope"), "nope");
         assert!(Catalog::parse("[pt]\n").is_err());
     }

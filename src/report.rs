@@ -298,6 +298,46 @@ impl Report {
     }
 }
 
+/// The three matrices of a view's camera, as uploaded: `Z · clip_from_eye · eye_from_world`.
+pub fn camera_entries(
+    view: &crate::scene::View,
+    aspect: f32,
+    lang: crate::i18n::Language,
+) -> Vec<MatrixEntry> {
+    use crate::i18n::tr;
+    let prefix = view.id;
+    vec![
+        MatrixEntry::new(
+            format!("{prefix}.Z"),
+            tr(lang, "matrix_depth_remap"),
+            "Z",
+            Ok(crate::math::wgpu_from_gl_clip()),
+        )
+        .with_cells([
+            ["1", "0", "0", "0"],
+            ["0", "1", "0", "0"],
+            ["0", "0", "½", "½"],
+            ["0", "0", "0", "1"],
+        ]),
+        MatrixEntry::new(
+            format!("{prefix}.P"),
+            tr(lang, "matrix_clip_from_eye"),
+            match view.camera {
+                crate::scene::Camera::Orbit(_) => "P = perspective(fov, aspect, n, f)",
+                crate::scene::Camera::Ortho { .. } => "P = ortho(l, r, b, t, n, f)",
+                crate::scene::Camera::Projection { .. } => tr(lang, "symbolic_lesson_projection"),
+            },
+            Ok(view.camera.clip_from_eye(aspect)),
+        ),
+        MatrixEntry::new(
+            format!("{prefix}.V"),
+            tr(lang, "matrix_eye_from_world"),
+            "V = lookAt(eye, target, up)",
+            Ok(view.camera.eye_from_world()),
+        ),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

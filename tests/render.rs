@@ -3,14 +3,15 @@
 
 use glam::{Mat4, Vec3};
 use lousa::i18n::Language;
-use lousa::lesson::{open_link, registry, Lesson};
+use lousa::lesson::{open_link, Lesson};
 use lousa::lessons::perspective::math::project;
+use lousa::lessons::registry;
 use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
-use lousa::scene::camera::world_to_ndc;
-use lousa::scene::color::linear_to_srgb;
+use lousa::scene::camera::ndc_from_world;
+use lousa::scene::color::srgb_from_linear;
 use lousa::scene::{
-    Camera, Light, Material, MeshKind, Rgba, Scene, Shading, ShadowDraw, ShadowPaint, View,
+    Camera, Light, Material, MeshKind, Rgba, Scene, ShadingMode, ShadowDraw, ShadowPaint, View,
     LAYER_ALL,
 };
 
@@ -29,7 +30,7 @@ fn srgb_bytes(c: Rgba) -> [u8; 3] {
 fn pixel_of(view: &View, size: [u32; 2], point: Vec3) -> (u32, u32) {
     let aspect = size[0] as f32 / size[1] as f32;
     let ndc =
-        world_to_ndc(view.camera.clip_from_world(aspect), point).expect("in front of the camera");
+        ndc_from_world(view.camera.clip_from_world(aspect), point).expect("in front of the camera");
     let x = (ndc.x * 0.5 + 0.5) * size[0] as f32;
     let y = (0.5 - ndc.y * 0.5) * size[1] as f32;
     (x as u32, y as u32)
@@ -184,7 +185,7 @@ fn front_view(half_height: f32) -> View {
 }
 
 fn srgb_of_linear(c: Vec3) -> [u8; 3] {
-    [c.x, c.y, c.z].map(|v| (linear_to_srgb(v) * 255.0).round() as u8)
+    [c.x, c.y, c.z].map(|v| (srgb_from_linear(v) * 255.0).round() as u8)
 }
 
 #[test]
@@ -207,10 +208,10 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
         smooth: true,
     };
     for (shading, tolerance) in [
-        (Shading::Phong, 2),
-        (Shading::Gouraud, 3),
-        (Shading::Flat, 2),
-        (Shading::Unlit, 1),
+        (ShadingMode::Phong, 2),
+        (ShadingMode::Gouraud, 3),
+        (ShadingMode::Flat, 2),
+        (ShadingMode::Unlit, 1),
     ] {
         let mut scene = Scene {
             lights: vec![Light::directional(Vec3::Z, light)],
@@ -229,9 +230,9 @@ fn sphere_centre_matches_the_phong_formula_in_every_mode() {
         scene.mesh(sphere, Mat4::IDENTITY, material, LAYER_ALL);
         let picture = gpu.render(&scene, &view, SIZE).expect("renders");
         let (probe, expected) = match shading {
-            Shading::Unlit => (Vec3::Z, kd),
+            ShadingMode::Unlit => (Vec3::Z, kd),
             // Flat: at the centroid of a front triangle, lit with that triangle's own normal.
-            Shading::Flat => {
+            ShadingMode::Flat => {
                 let mesh = sphere.build();
                 let (centroid, normal) = mesh
                     .indices
@@ -726,7 +727,8 @@ fn shaded_pixels_match_the_cpu_reference_in_gouraud_and_phong() {
                 .expect("renders");
             let (position, color) = picked_reference(&state).expect("the pick hits a surface");
             let aspect = size[0] as f32 / size[1] as f32;
-            let ndc = world_to_ndc(view.camera.clip_from_world(aspect), position).expect("visible");
+            let ndc =
+                ndc_from_world(view.camera.clip_from_world(aspect), position).expect("visible");
             let pixel = (
                 ((ndc.x * 0.5 + 0.5) * size[0] as f32) as u32,
                 ((0.5 - ndc.y * 0.5) * size[1] as f32) as u32,

@@ -4,7 +4,8 @@
 
 use glam::{Mat4, Vec3, Vec4};
 use lousa::i18n::Language;
-use lousa::lesson::{registry, Lesson};
+use lousa::lesson::Lesson;
+use lousa::lessons::registry;
 use lousa::render::ViewFrame;
 use proptest::prelude::*;
 

@@ -6,7 +6,7 @@ use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use lousa::app::LousaApp;
 use lousa::i18n::Language;
-use lousa::lesson::registry;
+use lousa::lessons::registry;
 use lousa::render::callback::pictures_drawn;
 
 fn harness(link: &str) -> Harness<'static, LousaApp> {
@@ -98,7 +98,7 @@ fn switching_language_changes_every_text() {
     assert!(harness.query_by_label_contains("Parâmetros").is_some());
     harness.get_by_label("English").click();
     harness.run();
-    assert_eq!(harness.state().language(), Language::English);
+    assert_eq!(harness.state().language(), Language::En);
     assert!(harness.query_by_label_contains("Parameters").is_some());
     assert!(
         harness

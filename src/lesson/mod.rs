@@ -2,13 +2,14 @@
 //!
 //! A lesson owns its state (serialisable to the link), its pure math, its controls and its
 //! text; it describes what to draw as data ([`Scene`], [`View`]) and never touches wgpu.
-//! Adding a lesson = one module under `src/lessons/` + one line in [`registry`].
+//! The list of lessons is [`crate::lessons::registry`].
 
 pub mod params;
 
 use glam::Vec3;
 
-use crate::i18n::{Catalog, Language};
+use crate::i18n::{Catalog, Language, Text};
+use crate::lesson::params::{Chain, OrbitParams};
 use crate::report::Report;
 use crate::scene::{OrbitCamera, Scene, View};
 use crate::url_state::Warning;
@@ -21,6 +22,14 @@ pub trait Lesson {
     /// The lesson's texts (`lessons/<id>.toml`): at least `title`, `summary` and `body`.
     fn catalog(&self) -> &'static Catalog;
 
+    /// The lesson's texts in one language.
+    fn text(&self, lang: Language) -> Text {
+        Text {
+            catalog: self.catalog(),
+            lang,
+        }
+    }
+
     /// Title in a language.
     fn title(&self, lang: Language) -> String {
         self.catalog().get(lang, "title").to_owned()
@@ -32,6 +41,12 @@ pub trait Lesson {
 
     /// The full state as a normalized link query (every key, fixed order).
     fn state_query(&self) -> String;
+
+    /// Link queries of states worth checking — every degenerate input and preset. Tests open
+    /// each: all texts exist in both languages, nothing is non-finite, the link reads back.
+    fn notable_states(&self) -> &'static [&'static str] {
+        &[]
+    }
 
     /// Matrices, chains, the tracked vertex, facts and notices for the current state.
     fn report(&self, lang: Language) -> Report;
@@ -55,8 +70,17 @@ pub trait Lesson {
     /// (e.g. to pick a point on a surface).
     fn click(&mut self, _view: &str, _ray_origin: Vec3, _ray_direction: Vec3) {}
 
-    /// An orbit view was turned or zoomed.
-    fn set_orbit(&mut self, _view: &str, _camera: OrbitCamera) {}
+    /// The orbit camera of `view` with its limits, where the student may turn that view.
+    fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
+        None
+    }
+
+    /// An orbit view was turned or zoomed: kept within its limits (see [`Lesson::orbit_mut`]).
+    fn set_orbit(&mut self, view: &str, camera: OrbitCamera) {
+        if let Some((params, slot)) = self.orbit_mut(view) {
+            *slot = params.settle(camera);
+        }
+    }
 
     /// Time passed (seconds); returns whether the lesson is animating (then the app keeps
     /// repainting; otherwise nothing repaints while nothing moves).
@@ -64,21 +88,18 @@ pub trait Lesson {
         false
     }
 
-    /// A chain was stepped (0 = nothing applied).
-    fn set_step(&mut self, _chain: &str, _step: usize) {}
-}
+    /// The step of the chain `chain` with its description, where the lesson has that chain.
+    fn chain_mut(&mut self, _chain: &str) -> Option<(Chain, &mut usize)> {
+        None
+    }
 
-/// Every lesson, in course order. Each call gives fresh lessons in their default state.
-pub fn registry() -> Vec<Box<dyn Lesson>> {
-    vec![
-        Box::new(crate::lessons::perspective::Perspective::default()),
-        Box::new(crate::lessons::shadow::ShadowLesson::default()),
-        Box::new(crate::lessons::ortho::Ortho::default()),
-        Box::new(crate::lessons::oblique::Oblique::default()),
-        Box::new(crate::lessons::instances::Instances::default()),
-        Box::new(crate::lessons::robot::Robot::default()),
-        Box::new(crate::lessons::shading::Shading7::default()),
-    ]
+    /// A chain was stepped (0 = nothing applied): kept within the chain (see
+    /// [`Lesson::chain_mut`]).
+    fn set_step(&mut self, chain: &str, step: usize) {
+        if let Some((params, slot)) = self.chain_mut(chain) {
+            *slot = params.settle(step);
+        }
+    }
 }
 
 /// Looks a lesson up by id.
@@ -112,41 +133,4 @@ pub fn link_of(lesson: &dyn Lesson) -> String {
         query: lesson.state_query(),
     }
     .to_hash()
-}
-
-/// The three matrices of a view's camera, as uploaded: `Z · clip_from_eye · eye_from_world`.
-pub fn camera_entries(view: &View, aspect: f32, lang: Language) -> Vec<crate::report::MatrixEntry> {
-    use crate::i18n::tr;
-    use crate::report::MatrixEntry;
-    let prefix = view.id;
-    vec![
-        MatrixEntry::new(
-            format!("{prefix}.Z"),
-            tr(lang, "matrix_depth_remap"),
-            "Z",
-            Ok(crate::math::wgpu_from_gl_clip()),
-        )
-        .with_cells([
-            ["1", "0", "0", "0"],
-            ["0", "1", "0", "0"],
-            ["0", "0", "½", "½"],
-            ["0", "0", "0", "1"],
-        ]),
-        MatrixEntry::new(
-            format!("{prefix}.P"),
-            tr(lang, "matrix_clip_from_eye"),
-            match view.camera {
-                crate::scene::Camera::Orbit(_) => "P = perspective(fov, aspect, n, f)",
-                crate::scene::Camera::Ortho { .. } => "P = ortho(l, r, b, t, n, f)",
-                crate::scene::Camera::Projection { .. } => tr(lang, "symbolic_lesson_projection"),
-            },
-            Ok(view.camera.clip_from_eye(aspect)),
-        ),
-        MatrixEntry::new(
-            format!("{prefix}.V"),
-            tr(lang, "matrix_eye_from_world"),
-            "V = lookAt(eye, target, up)",
-            Ok(view.camera.eye_from_world()),
-        ),
-    ]
 }

@@ -3,7 +3,8 @@
 
 use glam::Vec3;
 
-use crate::i18n::{tr, Language};
+use crate::i18n::{tr, Language, Text};
+use crate::report::ChainEntry;
 use crate::scene::OrbitCamera;
 
 use crate::url_state::{decimals_for as decimals, format_number, snap, StateReader, StateWriter};
@@ -166,6 +167,150 @@ impl Vector3 {
         });
         *value = self.settle(*value);
         changed
+    }
+}
+
+/// A whole-number parameter (a count, a level, a row): read, written and shown as an
+/// integer, with an integer slider — never a float slider with casts.
+#[derive(Clone, Copy, Debug)]
+pub struct Int {
+    pub key: &'static str,
+    pub min: usize,
+    pub max: usize,
+    pub default: usize,
+}
+
+impl Int {
+    pub fn read(&self, reader: &mut StateReader) -> usize {
+        let as_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+        let read = reader.int(
+            self.key,
+            as_i32(self.min)..=as_i32(self.max),
+            as_i32(self.default),
+        );
+        self.settle(usize::try_from(read).unwrap_or(self.default))
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, value: usize) {
+        writer.int(
+            self.key,
+            i32::try_from(self.settle(value)).unwrap_or(i32::MAX),
+        );
+    }
+
+    /// Within the limits.
+    pub fn settle(&self, value: usize) -> usize {
+        value.clamp(self.min, self.max)
+    }
+
+    /// An integer slider; returns whether the value changed.
+    pub fn slider(&self, ui: &mut egui::Ui, label: &str, value: &mut usize) -> bool {
+        let response = ui.add(
+            egui::Slider::new(value, self.min..=self.max)
+                .text(label)
+                .integer()
+                .clamping(egui::SliderClamping::Always),
+        );
+        *value = self.settle(*value);
+        response.changed()
+    }
+}
+
+/// A chain's step: how many of its factors are applied (0 = none; `steps` = all, including
+/// the division where the chain has one). `id` names the chain for the stepper, `key` is the
+/// link key, and the catalog has one caption per step, `step_0` … `step_<steps>`.
+#[derive(Clone, Copy, Debug)]
+pub struct Chain {
+    pub id: &'static str,
+    pub key: &'static str,
+    pub steps: usize,
+    pub default: usize,
+}
+
+impl Chain {
+    pub fn read(&self, reader: &mut StateReader) -> usize {
+        self.as_int().read(reader)
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, step: usize) {
+        self.as_int().write(writer, step);
+    }
+
+    /// At most `steps`.
+    pub fn settle(&self, step: usize) -> usize {
+        step.min(self.steps)
+    }
+
+    /// One caption per step, from the catalog's `step_0` … `step_<steps>`.
+    pub fn captions(&self, text: Text) -> Vec<String> {
+        (0..=self.steps)
+            .map(|k| text.get(&format!("step_{k}")).to_owned())
+            .collect()
+    }
+
+    /// The report's entry for this chain at `step`: `factors` are the matrix ids, left to
+    /// right as written, applied to the vertex `vertex_name`.
+    pub fn entry(
+        &self,
+        text: Text,
+        step: usize,
+        factors: &[&str],
+        vertex_name: impl Into<String>,
+    ) -> ChainEntry {
+        ChainEntry {
+            id: self.id.to_owned(),
+            name: text.get("chain_name").to_owned(),
+            factors: factors.iter().map(|f| (*f).to_owned()).collect(),
+            divide: self.steps > factors.len(),
+            step: self.settle(step),
+            vertex_name: vertex_name.into(),
+            captions: self.captions(text),
+        }
+    }
+
+    fn as_int(&self) -> Int {
+        Int {
+            key: self.key,
+            min: 0,
+            max: self.steps,
+            default: self.default,
+        }
+    }
+}
+
+/// Link names of a box's eight corners (`c1` … `c8`, numbered as
+/// [`crate::scene::mesh::cube_corners`] orders them), for the `track` key.
+pub const CORNERS: [(&str, u8); 8] = [
+    ("c1", 0),
+    ("c2", 1),
+    ("c3", 2),
+    ("c4", 3),
+    ("c5", 4),
+    ("c6", 5),
+    ("c7", 6),
+    ("c8", 7),
+];
+
+/// The link name of corner `index` (0-based; wraps at 8).
+pub fn corner_name(index: u8) -> &'static str {
+    CORNERS[usize::from(index) % CORNERS.len()].0
+}
+
+/// The followed cube corner under link key `track`: `c1` … `c8`.
+#[derive(Clone, Copy, Debug)]
+pub struct Corner {
+    pub key: &'static str,
+    /// 0-based.
+    pub default: u8,
+}
+
+impl Corner {
+    pub fn read(&self, reader: &mut StateReader) -> u8 {
+        reader.choice(self.key, &CORNERS, self.default) % 8
+    }
+
+    pub fn write(&self, writer: &mut StateWriter, corner: u8) {
+        writer.choice(self.key, corner_name(corner));
     }
 }
 

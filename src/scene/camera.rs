@@ -248,7 +248,7 @@ pub fn intersect_plane(origin: Vec3, direction: Vec3, point: Vec3, normal: Vec3)
 
 /// A world point projected to normalized device coordinates (x, y in [-1, 1] when visible),
 /// or `None` when it is behind the camera.
-pub fn world_to_ndc(clip_from_world: Mat4, point: Vec3) -> Option<Vec2> {
+pub fn ndc_from_world(clip_from_world: Mat4, point: Vec3) -> Option<Vec2> {
     let clip = clip_from_world * point.extend(1.0);
     if clip.w <= 1e-6 {
         return None;
@@ -268,7 +268,7 @@ mod tests {
         let target_in_eye = eye_from_world.transform_point3(cam.target);
         assert!(target_in_eye.truncate().length() < 1e-4);
         assert!((target_in_eye.z + 8.0).abs() < 1e-4);
-        let ndc = world_to_ndc(Camera::Orbit(cam).clip_from_world(1.5), cam.target);
+        let ndc = ndc_from_world(Camera::Orbit(cam).clip_from_world(1.5), cam.target);
         assert!(ndc.is_some_and(|p| p.length() < 1e-4));
     }
 
@@ -287,8 +287,8 @@ mod tests {
     fn top_view_maps_x_right_and_minus_z_up() {
         let cam = Camera::ortho_looking_at(Vec3::Y * 10.0, Vec3::ZERO, Vec3::NEG_Z, 5.0, 20.0);
         let m = cam.clip_from_world(1.0);
-        let right = world_to_ndc(m, Vec3::X).unwrap_or_default();
-        let up = world_to_ndc(m, Vec3::NEG_Z).unwrap_or_default();
+        let right = ndc_from_world(m, Vec3::X).unwrap_or_default();
+        let up = ndc_from_world(m, Vec3::NEG_Z).unwrap_or_default();
         assert!((right - Vec2::new(0.2, 0.0)).length() < 1e-5);
         assert!((up - Vec2::new(0.0, 0.2)).length() < 1e-5);
     }
@@ -298,7 +298,7 @@ mod tests {
         let cam = Camera::Orbit(OrbitCamera::new(Vec3::ZERO, 40.0, 25.0, 9.0));
         let m = cam.clip_from_world(1.3);
         let p = Vec3::new(0.7, -0.4, 1.1);
-        let ndc = world_to_ndc(m, p).unwrap_or_default();
+        let ndc = ndc_from_world(m, p).unwrap_or_default();
         let (origin, dir) = pointer_ray(m, ndc).unwrap_or((Vec3::ZERO, Vec3::X));
         let hit = intersect_plane(origin, dir, p, Vec3::Y).unwrap_or(Vec3::ZERO);
         assert!((hit - p).length() < 1e-3, "{hit} vs {p}");

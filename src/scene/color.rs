@@ -29,9 +29,9 @@ impl Rgba {
     /// Linear RGB (for lighting and blending maths).
     pub fn linear_rgb(self) -> Vec3 {
         Vec3::new(
-            srgb_to_linear(self.r),
-            srgb_to_linear(self.g),
-            srgb_to_linear(self.b),
+            linear_from_srgb(self.r),
+            linear_from_srgb(self.g),
+            linear_from_srgb(self.b),
         )
     }
 
@@ -48,7 +48,7 @@ impl Rgba {
 }
 
 /// The sRGB transfer function, decoding.
-pub fn srgb_to_linear(c: f32) -> f32 {
+pub fn linear_from_srgb(c: f32) -> f32 {
     if c <= 0.04045 {
         c / 12.92
     } else {
@@ -57,7 +57,7 @@ pub fn srgb_to_linear(c: f32) -> f32 {
 }
 
 /// The sRGB transfer function, encoding (what the shaders do before writing a pixel).
-pub fn linear_to_srgb(c: f32) -> f32 {
+pub fn srgb_from_linear(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
     if c <= 0.0031308 {
         c * 12.92
@@ -74,7 +74,7 @@ mod tests {
     fn transfer_functions_invert_each_other() {
         for i in 0..=255 {
             let c = i as f32 / 255.0;
-            assert!((linear_to_srgb(srgb_to_linear(c)) - c).abs() < 1e-5);
+            assert!((srgb_from_linear(linear_from_srgb(c)) - c).abs() < 1e-5);
         }
         assert_eq!(Rgba::rgb(1.0, 0.5, 0.0).to_srgb_u8(), [255, 128, 0]);
     }

@@ -7,7 +7,9 @@
 pub mod camera;
 pub mod clip;
 pub mod color;
+pub mod hierarchy;
 pub mod mesh;
+pub mod palette;
 
 use glam::{Mat4, Vec3};
 
@@ -26,7 +28,7 @@ pub const LAYER_ALL: Layers = u32::MAX;
 
 /// How a surface is lit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Shading {
+pub enum ShadingMode {
     /// The material's diffuse colour, no lighting ("colour only").
     Unlit,
     /// One normal per triangle (from the surface itself), lit per fragment.
@@ -38,14 +40,14 @@ pub enum Shading {
     Phong,
 }
 
-impl Shading {
+impl ShadingMode {
     /// The number the shaders switch on.
     pub fn code(self) -> f32 {
         match self {
-            Shading::Unlit => 0.0,
-            Shading::Flat => 1.0,
-            Shading::Gouraud => 2.0,
-            Shading::Phong => 3.0,
+            ShadingMode::Unlit => 0.0,
+            ShadingMode::Flat => 1.0,
+            ShadingMode::Gouraud => 2.0,
+            ShadingMode::Phong => 3.0,
         }
     }
 }
@@ -60,7 +62,7 @@ pub struct Material {
     pub shininess: f32,
     /// 1 = opaque; below 1 the surface is drawn blended, after the opaque ones.
     pub opacity: f32,
-    pub shading: Shading,
+    pub shading: ShadingMode,
     /// Grid lines painted on the surface every `grid_spacing` units along world x and z
     /// (0 = none). Being part of the surface, they are shadowed with it.
     pub grid_spacing: f32,
@@ -76,7 +78,7 @@ impl Material {
             specular: Vec3::splat(0.35),
             shininess: 32.0,
             opacity: color.a,
-            shading: Shading::Phong,
+            shading: ShadingMode::Phong,
             grid_spacing: 0.0,
         }
     }
@@ -89,7 +91,7 @@ impl Material {
             specular: Vec3::ZERO,
             shininess: 1.0,
             opacity: color.a,
-            shading: Shading::Unlit,
+            shading: ShadingMode::Unlit,
             grid_spacing: 0.0,
         }
     }

@@ -10,7 +10,7 @@ use glam::{Vec2 as GVec2, Vec3};
 use crate::i18n::{tr, Language};
 use crate::render::callback::ViewCallback;
 use crate::render::ViewFrame;
-use crate::scene::camera::{intersect_plane, pointer_ray, world_to_ndc};
+use crate::scene::camera::{intersect_plane, ndc_from_world, pointer_ray};
 use crate::scene::{Camera, OrbitCamera, Scene, View};
 
 /// Pick radius around a handle, in points.
@@ -42,7 +42,7 @@ struct ActiveDrag {
 
 /// Screen position of a world point in `rect`, when in front of the camera.
 pub fn screen_of(clip_from_world: glam::Mat4, rect: Rect, point: Vec3) -> Option<Pos2> {
-    let ndc = world_to_ndc(clip_from_world, point)?;
+    let ndc = ndc_from_world(clip_from_world, point)?;
     Some(Pos2::new(
         rect.center().x + ndc.x * rect.width() * 0.5,
         rect.center().y - ndc.y * rect.height() * 0.5,

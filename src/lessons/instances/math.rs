@@ -1,4 +1,4 @@
-//! Instances (LESSONS.md §5): a symbol drawn many times, each instance placed by
+//! Instances (docs/lessons.md §5): a symbol drawn many times, each instance placed by
 //! `M = T · R · S`, with `R = R_z(θ_z) · R_y(θ_y) · R_x(θ_x)` (x first, then y, then z, on
 //! column vectors); and the car, whose wheels roll without slipping: distance = r · angle.
 

@@ -1,4 +1,4 @@
-//! Lesson 5 — instances and the symbol–instance table, and the car (LESSONS.md §5),
+//! Lesson 5 — instances and the symbol–instance table, and the car (docs/lessons.md §5),
 //! id `instances`.
 //!
 //! Link keys: `part` (`table` or `car`); the table's rows `i1`…`i8`, each
@@ -18,9 +18,9 @@ use self::math::{
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
 use crate::lesson::Lesson;
-use crate::lessons::hierarchy::Node;
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report};
+use crate::scene::hierarchy::Node;
 use crate::scene::{
     Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, View, LAYER_WORLD,
 };
@@ -967,7 +967,7 @@ mod tests {
         assert!(lesson
             .load_state("i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=cone,0.35,0.8,0.35,10,0,-20,0.6,1.7,0.2&i3=sphere,1,1,1,0,0,0,-2,0.5,1&sel=2")
             .is_empty());
-        let report = lesson.report(Language::English);
+        let report = lesson.report(Language::En);
         let m = |id: &str| {
             report
                 .matrices

@@ -1,4 +1,4 @@
-//! Oblique projections and shear (LESSONS.md §4).
+//! Oblique projections and shear (docs/lessons.md §4).
 //!
 //! Shear in x: `H_x(θ) = [[1, cot θ, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]`
 //! (x' = x + y cot θ). General shear in xy (z unchanged):

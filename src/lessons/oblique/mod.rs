@@ -1,4 +1,4 @@
-//! Lesson 4 — oblique projections and shear (LESSONS.md §4), id `oblique`.
+//! Lesson 4 — oblique projections and shear (docs/lessons.md §4), id `oblique`.
 //!
 //! Link keys: `theta`, `phi` (the shear angles, degrees; 90, 90 is orthographic), `step`
 //! (factors of P = M_orth·S·T·H applied: 0…4), `m` (morph of the oblique view volume into
@@ -558,7 +558,7 @@ mod tests {
         for state in ["theta=0", "phi=180", "theta=180&phi=0"] {
             let mut lesson = Oblique::default();
             lesson.load_state(state);
-            let report = lesson.report(Language::English);
+            let report = lesson.report(Language::En);
             assert!(
                 report
                     .notices
@@ -569,7 +569,7 @@ mod tests {
             assert!(report.matrix("H").is_some_and(|m| m.value.is_err()));
             assert_eq!(lesson.picture_angles(), (THETA.default, PHI.default));
             assert!(lesson
-                .scene(Language::English)
+                .scene(Language::En)
                 .meshes
                 .iter()
                 .all(|m| m.world_from_object.is_finite()));

@@ -1,4 +1,4 @@
-//! Projection normalization, orthographic (LESSONS.md §3): `glOrtho(left, right, bottom, top,
+//! Projection normalization, orthographic (docs/lessons.md §3): `glOrtho(left, right, bottom, top,
 //! near, far)` becomes `P = S · T`, which maps the view volume onto the canonical cube
 //! `[−1, 1]³`, and `M_orth · S · T` then drops z.
 //!

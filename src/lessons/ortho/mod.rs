@@ -1,4 +1,4 @@
-//! Lesson 3 — projection normalization, orthographic (LESSONS.md §3), id `ortho`.
+//! Lesson 3 — projection normalization, orthographic (docs/lessons.md §3), id `ortho`.
 //!
 //! Link keys: `l`, `r`, `b`, `t`, `n`, `f` (the glOrtho arguments), `step` (0 = nothing,
 //! 1 = T, 2 = S·T, 3 = M_orth·S·T), `m` (the morph from the scene as it is to the scene under
@@ -697,7 +697,7 @@ mod tests {
         for state in ["l=1&r=1", "b=0.5&t=0.5", "n=3&f=3"] {
             let mut lesson = Ortho::default();
             lesson.load_state(state);
-            let report = lesson.report(Language::English);
+            let report = lesson.report(Language::En);
             assert!(
                 report
                     .notices
@@ -708,7 +708,7 @@ mod tests {
             assert!(report.matrix("S").is_some_and(|m| m.value.is_err()));
             assert_eq!(lesson.picture_volume(), Ortho::default().volume);
             assert!(lesson
-                .scene(Language::English)
+                .scene(Language::En)
                 .meshes
                 .iter()
                 .all(|m| m.world_from_object.is_finite()));

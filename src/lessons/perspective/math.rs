@@ -1,4 +1,4 @@
-//! Simple perspective projection (LESSONS.md §1): centre of projection at the origin,
+//! Simple perspective projection (docs/lessons.md §1): centre of projection at the origin,
 //! projection plane z = d.
 //!
 //! `M = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1/d,0]]`, `q = M·p = (x, y, z, z/d)`, and the

@@ -1,4 +1,4 @@
-//! The articulated robot arm (LESSONS.md §6): a base turning about y (θ), a lower arm on
+//! The articulated robot arm (docs/lessons.md §6): a base turning about y (θ), a lower arm on
 //! the base turning about z (φ), an upper arm on the lower arm turning about z (ψ).
 //!
 //! `M_base = R_b`, `M_lower = R_b · T_lu · R_lu`, `M_upper = R_b · T_lu · R_lu · T_uu · R_uu`.

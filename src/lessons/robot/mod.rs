@@ -1,4 +1,4 @@
-//! Lesson 6 — the articulated robot arm (LESSONS.md §6), id `robot`.
+//! Lesson 6 — the articulated robot arm (docs/lessons.md §6), id `robot`.
 //!
 //! Link keys: `theta`, `phi`, `psi` (joint angles, degrees), `shape` (`box` or `cyl`: the
 //! parts' shape — the tree does not change), `axes` (1/0: each part's local frame), `sel`
@@ -17,11 +17,11 @@ use self::math::{
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar};
 use crate::lesson::Lesson;
-use crate::lessons::hierarchy::{traversal, Node, StackOp};
 use crate::numfmt::vec3;
 use crate::report::{
     partial_product, vertex_stages, ChainEntry, Fact, MatrixEntry, Notice, Report,
 };
+use crate::scene::hierarchy::{traversal, Node, StackOp};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, OrbitCamera, Rgba, Scene, View, LAYER_WORLD,
 };
@@ -745,7 +745,7 @@ mod tests {
         assert!((end_effector(robot.angles, false) - target).length() < 0.05);
         robot.drag_handle(HANDLE_TIP, Vec3::new(30.0, 2.0, 0.0));
         assert!(robot
-            .report(Language::English)
+            .report(Language::En)
             .notices
             .iter()
             .any(|n| n.severity == Severity::Warning));
@@ -754,9 +754,9 @@ mod tests {
     #[test]
     fn a_target_beyond_the_joint_limits_or_with_the_slides_axes_is_reported() {
         let warned = |robot: &Robot, key: &str| {
-            let text = catalog().get(Language::English, key);
+            let text = catalog().get(Language::En, key);
             robot
-                .report(Language::English)
+                .report(Language::En)
                 .notices
                 .iter()
                 .any(|n| n.text == text)

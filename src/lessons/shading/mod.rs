@@ -1,4 +1,4 @@
-//! Lesson 7 — shading: light sources, materials and the Phong model (LESSONS.md §7),
+//! Lesson 7 — shading: light sources, materials and the Phong model (docs/lessons.md §7),
 //! id `shading`.
 //!
 //! Link keys: `level` (sphere subdivision 0–7), `mode` (`color`, `flat`, `gouraud`,
@@ -24,7 +24,7 @@ use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report, Severity};
 use crate::scene::mesh::{MeshData, MAX_SPHERE_LEVEL};
 use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene, Shading, Spot, View,
+    Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene, ShadingMode, Spot, View,
     MAX_LIGHTS,
 };
 use crate::url_state::{Expected, StateReader, StateWriter, Warning};
@@ -313,11 +313,11 @@ pub const PRESETS: [Preset; 9] = [
     },
 ];
 
-const MODE_OPTIONS: [(&str, Shading); 4] = [
-    ("color", Shading::Unlit),
-    ("flat", Shading::Flat),
-    ("gouraud", Shading::Gouraud),
-    ("phong", Shading::Phong),
+const MODE_OPTIONS: [(&str, ShadingMode); 4] = [
+    ("color", ShadingMode::Unlit),
+    ("flat", ShadingMode::Flat),
+    ("gouraud", ShadingMode::Gouraud),
+    ("phong", ShadingMode::Phong),
 ];
 
 /// The picked surface point.
@@ -343,9 +343,9 @@ fn catalog() -> &'static Catalog {
 }
 
 /// The lesson and its state.
-pub struct Shading7 {
+pub struct Shading {
     level: u32,
-    mode: Shading,
+    mode: ShadingMode,
     ka: Vec3,
     kd: Vec3,
     ks: Vec3,
@@ -369,12 +369,12 @@ struct PickSearch {
     found: Option<(pick::Hit, Rc<MeshData>)>,
 }
 
-impl Default for Shading7 {
+impl Default for Shading {
     fn default() -> Self {
         let plastic = &PRESETS[0];
         Self {
             level: DEFAULT_LEVEL as u32,
-            mode: Shading::Phong,
+            mode: ShadingMode::Phong,
             ka: plastic.ka,
             kd: plastic.kd,
             ks: plastic.ks,
@@ -399,7 +399,7 @@ pub struct Object {
     pub diffuse: Vec3,
 }
 
-impl Shading7 {
+impl Shading {
     fn settle(&mut self) {
         self.level = self.level.min(MAX_SPHERE_LEVEL);
         self.ka = KA.settle(self.ka);
@@ -577,7 +577,7 @@ pub fn reference_at(
         .normalize_or(Vec3::Y);
     let towards_eye = phong::to_eye(eye, hit.position);
     match material.shading {
-        Shading::Unlit => {
+        ShadingMode::Unlit => {
             let terms = phong(hit.position, smooth_normal, eye, material, lights, ambient);
             PointReport {
                 position: hit.position,
@@ -586,7 +586,7 @@ pub fn reference_at(
                 color: material.diffuse,
             }
         }
-        Shading::Flat => {
+        ShadingMode::Flat => {
             let normal = if face.dot(towards_eye) < 0.0 {
                 -face
             } else {
@@ -600,7 +600,7 @@ pub fn reference_at(
                 terms,
             }
         }
-        Shading::Gouraud => {
+        ShadingMode::Gouraud => {
             // Lit at the vertices with their normals, then interpolated.
             let at = |k: usize| {
                 phong(
@@ -622,7 +622,7 @@ pub fn reference_at(
                 color,
             }
         }
-        Shading::Phong => {
+        ShadingMode::Phong => {
             // Two-sided: a face seen from behind is lit with the flipped normal.
             let normal = if face.dot(towards_eye) < 0.0 {
                 -smooth_normal
@@ -727,7 +727,7 @@ fn write_light(w: &mut StateWriter, index: usize, light: &LightSetting) {
     w.boolean(&key("on"), light.on);
 }
 
-impl Lesson for Shading7 {
+impl Lesson for Shading {
     fn id(&self) -> &'static str {
         "shading"
     }
@@ -740,7 +740,7 @@ impl Lesson for Shading7 {
         *self = Self::default();
         let mut r = StateReader::new(query);
         self.level = r.int("level", 0..=MAX_SPHERE_LEVEL as i32, DEFAULT_LEVEL) as u32;
-        self.mode = r.choice("mode", &MODE_OPTIONS, Shading::Phong);
+        self.mode = r.choice("mode", &MODE_OPTIONS, ShadingMode::Phong);
         if let Some(name) = r.raw("mat") {
             match preset_named(name.trim()) {
                 Some(p) => (self.ka, self.kd, self.ks, self.alpha) = (p.ka, p.kd, p.ks, p.alpha),
@@ -878,7 +878,7 @@ impl Lesson for Shading7 {
         if self.camera.eye_position().length() < SPHERE_RADIUS {
             notices.push(warn(t("notice_inside_sphere").to_owned()));
         }
-        if self.mode == Shading::Unlit {
+        if self.mode == ShadingMode::Unlit {
             notices.push(info(t("notice_color_only").to_owned()));
         }
         if self.clicked_cylinder {
@@ -923,7 +923,7 @@ impl Lesson for Shading7 {
                 fill("fact_color", &[("mode", t(mode_key(self.mode)).to_owned())]),
                 format!("{} → #{r:02x}{g:02x}{b:02x}", vec3(at.color, 3)),
             ));
-            if self.mode == Shading::Gouraud {
+            if self.mode == ShadingMode::Gouraud {
                 facts.push(Fact::new(t("fact_gouraud_note"), t("fact_gouraud_why")));
             }
         }
@@ -965,8 +965,8 @@ impl Lesson for Shading7 {
             ..Scene::default()
         };
         // Each object four times: lit with every term, and with one term only.
-        let terms_mode = if self.mode == Shading::Unlit {
-            Shading::Phong
+        let terms_mode = if self.mode == ShadingMode::Unlit {
+            ShadingMode::Phong
         } else {
             self.mode
         };
@@ -1298,12 +1298,12 @@ impl Lesson for Shading7 {
     }
 }
 
-fn mode_key(mode: Shading) -> &'static str {
+fn mode_key(mode: ShadingMode) -> &'static str {
     match mode {
-        Shading::Unlit => "mode_color",
-        Shading::Flat => "mode_flat",
-        Shading::Gouraud => "mode_gouraud",
-        Shading::Phong => "mode_phong",
+        ShadingMode::Unlit => "mode_color",
+        ShadingMode::Flat => "mode_flat",
+        ShadingMode::Gouraud => "mode_gouraud",
+        ShadingMode::Phong => "mode_phong",
     }
 }
 
@@ -1331,7 +1331,7 @@ fn preset_key(name: &str) -> &'static str {
 
 /// The picked point's hit and reference colour, for tests that probe pixels.
 pub fn picked_reference(state: &str) -> Option<(Vec3, Vec3)> {
-    let mut lesson = Shading7::default();
+    let mut lesson = Shading::default();
     lesson.load_state(state);
     let (hit, mesh, world_from_object, material) = lesson.picked_hit()?;
     let at = reference_at(
@@ -1357,19 +1357,19 @@ mod tests {
             "level=2&mode=flat&ka=0.1,0.2,0.3&kd=0.5,0.5,0.5&ks=0,0,0&alpha=8&amb=0.1,0.1,0.1&l1=dir&l1d=-0.6,0.7,0.4&l1c=1,1,1&l1on=0&l2=spot&l2p=-1.5,3.5,1.5&l2d=0.35,-1,-0.35&l2c=0.9,0.9,0.9&l2k=1,0,0&l2cut=25&l2exp=8&l2on=1&pick=floor,1.5,-2&yaw=0&pitch=10&dist=4",
         ];
         for link in links {
-            let mut lesson = Shading7::default();
+            let mut lesson = Shading::default();
             let warnings = lesson.load_state(link);
             assert!(warnings.is_empty(), "{warnings:?}");
             assert_eq!(lesson.state_query(), link);
         }
         // No light keys: the default light; every light removed: `l1=none`.
-        let mut lesson = Shading7::default();
+        let mut lesson = Shading::default();
         lesson.load_state("level=1");
         assert_eq!(lesson.lights.len(), 1);
         lesson.lights.clear();
         let link = lesson.state_query();
         assert!(link.contains("l1=none"), "{link}");
-        let mut reopened = Shading7::default();
+        let mut reopened = Shading::default();
         assert!(reopened.load_state(&link).is_empty());
         assert!(reopened.lights.is_empty());
         assert_eq!(reopened.state_query(), link);
@@ -1377,17 +1377,17 @@ mod tests {
 
     #[test]
     fn the_picked_points_vectors_carry_the_panels_light_numbers() {
-        let mut lesson = Shading7::default();
+        let mut lesson = Shading::default();
         let link = "l1=point&l1on=0&l2=dir&l2d=-1,1,1&l3=point&l3p=0,4,3&pick=sphere,20,30";
         assert!(lesson.load_state(link).is_empty());
-        let report = lesson.report(Language::English);
+        let report = lesson.report(Language::En);
         let names: Vec<&str> = report.facts.iter().map(|f| f.label.as_str()).collect();
         assert!(
             names.contains(&"l2") && names.contains(&"r3·v"),
             "{names:?}"
         );
         assert!(!names.contains(&"l1"), "light 1 is off: {names:?}");
-        let scene = lesson.scene(Language::English);
+        let scene = lesson.scene(Language::En);
         let labels: Vec<&str> = scene.labels.iter().map(|l| l.text.as_str()).collect();
         for name in ["n", "v", "l2", "r2", "l3", "r3"] {
             assert!(labels.contains(&name), "no arrow {name}: {labels:?}");
@@ -1397,7 +1397,7 @@ mod tests {
 
     #[test]
     fn the_cylinder_hides_what_is_behind_it_from_a_click() {
-        let mut lesson = Shading7::default();
+        let mut lesson = Shading::default();
         let before = lesson.picked;
         let cylinder = lesson.objects()[2]
             .world_from_object
@@ -1419,14 +1419,14 @@ mod tests {
         );
         lesson.click("world", origin, direction);
         assert_eq!(lesson.picked, before, "picked through the cylinder");
-        let text = catalog().get(Language::English, "notice_cylinder_not_pickable");
-        let notices = lesson.report(Language::English).notices;
+        let text = catalog().get(Language::En, "notice_cylinder_not_pickable");
+        let notices = lesson.report(Language::En).notices;
         assert!(notices.iter().any(|n| n.text == text));
         // A click on the sphere picks it and clears the notice.
         lesson.click("world", Vec3::new(0.0, 0.0, 8.0), Vec3::NEG_Z);
         assert!(matches!(lesson.picked, Picked::Sphere { .. }));
         assert!(!lesson
-            .report(Language::English)
+            .report(Language::En)
             .notices
             .iter()
             .any(|n| n.text == text));
@@ -1434,11 +1434,11 @@ mod tests {
 
     #[test]
     fn bad_values_are_reported_one_by_one() {
-        let mut lesson = Shading7::default();
+        let mut lesson = Shading::default();
         let warnings =
             lesson.load_state("mode=wireframe&mat=cheese&l1=laser&pick=moon,1,2&level=9");
         assert_eq!(warnings.len(), 5, "{warnings:?}");
-        assert_eq!(lesson.mode, Shading::Phong);
+        assert_eq!(lesson.mode, ShadingMode::Phong);
     }
 
     #[test]
@@ -1455,7 +1455,7 @@ mod tests {
             ("dist=0.5", "notice_inside_sphere"),
         ];
         for (case, key) in cases {
-            let mut lesson = Shading7::default();
+            let mut lesson = Shading::default();
             assert!(lesson.load_state(case).is_empty(), "{case}");
             for lang in Language::ALL {
                 let report = lesson.report(lang);

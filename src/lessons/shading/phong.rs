@@ -8,7 +8,7 @@
 
 use glam::{Vec3, Vec4};
 
-use crate::scene::color::linear_to_srgb;
+use crate::scene::color::srgb_from_linear;
 use crate::scene::{Light, Material};
 
 // The guards shared with the shader (which gets them from the same definitions).
@@ -130,13 +130,13 @@ pub fn reflect(i: Vec3, n: Vec3) -> Vec3 {
 
 /// The 8-bit sRGB value the shader writes for a linear colour.
 pub fn encode(c: Vec3) -> [u8; 3] {
-    [c.x, c.y, c.z].map(|v| (linear_to_srgb(v) * 255.0).round() as u8)
+    [c.x, c.y, c.z].map(|v| (srgb_from_linear(v) * 255.0).round() as u8)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{Light, Material, Rgba, Shading, Spot};
+    use crate::scene::{Light, Material, Rgba, ShadingMode, Spot};
 
     fn material() -> Material {
         Material {
@@ -145,7 +145,7 @@ mod tests {
             specular: Vec3::splat(0.5),
             shininess: 30.0,
             opacity: 1.0,
-            shading: Shading::Phong,
+            shading: ShadingMode::Phong,
             grid_spacing: 0.0,
         }
     }

@@ -1,4 +1,4 @@
-//! Perspective shadows (LESSONS.md §2): the shadow of p cast by a point light L on the
+//! Perspective shadows (docs/lessons.md §2): the shadow of p cast by a point light L on the
 //! plane y = 0 is `q = T(L) · M · T(−L) · p`, followed by the division by w, with
 //! `M = [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,−1/y_l,0,0]]`.
 //!
@@ -59,7 +59,7 @@ pub fn shadow_matrix(light: Vec3) -> Result<Mat4, Degenerate> {
 
 /// Where a point's shadow is.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shadow {
+pub enum VertexShadow {
     /// A point of the floor y = 0.
     OnFloor(Vec3),
     /// The point is at or above the light's height: its "shadow" by the raw matrix lies on
@@ -73,12 +73,12 @@ pub fn shadow_homogeneous(light: Vec3, p: Vec3) -> Result<Vec4, Degenerate> {
 }
 
 /// The shadow of `p` by the matrix route. Assumes the light is above the floor.
-pub fn shadow_of(light: Vec3, p: Vec3) -> Result<Shadow, Degenerate> {
+pub fn shadow_of(light: Vec3, p: Vec3) -> Result<VertexShadow, Degenerate> {
     let q = shadow_homogeneous(light, p)?;
     if p.y >= light.y - ABOVE_LIGHT_MARGIN {
-        return Ok(Shadow::NoneAboveLight);
+        return Ok(VertexShadow::NoneAboveLight);
     }
-    Ok(divide_by_w(q).map_or(Shadow::NoneAboveLight, Shadow::OnFloor))
+    Ok(divide_by_w(q).map_or(VertexShadow::NoneAboveLight, VertexShadow::OnFloor))
 }
 
 /// The closed form from the lecture, computed independently of the matrices.
@@ -178,11 +178,11 @@ mod tests {
         let light = Vec3::new(0.0, 3.0, 0.0);
         assert_eq!(
             shadow_of(light, Vec3::new(1.0, 3.0, 0.0)),
-            Ok(Shadow::NoneAboveLight)
+            Ok(VertexShadow::NoneAboveLight)
         );
         assert_eq!(
             shadow_of(light, Vec3::new(1.0, 5.0, 0.0)),
-            Ok(Shadow::NoneAboveLight)
+            Ok(VertexShadow::NoneAboveLight)
         );
         assert_eq!(closed_form(light, Vec3::new(1.0, 5.0, 0.0)), None);
         // The raw matrix would put that point's "shadow" on the far side: an anti-shadow.
@@ -255,7 +255,7 @@ mod tests {
         ) {
             let light = Vec3::new(lx, ly, lz);
             let p = Vec3::new(px, fy * ly, pz);
-            let Ok(Shadow::OnFloor(q)) = shadow_of(light, p) else {
+            let Ok(VertexShadow::OnFloor(q)) = shadow_of(light, p) else {
                 return Err(TestCaseError::fail("a point below the light has a shadow"));
             };
             let scale = 1.0 + q.abs().max_element();

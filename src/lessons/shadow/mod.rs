@@ -1,4 +1,4 @@
-//! Lesson 2 — perspective shadows (LESSONS.md §2), id `shadow`.
+//! Lesson 2 — perspective shadows (docs/lessons.md §2), id `shadow`.
 //!
 //! The shadow of an object on the floor y = 0 cast by a point light L is the object drawn a
 //! second time with `T(L) · M · T(−L)` as its model matrix. Link keys: `light` (x,y,z),
@@ -16,7 +16,7 @@ use glam::{Mat4, Vec2, Vec3};
 
 use self::math::{
     area_light_samples, clip_to_shadow_casting, closed_form, dips_below_floor, factors,
-    reaches_light, shadow_matrix, shadow_of, Degenerate, Shadow, ABOVE_LIGHT_MARGIN,
+    reaches_light, shadow_matrix, shadow_of, Degenerate, VertexShadow, ABOVE_LIGHT_MARGIN,
 };
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{OrbitParams, Scalar, Vector3, XYZ};
@@ -146,7 +146,7 @@ fn catalog() -> &'static Catalog {
 }
 
 /// The lesson and its state.
-pub struct ShadowLesson {
+pub struct Shadow {
     light: Vec3,
     step: usize,
     cube_center: Vec3,
@@ -160,7 +160,7 @@ pub struct ShadowLesson {
     last_valid_light: Vec3,
 }
 
-impl Default for ShadowLesson {
+impl Default for Shadow {
     fn default() -> Self {
         Self {
             light: LIGHT.default,
@@ -185,7 +185,7 @@ struct Object {
     color: Rgba,
 }
 
-impl ShadowLesson {
+impl Shadow {
     fn settle(&mut self) {
         self.light = LIGHT.settle(self.light);
         self.cube_center = CUBE.settle(self.cube_center);
@@ -303,7 +303,7 @@ fn translation_cells(sign: &str) -> [[String; 4]; 4] {
     ]
 }
 
-impl Lesson for ShadowLesson {
+impl Lesson for Shadow {
     fn id(&self) -> &'static str {
         "shadow"
     }
@@ -416,7 +416,7 @@ impl Lesson for ShadowLesson {
         // A vertex at or above the light (or a light under the floor) has no shadow: after
         // the projection the tracker shows the homogeneous result (w says why) but no point.
         let no_real_shadow =
-            light.y < 0.0 || matches!(shadow_of(light, vertex), Ok(Shadow::NoneAboveLight));
+            light.y < 0.0 || matches!(shadow_of(light, vertex), Ok(VertexShadow::NoneAboveLight));
         if no_real_shadow {
             for stage in stages.iter_mut().skip(2) {
                 if stage.divided.take().is_some() {
@@ -440,10 +440,10 @@ impl Lesson for ShadowLesson {
             Ok(_) if light.y < 0.0 => notices.push(warn(t("notice_light_below").to_owned())),
             Ok(shadow) => {
                 let by_chain = match shadow {
-                    Shadow::OnFloor(q) => {
+                    VertexShadow::OnFloor(q) => {
                         format!("({}, {}, {})", num(q.x, 3), num(q.y, 3), num(q.z, 3))
                     }
-                    Shadow::NoneAboveLight => t("no_shadow_short").to_owned(),
+                    VertexShadow::NoneAboveLight => t("no_shadow_short").to_owned(),
                 };
                 let by_formula = closed_form(light, vertex).map_or_else(
                     || t("no_shadow_short").to_owned(),
@@ -457,7 +457,7 @@ impl Lesson for ShadowLesson {
                     label: catalog().fill(lang, "fact_closed_form", &[("v", vertex_name.clone())]),
                     value: by_formula,
                 });
-                if shadow == Shadow::NoneAboveLight {
+                if shadow == VertexShadow::NoneAboveLight {
                     notices.push(warn(catalog().fill(
                         lang,
                         "notice_vertex_above",
@@ -698,7 +698,7 @@ impl Lesson for ShadowLesson {
         );
         if above_floor {
             match shadow_of(light, vertex) {
-                Ok(Shadow::OnFloor(q)) => {
+                Ok(VertexShadow::OnFloor(q)) => {
                     scene.line(light, q, LIGHT_COLOR, 2.0, LAYER_RAY);
                     scene.point(q, SHADOW_POINT_COLOR, 13.0, LAYER_RAY).on_top = true;
                     scene.label(
@@ -857,22 +857,22 @@ impl Lesson for ShadowLesson {
 
 /// The shadow point of the default state's followed vertex (for tests).
 pub fn shadow_point_of(state: &str) -> Option<Vec3> {
-    let mut lesson = ShadowLesson::default();
+    let mut lesson = Shadow::default();
     lesson.load_state(state);
     let (_, vertex) = lesson.tracked_vertex();
     match shadow_of(lesson.light, vertex) {
-        Ok(Shadow::OnFloor(q)) => Some(q),
+        Ok(VertexShadow::OnFloor(q)) => Some(q),
         _ => None,
     }
 }
 
 /// The shadows of the cube's corners and centre for a state (for tests probing pixels).
 pub fn cube_shadow_points(state: &str) -> (Vec<Vec2>, Vec2) {
-    let mut lesson = ShadowLesson::default();
+    let mut lesson = Shadow::default();
     lesson.load_state(state);
     let light = lesson.light;
     let project = |p: Vec3| match shadow_of(light, p) {
-        Ok(Shadow::OnFloor(q)) => Some(Vec2::new(q.x, q.z)),
+        Ok(VertexShadow::OnFloor(q)) => Some(Vec2::new(q.x, q.z)),
         _ => None,
     };
     let corners = lesson
@@ -891,21 +891,21 @@ mod tests {
     #[test]
     fn state_round_trips_through_the_link() {
         let link = "light=2,4.5,-1&step=2&cube=0.5,0.6,0&rot=45&sphere=-2,1,2&n=8&r=0.5&track=c3&yaw=10&pitch=30&dist=12";
-        let mut lesson = ShadowLesson::default();
+        let mut lesson = Shadow::default();
         assert!(lesson.load_state(link).is_empty());
         assert_eq!(lesson.state_query(), link);
     }
 
     #[test]
     fn the_shadow_drawn_is_the_product_shown() {
-        let mut lesson = ShadowLesson::default();
+        let mut lesson = Shadow::default();
         lesson.load_state("n=1");
-        let report = lesson.report(Language::English);
+        let report = lesson.report(Language::En);
         let s = report
             .matrix("S")
             .and_then(|m| m.value.clone().ok())
             .expect("defined");
-        let scene = lesson.scene(Language::English);
+        let scene = lesson.scene(Language::En);
         let hard: Vec<_> = scene
             .shadows
             .iter()
@@ -920,7 +920,7 @@ mod tests {
     #[test]
     fn degenerate_lights_explain_and_keep_the_last_picture() {
         for state in ["light=1,0,1", "light=1,-2,1", "light=2,1,0"] {
-            let mut lesson = ShadowLesson::default();
+            let mut lesson = Shadow::default();
             lesson.load_state(state);
             for lang in Language::ALL {
                 let report = lesson.report(lang);
@@ -938,14 +938,14 @@ mod tests {
                     .all(|s| s.shadow_from_world.is_finite()));
             }
         }
-        let mut on_plane = ShadowLesson::default();
+        let mut on_plane = Shadow::default();
         on_plane.load_state("light=1,0,1");
         assert_eq!(on_plane.picture_light(), LIGHT.default);
         assert!(on_plane
             .report(Language::Pt)
             .matrix("M")
             .is_some_and(|m| m.value.is_err()));
-        let mut below = ShadowLesson::default();
+        let mut below = Shadow::default();
         below.load_state("light=1,-2,1");
         assert!(
             below.scene(Language::Pt).shadows.is_empty(),
@@ -955,7 +955,7 @@ mod tests {
 
     #[test]
     fn parts_above_the_light_are_cut_from_the_shadow() {
-        let mut lesson = ShadowLesson::default();
+        let mut lesson = Shadow::default();
         lesson.load_state("light=2.5,1,0&n=1");
         let scene = lesson.scene(Language::Pt);
         // The cube (top at 1.2) reaches the light (y = 1): its shadow uses the clipped part.
@@ -980,11 +980,11 @@ mod tests {
 
     #[test]
     fn parts_under_the_floor_cast_no_shadow_on_it() {
-        let mut lesson = ShadowLesson::default();
+        let mut lesson = Shadow::default();
         assert!(lesson
             .load_state("light=2,5,1&n=1&cube=0,-0.2,0&sphere=-2,-3,2")
             .is_empty());
-        let scene = lesson.scene(Language::English);
+        let scene = lesson.scene(Language::En);
         // The cube (−0.8 ≤ y ≤ 0.4) casts from its part above the floor only (in the soft
         // and the hard view); the sphere, wholly under the floor, casts nothing.
         let casters: Vec<_> = scene
@@ -1004,16 +1004,16 @@ mod tests {
                 .iter()
                 .all(|p| p[1] >= -1e-5 && p[1] <= 0.4 + 1e-5));
         }
-        let below = catalog().get(Language::English, "notice_below_floor");
+        let below = catalog().get(Language::En, "notice_below_floor");
         assert!(lesson
-            .report(Language::English)
+            .report(Language::En)
             .notices
             .iter()
             .any(|n| n.text == below));
         // Standing on the floor (the default) needs no cut and no notice.
-        let lesson = ShadowLesson::default();
+        let lesson = Shadow::default();
         assert!(!lesson
-            .report(Language::English)
+            .report(Language::En)
             .notices
             .iter()
             .any(|n| n.text == below));
@@ -1022,10 +1022,10 @@ mod tests {
     #[test]
     fn the_tracker_shows_no_point_for_a_vertex_without_a_shadow() {
         for link in ["light=2,1,0&cube=0,0.6,0&track=c8", "light=2,-1,0"] {
-            let mut lesson = ShadowLesson::default();
+            let mut lesson = Shadow::default();
             assert!(lesson.load_state(link).is_empty(), "{link}");
-            let report = lesson.report(Language::English);
-            let note = catalog().get(Language::English, "not_a_shadow_short");
+            let report = lesson.report(Language::En);
+            let note = catalog().get(Language::En, "not_a_shadow_short");
             for stage in &report.vertex[2..] {
                 assert_eq!(stage.divided, None, "{link}: {}", stage.label);
                 assert_eq!(stage.note.as_deref(), Some(note), "{link}");
@@ -1033,8 +1033,8 @@ mod tests {
             assert!(report.vertex[1].divided.is_some());
         }
         // Below the light the last stage is the shadow point.
-        let lesson = ShadowLesson::default();
-        let report = lesson.report(Language::English);
+        let lesson = Shadow::default();
+        let report = lesson.report(Language::En);
         assert!(report.vertex.last().is_some_and(|s| s.divided.is_some()));
     }
 

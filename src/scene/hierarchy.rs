@@ -1,4 +1,4 @@
-//! Hierarchical models (LESSONS.md §5–§6): a tree of parts, each with the matrix that
+//! Hierarchical models (docs/lessons.md §5–§6): a tree of parts, each with the matrix that
 //! places it in its parent (`parent_from_node`), walked depth first with a matrix stack —
 //! push, multiply, draw, pop — exactly as the classic `glPushMatrix` code does.
 
