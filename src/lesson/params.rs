@@ -314,6 +314,34 @@ impl Corner {
     }
 }
 
+/// The clickable, draggable corners of a box: corner i (0-based, in
+/// [`crate::scene::mesh::cube_corners`] order) has handle `first + i`.
+#[derive(Clone, Copy, Debug)]
+pub struct CornerHandles {
+    pub first: u32,
+}
+
+impl CornerHandles {
+    /// The handle of corner `index`.
+    pub fn handle(self, index: usize) -> u32 {
+        self.first + (index % 8) as u32
+    }
+
+    /// Which corner `handle` is, if it is one of these.
+    pub fn corner(self, handle: u32) -> Option<u8> {
+        handle
+            .checked_sub(self.first)
+            .filter(|i| *i < 8)
+            .map(|i| i as u8)
+    }
+
+    /// Dragging a corner moves the whole box: the offset that takes the dragged corner
+    /// (of `corners`) to `point`, or `None` when `handle` is not a corner.
+    pub fn drag_offset(self, handle: u32, point: Vec3, corners: &[Vec3; 8]) -> Option<Vec3> {
+        self.corner(handle).map(|i| point - corners[usize::from(i)])
+    }
+}
+
 /// An orbit camera's link keys (`yaw`, `pitch`, `dist`), limits, defaults and controls.
 #[derive(Clone, Copy, Debug)]
 pub struct OrbitParams {

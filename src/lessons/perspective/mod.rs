@@ -14,7 +14,7 @@ mod ui;
 use glam::{Vec3, Vec4};
 
 use self::math::project;
-use self::state::{CAMERA, CHAIN, D, HANDLE_CORNER, HANDLE_CUBE, HANDLE_P, O, P};
+use self::state::{CAMERA, CHAIN, CORNER_HANDLES, D, HANDLE_CUBE, HANDLE_P, O, P};
 use crate::i18n::{Catalog, Language};
 use crate::lesson::params::{Chain, OrbitParams};
 use crate::lesson::Lesson;
@@ -98,23 +98,21 @@ impl Lesson for Perspective {
         match handle {
             HANDLE_P => self.p = point_in_world,
             HANDLE_CUBE => self.cube_center = point_in_world,
-            corner if (HANDLE_CORNER..HANDLE_CORNER + 8).contains(&corner) => {
-                // Dragging a corner moves the whole cube with it.
-                let i = (corner - HANDLE_CORNER) as usize;
-                self.cube_center += point_in_world - self.cube_corners()[i];
+            _ => {
+                let corners = self.cube_corners();
+                if let Some(offset) = CORNER_HANDLES.drag_offset(handle, point_in_world, &corners) {
+                    self.cube_center += offset;
+                }
             }
-            _ => {}
         }
         self.settle();
     }
 
     fn pick_handle(&mut self, handle: u32) {
-        match handle {
-            HANDLE_P => self.tracked = None,
-            corner if (HANDLE_CORNER..HANDLE_CORNER + 8).contains(&corner) => {
-                self.tracked = Some((corner - HANDLE_CORNER) as u8);
-            }
-            _ => {}
+        if handle == HANDLE_P {
+            self.tracked = None;
+        } else if let Some(corner) = CORNER_HANDLES.corner(handle) {
+            self.tracked = Some(corner);
         }
         self.settle();
     }

@@ -113,7 +113,7 @@ mod tests {
     #[test]
     fn a_picked_corner_is_followed_through_the_chain() {
         let mut lesson = Perspective::default();
-        lesson.pick_handle(super::super::state::HANDLE_CORNER + 2);
+        lesson.pick_handle(super::super::state::CORNER_HANDLES.handle(2));
         let corner = lesson.cube_corners()[2];
         let report = lesson.report(Language::En);
         assert_eq!(report.chains[0].vertex_name, "v3");

@@ -5,7 +5,7 @@
 use glam::{Mat4, Vec3};
 
 use super::math::{project, simple_perspective, Projection, Side};
-use super::state::{CHAIN, HANDLE_CORNER, HANDLE_CUBE, HANDLE_P};
+use super::state::{CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_P};
 use super::Perspective;
 use crate::i18n::Text;
 use crate::numfmt::{num, vec3};
@@ -253,7 +253,7 @@ impl Perspective {
             let size = if tracked { 14.0 } else { 7.0 };
             let color = if tracked { Rgba::WHITE } else { CORNER_COLOR };
             scene.point(corner, color, size, LAYER_PLANAR).on_top = tracked;
-            scene.handle(HANDLE_CORNER + i as u32, corner, None, LAYER_PLANAR);
+            scene.handle(CORNER_HANDLES.handle(i), corner, None, LAYER_PLANAR);
             if tracked {
                 self.add_tracked_corner(scene, i, corner, d);
             }

@@ -4,7 +4,7 @@ use glam::{Mat4, Vec3};
 
 use super::math::{project, simple_perspective, Projection};
 use super::Perspective;
-use crate::lesson::params::{Chain, OrbitParams, Scalar, Vector3, CORNERS, XYZ};
+use crate::lesson::params::{Chain, CornerHandles, OrbitParams, Scalar, Vector3, CORNERS, XYZ};
 use crate::url_state::{StateReader, StateWriter, Warning};
 
 pub(super) const D: Scalar = Scalar {
@@ -52,8 +52,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
 
 pub(super) const HANDLE_P: u32 = 0;
 pub(super) const HANDLE_CUBE: u32 = 1;
-/// Cube corner i has handle `HANDLE_CORNER + i`.
-pub(super) const HANDLE_CORNER: u32 = 10;
+pub(super) const CORNER_HANDLES: CornerHandles = CornerHandles { first: 10 };
 
 /// Cube corners closer than this to the centre plane (in w = z/d) are not projected.
 const MIN_CUBE_W: f32 = 0.1;
@@ -206,7 +205,7 @@ mod tests {
     #[test]
     fn a_picked_corner_is_written_to_the_link() {
         let mut lesson = Perspective::default();
-        lesson.pick_handle(HANDLE_CORNER + 2);
+        lesson.pick_handle(CORNER_HANDLES.handle(2));
         assert!(lesson.state_query().contains("track=c3"));
         lesson.pick_handle(HANDLE_P);
         assert!(lesson.state_query().contains("track=p"));
