@@ -399,7 +399,7 @@ impl LousaApp {
                 } => self.lesson_mut().drag_handle(handle, point_in_world),
                 ViewEvent::PickHandle(handle) => self.lesson_mut().pick_handle(handle),
                 ViewEvent::Click { origin, direction } => {
-                    self.lesson_mut().click(views[index].id, origin, direction)
+                    self.lesson_mut().click(views[index].id, origin, direction);
                 }
                 ViewEvent::ExportPng => self.start_png(frame, scene, &views[index]),
             }

@@ -148,10 +148,13 @@ fn parse_size(text: &str) -> Result<[u32; 2], String> {
 
 /// The lesson list, one `id<TAB>title` line each.
 pub fn lessons_text(lang: Language) -> String {
-    registry()
-        .iter()
-        .map(|l| format!("{}\t{}\n", l.id(), l.title(lang)))
-        .collect()
+    registry().iter().fold(String::new(), |mut text, lesson| {
+        text.push_str(lesson.id());
+        text.push('\t');
+        text.push_str(&lesson.title(lang));
+        text.push('\n');
+        text
+    })
 }
 
 /// A lesson (by id) in the given state, with what could not be used of the state.

@@ -65,7 +65,7 @@ fn latex_number(v: f32) -> String {
         format!("{}", v as i64)
     } else {
         let s = format!("{v}");
-        s.replace("e", "\\times 10^{") + if s.contains('e') { "}" } else { "" }
+        s.replace('e', "\\times 10^{") + if s.contains('e') { "}" } else { "" }
     }
 }
 
@@ -211,7 +211,11 @@ fn latex_name(name: &str) -> String {
                 out.push(c);
             }
             None if c.is_ascii() => out.push(c),
-            None => out.push_str(&format!("\\text{{{c}}}")),
+            None => {
+                out.push_str("\\text{");
+                out.push(c);
+                out.push('}');
+            }
         }
     }
     out
@@ -277,7 +281,7 @@ pub fn chain(format: Format, factors: &[Named], product: &Named) -> String {
                 out.push_str(&matrix_as(format, f, id));
                 out.push_str("\n\n");
             }
-            out.push_str(&match format {
+            let product = match format {
                 Format::Glsl => format!("mat4 {product_id} = {};", ids.join(" * ")),
                 Format::Wgsl => format!("const {product_id} = {};", ids.join(" * ")),
                 _ => format!(
@@ -285,8 +289,8 @@ pub fn chain(format: Format, factors: &[Named], product: &Named) -> String {
                     product_id.to_lowercase(),
                     ids.iter().map(|i| i.to_lowercase()).collect::<Vec<_>>().join(" * ")
                 ),
-            });
-            out
+            };
+            out + &product
         }
     }
 }

@@ -253,16 +253,15 @@ impl StateReader {
         let Some(text) = self.take(key) else {
             return default;
         };
-        match options
+        if let Some((_, value)) = options
             .iter()
             .find(|(name, _)| name.eq_ignore_ascii_case(&text))
         {
-            Some((_, value)) => *value,
-            None => {
-                let names = options.iter().map(|(name, _)| *name).collect();
-                self.malformed(key, text, Expected::OneOf(names));
-                default
-            }
+            *value
+        } else {
+            let names = options.iter().map(|(name, _)| *name).collect();
+            self.malformed(key, text, Expected::OneOf(names));
+            default
         }
     }
 

@@ -17,7 +17,7 @@ thread_local! {
 /// How many 3D view pictures this thread has drawn, so the web page (and tests) can tell
 /// the first frame arrived. Per thread, so that tests running side by side count their own.
 pub fn pictures_drawn() -> u64 {
-    PICTURES_DRAWN.with(|n| n.get())
+    PICTURES_DRAWN.with(std::cell::Cell::get)
 }
 
 #[repr(C)]
@@ -101,7 +101,7 @@ impl RenderResources {
             vertex: wgpu::VertexState {
                 module: &shader,
                 entry_point: Some("vs_composite"),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
                 buffers: &[],
             },
             primitive: wgpu::PrimitiveState::default(),
@@ -110,7 +110,7 @@ impl RenderResources {
             fragment: Some(wgpu::FragmentState {
                 module: &shader,
                 entry_point: Some("fs_composite"),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: target_format,
                     blend: None,

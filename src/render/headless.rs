@@ -80,7 +80,7 @@ impl HeadlessGpu {
             self.device
                 .poll(wgpu::PollType::Wait {
                     submission_index: None,
-                    timeout: Some(std::time::Duration::from_secs(60)),
+                    timeout: Some(std::time::Duration::from_mins(1)),
                 })
                 .map_err(|e| e.to_string())?;
             if i > 0 {

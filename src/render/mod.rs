@@ -9,6 +9,7 @@ pub mod callback;
 pub mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
+mod pipelines;
 pub mod readback;
 pub mod target;
 
@@ -226,37 +227,8 @@ struct MeshDraw {
 /// Pipelines and cached meshes, shared by all views.
 pub struct SceneRenderer {
     frame_layout: wgpu::BindGroupLayout,
-    mesh_opaque: wgpu::RenderPipeline,
-    mesh_receiver: wgpu::RenderPipeline,
-    mesh_translucent: wgpu::RenderPipeline,
-    shadow_anywhere: wgpu::RenderPipeline,
-    shadow_on_receivers: wgpu::RenderPipeline,
-    darken_anywhere: wgpu::RenderPipeline,
-    darken_on_receivers: wgpu::RenderPipeline,
-    /// Scales the colour by the alpha that darkening shadows left, and resets the alpha.
-    darkening_resolve: wgpu::RenderPipeline,
-    line_depth: wgpu::RenderPipeline,
-    line_on_top: wgpu::RenderPipeline,
-    point_depth: wgpu::RenderPipeline,
-    point_on_top: wgpu::RenderPipeline,
+    pipelines: pipelines::Pipelines,
     meshes: HashMap<MeshKind, GpuMesh>,
-}
-
-const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_array![
-    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
-    6 => Float32x3, 7 => Float32x3, 8 => Float32x3,
-    9 => Float32x4, 10 => Float32x4, 11 => Float32x4,
-    12 => Float32x4
-];
-const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
-const POINT_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32];
-
-fn stencil_keep() -> wgpu::StencilState {
-    wgpu::StencilState::default()
 }
 
 impl SceneRenderer {
@@ -284,266 +256,8 @@ impl SceneRenderer {
             immediate_size: 0,
         });
 
-        let mesh_buffers = [
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<VertexRaw>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &MESH_VERTEX_ATTRIBUTES,
-            }),
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<MeshInstanceRaw>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &MESH_INSTANCE_ATTRIBUTES,
-            }),
-        ];
-        let line_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<LineRaw>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &LINE_ATTRIBUTES,
-        })];
-        let point_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<PointRaw>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &POINT_ATTRIBUTES,
-        })];
-
-        struct Spec<'a> {
-            label: &'a str,
-            vs: &'a str,
-            fs: &'a str,
-            buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
-            blend: Option<wgpu::BlendState>,
-            depth_write: bool,
-            depth_compare: wgpu::CompareFunction,
-            stencil: wgpu::StencilState,
-            bias: wgpu::DepthBiasState,
-        }
-        let make = |spec: Spec| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(spec.label),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some(spec.vs),
-                    compilation_options: Default::default(),
-                    buffers: spec.buffers,
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: gpu::DEPTH_FORMAT,
-                    depth_write_enabled: Some(spec.depth_write),
-                    depth_compare: Some(spec.depth_compare),
-                    stencil: spec.stencil,
-                    bias: spec.bias,
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: gpu::SAMPLE_COUNT,
-                    ..Default::default()
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some(spec.fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: gpu::PICTURE_FORMAT,
-                        blend: spec.blend,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let no_bias = wgpu::DepthBiasState::default();
-        let shadow_face = wgpu::StencilFaceState {
-            compare: wgpu::CompareFunction::Greater,
-            fail_op: wgpu::StencilOperation::Keep,
-            depth_fail_op: wgpu::StencilOperation::Keep,
-            pass_op: wgpu::StencilOperation::Replace,
-        };
-        let shadow_stencil = |read_mask| wgpu::StencilState {
-            front: shadow_face,
-            back: shadow_face,
-            read_mask,
-            write_mask: STENCIL_PASS_BITS,
-        };
-        let receiver_face = wgpu::StencilFaceState {
-            compare: wgpu::CompareFunction::Always,
-            fail_op: wgpu::StencilOperation::Keep,
-            depth_fail_op: wgpu::StencilOperation::Keep,
-            pass_op: wgpu::StencilOperation::Replace,
-        };
-        // Pulls shadows towards the eye so they never fight with their floor.
-        let shadow_bias = wgpu::DepthBiasState {
-            constant: -8,
-            slope_scale: -2.0,
-            clamp: 0.0,
-        };
-        // Darkening: the colour stays, the alpha loses the shadow's fraction (dst − src).
-        let darken_blend = wgpu::BlendState {
-            color: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::Zero,
-                dst_factor: wgpu::BlendFactor::One,
-                operation: wgpu::BlendOperation::Add,
-            },
-            alpha: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::One,
-                dst_factor: wgpu::BlendFactor::One,
-                operation: wgpu::BlendOperation::ReverseSubtract,
-            },
-        };
-        // The resolve: colour × destination alpha, alpha back to 1.
-        let resolve_blend = wgpu::BlendState {
-            color: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::Zero,
-                dst_factor: wgpu::BlendFactor::DstAlpha,
-                operation: wgpu::BlendOperation::Add,
-            },
-            alpha: wgpu::BlendComponent::REPLACE,
-        };
         Self {
-            darken_anywhere: make(Spec {
-                label: "lousa planar shadow darkening",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: Some(darken_blend),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: shadow_stencil(STENCIL_PASS_BITS),
-                bias: shadow_bias,
-            }),
-            darken_on_receivers: make(Spec {
-                label: "lousa planar shadow darkening receivers",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: Some(darken_blend),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: shadow_stencil(0xff),
-                bias: shadow_bias,
-            }),
-            darkening_resolve: make(Spec {
-                label: "lousa darkening resolve",
-                vs: "vs_fullscreen",
-                fs: "fs_darkening_resolve",
-                buffers: &[],
-                blend: Some(resolve_blend),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::Always,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            mesh_opaque: make(Spec {
-                label: "lousa mesh opaque",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: None,
-                depth_write: true,
-                depth_compare: wgpu::CompareFunction::Less,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            mesh_translucent: make(Spec {
-                label: "lousa mesh translucent",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::Less,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            mesh_receiver: make(Spec {
-                label: "lousa mesh receiving shadows",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: None,
-                depth_write: true,
-                depth_compare: wgpu::CompareFunction::Less,
-                // Reference 0 through the receiver bit: clears "not a receiver".
-                stencil: wgpu::StencilState {
-                    front: receiver_face,
-                    back: receiver_face,
-                    read_mask: 0xff,
-                    write_mask: STENCIL_RECEIVER_BIT,
-                },
-                bias: no_bias,
-            }),
-            shadow_anywhere: make(Spec {
-                label: "lousa planar shadow",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: shadow_stencil(STENCIL_PASS_BITS),
-                bias: shadow_bias,
-            }),
-            shadow_on_receivers: make(Spec {
-                label: "lousa planar shadow on receivers",
-                vs: "vs_mesh",
-                fs: "fs_mesh",
-                buffers: &mesh_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: shadow_stencil(0xff),
-                bias: shadow_bias,
-            }),
-            line_depth: make(Spec {
-                label: "lousa lines",
-                vs: "vs_line",
-                fs: "fs_line",
-                buffers: &line_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: true,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            line_on_top: make(Spec {
-                label: "lousa lines on top",
-                vs: "vs_line",
-                fs: "fs_line",
-                buffers: &line_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::Always,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            point_depth: make(Spec {
-                label: "lousa points",
-                vs: "vs_point",
-                fs: "fs_point",
-                buffers: &point_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: true,
-                depth_compare: wgpu::CompareFunction::LessEqual,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
-            point_on_top: make(Spec {
-                label: "lousa points on top",
-                vs: "vs_point",
-                fs: "fs_point",
-                buffers: &point_buffers,
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::Always,
-                stencil: stencil_keep(),
-                bias: no_bias,
-            }),
+            pipelines: pipelines::Pipelines::new(device, &layout, &shader),
             frame_layout,
             meshes: HashMap::new(),
         }
@@ -599,139 +313,10 @@ impl SceneRenderer {
         frame: &ViewFrame,
     ) {
         resources.ensure_size(device, frame.size);
-        let visible = |layers: Layers| layers & frame.layers != 0;
-
-        // Frame uniform.
-        let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
-        let light_count = scene.lights.len().min(MAX_LIGHTS);
-        for (gpu, light) in lights.iter_mut().zip(&scene.lights) {
-            *gpu = GpuLight {
-                position: light.position.to_array(),
-                color: light.color.extend(1.0).to_array(),
-                attenuation: light
-                    .attenuation
-                    .extend(light.spot.map_or(0.0, |s| s.exponent))
-                    .to_array(),
-                spot: light.spot.map_or([0.0, -1.0, 0.0, -2.0], |s| {
-                    s.direction.extend(s.cos_cutoff).to_array()
-                }),
-            };
-        }
-        let [w, h] = resources.target.size;
-        let gpu_frame = GpuFrame {
-            clip_from_world: frame.gpu_clip_from_world.to_cols_array_2d(),
-            eye: frame.eye_in_world.to_array(),
-            viewport: [w as f32, h as f32, 1.0 / w as f32, 1.0 / h as f32],
-            ambient: scene.ambient.extend(light_count as f32).to_array(),
-            lights,
-        };
+        let gpu_frame = frame_uniform(scene, frame, resources.target.size);
         queue.write_buffer(&resources.frame_uniform, 0, bytemuck::bytes_of(&gpu_frame));
-
-        // Mesh instances: opaque (grouped by mesh), shadows (in pass order), translucent
-        // (back to front).
-        let mut instances: Vec<MeshInstanceRaw> = Vec::new();
-        let mut draws: Vec<MeshDraw> = Vec::new();
-        let mut push =
-            |mesh: MeshKind, pass: MeshPass, raw: MeshInstanceRaw, draws: &mut Vec<MeshDraw>| {
-                let index = instances.len() as u32;
-                instances.push(raw);
-                match draws.last_mut() {
-                    Some(last)
-                        if last.mesh == mesh
-                            && last.pass == pass
-                            && matches!(pass, MeshPass::Opaque | MeshPass::Receiver) =>
-                    {
-                        last.instance_count += 1;
-                    }
-                    _ => draws.push(MeshDraw {
-                        mesh,
-                        pass,
-                        first_instance: index,
-                        instance_count: 1,
-                    }),
-                }
-            };
-        let mut opaque: Vec<_> = scene
-            .meshes
-            .iter()
-            .filter(|m| visible(m.layers) && !m.material.is_translucent())
-            .collect();
-        opaque.sort_by_key(|m| (m.receives_shadows, m.mesh));
-        for m in opaque {
-            let pass = if m.receives_shadows {
-                MeshPass::Receiver
-            } else {
-                MeshPass::Opaque
-            };
-            push(
-                m.mesh,
-                pass,
-                mesh_raw(m.world_from_object, &m.material),
-                &mut draws,
-            );
-        }
-        // Darkening shadows first (their resolve follows them), then tinted ones.
-        // Tinted ones take stencil references above the darkening ones' (the stencil keeps
-        // the highest reference drawn), so a darkening shadow never hides a tinted one.
-        let mut shadows: Vec<_> = scene.shadows.iter().filter(|s| visible(s.layers)).collect();
-        shadows.sort_by_key(|s| (matches!(s.paint, ShadowPaint::Tint(_)), s.pass));
-        let reference_of = |pass: u8| u32::from(pass.min(crate::scene::MAX_SHADOW_PASS)) + 1;
-        let darkening_references = shadows
-            .iter()
-            .filter(|s| matches!(s.paint, ShadowPaint::Darken(_)))
-            .map(|s| reference_of(s.pass))
-            .max()
-            .unwrap_or(0);
-        for s in shadows {
-            let (material, darkens, stencil_reference) = match s.paint {
-                ShadowPaint::Tint(color) => (
-                    crate::scene::Material::unlit(color),
-                    false,
-                    (darkening_references + reference_of(s.pass)).min(STENCIL_PASS_BITS),
-                ),
-                ShadowPaint::Darken(fraction) => (
-                    crate::scene::Material::unlit(Rgba::BLACK.with_alpha(fraction)),
-                    true,
-                    reference_of(s.pass),
-                ),
-            };
-            push(
-                s.mesh,
-                MeshPass::Shadow {
-                    stencil_reference,
-                    only_on_receivers: s.only_on_receivers,
-                    darkens,
-                },
-                mesh_raw(s.shadow_from_world * s.world_from_object, &material),
-                &mut draws,
-            );
-        }
-        let mut translucent: Vec<_> = scene
-            .meshes
-            .iter()
-            .filter(|m| visible(m.layers) && m.material.is_translucent())
-            .map(|m| (depth_key(frame, m.world_from_object), m))
-            .collect();
-        translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
-        for (_, m) in translucent {
-            push(
-                m.mesh,
-                MeshPass::Translucent,
-                mesh_raw(m.world_from_object, &m.material),
-                &mut draws,
-            );
-        }
-        // Lesson-made meshes change with the state: forget the ones this scene no longer has.
-        let stale = self
-            .meshes
-            .keys()
-            .filter(
-                |k| matches!(k, MeshKind::Custom(key) if !scene.custom_meshes.contains_key(key)),
-            )
-            .count();
-        if stale > 32 {
-            self.meshes.retain(|k, _| !matches!(k, MeshKind::Custom(key) if !scene.custom_meshes.contains_key(key)));
-        }
+        let (instances, draws) = mesh_draws(scene, frame);
+        self.forget_stale_custom_meshes(scene);
         for draw in &draws {
             self.ensure_mesh(device, draw.mesh, scene);
         }
@@ -741,175 +326,388 @@ impl SceneRenderer {
             "lousa mesh instances",
             bytemuck::cast_slice(&instances),
         );
-
-        // Lines and points, depth-tested first, "on top" ones last.
-        let mut lines: Vec<LineRaw> = Vec::new();
-        for on_top in [false, true] {
-            lines.extend(
-                scene
-                    .lines
-                    .iter()
-                    .filter(|l| visible(l.layers) && l.on_top == on_top)
-                    .map(|l| LineRaw {
-                        start: l.start.to_array(),
-                        end: l.end.to_array(),
-                        color: l.color.linear_rgba(),
-                        style: [l.width_px, l.dash_px],
-                    }),
-            );
-        }
-        let lines_depth = scene
-            .lines
-            .iter()
-            .filter(|l| visible(l.layers) && !l.on_top)
-            .count() as u32;
-        let mut points: Vec<PointRaw> = Vec::new();
-        for on_top in [false, true] {
-            points.extend(
-                scene
-                    .points
-                    .iter()
-                    .filter(|p| visible(p.layers) && p.on_top == on_top)
-                    .map(|p| PointRaw {
-                        center: p.position.to_array(),
-                        color: p.color.linear_rgba(),
-                        size_px: p.size_px,
-                    }),
-            );
-        }
-        let points_depth = scene
-            .points
-            .iter()
-            .filter(|p| visible(p.layers) && !p.on_top)
-            .count() as u32;
-        resources.lines.upload(
-            device,
-            queue,
-            "lousa line instances",
-            bytemuck::cast_slice(&lines),
-        );
-        resources.points.upload(
-            device,
-            queue,
-            "lousa point instances",
-            bytemuck::cast_slice(&points),
-        );
-
-        let bg = frame.background;
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("lousa view"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &resources.target.msaa_view,
-                depth_slice: None,
-                resolve_target: Some(&resources.target.resolved_view),
-                ops: wgpu::Operations {
-                    // The picture stores sRGB-encoded values, so the clear colour is given as such.
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: f64::from(bg.r),
-                        g: f64::from(bg.g),
-                        b: f64::from(bg.b),
-                        a: 1.0,
-                    }),
-                    store: wgpu::StoreOp::Discard,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &resources.target.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(STENCIL_CLEAR),
-                    store: wgpu::StoreOp::Discard,
-                }),
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let overlays = upload_overlays(device, queue, resources, scene, frame);
+        let mut pass = begin_view_pass(encoder, resources, frame);
         pass.set_bind_group(0, &resources.frame_bind_group, &[]);
-        let instance_stride = std::mem::size_of::<MeshInstanceRaw>() as u64;
+        self.record(&mut pass, resources, &draws, &overlays);
+    }
+
+    /// Lesson-made meshes change with the state: forget the ones this scene no longer has
+    /// (once there are enough of them to matter).
+    fn forget_stale_custom_meshes(&mut self, scene: &Scene) {
+        let is_stale = |k: &MeshKind| matches!(k, MeshKind::Custom(key) if !scene.custom_meshes.contains_key(key));
+        if self.meshes.keys().filter(|k| is_stale(k)).count() > 32 {
+            self.meshes.retain(|k, _| !is_stale(k));
+        }
+    }
+
+    /// The draws in order: opaque meshes, receivers, depth-tested lines and points,
+    /// darkening shadows and their resolve, tinted shadows, translucent meshes, and the lines
+    /// and points drawn on top.
+    fn record(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        resources: &ViewResources,
+        draws: &[MeshDraw],
+        overlays: &OverlayRanges,
+    ) {
+        let meshes = &self.pipelines.mesh;
+        let overlay = &self.pipelines.overlay;
         let draw_meshes = |pass: &mut wgpu::RenderPass<'_>, which: &dyn Fn(MeshPass) -> bool| {
-            let Some(instance_buffer) = &resources.meshes.buffer else {
-                return;
-            };
-            for draw in draws.iter().filter(|d| which(d.pass)) {
-                let Some(mesh) = self.meshes.get(&draw.mesh) else {
-                    continue;
-                };
-                if let MeshPass::Shadow {
-                    stencil_reference,
-                    only_on_receivers,
-                    darkens,
-                } = draw.pass
-                {
-                    pass.set_pipeline(match (darkens, only_on_receivers) {
-                        (false, true) => &self.shadow_on_receivers,
-                        (false, false) => &self.shadow_anywhere,
-                        (true, true) => &self.darken_on_receivers,
-                        (true, false) => &self.darken_anywhere,
-                    });
-                    pass.set_stencil_reference(stencil_reference);
-                }
-                // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.
-                let start = u64::from(draw.first_instance) * instance_stride;
-                let end = start + u64::from(draw.instance_count) * instance_stride;
-                pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-                pass.set_vertex_buffer(1, instance_buffer.slice(start..end));
-                pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
-            }
+            self.draw_meshes(pass, resources, draws, which);
         };
-        pass.set_pipeline(&self.mesh_opaque);
-        draw_meshes(&mut pass, &|p| p == MeshPass::Opaque);
-        pass.set_pipeline(&self.mesh_receiver);
+        pass.set_pipeline(&meshes.opaque);
+        draw_meshes(pass, &|p| p == MeshPass::Opaque);
+        pass.set_pipeline(&meshes.receiver);
         pass.set_stencil_reference(0);
-        draw_meshes(&mut pass, &|p| p == MeshPass::Receiver);
-        let line_stride = std::mem::size_of::<LineRaw>() as u64;
-        let point_stride = std::mem::size_of::<PointRaw>() as u64;
-        let draw_quads = |pass: &mut wgpu::RenderPass<'_>,
-                          buffer: &GrowingBuffer,
-                          stride: u64,
-                          range: std::ops::Range<u32>| {
-            if let (Some(buffer), false) = (&buffer.buffer, range.is_empty()) {
-                let start = u64::from(range.start) * stride;
-                let end = u64::from(range.end) * stride;
-                pass.set_vertex_buffer(0, buffer.slice(start..end));
-                pass.draw(0..6, 0..range.len() as u32);
-            }
-        };
-        pass.set_pipeline(&self.line_depth);
-        draw_quads(&mut pass, &resources.lines, line_stride, 0..lines_depth);
-        pass.set_pipeline(&self.point_depth);
-        draw_quads(&mut pass, &resources.points, point_stride, 0..points_depth);
+        draw_meshes(pass, &|p| p == MeshPass::Receiver);
+        pass.set_pipeline(&overlay.line_depth);
+        draw_quads(pass, &resources.lines, LINE_STRIDE, overlays.lines_depth());
+        pass.set_pipeline(&overlay.point_depth);
+        draw_quads(
+            pass,
+            &resources.points,
+            POINT_STRIDE,
+            overlays.points_depth(),
+        );
         // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
         if draws.iter().any(|d| darkens(d.pass)) {
-            draw_meshes(&mut pass, &darkens);
-            pass.set_pipeline(&self.darkening_resolve);
+            draw_meshes(pass, &darkens);
+            pass.set_pipeline(&self.pipelines.shadow.darkening_resolve);
             pass.draw(0..3, 0..1);
         }
-        draw_meshes(&mut pass, &|p| {
+        draw_meshes(pass, &|p| {
             matches!(p, MeshPass::Shadow { darkens: false, .. })
         });
-        pass.set_pipeline(&self.mesh_translucent);
-        draw_meshes(&mut pass, &|p| p == MeshPass::Translucent);
-        pass.set_pipeline(&self.line_on_top);
+        pass.set_pipeline(&meshes.translucent);
+        draw_meshes(pass, &|p| p == MeshPass::Translucent);
+        pass.set_pipeline(&overlay.line_on_top);
+        draw_quads(pass, &resources.lines, LINE_STRIDE, overlays.lines_on_top());
+        pass.set_pipeline(&overlay.point_on_top);
         draw_quads(
-            &mut pass,
-            &resources.lines,
-            line_stride,
-            lines_depth..lines.len() as u32,
-        );
-        pass.set_pipeline(&self.point_on_top);
-        draw_quads(
-            &mut pass,
+            pass,
             &resources.points,
-            point_stride,
-            points_depth..points.len() as u32,
+            POINT_STRIDE,
+            overlays.points_on_top(),
         );
+    }
+
+    /// The mesh draws of one kind of pass; shadow draws set their own pipeline and stencil
+    /// reference.
+    fn draw_meshes(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        resources: &ViewResources,
+        draws: &[MeshDraw],
+        which: &dyn Fn(MeshPass) -> bool,
+    ) {
+        let Some(instance_buffer) = &resources.meshes.buffer else {
+            return;
+        };
+        let instance_stride = std::mem::size_of::<MeshInstanceRaw>() as u64;
+        for draw in draws.iter().filter(|d| which(d.pass)) {
+            let Some(mesh) = self.meshes.get(&draw.mesh) else {
+                continue;
+            };
+            if let MeshPass::Shadow {
+                stencil_reference,
+                only_on_receivers,
+                darkens,
+            } = draw.pass
+            {
+                pass.set_pipeline(self.pipelines.shadow.for_draw(darkens, only_on_receivers));
+                pass.set_stencil_reference(stencil_reference);
+            }
+            // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.
+            let start = u64::from(draw.first_instance) * instance_stride;
+            let end = start + u64::from(draw.instance_count) * instance_stride;
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_vertex_buffer(1, instance_buffer.slice(start..end));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
+        }
+    }
+}
+
+const LINE_STRIDE: u64 = std::mem::size_of::<LineRaw>() as u64;
+const POINT_STRIDE: u64 = std::mem::size_of::<PointRaw>() as u64;
+
+/// The frame uniform: the uploaded camera, the eye, the viewport and the lights.
+fn frame_uniform(scene: &Scene, frame: &ViewFrame, [w, h]: [u32; 2]) -> GpuFrame {
+    let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
+    let light_count = scene.lights.len().min(MAX_LIGHTS);
+    for (gpu, light) in lights.iter_mut().zip(&scene.lights) {
+        *gpu = GpuLight {
+            position: light.position.to_array(),
+            color: light.color.extend(1.0).to_array(),
+            attenuation: light
+                .attenuation
+                .extend(light.spot.map_or(0.0, |s| s.exponent))
+                .to_array(),
+            spot: light.spot.map_or([0.0, -1.0, 0.0, -2.0], |s| {
+                s.direction.extend(s.cos_cutoff).to_array()
+            }),
+        };
+    }
+    GpuFrame {
+        clip_from_world: frame.gpu_clip_from_world.to_cols_array_2d(),
+        eye: frame.eye_in_world.to_array(),
+        viewport: [w as f32, h as f32, 1.0 / w as f32, 1.0 / h as f32],
+        ambient: scene.ambient.extend(light_count as f32).to_array(),
+        lights,
+    }
+}
+
+/// Mesh instances and their draws: opaque (grouped by mesh), shadows (in pass order),
+/// translucent (back to front).
+fn mesh_draws(scene: &Scene, frame: &ViewFrame) -> (Vec<MeshInstanceRaw>, Vec<MeshDraw>) {
+    let visible = |layers: Layers| layers & frame.layers != 0;
+    let mut draws = MeshDraws::default();
+    let mut opaque: Vec<_> = scene
+        .meshes
+        .iter()
+        .filter(|m| visible(m.layers) && !m.material.is_translucent())
+        .collect();
+    opaque.sort_by_key(|m| (m.receives_shadows, m.mesh));
+    for m in opaque {
+        let pass = if m.receives_shadows {
+            MeshPass::Receiver
+        } else {
+            MeshPass::Opaque
+        };
+        draws.push(m.mesh, pass, mesh_raw(m.world_from_object, &m.material));
+    }
+    shadow_draws(scene, frame, &mut draws);
+    let mut translucent: Vec<_> = scene
+        .meshes
+        .iter()
+        .filter(|m| visible(m.layers) && m.material.is_translucent())
+        .map(|m| (depth_key(frame, m.world_from_object), m))
+        .collect();
+    translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for (_, m) in translucent {
+        draws.push(
+            m.mesh,
+            MeshPass::Translucent,
+            mesh_raw(m.world_from_object, &m.material),
+        );
+    }
+    (draws.instances, draws.draws)
+}
+
+/// Darkening shadows first (their resolve follows them), then tinted ones. Tinted ones take
+/// stencil references above the darkening ones' (the stencil keeps the highest reference
+/// drawn), so a darkening shadow never hides a tinted one.
+fn shadow_draws(scene: &Scene, frame: &ViewFrame, draws: &mut MeshDraws) {
+    let mut shadows: Vec<_> = scene
+        .shadows
+        .iter()
+        .filter(|s| s.layers & frame.layers != 0)
+        .collect();
+    shadows.sort_by_key(|s| (matches!(s.paint, ShadowPaint::Tint(_)), s.pass));
+    let reference_of = |pass: u8| u32::from(pass.min(crate::scene::MAX_SHADOW_PASS)) + 1;
+    let darkening_references = shadows
+        .iter()
+        .filter(|s| matches!(s.paint, ShadowPaint::Darken(_)))
+        .map(|s| reference_of(s.pass))
+        .max()
+        .unwrap_or(0);
+    for s in shadows {
+        let (material, darkens, stencil_reference) = match s.paint {
+            ShadowPaint::Tint(color) => (
+                crate::scene::Material::unlit(color),
+                false,
+                (darkening_references + reference_of(s.pass)).min(STENCIL_PASS_BITS),
+            ),
+            ShadowPaint::Darken(fraction) => (
+                crate::scene::Material::unlit(Rgba::BLACK.with_alpha(fraction)),
+                true,
+                reference_of(s.pass),
+            ),
+        };
+        draws.push(
+            s.mesh,
+            MeshPass::Shadow {
+                stencil_reference,
+                only_on_receivers: s.only_on_receivers,
+                darkens,
+            },
+            mesh_raw(s.shadow_from_world * s.world_from_object, &material),
+        );
+    }
+}
+
+/// Instances in draw order, and the draws over them (consecutive opaque instances of one mesh
+/// share a draw).
+#[derive(Default)]
+struct MeshDraws {
+    instances: Vec<MeshInstanceRaw>,
+    draws: Vec<MeshDraw>,
+}
+
+impl MeshDraws {
+    fn push(&mut self, mesh: MeshKind, pass: MeshPass, raw: MeshInstanceRaw) {
+        let index = self.instances.len() as u32;
+        self.instances.push(raw);
+        match self.draws.last_mut() {
+            Some(last)
+                if last.mesh == mesh
+                    && last.pass == pass
+                    && matches!(pass, MeshPass::Opaque | MeshPass::Receiver) =>
+            {
+                last.instance_count += 1;
+            }
+            _ => self.draws.push(MeshDraw {
+                mesh,
+                pass,
+                first_instance: index,
+                instance_count: 1,
+            }),
+        }
+    }
+}
+
+/// How many lines and points are depth tested (the first ones) and how many in all.
+struct OverlayRanges {
+    lines_depth: u32,
+    lines: u32,
+    points_depth: u32,
+    points: u32,
+}
+
+impl OverlayRanges {
+    fn lines_depth(&self) -> std::ops::Range<u32> {
+        0..self.lines_depth
+    }
+    fn lines_on_top(&self) -> std::ops::Range<u32> {
+        self.lines_depth..self.lines
+    }
+    fn points_depth(&self) -> std::ops::Range<u32> {
+        0..self.points_depth
+    }
+    fn points_on_top(&self) -> std::ops::Range<u32> {
+        self.points_depth..self.points
+    }
+}
+
+/// Uploads the visible lines and points, depth-tested ones first, "on top" ones last.
+fn upload_overlays(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    resources: &mut ViewResources,
+    scene: &Scene,
+    frame: &ViewFrame,
+) -> OverlayRanges {
+    let visible = |layers: Layers| layers & frame.layers != 0;
+    let mut lines: Vec<LineRaw> = Vec::new();
+    let mut points: Vec<PointRaw> = Vec::new();
+    let mut ranges = OverlayRanges {
+        lines_depth: 0,
+        lines: 0,
+        points_depth: 0,
+        points: 0,
+    };
+    for on_top in [false, true] {
+        lines.extend(
+            scene
+                .lines
+                .iter()
+                .filter(|l| visible(l.layers) && l.on_top == on_top)
+                .map(|l| LineRaw {
+                    start: l.start.to_array(),
+                    end: l.end.to_array(),
+                    color: l.color.linear_rgba(),
+                    style: [l.width_px, l.dash_px],
+                }),
+        );
+        points.extend(
+            scene
+                .points
+                .iter()
+                .filter(|p| visible(p.layers) && p.on_top == on_top)
+                .map(|p| PointRaw {
+                    center: p.position.to_array(),
+                    color: p.color.linear_rgba(),
+                    size_px: p.size_px,
+                }),
+        );
+        if !on_top {
+            ranges.lines_depth = lines.len() as u32;
+            ranges.points_depth = points.len() as u32;
+        }
+    }
+    ranges.lines = lines.len() as u32;
+    ranges.points = points.len() as u32;
+    resources.lines.upload(
+        device,
+        queue,
+        "lousa line instances",
+        bytemuck::cast_slice(&lines),
+    );
+    resources.points.upload(
+        device,
+        queue,
+        "lousa point instances",
+        bytemuck::cast_slice(&points),
+    );
+    ranges
+}
+
+/// The view's pass: clears to the background (given sRGB-encoded, as the picture stores
+/// it), depth to 1 and the stencil to "not a receiver"; multisampled, resolved.
+fn begin_view_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    resources: &ViewResources,
+    frame: &ViewFrame,
+) -> wgpu::RenderPass<'e> {
+    let bg = frame.background;
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("lousa view"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &resources.target.msaa_view,
+            depth_slice: None,
+            resolve_target: Some(&resources.target.resolved_view),
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color {
+                    r: f64::from(bg.r),
+                    g: f64::from(bg.g),
+                    b: f64::from(bg.b),
+                    a: 1.0,
+                }),
+                store: wgpu::StoreOp::Discard,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &resources.target.depth_view,
+            depth_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(1.0),
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(STENCIL_CLEAR),
+                store: wgpu::StoreOp::Discard,
+            }),
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// Instanced quads (a line or a point each) over `range` of `buffer`.
+fn draw_quads(
+    pass: &mut wgpu::RenderPass<'_>,
+    buffer: &GrowingBuffer,
+    stride: u64,
+    range: std::ops::Range<u32>,
+) {
+    if let (Some(buffer), false) = (&buffer.buffer, range.is_empty()) {
+        let start = u64::from(range.start) * stride;
+        let end = u64::from(range.end) * stride;
+        pass.set_vertex_buffer(0, buffer.slice(start..end));
+        pass.draw(0..6, 0..range.len() as u32);
     }
 }
 

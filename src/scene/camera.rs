@@ -60,8 +60,9 @@ impl Camera {
     pub fn eye_from_world(&self) -> Mat4 {
         match self {
             Camera::Orbit(orbit) => orbit.eye_from_world(),
-            Camera::Ortho { eye_from_world, .. } => *eye_from_world,
-            Camera::Projection { eye_from_world, .. } => *eye_from_world,
+            Camera::Ortho { eye_from_world, .. } | Camera::Projection { eye_from_world, .. } => {
+                *eye_from_world
+            }
         }
     }
 
@@ -102,21 +103,20 @@ impl Camera {
     /// direction towards the viewer (w = 0).
     pub fn eye_in_world(&self) -> Vec4 {
         let world_from_eye = self.eye_from_world().inverse();
-        match self {
-            Camera::Orbit(_) => world_from_eye.transform_point3(Vec3::ZERO).extend(1.0),
-            Camera::Ortho { .. } => world_from_eye
+        // An affine projection (w stays 1) looks along a direction; a perspective one from
+        // a point.
+        let looks_along_a_direction = match self {
+            Camera::Ortho { .. } => true,
+            Camera::Projection { clip_from_eye, .. } => clip_from_eye.row(3) == Vec4::W,
+            Camera::Orbit(_) => false,
+        };
+        if looks_along_a_direction {
+            world_from_eye
                 .transform_vector3(Vec3::Z)
                 .normalize_or(Vec3::Z)
-                .extend(0.0),
-            // An affine projection (w stays 1) looks along a direction; a perspective one
-            // from a point.
-            Camera::Projection { clip_from_eye, .. } if clip_from_eye.row(3) == Vec4::W => {
-                world_from_eye
-                    .transform_vector3(Vec3::Z)
-                    .normalize_or(Vec3::Z)
-                    .extend(0.0)
-            }
-            Camera::Projection { .. } => world_from_eye.transform_point3(Vec3::ZERO).extend(1.0),
+                .extend(0.0)
+        } else {
+            world_from_eye.transform_point3(Vec3::ZERO).extend(1.0)
         }
     }
 

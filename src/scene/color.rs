@@ -59,7 +59,7 @@ pub fn linear_from_srgb(c: f32) -> f32 {
 /// The sRGB transfer function, encoding (what the shaders do before writing a pixel).
 pub fn srgb_from_linear(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
-    if c <= 0.0031308 {
+    if c <= 0.003_130_8 {
         c * 12.92
     } else {
         1.055 * c.powf(1.0 / 2.4) - 0.055

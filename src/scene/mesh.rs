@@ -268,7 +268,7 @@ mod tests {
             );
         }
         let mut unique = CUBE_EDGES.to_vec();
-        unique.sort();
+        unique.sort_unstable();
         unique.dedup();
         assert_eq!(unique.len(), 12);
     }

@@ -78,25 +78,62 @@ pub fn view_widget(
         (rect.width() * ppp).round().max(1.0) as u32,
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
-    let frame = ViewFrame::new(view, size_px);
     let aspect = rect.width() / rect.height().max(1.0);
-    let clip_from_world = view.camera.clip_from_world(aspect);
-
+    let on_screen = OnScreen {
+        rect,
+        clip_from_world: view.camera.clip_from_world(aspect),
+    };
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
         ViewCallback {
             key,
             scene: Arc::clone(scene),
-            frame,
+            frame: ViewFrame::new(view, size_px),
             rect,
         },
     ));
-
-    // Labels.
     let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
+    draw_labels(&painter, view, scene, on_screen);
+    draw_title(&painter, view, rect);
+    if export_button(ui, &painter, lang, key, rect) {
+        events.push(ViewEvent::ExportPng);
+    }
+    let handles = Handles {
+        on_screen,
+        handles: scene
+            .handles
+            .iter()
+            .filter(|h| h.layers & view.layers != 0)
+            .collect(),
+    };
+    pointer_events(ui, &response, view, &handles, key, &mut events);
+    events.extend(zoom(ui, &response, view));
+    events
+}
+
+/// Where a view is on screen and how world points get there.
+#[derive(Clone, Copy)]
+struct OnScreen {
+    rect: Rect,
+    clip_from_world: glam::Mat4,
+}
+
+impl OnScreen {
+    fn screen_of(self, point: Vec3) -> Option<Pos2> {
+        screen_of(self.clip_from_world, self.rect, point)
+    }
+
+    /// The world-space ray under a screen position.
+    fn ray_at(self, pos: Pos2) -> Option<(Vec3, Vec3)> {
+        pointer_ray(self.clip_from_world, ndc_of(self.rect, pos))
+    }
+}
+
+/// The view's labels at their projected positions.
+fn draw_labels(painter: &egui::Painter, view: &View, scene: &Scene, on_screen: OnScreen) {
     let font = egui::FontId::proportional(13.0);
     for label in scene.labels.iter().filter(|l| l.layers & view.layers != 0) {
-        if let Some(pos) = screen_of(clip_from_world, rect, label.position) {
+        if let Some(pos) = on_screen.screen_of(label.position) {
             let [r, g, b] = label.color.to_srgb_u8();
             painter.text(
                 pos,
@@ -107,9 +144,11 @@ pub fn view_widget(
             );
         }
     }
-    // Title and export button.
+}
+
+/// The title, on one line, cut with "…" so that it never runs under the export button.
+fn draw_title(painter: &egui::Painter, view: &View, rect: Rect) {
     let title_pos = rect.left_top() + Vec2::new(8.0, 6.0);
-    // One line, cut with "…" so that it never runs under the export button.
     let mut job = egui::text::LayoutJob::simple_singleline(
         view.title.clone(),
         egui::FontId::proportional(14.0),
@@ -120,7 +159,17 @@ pub fn view_widget(
     let title_rect = Rect::from_min_size(title_pos, galley.size()).expand(4.0);
     painter.rect_filled(title_rect, 4.0, egui::Color32::from_black_alpha(150));
     painter.galley(title_pos, galley, egui::Color32::WHITE);
-    // The export button is painted by hand: `ui.put` would move the layout cursor.
+}
+
+/// The PNG export button in the top right corner; returns whether it was clicked. It is
+/// painted by hand: `ui.put` would move the layout cursor.
+fn export_button(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    lang: Language,
+    key: egui::Id,
+    rect: Rect,
+) -> bool {
     let button_rect = Rect::from_min_size(
         rect.right_top() + Vec2::new(-50.0, 5.0),
         Vec2::new(44.0, 20.0),
@@ -140,29 +189,43 @@ pub fn view_widget(
         egui::FontId::proportional(12.0),
         egui::Color32::WHITE,
     );
-    if button.on_hover_text(tr(lang, "export_png")).clicked() {
-        events.push(ViewEvent::ExportPng);
-    }
+    button.on_hover_text(tr(lang, "export_png")).clicked()
+}
 
-    // Handles: nearest within the pick radius.
-    let handles: Vec<_> = scene
-        .handles
-        .iter()
-        .filter(|h| h.layers & view.layers != 0)
-        .collect();
-    let nearest = |pos: Pos2| {
-        handles
+/// The view's handles and where they are on screen.
+struct Handles<'a> {
+    on_screen: OnScreen,
+    handles: Vec<&'a crate::scene::Handle>,
+}
+
+impl Handles<'_> {
+    /// The handle nearest to `pos`, within the pick radius.
+    fn nearest(&self, pos: Pos2) -> Option<&crate::scene::Handle> {
+        self.handles
             .iter()
             .filter_map(|h| {
-                screen_of(clip_from_world, rect, h.position).map(|s| (s.distance(pos), *h))
+                self.on_screen
+                    .screen_of(h.position)
+                    .map(|s| (s.distance(pos), *h))
             })
             .filter(|(d, _)| *d <= PICK_RADIUS)
             .min_by(|a, b| a.0.total_cmp(&b.0))
-            .map(|(_, h)| *h)
-    };
+            .map(|(_, h)| h)
+    }
+}
+
+/// Drags (of a handle, or turning an orbit camera) and clicks (on a handle, or elsewhere).
+fn pointer_events(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    view: &View,
+    handles: &Handles,
+    key: egui::Id,
+    events: &mut Vec<ViewEvent>,
+) {
     let drag_id = key.with("drag");
     if let Some(pos) = response.hover_pos() {
-        if nearest(pos).is_some() {
+        if handles.nearest(pos).is_some() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
     }
@@ -171,58 +234,25 @@ pub fn view_widget(
         let pressed_at = ui
             .input(|i| i.pointer.press_origin())
             .or(response.interact_pointer_pos());
-        let active = pressed_at.and_then(nearest).map(|h| {
-            let forward = (view
-                .camera
-                .eye_from_world()
-                .inverse()
-                .transform_vector3(Vec3::NEG_Z))
-            .normalize_or(Vec3::NEG_Z);
-            ActiveDrag {
+        let active = pressed_at
+            .and_then(|pos| handles.nearest(pos))
+            .map(|h| ActiveDrag {
                 handle: h.id,
                 plane_point: h.position,
-                plane_normal: h.plane_normal.unwrap_or(forward),
-            }
-        });
+                plane_normal: h.plane_normal.unwrap_or_else(|| view_forward(view)),
+            });
         ui.data_mut(|d| d.insert_temp(drag_id, active));
     }
     if response.dragged() {
         let active: Option<ActiveDrag> = ui.data(|d| d.get_temp(drag_id)).flatten();
-        match (active, response.interact_pointer_pos()) {
-            (Some(drag), Some(pos)) => {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-                if let Some((origin, direction)) = pointer_ray(clip_from_world, ndc_of(rect, pos)) {
-                    if let Some(hit) =
-                        intersect_plane(origin, direction, drag.plane_point, drag.plane_normal)
-                    {
-                        events.push(ViewEvent::DragHandle {
-                            handle: drag.handle,
-                            point_in_world: hit,
-                        });
-                    }
-                }
-            }
-            (None, _) => {
-                if let Camera::Orbit(orbit) = view.camera {
-                    let delta = response.drag_delta();
-                    if delta != Vec2::ZERO {
-                        events.push(ViewEvent::Orbit(
-                            orbit.dragged(GVec2::new(delta.x, delta.y)),
-                        ));
-                    }
-                }
-            }
-            _ => {}
-        }
+        events.extend(drag_event(ui, response, view, handles.on_screen, active));
     }
     if response.clicked() {
         if let Some(pos) = response.interact_pointer_pos() {
-            match nearest(pos) {
+            match handles.nearest(pos) {
                 Some(handle) => events.push(ViewEvent::PickHandle(handle.id)),
                 None => {
-                    if let Some((origin, direction)) =
-                        pointer_ray(clip_from_world, ndc_of(rect, pos))
-                    {
+                    if let Some((origin, direction)) = handles.on_screen.ray_at(pos) {
                         events.push(ViewEvent::Click { origin, direction });
                     }
                 }
@@ -232,17 +262,58 @@ pub fn view_widget(
     if response.drag_stopped() {
         ui.data_mut(|d| d.remove::<Option<ActiveDrag>>(drag_id));
     }
-    // Zoom: wheel (taken from the page scroll while over the view) or pinch.
-    if let (Camera::Orbit(orbit), true) = (view.camera, response.hovered()) {
-        let (scroll, pinch) = ui.input_mut(|i| {
-            let scroll = i.smooth_scroll_delta.y;
-            i.smooth_scroll_delta = egui::Vec2::ZERO;
-            (scroll, i.zoom_delta())
-        });
-        let factor = pinch * (scroll * 0.003).exp();
-        if (factor - 1.0).abs() > 1e-4 {
-            events.push(ViewEvent::Orbit(orbit.zoomed(factor)));
+}
+
+/// The direction the view looks in, in world space.
+fn view_forward(view: &View) -> Vec3 {
+    view.camera
+        .eye_from_world()
+        .inverse()
+        .transform_vector3(Vec3::NEG_Z)
+        .normalize_or(Vec3::NEG_Z)
+}
+
+/// One frame of a drag: the handle moved to where the pointer's ray meets its plane, or the
+/// orbit camera turned.
+fn drag_event(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    view: &View,
+    on_screen: OnScreen,
+    active: Option<ActiveDrag>,
+) -> Option<ViewEvent> {
+    match (active, response.interact_pointer_pos()) {
+        (Some(drag), Some(pos)) => {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
+            let (origin, direction) = on_screen.ray_at(pos)?;
+            let hit = intersect_plane(origin, direction, drag.plane_point, drag.plane_normal)?;
+            Some(ViewEvent::DragHandle {
+                handle: drag.handle,
+                point_in_world: hit,
+            })
         }
+        (None, _) => {
+            let Camera::Orbit(orbit) = view.camera else {
+                return None;
+            };
+            let delta = response.drag_delta();
+            (delta != Vec2::ZERO)
+                .then(|| ViewEvent::Orbit(orbit.dragged(GVec2::new(delta.x, delta.y))))
+        }
+        (Some(_), None) => None,
     }
-    events
+}
+
+/// Zoom: the wheel (taken from the page scroll while over the view) or a pinch.
+fn zoom(ui: &egui::Ui, response: &egui::Response, view: &View) -> Option<ViewEvent> {
+    let (Camera::Orbit(orbit), true) = (view.camera, response.hovered()) else {
+        return None;
+    };
+    let (scroll, pinch) = ui.input_mut(|i| {
+        let scroll = i.smooth_scroll_delta.y;
+        i.smooth_scroll_delta = egui::Vec2::ZERO;
+        (scroll, i.zoom_delta())
+    });
+    let factor = pinch * (scroll * 0.003).exp();
+    ((factor - 1.0).abs() > 1e-4).then(|| ViewEvent::Orbit(orbit.zoomed(factor)))
 }

@@ -164,7 +164,7 @@ fn build_web(release: bool) -> Result<PathBuf> {
 fn content_type(path: &Path) -> &'static str {
     match path.extension().and_then(|e| e.to_str()) {
         Some("html") => "text/html; charset=utf-8",
-        Some("js") | Some("mjs") => "text/javascript; charset=utf-8",
+        Some("js" | "mjs") => "text/javascript; charset=utf-8",
         Some("wasm") => "application/wasm",
         Some("css") => "text/css; charset=utf-8",
         Some("png") => "image/png",
@@ -210,7 +210,7 @@ fn serve(port: u16) -> Result {
                     &b"Content-Type"[..],
                     content_type(&path).as_bytes(),
                 )
-                .map_err(|_| "bad header")?;
+                .map_err(|()| "bad header")?;
                 tiny_http::Response::from_data(bytes).with_header(header)
             }
             _ => tiny_http::Response::from_string("not found").with_status_code(404),
@@ -222,12 +222,9 @@ fn serve(port: u16) -> Result {
 
 /// Debian packages the tests need: a software Vulkan driver and a browser.
 fn install_deps() -> Result {
-    let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d")
-        .map(|d| {
-            d.flatten()
-                .any(|e| e.file_name().to_string_lossy().starts_with("lvp"))
-        })
-        .unwrap_or(false);
+    let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d").is_ok_and(|mut d| {
+        d.any(|e| e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("lvp")))
+    });
     let mut missing = Vec::new();
     if !lavapipe {
         missing.extend(["mesa-vulkan-drivers", "libvulkan1"]);
