@@ -1,4 +1,8 @@
 //! The teachers' command line, run as a real process.
+#![expect(
+    clippy::expect_used,
+    reason = "helpers of tests stop at the line that failed, as the tests do"
+)]
 
 use std::process::Command;
 

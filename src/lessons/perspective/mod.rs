@@ -11,6 +11,8 @@ mod scene;
 mod state;
 mod ui;
 
+pub use self::scene::{CUBE_IMAGE_COLOR, POINT_COLOR};
+
 use glam::{Vec3, Vec4};
 
 use self::math::project;

@@ -22,11 +22,13 @@ const LAYER_SIDE: Layers = 8;
 const LAYER_WORLD_TEXT: Layers = 16;
 const LAYER_PLANAR: Layers = LAYER_WORLD | LAYER_TOP | LAYER_SIDE;
 
-const POINT_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.1);
+/// The point p (tests look for it).
+pub const POINT_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.1);
 const PROJECTOR_COLOR: Rgba = Rgba::rgb(0.98, 0.85, 0.3);
 const PLANE_EDGE: Rgba = Rgba::rgb(0.55, 0.78, 1.0);
 const CUBE_COLOR: Rgba = Rgba::rgb(0.3, 0.75, 0.7);
-const CUBE_IMAGE_COLOR: Rgba = Rgba::rgb(0.22, 0.6, 0.56);
+/// The cube's image, drawn flat on the plane by M (tests look for it).
+pub const CUBE_IMAGE_COLOR: Rgba = Rgba::rgb(0.22, 0.6, 0.56);
 const CORNER_COLOR: Rgba = Rgba::rgb(0.1, 0.3, 0.28);
 
 impl Perspective {
