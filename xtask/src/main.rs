@@ -2,8 +2,10 @@
 //!
 //! - `build-web [--dev]`  builds `dist/` (wasm + JS glue + page);
 //! - `serve [--port N]`   builds and serves `dist/` on 127.0.0.1, printing the URL;
-//! - `test [--skip-browser]` installs what the tests need, then runs fmt, clippy, the native
-//!   tests (software GPU), the web build and the headless-Chromium tests;
+//! - `test [--skip-browser]` installs what the tests need, then runs fmt, the native tests
+//!   (software GPU) and the web build — both compiled through clippy, so each build also
+//!   lints — and the headless-Chromium tests;
+//! - `lint`               clippy alone, native and wasm (what `test` checks, without tests);
 //! - `measure`            wasm size (raw, gzip, brotli) and time to the first drawn frame.
 
 use std::path::{Path, PathBuf};
@@ -18,11 +20,12 @@ fn main() {
         Some("build-web") => build_web(!args.iter().any(|a| a == "--dev")).map(|_| ()),
         Some("serve") => serve(port_arg(&args)),
         Some("test") => test(args.iter().any(|a| a == "--skip-browser")),
+        Some("lint") => lint(),
         Some("measure") => measure(),
         Some("install-deps") => install_deps(),
         Some("bench") => bench(),
         _ => {
-            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | measure | bench | install-deps>");
+            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | lint | measure | bench | install-deps>");
             Err("no task given".to_owned())
         }
     };
@@ -45,6 +48,24 @@ fn root() -> PathBuf {
         .parent()
         .map(Path::to_path_buf)
         .unwrap_or_default()
+}
+
+/// Where cargo puts what it builds: `CARGO_TARGET_DIR`, or `target/` in the workspace.
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .filter(|p| !p.as_os_str().is_empty())
+        .map_or_else(|| root().join("target"), |p| root().join(p))
+}
+
+/// Compiles the workspace's own crates through clippy, with every warning an error, while
+/// cargo builds as usual: one build both lints and produces what the tests run (instead of
+/// a separate `cargo clippy` that checks every dependency once more). Dependencies are
+/// compiled by plain rustc, so their artifacts are shared with ordinary builds.
+fn with_lints(command: &mut Command) -> &mut Command {
+    command
+        .env("RUSTC_WORKSPACE_WRAPPER", "clippy-driver")
+        .env("CLIPPY_ARGS", "-Dwarnings__CLIPPY_HACKERY__")
 }
 
 fn cargo() -> Command {
@@ -107,6 +128,11 @@ fn ensure_rust_parts() -> Result {
 
 /// Builds the browser app into `dist/` and returns the path of the wasm file.
 fn build_web(release: bool) -> Result<PathBuf> {
+    build_web_with(release, false)
+}
+
+/// [`build_web`], optionally linting the crate as it is compiled (see [`with_lints`]).
+fn build_web_with(release: bool, lints: bool) -> Result<PathBuf> {
     ensure_rust_parts()?;
     let started = Instant::now();
     let profile = if release { "wasm-release" } else { "dev" };
@@ -125,10 +151,13 @@ fn build_web(release: bool) -> Result<PathBuf> {
         "--crate-type",
         "cdylib",
     ]);
+    if lints {
+        with_lints(&mut command);
+    }
     run(command, &format!("compiling the wasm module ({profile})"))?;
     let dir = if release { "wasm-release" } else { "debug" };
-    let wasm = root()
-        .join("target/wasm32-unknown-unknown")
+    let wasm = target_dir()
+        .join("wasm32-unknown-unknown")
         .join(dir)
         .join("lousa.wasm");
     let dist = root().join("dist");
@@ -272,6 +301,39 @@ fn test(skip_browser: bool) -> Result {
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt, "checking formatting")?;
+    let mut tests = cargo();
+    with_lints(&mut tests)
+        .args(["test", "--workspace"])
+        .env("LOUSA_SOFTWARE_GPU", "1")
+        .env(
+            "WGPU_BACKEND",
+            std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".to_owned()),
+        )
+        .env(
+            "XDG_RUNTIME_DIR",
+            std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()),
+        );
+    run(
+        tests,
+        "clippy and the native tests (math, links, UI, software-GPU rendering)",
+    )?;
+    if skip_browser {
+        return Ok(());
+    }
+    eprintln!("xtask: clippy and the web build");
+    build_web_with(true, true)?;
+    let mut browser = Command::new("node");
+    browser
+        .arg("tests/browser/run.mjs")
+        .arg("dist")
+        .current_dir(root());
+    run(browser, "browser tests (headless Chromium, WebGL2)")
+}
+
+/// Clippy alone, for the native targets and the wasm library (what `test` lints as it
+/// builds).
+fn lint() -> Result {
+    ensure_rust_parts()?;
     let mut clippy = cargo();
     clippy.args([
         "clippy",
@@ -292,33 +354,7 @@ fn test(skip_browser: bool) -> Result {
         "-D",
         "warnings",
     ]);
-    run(clippy_web, "clippy (wasm)")?;
-    let mut tests = cargo();
-    tests
-        .args(["test", "--workspace"])
-        .env("LOUSA_SOFTWARE_GPU", "1")
-        .env(
-            "WGPU_BACKEND",
-            std::env::var("WGPU_BACKEND").unwrap_or_else(|_| "vulkan".to_owned()),
-        )
-        .env(
-            "XDG_RUNTIME_DIR",
-            std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()),
-        );
-    run(
-        tests,
-        "native tests (math, links, UI, software-GPU rendering)",
-    )?;
-    if skip_browser {
-        return Ok(());
-    }
-    build_web(true)?;
-    let mut browser = Command::new("node");
-    browser
-        .arg("tests/browser/run.mjs")
-        .arg("dist")
-        .current_dir(root());
-    run(browser, "browser tests (headless Chromium, WebGL2)")
+    run(clippy_web, "clippy (wasm)")
 }
 
 /// Frame cost of the lessons' main views, natively (release build, any adapter; set
@@ -327,7 +363,7 @@ fn bench() -> Result {
     let mut build = cargo();
     build.args(["build", "--release", "--bin", "lousa"]);
     run(build, "building the native binary (release)")?;
-    let binary = root().join("target/release/lousa");
+    let binary = target_dir().join("release/lousa");
     let mut cases: Vec<(String, String)> = vec![
         ("perspective".to_owned(), String::new()),
         ("shadow".to_owned(), "n=1".to_owned()),
