@@ -17,6 +17,17 @@ fn lousa(args: &[&str]) -> std::process::Output {
         .expect("runs")
 }
 
+/// `lousa matrices <lesson> --state <state> --lang en`, which must succeed, as JSON.
+fn matrices_json(lesson: &str, state: &str) -> serde_json::Value {
+    let out = lousa(&["matrices", lesson, "--state", state, "--lang", "en"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
 #[test]
 fn lessons_lists_ids_and_titles() {
     let out = lousa(&["lessons"]);
@@ -31,20 +42,7 @@ fn lessons_lists_ids_and_titles() {
 
 #[test]
 fn matrices_prints_json_for_a_state() {
-    let out = lousa(&[
-        "matrices",
-        "perspective",
-        "--state",
-        "d=-2&p=1,0.5,-4&step=2",
-        "--lang",
-        "en",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let json = matrices_json("perspective", "d=-2&p=1,0.5,-4&step=2");
     assert_eq!(json["lesson"], "perspective");
     assert!(json["state"]
         .as_str()
@@ -142,20 +140,7 @@ fn render_writes_a_png_of_the_requested_size() {
 
 #[test]
 fn matrices_prints_the_shadow_chain_and_the_tracked_vertex() {
-    let out = lousa(&[
-        "matrices",
-        "shadow",
-        "--state",
-        "light=2,4,-1&track=c8&step=3",
-        "--lang",
-        "en",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let json = matrices_json("shadow", "light=2,4,-1&track=c8&step=3");
     assert_eq!(
         json["chains"][0]["factors"],
         serde_json::json!(["T(L)", "M", "T(−L)"])

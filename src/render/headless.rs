@@ -63,20 +63,7 @@ impl HeadlessGpu {
         let mut times = Vec::with_capacity(frames);
         for i in 0..=frames {
             let started = std::time::Instant::now();
-            let mut encoder = self
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("lousa bench"),
-                });
-            self.renderer.render(
-                &self.device,
-                &self.queue,
-                &mut encoder,
-                &mut resources,
-                scene,
-                &frame,
-            );
-            self.queue.submit([encoder.finish()]);
+            self.submit(scene, &frame, &mut resources, "lousa bench");
             self.device
                 .poll(wgpu::PollType::Wait {
                     submission_index: None,
@@ -100,21 +87,30 @@ impl HeadlessGpu {
         let size = super::clamp_size(&self.device, size);
         let frame = ViewFrame::new(view, size);
         let mut resources = ViewResources::new(&self.device, &self.renderer, size);
+        self.submit(scene, &frame, &mut resources, "lousa headless");
+        Readback::start(&self.device, &self.queue, &resources.target.resolved, size)
+            .wait(&self.device)
+    }
+
+    /// Records the drawing of `scene` through `frame` and submits it.
+    fn submit(
+        &mut self,
+        scene: &Scene,
+        frame: &ViewFrame,
+        resources: &mut ViewResources,
+        label: &str,
+    ) {
         let mut encoder = self
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("lousa headless"),
-            });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
         self.renderer.render(
             &self.device,
             &self.queue,
             &mut encoder,
-            &mut resources,
+            resources,
             scene,
-            &frame,
+            frame,
         );
         self.queue.submit([encoder.finish()]);
-        Readback::start(&self.device, &self.queue, &resources.target.resolved, size)
-            .wait(&self.device)
     }
 }

@@ -76,10 +76,15 @@ const RESOLVE_BLEND: wgpu::BlendState = wgpu::BlendState {
     alpha: wgpu::BlendComponent::REPLACE,
 };
 
-/// A shadow pass draws where its reference is greater than the stencil and writes it.
-fn shadow_stencil(read_mask: u32) -> wgpu::StencilState {
+/// Writes the reference through `write_mask` where `compare` (reference against the stencil
+/// through `read_mask`) holds, on both faces.
+fn stencil_replace(
+    compare: wgpu::CompareFunction,
+    read_mask: u32,
+    write_mask: u32,
+) -> wgpu::StencilState {
     let face = wgpu::StencilFaceState {
-        compare: wgpu::CompareFunction::Greater,
+        compare,
         fail_op: wgpu::StencilOperation::Keep,
         depth_fail_op: wgpu::StencilOperation::Keep,
         pass_op: wgpu::StencilOperation::Replace,
@@ -88,25 +93,19 @@ fn shadow_stencil(read_mask: u32) -> wgpu::StencilState {
         front: face,
         back: face,
         read_mask,
-        write_mask: STENCIL_PASS_BITS,
+        write_mask,
     }
+}
+
+/// A shadow pass draws where its reference is greater than the stencil and writes it.
+fn shadow_stencil(read_mask: u32) -> wgpu::StencilState {
+    stencil_replace(wgpu::CompareFunction::Greater, read_mask, STENCIL_PASS_BITS)
 }
 
 /// A shadow receiver writes reference 0 through the receiver bit: it clears "not a
 /// receiver".
 fn receiver_stencil() -> wgpu::StencilState {
-    let face = wgpu::StencilFaceState {
-        compare: wgpu::CompareFunction::Always,
-        fail_op: wgpu::StencilOperation::Keep,
-        depth_fail_op: wgpu::StencilOperation::Keep,
-        pass_op: wgpu::StencilOperation::Replace,
-    };
-    wgpu::StencilState {
-        front: face,
-        back: face,
-        read_mask: 0xff,
-        write_mask: STENCIL_RECEIVER_BIT,
-    }
+    stencil_replace(wgpu::CompareFunction::Always, 0xff, STENCIL_RECEIVER_BIT)
 }
 
 /// What distinguishes one pipeline from another.
