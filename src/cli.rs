@@ -305,28 +305,34 @@ pub fn render_picture(
     gpu.render(&scene, &view, size)
 }
 
+/// Writes a command's output to stdout. A reader that went away (`lousa matrices robot |
+/// head -c1`) ends the command quietly: a closed pipe is not an error of ours.
+#[cfg(not(target_arch = "wasm32"))]
+fn print_out(text: &str) -> Result<(), String> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.to_string()),
+        _ => Ok(()),
+    }
+}
+
 /// Runs a command; returns the process exit code.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run(command: Command) -> i32 {
     let result = match command {
-        Command::Help => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Command::Lessons => {
-            print!("{}", lessons_text(Language::Pt));
-            Ok(())
-        }
+        Command::Help => print_out(&format!("{USAGE}\n")),
+        Command::Lessons => print_out(&lessons_text(Language::Pt)),
         Command::Matrices {
             lesson,
             state,
             lang,
             size,
-        } => matrices_json(&lesson, &state, lang, size).map(|json| {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&json).unwrap_or_default()
-            );
+        } => matrices_json(&lesson, &state, lang, size).and_then(|json| {
+            print_out(&(serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"))
         }),
         Command::Render {
             lesson,
@@ -343,7 +349,8 @@ pub fn run(command: Command) -> i32 {
             view,
             size,
             frames,
-        } => bench(&lesson, &state, view.as_deref(), size, frames).map(|line| println!("{line}")),
+        } => bench(&lesson, &state, view.as_deref(), size, frames)
+            .and_then(|line| print_out(&(line + "\n"))),
         Command::App { link } => crate::native::run_app(link),
     };
     match result {

@@ -167,13 +167,36 @@ pub fn tr(lang: Language, key: &'static str) -> &'static str {
     shell().get(lang, key)
 }
 
+/// A value from a link as a warning quotes it: long ones are cut (a hand-made link may hold
+/// thousands of characters).
+fn shown(text: &str) -> String {
+    const LONGEST: usize = 40;
+    if text.chars().count() <= LONGEST {
+        text.to_owned()
+    } else {
+        let head: String = text.chars().take(LONGEST - 8).collect();
+        format!("{head}… ({} characters)", text.chars().count())
+    }
+}
+
 /// A link warning in plain language.
 pub fn warning_text(lang: Language, warning: &Warning) -> String {
     let s = shell();
     match warning {
-        Warning::UnknownLesson(id) => s.fill(lang, "warn_unknown_lesson", &[("id", id.clone())]),
-        Warning::UnknownKey(key) => s.fill(lang, "warn_unknown_key", &[("key", key.clone())]),
-        Warning::DuplicateKey(key) => s.fill(lang, "warn_duplicate_key", &[("key", key.clone())]),
+        Warning::UnknownLesson(id) => s.fill(lang, "warn_unknown_lesson", &[("id", shown(id))]),
+        Warning::UnknownKey {
+            key,
+            suggestion: None,
+        } => s.fill(lang, "warn_unknown_key", &[("key", shown(key))]),
+        Warning::UnknownKey {
+            key,
+            suggestion: Some(suggestion),
+        } => s.fill(
+            lang,
+            "warn_unknown_key_suggestion",
+            &[("key", shown(key)), ("suggestion", suggestion.clone())],
+        ),
+        Warning::DuplicateKey(key) => s.fill(lang, "warn_duplicate_key", &[("key", shown(key))]),
         Warning::Malformed {
             key,
             value,
@@ -192,8 +215,8 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
                 lang,
                 "warn_malformed",
                 &[
-                    ("key", key.clone()),
-                    ("value", value.clone()),
+                    ("key", shown(key)),
+                    ("value", shown(value)),
                     ("expected", expected),
                 ],
             )
@@ -207,8 +230,8 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
             lang,
             "warn_out_of_range",
             &[
-                ("key", key.clone()),
-                ("value", value.clone()),
+                ("key", shown(key)),
+                ("value", shown(value)),
                 ("min", crate::url_state::format_number(*min)),
                 ("max", crate::url_state::format_number(*max)),
             ],
@@ -222,8 +245,8 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
             lang,
             "warn_rounded",
             &[
-                ("key", key.clone()),
-                ("value", value.clone()),
+                ("key", shown(key)),
+                ("value", shown(value)),
                 ("used", used.clone()),
                 ("step", crate::url_state::format_number(*step)),
             ],
@@ -269,7 +292,14 @@ mod tests {
     fn every_warning_kind_reads_in_both_languages() {
         let warnings = [
             Warning::UnknownLesson("x".into()),
-            Warning::UnknownKey("k".into()),
+            Warning::UnknownKey {
+                key: "k".into(),
+                suggestion: None,
+            },
+            Warning::UnknownKey {
+                key: "lefft".into(),
+                suggestion: Some("left".into()),
+            },
             Warning::DuplicateKey("k".into()),
             Warning::Malformed {
                 key: "k".into(),

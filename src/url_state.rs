@@ -46,8 +46,12 @@ impl Link {
 pub enum Warning {
     /// The lesson id is not in the registry.
     UnknownLesson(String),
-    /// A key this lesson does not know.
-    UnknownKey(String),
+    /// A key this lesson does not know, and the lesson's key it most looks like (a typo, or a
+    /// long name for a short key: `left` for `l`).
+    UnknownKey {
+        key: String,
+        suggestion: Option<String>,
+    },
     /// The same key twice; the first one is used.
     DuplicateKey(String),
     /// The value could not be read as the expected kind.
@@ -132,6 +136,8 @@ pub struct StateReader {
     pairs: Vec<(String, String)>,
     used: Vec<bool>,
     warnings: Vec<Warning>,
+    /// Every key the lesson asked for, present or not: what an unknown key may have meant.
+    asked: Vec<String>,
 }
 
 impl StateReader {
@@ -158,6 +164,7 @@ impl StateReader {
             pairs,
             used,
             warnings,
+            asked: Vec::new(),
         }
     }
 
@@ -167,6 +174,9 @@ impl StateReader {
     }
 
     fn take(&mut self, key: &str) -> Option<String> {
+        if !self.asked.iter().any(|k| k == key) {
+            self.asked.push(key.to_owned());
+        }
         let index = self.pairs.iter().position(|(k, _)| k == key)?;
         self.used[index] = true;
         Some(self.pairs[index].1.clone())
@@ -194,16 +204,16 @@ impl StateReader {
         let Some(text) = self.take(key) else {
             return default;
         };
-        match parse_finite(&text) {
-            None => {
+        match parse_number(&text) {
+            Number::NotOne => {
                 self.malformed(key, text, Expected::Number);
                 default
             }
-            Some(v) if !range.contains(&v) => {
+            Number::Finite(v) if range.contains(&v) => v,
+            Number::Finite(_) | Number::TooLarge => {
                 self.out_of_range(key, text, range);
                 default
             }
-            Some(v) => v,
         }
     }
 
@@ -212,19 +222,19 @@ impl StateReader {
         let Some(text) = self.take(key) else {
             return default;
         };
-        let parts: Vec<Option<f32>> = text.split(',').map(parse_finite).collect();
-        let values: Option<Vec<f32>> = parts.into_iter().collect();
-        match values {
-            Some(v) if v.len() == 3 => {
-                if v.iter().all(|c| range.contains(c)) {
-                    Vec3::new(v[0], v[1], v[2])
-                } else {
-                    self.out_of_range(key, text, range);
-                    default
-                }
+        let parts: Vec<Number> = text.split(',').map(parse_number).collect();
+        if parts.len() != 3 || parts.contains(&Number::NotOne) {
+            self.malformed(key, text, Expected::Vector(3));
+            return default;
+        }
+        match parts[..] {
+            [Number::Finite(x), Number::Finite(y), Number::Finite(z)]
+                if [x, y, z].iter().all(|c| range.contains(c)) =>
+            {
+                Vec3::new(x, y, z)
             }
             _ => {
-                self.malformed(key, text, Expected::Vector(3));
+                self.out_of_range(key, text, range);
                 default
             }
         }
@@ -301,18 +311,68 @@ impl StateReader {
         });
     }
 
-    /// The warnings, including one for every key nobody asked for.
+    /// The warnings, including one for every key nobody asked for (with the asked key it
+    /// most looks like).
     pub fn finish(mut self) -> Vec<Warning> {
         for ((key, _), used) in self.pairs.iter().zip(&self.used) {
             if !used {
-                self.warnings.push(Warning::UnknownKey(key.clone()));
+                self.warnings.push(Warning::UnknownKey {
+                    key: key.clone(),
+                    suggestion: closest_key(key, &self.asked),
+                });
             }
         }
         self.warnings
     }
 }
 
-fn parse_finite(text: &str) -> Option<f32> {
+/// The known key an unknown one most likely meant: one a typo or two away (at most a third of
+/// its length), or the short key a long name starts with (`left` → `l`, `distance` → `dist`).
+fn closest_key(unknown: &str, known: &[String]) -> Option<String> {
+    let unknown_lower = unknown.to_lowercase();
+    let by_typo = known
+        .iter()
+        .map(|k| (edit_distance(&unknown_lower, &k.to_lowercase()), k))
+        .filter(|(d, k)| *d > 0 && *d <= (k.chars().count().max(3) / 3).max(1))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k.clone());
+    by_typo.or_else(|| {
+        known
+            .iter()
+            .filter(|k| unknown_lower.starts_with(&k.to_lowercase()) && unknown.len() > k.len())
+            .max_by_key(|k| k.len())
+            .cloned()
+    })
+}
+
+/// Levenshtein distance, by characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = (diagonal + usize::from(ca != *cb))
+                .min(above + 1)
+                .min(row[j] + 1);
+            diagonal = above;
+        }
+    }
+    row[b.len()]
+}
+
+/// What a link's text for a number turned out to be.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Number {
+    Finite(f32),
+    /// Written as a number, but beyond what the app can hold (`1e309`).
+    TooLarge,
+    NotOne,
+}
+
+fn parse_number(text: &str) -> Number {
     let text = text.trim();
     // Rust also accepts "inf", "nan" and "infinity": a link must not smuggle those in.
     if text.is_empty()
@@ -320,9 +380,13 @@ fn parse_finite(text: &str) -> Option<f32> {
             .chars()
             .any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
     {
-        return None;
+        return Number::NotOne;
     }
-    text.parse::<f32>().ok().filter(|v| v.is_finite())
+    match text.parse::<f32>() {
+        Ok(v) if v.is_finite() => Number::Finite(v),
+        Ok(_) => Number::TooLarge,
+        Err(_) => Number::NotOne,
+    }
 }
 
 /// Writes a state query in a fixed key order.
@@ -436,7 +500,10 @@ mod tests {
         let warnings = r.finish();
         assert_eq!(warnings.len(), 5, "{warnings:?}");
         assert!(warnings.contains(&Warning::DuplicateKey("d".into())));
-        assert!(warnings.contains(&Warning::UnknownKey("zz".into())));
+        assert!(warnings.contains(&Warning::UnknownKey {
+            key: "zz".into(),
+            suggestion: None
+        }));
         assert!(warnings
             .iter()
             .any(|w| matches!(w, Warning::OutOfRange { key, .. } if key == "step")));
@@ -446,8 +513,53 @@ mod tests {
     }
 
     #[test]
+    fn a_number_too_large_to_hold_is_out_of_range_not_malformed() {
+        for (link, read) in [
+            ("theta=1e309", "scalar"),
+            ("theta=-1e40", "scalar"),
+            ("p=1,1e39,2", "vec3"),
+        ] {
+            let mut r = StateReader::new(link);
+            match read {
+                "scalar" => assert_eq!(r.scalar("theta", -180.0..=180.0, 7.0), 7.0),
+                _ => assert_eq!(r.vec3("p", -10.0..=10.0, Vec3::ONE), Vec3::ONE),
+            }
+            let warnings = r.finish();
+            assert!(
+                matches!(warnings.as_slice(), [Warning::OutOfRange { .. }]),
+                "{link}: {warnings:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn an_unknown_key_names_the_key_it_looks_like() {
+        let known = [
+            "l", "r", "b", "t", "n", "f", "step", "track", "yaw", "pitch", "dist",
+        ];
+        for (link, meant) in [
+            ("left=abc", Some("l")),
+            ("stpe=1", Some("step")),
+            ("distance=3", Some("dist")),
+            ("Pitch=3", Some("pitch")),
+            ("zoom=2", None),
+        ] {
+            let mut r = StateReader::new(link);
+            for key in known {
+                r.raw(key);
+            }
+            let warnings = r.finish();
+            let suggestion = match warnings.as_slice() {
+                [Warning::UnknownKey { suggestion, .. }] => suggestion.clone(),
+                other => panic!("{link}: {other:?}"),
+            };
+            assert_eq!(suggestion.as_deref(), meant, "{link}");
+        }
+    }
+
+    #[test]
     fn non_finite_and_words_are_malformed() {
-        for bad in ["inf", "-infinity", "NaN", "1e40", "", "1,2", "0x10", "abc"] {
+        for bad in ["inf", "-infinity", "NaN", "", "1,2", "0x10", "abc"] {
             let mut r = StateReader::new(&format!("d={bad}"));
             assert_eq!(r.scalar("d", -1e30..=1e30, 7.0), 7.0, "{bad}");
             assert_eq!(r.finish().len(), 1, "{bad}");

@@ -166,3 +166,21 @@ fn matrices_prints_the_shadow_chain_and_the_tracked_vertex() {
         "chain and closed form disagree"
     );
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    // `lousa matrices robot | head -c1`: the reader is gone before the output is written.
+    for args in [&["matrices", "robot"][..], &["lessons"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_lousa"))
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("starts");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("ends");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+    }
+}
