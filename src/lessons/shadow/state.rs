@@ -1,0 +1,237 @@
+//! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
+
+use glam::{Mat4, Vec3};
+
+use super::math::{dips_below_floor, reaches_light, shadow_matrix};
+use super::Shadow;
+use crate::lesson::params::{Chain, Corner, CornerHandles, Int, OrbitParams, Scalar, Vector3, XYZ};
+use crate::scene::{MeshKind, Rgba};
+use crate::url_state::{StateReader, StateWriter, Warning};
+
+/// The point light L.
+pub(super) const LIGHT: Vector3 = Vector3 {
+    key: "light",
+    names: XYZ,
+    min: -10.0,
+    max: 10.0,
+    default: Vec3::new(1.5, 5.0, 1.0),
+    step: 0.01,
+    unit: "",
+};
+/// `T(L) · M · T(−L)`: 0 = nothing, 1 = T(−L), 2 = M·T(−L), 3 = the whole chain.
+pub(super) const CHAIN: Chain = Chain {
+    id: "S",
+    key: "step",
+    steps: 3,
+    default: 3,
+};
+/// The cube's centre.
+pub(super) const CUBE: Vector3 = Vector3 {
+    key: "cube",
+    names: XYZ,
+    min: -6.0,
+    max: 6.0,
+    default: Vec3::new(0.0, 0.6, 0.0),
+    step: 0.01,
+    unit: "",
+};
+/// The cube's turn about y.
+pub(super) const ROT: Scalar = Scalar {
+    key: "rot",
+    min: -180.0,
+    max: 180.0,
+    default: 30.0,
+    step: 0.5,
+    unit: "°",
+};
+/// The sphere's centre.
+pub(super) const SPHERE: Vector3 = Vector3 {
+    key: "sphere",
+    names: XYZ,
+    min: -6.0,
+    max: 6.0,
+    default: Vec3::new(-1.8, 0.8, 1.4),
+    step: 0.01,
+    unit: "",
+};
+/// Light samples for the soft shadow (1 = hard).
+pub(super) const SAMPLES: Int = Int {
+    key: "n",
+    min: 1,
+    max: 64,
+    default: 16,
+};
+/// Radius of the area light.
+pub(super) const RADIUS: Scalar = Scalar {
+    key: "r",
+    min: 0.0,
+    max: 2.0,
+    default: 0.35,
+    step: 0.01,
+    unit: "",
+};
+/// The cube corner followed through the chain (default c8).
+pub(super) const TRACK: Corner = Corner {
+    key: "track",
+    default: 7,
+};
+pub(super) const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 1.0, 0.0);
+/// The main view's camera (also the hard view's) and its link keys `yaw`, `pitch`, `dist`.
+pub(super) const CAMERA: OrbitParams = OrbitParams {
+    target: CAMERA_TARGET,
+    yaw_deg: 35.0,
+    pitch_deg: 28.0,
+    distance: 15.0,
+    min_distance: 1.0,
+};
+
+pub(super) const HANDLE_LIGHT: u32 = 0;
+pub(super) const HANDLE_CUBE: u32 = 1;
+pub(super) const HANDLE_SPHERE: u32 = 2;
+pub(super) const CORNER_HANDLES: CornerHandles = CornerHandles { first: 10 };
+
+const CUBE_SIZE: f32 = 1.2;
+const SPHERE_RADIUS: f32 = 0.8;
+const SPHERE_MESH: MeshKind = MeshKind::Sphere {
+    level: 4,
+    smooth: true,
+};
+const CUBE_COLOR: Rgba = Rgba::rgb(0.3, 0.62, 0.85);
+const SPHERE_COLOR: Rgba = Rgba::rgb(0.85, 0.42, 0.35);
+
+/// One solid of the scene: the cube or the sphere, which cast the shadows.
+pub(super) struct Solid {
+    /// Names the object in the cache key of its clipped shadow caster.
+    pub id: u64,
+    pub mesh: MeshKind,
+    pub world_from_object: Mat4,
+    pub color: Rgba,
+}
+
+impl Shadow {
+    /// Resets to the defaults, then applies a link's query.
+    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+        *self = Self::default();
+        let mut r = StateReader::new(query);
+        self.light = LIGHT.read(&mut r);
+        self.step = CHAIN.read(&mut r);
+        self.cube_center = CUBE.read(&mut r);
+        self.cube_turn_deg = ROT.read(&mut r);
+        self.sphere_center = SPHERE.read(&mut r);
+        self.samples = SAMPLES.read(&mut r);
+        self.area_radius = RADIUS.read(&mut r);
+        self.tracked = TRACK.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
+        self.settle();
+        r.finish()
+    }
+
+    /// The whole state as a link query, every key in a fixed order.
+    pub(super) fn write_link(&self) -> String {
+        let mut w = StateWriter::new();
+        LIGHT.write(&mut w, self.light);
+        CHAIN.write(&mut w, self.step);
+        CUBE.write(&mut w, self.cube_center);
+        ROT.write(&mut w, self.cube_turn_deg);
+        SPHERE.write(&mut w, self.sphere_center);
+        SAMPLES.write(&mut w, self.samples);
+        RADIUS.write(&mut w, self.area_radius);
+        TRACK.write(&mut w, self.tracked);
+        CAMERA.write(&mut w, &self.camera);
+        w.finish()
+    }
+
+    /// Every parameter within its limits and on its step; remembers the last light with a
+    /// defined shadow matrix.
+    pub(super) fn settle(&mut self) {
+        self.light = LIGHT.settle(self.light);
+        self.cube_center = CUBE.settle(self.cube_center);
+        self.cube_turn_deg = ROT.settle(self.cube_turn_deg);
+        self.sphere_center = SPHERE.settle(self.sphere_center);
+        self.area_radius = RADIUS.settle(self.area_radius);
+        self.samples = SAMPLES.settle(self.samples);
+        self.step = CHAIN.settle(self.step);
+        self.tracked %= 8;
+        self.camera = CAMERA.settle(self.camera);
+        if shadow_matrix(self.light).is_ok() {
+            self.last_valid_light = self.light;
+        }
+    }
+
+    /// The light the picture is drawn with (the last valid one while y_l = 0).
+    pub(super) fn picture_light(&self) -> Vec3 {
+        if shadow_matrix(self.light).is_ok() {
+            self.light
+        } else {
+            self.last_valid_light
+        }
+    }
+
+    /// Whether the soft shadow differs from the hard one (more than one sample over a disc).
+    pub(super) fn is_soft(&self) -> bool {
+        self.samples > 1 && self.area_radius > 0.0
+    }
+
+    pub(super) fn world_from_cube(&self) -> Mat4 {
+        Mat4::from_translation(self.cube_center)
+            * Mat4::from_rotation_y(self.cube_turn_deg.to_radians())
+            * Mat4::from_scale(Vec3::splat(CUBE_SIZE))
+    }
+
+    /// The cube and the sphere.
+    pub(super) fn objects(&self) -> [Solid; 2] {
+        [
+            Solid {
+                id: 1,
+                mesh: MeshKind::Cube,
+                world_from_object: self.world_from_cube(),
+                color: CUBE_COLOR,
+            },
+            Solid {
+                id: 2,
+                mesh: SPHERE_MESH,
+                world_from_object: Mat4::from_translation(self.sphere_center)
+                    * Mat4::from_scale(Vec3::splat(SPHERE_RADIUS)),
+                color: SPHERE_COLOR,
+            },
+        ]
+    }
+
+    /// The cube's eight corners in world space.
+    pub(super) fn cube_corners(&self) -> [Vec3; 8] {
+        crate::scene::mesh::cube_corners(self.world_from_cube())
+    }
+
+    /// The followed corner: its name in the chain and its position.
+    pub(super) fn tracked_vertex(&self) -> (String, Vec3) {
+        let i = usize::from(self.tracked) % 8;
+        (format!("v{}", i + 1), self.cube_corners()[i])
+    }
+
+    /// Whether any part of any object is at or above the light, and whether any part is
+    /// under the floor (no shadow on the floor for those parts).
+    pub(super) fn objects_reach_light_or_floor(&self, light: Vec3) -> (bool, bool) {
+        let (mut reach, mut below) = (false, false);
+        for object in self.objects() {
+            let mesh = object.mesh.build().transformed(object.world_from_object);
+            let points = || mesh.positions.iter().map(|p| Vec3::from(*p));
+            reach |= reaches_light(light.y, points());
+            below |= dips_below_floor(points());
+        }
+        (reach, below)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::Lesson;
+
+    #[test]
+    fn a_full_link_reads_back_as_written() {
+        let link = "light=2,4.5,-1&step=2&cube=0.5,0.6,0&rot=45&sphere=-2,1,2&n=8&r=0.5&track=c3&yaw=10&pitch=30&dist=12";
+        let mut lesson = Shadow::default();
+        assert!(lesson.load_state(link).is_empty());
+        assert_eq!(lesson.state_query(), link);
+    }
+}

@@ -1,0 +1,43 @@
+//! The controls: the light and its presets, the soft shadow's samples and radius, the
+//! objects and the camera.
+
+use glam::Vec3;
+
+use super::state::{CAMERA, CUBE, LIGHT, RADIUS, ROT, SAMPLES, SPHERE};
+use super::Shadow;
+use crate::i18n::Language;
+use crate::lesson::Lesson;
+
+/// The presets: (catalog key, light).
+const PRESETS: [(&str, Vec3); 4] = [
+    ("preset_high", Vec3::new(1.5, 5.0, 1.0)),
+    ("preset_low", Vec3::new(3.0, 1.8, 0.5)),
+    ("preset_below_top", Vec3::new(2.5, 1.0, 0.0)),
+    ("preset_on_floor", Vec3::new(2.0, 0.0, 1.0)),
+];
+
+impl Shadow {
+    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+        let t = self.text(lang);
+        LIGHT.drag(ui, t.get("param_light"), &mut self.light);
+        ui.horizontal_wrapped(|ui| {
+            ui.label(t.get("presets"));
+            for (key, light) in PRESETS {
+                if ui.button(t.get(key)).clicked() {
+                    self.light = light;
+                }
+            }
+        });
+        SAMPLES.slider(ui, t.get("param_samples"), &mut self.samples);
+        RADIUS.slider(ui, t.get("param_radius"), &mut self.area_radius);
+        egui::CollapsingHeader::new(t.get("objects"))
+            .id_salt("shadow_objects")
+            .show(ui, |ui| {
+                CUBE.drag(ui, t.get("param_cube"), &mut self.cube_center);
+                ROT.slider(ui, t.get("param_rot"), &mut self.cube_turn_deg);
+                SPHERE.drag(ui, t.get("param_sphere"), &mut self.sphere_center);
+            });
+        CAMERA.ui(ui, lang, &mut self.camera);
+        self.settle();
+    }
+}
