@@ -77,9 +77,9 @@ impl Volume {
 /// T: moves the volume's centre to the origin.
 pub fn to_centre(v: &Volume) -> Mat4 {
     Mat4::from_translation(Vec3::new(
-        -(v.left + v.right) / 2.0,
-        -(v.bottom + v.top) / 2.0,
-        (v.near + v.far) / 2.0,
+        -f32::midpoint(v.left, v.right),
+        -f32::midpoint(v.bottom, v.top),
+        f32::midpoint(v.near, v.far),
     ))
 }
 

@@ -1,0 +1,194 @@
+//! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
+//! morph's animation and the matrix the morphing scene is drawn with.
+
+use glam::{Mat4, Vec3};
+
+use super::math::{m_orth, morph, to_centre, to_cube, Volume};
+use super::scene::objects;
+use super::Ortho;
+use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
+use crate::report::{partial_product, MatrixValue};
+use crate::url_state::{StateReader, StateWriter, Warning};
+
+/// One of glOrtho's six arguments.
+const fn argument(key: &'static str, min: f32, max: f32, default: f32) -> Scalar {
+    Scalar {
+        key,
+        min,
+        max,
+        default,
+        step: 0.01,
+        unit: "",
+    }
+}
+
+pub(super) const LEFT: Scalar = argument("l", -10.0, 10.0, -2.0);
+pub(super) const RIGHT: Scalar = argument("r", -10.0, 10.0, 2.0);
+pub(super) const BOTTOM: Scalar = argument("b", -10.0, 10.0, -1.5);
+pub(super) const TOP: Scalar = argument("t", -10.0, 10.0, 1.5);
+pub(super) const NEAR: Scalar = argument("n", -10.0, 20.0, 1.0);
+pub(super) const FAR: Scalar = argument("f", -10.0, 20.0, 8.0);
+/// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
+pub(super) const MORPH: Scalar = Scalar {
+    key: "m",
+    min: 0.0,
+    max: 1.0,
+    default: 1.0,
+    step: 0.01,
+    unit: "",
+};
+/// `M_orth·S·T`: 0 = the vertex in eye coordinates, 1 = T, 2 = S·T, 3 = M_orth·S·T.
+pub(super) const CHAIN: Chain = Chain {
+    id: "P_final",
+    key: "step",
+    steps: 3,
+    default: 2,
+};
+/// The corner of cube B followed through the pipeline.
+pub(super) const TRACK: Corner = Corner {
+    key: "track",
+    default: 7,
+};
+/// The camera of the world view and its link keys `yaw`, `pitch`, `dist`.
+pub(super) const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::new(0.0, 0.0, -4.0),
+    yaw_deg: 50.0,
+    pitch_deg: 22.0,
+    distance: 11.0,
+    min_distance: 1.0,
+};
+
+/// The factors M_orth, S, T of a volume (S is `undefined` while the volume is flat).
+pub(super) fn factor_values(volume: &Volume, undefined: &str) -> [MatrixValue; 3] {
+    [
+        Ok(m_orth()),
+        to_cube(volume).map_err(|_| undefined.to_owned()),
+        Ok(to_centre(volume)),
+    ]
+}
+
+impl Ortho {
+    /// Resets to the defaults, then applies a link's query.
+    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+        *self = Self::default();
+        let mut r = StateReader::new(query);
+        self.volume = Volume {
+            left: LEFT.read(&mut r),
+            right: RIGHT.read(&mut r),
+            bottom: BOTTOM.read(&mut r),
+            top: TOP.read(&mut r),
+            near: NEAR.read(&mut r),
+            far: FAR.read(&mut r),
+        };
+        self.step = CHAIN.read(&mut r);
+        self.morph = MORPH.read(&mut r);
+        self.animating = r.boolean("anim", false);
+        self.tracked = TRACK.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
+        self.settle();
+        r.finish()
+    }
+
+    /// The whole state as a link query, every key in a fixed order.
+    pub(super) fn write_link(&self) -> String {
+        let mut w = StateWriter::new();
+        LEFT.write(&mut w, self.volume.left);
+        RIGHT.write(&mut w, self.volume.right);
+        BOTTOM.write(&mut w, self.volume.bottom);
+        TOP.write(&mut w, self.volume.top);
+        NEAR.write(&mut w, self.volume.near);
+        FAR.write(&mut w, self.volume.far);
+        CHAIN.write(&mut w, self.step);
+        MORPH.write(&mut w, self.morph);
+        w.boolean("anim", self.animating);
+        TRACK.write(&mut w, self.tracked);
+        CAMERA.write(&mut w, &self.camera);
+        w.finish()
+    }
+
+    /// Every parameter within its limits and on its step; remembers the last volume that is
+    /// not flat.
+    pub(super) fn settle(&mut self) {
+        self.volume = Volume {
+            left: LEFT.settle(self.volume.left),
+            right: RIGHT.settle(self.volume.right),
+            bottom: BOTTOM.settle(self.volume.bottom),
+            top: TOP.settle(self.volume.top),
+            near: NEAR.settle(self.volume.near),
+            far: FAR.settle(self.volume.far),
+        };
+        self.step = CHAIN.settle(self.step);
+        self.morph = MORPH.settle(self.morph);
+        self.tracked %= 8;
+        self.camera = CAMERA.settle(self.camera);
+        if self.volume.check().is_ok() {
+            self.last_valid = self.volume;
+        }
+    }
+
+    /// Moves the morph back and forth while animating; returns whether it is animating.
+    pub(super) fn animate(&mut self, dt: f32) -> bool {
+        if !self.animating {
+            return false;
+        }
+        self.morph += self.animation_direction * dt.clamp(0.0, 0.1) * 0.5;
+        if self.morph >= 1.0 || self.morph <= 0.0 {
+            self.animation_direction = -self.animation_direction;
+            self.morph = self.morph.clamp(0.0, 1.0);
+        }
+        true
+    }
+
+    /// The volume the picture is drawn with (the last valid one while it is flat).
+    pub(super) fn picture_volume(&self) -> Volume {
+        if self.volume.check().is_ok() {
+            self.volume
+        } else {
+            self.last_valid
+        }
+    }
+
+    /// The followed corner of cube B: its name in the chain and its position.
+    pub(super) fn tracked_vertex(&self) -> (String, Vec3) {
+        let i = usize::from(self.tracked) % 8;
+        (
+            format!("v{}", i + 1),
+            crate::scene::mesh::cube_corners(objects()[1].world_from_object)[i],
+        )
+    }
+
+    /// The matrix the world view applies to the scene: the factors applied so far, morphed in.
+    pub(super) fn scene_transform(&self, volume: &Volume) -> Mat4 {
+        let values = factor_values(volume, "");
+        let applied = partial_product(&values, self.step).unwrap_or(Mat4::IDENTITY);
+        morph(applied, self.morph)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::Lesson;
+
+    #[test]
+    fn a_full_link_reads_back_as_written() {
+        let link =
+            "l=-3&r=1&b=-1&t=2&n=0.5&f=12&step=3&m=0.4&anim=0&track=c2&yaw=10&pitch=20&dist=14";
+        let mut lesson = Ortho::default();
+        assert!(lesson.load_state(link).is_empty());
+        assert_eq!(lesson.state_query(), link);
+    }
+
+    #[test]
+    fn the_morph_ends_with_the_volume_on_the_canonical_cube() {
+        let mut lesson = Ortho::default();
+        lesson.load_state("step=2&m=1");
+        let transform = lesson.scene_transform(&lesson.volume);
+        for corner in lesson.volume.corners() {
+            let c = transform.transform_point3(corner);
+            assert!((c.abs() - Vec3::ONE).abs().max_element() < 1e-4, "{c}");
+        }
+        lesson.load_state("step=2&m=0");
+        assert_eq!(lesson.scene_transform(&lesson.volume), Mat4::IDENTITY);
+    }
+}
