@@ -1,0 +1,261 @@
+//! What the three views draw: the world (the objects and the oblique view volume morphing by
+//! H into the box, the plane z = 0, the parallel projectors of the cube's corners, the
+//! followed corner), route A (each point slid along the projectors onto z = 0) and route B
+//! (the sheared scene seen orthographically), both showing the window on z = 0.
+
+use glam::{Mat4, Vec3};
+
+use super::math::{project_along, projector_direction, shear};
+use super::state::VIEW_VOLUME;
+use super::Oblique;
+use crate::i18n::Text;
+use crate::lessons::ortho::math::{m_orth, morph};
+use crate::scene::mesh::{cube_corners, CUBE_EDGES};
+use crate::scene::palette::{BACKGROUND, FOLLOWED, HELPER, PLANE, VOLUME};
+use crate::scene::{
+    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View,
+    LAYER_WORLD,
+};
+
+/// The 3D scene (world view).
+const LAYER_3D: Layers = LAYER_WORLD;
+/// The image by projecting along the projectors (route A).
+const LAYER_DIRECT: Layers = 2;
+/// The scene for route B (sheared, then orthographic).
+const LAYER_SHEARED: Layers = 4;
+const LAYER_TEXT: Layers = 8;
+
+const OBJECT_COLORS: [Rgba; 2] = [Rgba::rgb(0.9, 0.5, 0.3), Rgba::rgb(0.35, 0.7, 0.9)];
+
+/// How much more than the window the two image views show (so that what falls outside the
+/// window, and is clipped by glOrtho, is seen too).
+const IMAGE_VIEW_MARGIN: f32 = 1.5;
+
+/// The objects (mesh, world_from_object, colour), placed inside the oblique view volume for
+/// the presets (orthographic, cavalier, cabinet): their images fall inside the window, whose
+/// projectors lean towards +x and +y the farther a point is from the plane. The first, the
+/// cube, carries the followed corner.
+pub(super) fn objects() -> [(MeshKind, Mat4, Rgba); 2] {
+    [
+        (
+            MeshKind::Cube,
+            Mat4::from_translation(Vec3::new(-1.5, -1.2, -2.5))
+                * Mat4::from_scale(Vec3::splat(1.4)),
+            OBJECT_COLORS[0],
+        ),
+        (
+            MeshKind::Cylinder { segments: 32 },
+            Mat4::from_translation(Vec3::new(0.5, -1.1, -2.0))
+                * Mat4::from_scale(Vec3::new(1.2, 1.6, 1.2)),
+            OBJECT_COLORS[1],
+        ),
+    ]
+}
+
+/// The matrices the picture is drawn with: the shear H, the projection along the projectors
+/// (route A) and the world view's morph by H.
+struct Drawn {
+    h: Mat4,
+    along: Mat4,
+    transform: Mat4,
+}
+
+impl Oblique {
+    pub(super) fn build_scene(&self, t: Text) -> Scene {
+        let (theta, phi) = self.picture_angles();
+        let h = shear(theta, phi).unwrap_or(Mat4::IDENTITY);
+        let d = projector_direction(theta, phi).unwrap_or(Vec3::Z);
+        let drawn = Drawn {
+            h,
+            along: project_along(d).unwrap_or(m_orth()),
+            transform: morph(h, self.morph),
+        };
+        let mut scene = Scene {
+            lights: vec![Light::directional(
+                Vec3::new(0.3, 0.8, 0.6),
+                Vec3::splat(0.9),
+            )],
+            ambient: Vec3::splat(0.3),
+            ..Scene::default()
+        };
+        add_volume(&mut scene, t, &drawn);
+        add_plane(&mut scene, t);
+        add_objects(&mut scene, &drawn);
+        add_window(&mut scene, t);
+        add_projectors(&mut scene, &drawn);
+        self.add_followed_vertex(&mut scene, &drawn);
+        scene
+    }
+
+    /// The world, and the two image views: the window (the volume's front, z = 0) and a
+    /// margin around it, seen orthographically.
+    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+        let image = Camera::Projection {
+            eye_from_world: Mat4::IDENTITY,
+            clip_from_eye: image_projection(),
+        };
+        let view = |id, title: &str, camera, layers| View {
+            id,
+            title: title.to_owned(),
+            camera,
+            layers,
+            background: BACKGROUND,
+        };
+        vec![
+            view(
+                "world",
+                t.get("view_world"),
+                Camera::Orbit(self.camera),
+                LAYER_3D | LAYER_TEXT,
+            ),
+            view("direct", t.get("view_direct"), image, LAYER_DIRECT),
+            // The sheared scene (model H), seen orthographically: the same image as route A.
+            view("sheared", t.get("view_sheared"), image, LAYER_SHEARED),
+        ]
+    }
+
+    /// The followed corner in the world, its image along the projectors and its sheared
+    /// version.
+    fn add_followed_vertex(&self, scene: &mut Scene, drawn: &Drawn) {
+        let (name, vertex) = self.tracked_vertex();
+        let moved = drawn.transform.transform_point3(vertex);
+        scene.point(moved, FOLLOWED, 12.0, LAYER_3D).on_top = true;
+        scene.label(moved + Vec3::new(0.1, 0.1, 0.0), name, FOLLOWED, LAYER_TEXT);
+        let image = drawn.along.transform_point3(vertex);
+        scene
+            .point(image, FOLLOWED, 12.0, LAYER_3D | LAYER_DIRECT)
+            .on_top = true;
+        scene
+            .point(
+                drawn.h.transform_point3(vertex),
+                FOLLOWED,
+                12.0,
+                LAYER_SHEARED,
+            )
+            .on_top = true;
+    }
+}
+
+/// The image views' projection: the window and a margin, deep enough to keep everything.
+fn image_projection() -> Mat4 {
+    let m = IMAGE_VIEW_MARGIN;
+    Mat4::orthographic_rh_gl(
+        VIEW_VOLUME.left * m,
+        VIEW_VOLUME.right * m,
+        VIEW_VOLUME.bottom * m,
+        VIEW_VOLUME.top * m,
+        -30.0,
+        30.0,
+    )
+}
+
+/// The oblique view volume (the box sheared back by H⁻¹), morphing by H into the box.
+fn add_volume(scene: &mut Scene, t: Text, drawn: &Drawn) {
+    let h_inverse = drawn.h.inverse();
+    let corners = VIEW_VOLUME.corners().map(|c| {
+        drawn
+            .transform
+            .transform_point3(h_inverse.transform_point3(c))
+    });
+    for (a, b) in CUBE_EDGES {
+        scene.line(corners[a], corners[b], VOLUME, 2.0, LAYER_3D);
+    }
+    scene.label(
+        corners[7] + Vec3::new(0.1, 0.1, 0.0),
+        t.get("label_volume"),
+        VOLUME,
+        LAYER_TEXT,
+    );
+}
+
+/// The projection plane z = 0.
+fn add_plane(scene: &mut Scene, t: Text) {
+    let world_from_plane = Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2)
+        * Mat4::from_scale(Vec3::new(6.0, 1.0, 4.0));
+    scene.mesh(
+        MeshKind::Plane,
+        world_from_plane,
+        Material::unlit(PLANE.with_alpha(0.18)),
+        LAYER_3D,
+    );
+    scene.label(
+        Vec3::new(3.0, 2.0, 0.0),
+        t.get("label_plane"),
+        PLANE,
+        LAYER_TEXT,
+    );
+}
+
+/// Each object morphing in the world, its image along the projectors (route A, drawn by the
+/// GPU with the projection as a flat "shadow") and its sheared version (route B).
+fn add_objects(scene: &mut Scene, drawn: &Drawn) {
+    for (mesh, world_from_object, color) in objects() {
+        scene.mesh(
+            mesh,
+            drawn.transform * world_from_object,
+            Material::lit(color),
+            LAYER_3D,
+        );
+        // Route A: each point slides along the projectors onto z = 0.
+        scene.shadows.push(ShadowDraw {
+            mesh,
+            world_from_object,
+            shadow_from_world: drawn.along,
+            paint: ShadowPaint::Tint(color),
+            pass: 0,
+            layers: LAYER_DIRECT | LAYER_3D,
+            only_on_receivers: false,
+        });
+        // Route B: the sheared object, seen orthographically.
+        scene.mesh(
+            mesh,
+            drawn.h * world_from_object,
+            Material::lit(color),
+            LAYER_SHEARED,
+        );
+    }
+}
+
+/// The window on the plane z = 0, in both image views: what falls outside is clipped.
+fn add_window(scene: &mut Scene, t: Text) {
+    let v = VIEW_VOLUME;
+    let window = [
+        Vec3::new(v.left, v.bottom, 0.0),
+        Vec3::new(v.right, v.bottom, 0.0),
+        Vec3::new(v.right, v.top, 0.0),
+        Vec3::new(v.left, v.top, 0.0),
+    ];
+    for k in 0..4 {
+        scene
+            .line(
+                window[k],
+                window[(k + 1) % 4],
+                VOLUME,
+                2.0,
+                LAYER_DIRECT | LAYER_SHEARED,
+            )
+            .on_top = true;
+    }
+    scene.label(
+        window[3] + Vec3::new(0.1, 0.15, 0.0),
+        t.get("label_window"),
+        VOLUME,
+        LAYER_DIRECT | LAYER_SHEARED,
+    );
+}
+
+/// The projectors of the cube's corners (parallel, along d), down to z = 0.
+fn add_projectors(scene: &mut Scene, drawn: &Drawn) {
+    for corner in cube_corners(objects()[0].1) {
+        let image = drawn.along.transform_point3(corner);
+        scene
+            .line(
+                drawn.transform.transform_point3(corner),
+                image,
+                HELPER.with_alpha(0.7),
+                1.0,
+                LAYER_3D,
+            )
+            .dash_px = 4.0;
+    }
+}
