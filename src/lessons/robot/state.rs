@@ -1,0 +1,286 @@
+//! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
+//! relationship tree, and dragging the joints (the tip by inverse kinematics).
+
+use glam::Vec3;
+
+use super::math::{end_effector, factors, inverse_kinematics, Elbow, Reach, BASE_HEIGHT};
+use super::Robot;
+use crate::lesson::params::{Chain, Int, OrbitParams, Scalar};
+use crate::report::MatrixValue;
+use crate::scene::hierarchy::{traversal, Node};
+use crate::url_state::{StateReader, StateWriter, Warning};
+
+pub(super) const THETA: Scalar = Scalar {
+    key: "theta",
+    min: -180.0,
+    max: 180.0,
+    default: 30.0,
+    step: 0.1,
+    unit: "°",
+};
+pub(super) const PHI: Scalar = Scalar {
+    key: "phi",
+    min: -150.0,
+    max: 150.0,
+    default: 35.0,
+    step: 0.1,
+    unit: "°",
+};
+pub(super) const PSI: Scalar = Scalar {
+    key: "psi",
+    min: -170.0,
+    max: 170.0,
+    default: -80.0,
+    step: 0.1,
+    unit: "°",
+};
+/// The factors of `M_upper`, left to right as written.
+pub(super) const FACTOR_IDS: [&str; 5] = ["R_b", "T_lu", "R_lu", "T_uu", "R_uu"];
+/// `M_upper · tip`: how many factors are applied, from the right (all by default).
+pub(super) const CHAIN: Chain = Chain {
+    id: "M_upper",
+    key: "step",
+    steps: FACTOR_IDS.len(),
+    default: FACTOR_IDS.len(),
+};
+/// Steps of the stack traversal shown; `settle` stops it at the traversal's length.
+const TRAV: Int = Int {
+    key: "trav",
+    min: 0,
+    max: 99,
+    default: 99,
+};
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+pub(super) const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::new(0.0, 5.0, 0.0),
+    yaw_deg: 40.0,
+    pitch_deg: 18.0,
+    distance: 21.0,
+    min_distance: 1.0,
+};
+
+/// The tree's nodes, as the traversal and the report name them.
+pub(super) const PARTS: [&str; 3] = ["base", "lower", "upper"];
+pub(super) const HANDLE_ELBOW: u32 = 1;
+pub(super) const HANDLE_TIP: u32 = 2;
+/// How far from a dragged target the tip may stop and still count as on it.
+const TIP_TOLERANCE: f32 = 0.01;
+
+/// What the parts are made of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    Box,
+    Cylinder,
+}
+
+const SHAPES: [(&str, Shape); 2] = [("box", Shape::Box), ("cyl", Shape::Cylinder)];
+const ELBOWS: [(&str, Elbow); 2] = [("up", Elbow::Up), ("down", Elbow::Down)];
+const SELECTIONS: [(&str, Option<usize>); 4] = [
+    ("none", None),
+    ("base", Some(0)),
+    ("lower", Some(1)),
+    ("upper", Some(2)),
+];
+
+impl Robot {
+    /// Resets to the defaults, then applies a link's query.
+    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+        *self = Self::default();
+        let mut r = StateReader::new(query);
+        self.angles.theta_deg = THETA.read(&mut r);
+        self.angles.phi_deg = PHI.read(&mut r);
+        self.angles.psi_deg = PSI.read(&mut r);
+        self.shape = r.choice("shape", &SHAPES, Shape::Box);
+        self.axes = r.boolean("axes", true);
+        self.selected = r.choice("sel", &SELECTIONS, Some(2));
+        self.step = CHAIN.read(&mut r);
+        self.trav = TRAV.read(&mut r);
+        self.slide_axes = r.boolean("slide", false);
+        self.elbow = r.choice("elbow", &ELBOWS, Elbow::Up);
+        self.camera = CAMERA.read(&mut r);
+        self.settle();
+        r.finish()
+    }
+
+    /// The whole state as a link query, every key in a fixed order.
+    pub(super) fn write_link(&self) -> String {
+        let mut w = StateWriter::new();
+        THETA.write(&mut w, self.angles.theta_deg);
+        PHI.write(&mut w, self.angles.phi_deg);
+        PSI.write(&mut w, self.angles.psi_deg);
+        w.option("shape", &SHAPES, &self.shape);
+        w.boolean("axes", self.axes);
+        w.option("sel", &SELECTIONS, &self.selected);
+        CHAIN.write(&mut w, self.step);
+        TRAV.write(&mut w, self.trav);
+        w.boolean("slide", self.slide_axes);
+        w.option("elbow", &ELBOWS, &self.elbow);
+        CAMERA.write(&mut w, &self.camera);
+        w.finish()
+    }
+
+    /// Every parameter within its limits and on its step; the traversal shows at most all
+    /// its steps; the advice about dragging with the slide's axes goes with those axes.
+    pub(super) fn settle(&mut self) {
+        self.angles.theta_deg = THETA.settle(self.angles.theta_deg);
+        self.angles.phi_deg = PHI.settle(self.angles.phi_deg);
+        self.angles.psi_deg = PSI.settle(self.angles.psi_deg);
+        self.step = CHAIN.settle(self.step);
+        self.trav = self.trav.min(traversal(&self.tree()).len());
+        self.camera = CAMERA.settle(self.camera);
+        if !self.slide_axes && self.last_reach == Reach::SlideAxes {
+            self.last_reach = Reach::Exact;
+        }
+    }
+
+    /// The relationship tree: base → lower arm → upper arm, local matrices from the factors.
+    pub fn tree(&self) -> Node {
+        let [r_b, t_lu, r_lu, t_uu, r_uu] = factors(self.angles, self.slide_axes);
+        Node::new("base", "R_b", r_b).with_child(
+            Node::new("lower", "T_lu·R_lu", t_lu * r_lu).with_child(Node::new(
+                "upper",
+                "T_uu·R_uu",
+                t_uu * r_uu,
+            )),
+        )
+    }
+
+    /// The factors of `M_upper` as the report's values.
+    pub(super) fn factor_values(&self) -> Vec<MatrixValue> {
+        factors(self.angles, self.slide_axes)
+            .iter()
+            .map(|m| Ok(*m))
+            .collect()
+    }
+
+    /// A handle was dragged: the tip solves the angles, the elbow sets θ and φ.
+    pub(super) fn drag(&mut self, handle: u32, point_in_world: Vec3) {
+        match handle {
+            HANDLE_TIP if self.slide_axes => self.last_reach = Reach::SlideAxes,
+            HANDLE_TIP => self.drag_tip(point_in_world),
+            HANDLE_ELBOW => self.drag_elbow(point_in_world),
+            _ => {}
+        }
+        self.settle();
+    }
+
+    /// Inverse kinematics on the chosen elbow side; a target the joint limits keep the tip
+    /// from reaching is said to be so.
+    fn drag_tip(&mut self, target: Vec3) {
+        let (angles, reach) = inverse_kinematics(target, self.angles, self.elbow);
+        self.angles = angles;
+        self.settle();
+        let missed = (end_effector(self.angles, false) - target).length();
+        self.last_reach = if reach == Reach::Exact && missed > TIP_TOLERANCE {
+            Reach::BeyondJointLimits
+        } else {
+            reach
+        };
+    }
+
+    /// The elbow moves on a sphere around the shoulder: set θ and φ, keep ψ.
+    fn drag_elbow(&mut self, elbow: Vec3) {
+        let shoulder = Vec3::new(0.0, BASE_HEIGHT, 0.0);
+        let d = elbow - shoulder;
+        let horizontal = Vec3::new(d.x, 0.0, d.z).length();
+        if horizontal > 1e-3 {
+            self.angles.theta_deg = (-d.z).atan2(d.x).to_degrees();
+        }
+        self.angles.phi_deg = -(horizontal.atan2(d.y)).to_degrees();
+        self.last_reach = Reach::Exact;
+    }
+
+    /// Chooses the other inverse-kinematics solution: the tip stays where it is and the
+    /// elbow moves to the other side (nothing to solve with the slide's axes).
+    pub(super) fn switch_elbow(&mut self, elbow: Elbow) {
+        if self.elbow == elbow {
+            return;
+        }
+        self.elbow = elbow;
+        if !self.slide_axes {
+            let tip = end_effector(self.angles, false);
+            self.drag(HANDLE_TIP, tip);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::i18n::Language;
+    use crate::lesson::Lesson;
+    use crate::report::Severity;
+
+    #[test]
+    fn a_full_link_reads_back_as_written() {
+        let link = "theta=-20&phi=45&psi=-90&shape=cyl&axes=0&sel=lower&step=3&trav=4&slide=0&elbow=down&yaw=10&pitch=20&dist=30";
+        let mut robot = Robot::default();
+        assert!(robot.load_state(link).is_empty());
+        assert_eq!(robot.state_query(), link);
+    }
+
+    #[test]
+    fn dragging_the_tip_solves_the_angles_and_reports_unreachable_targets() {
+        let mut robot = Robot::default();
+        let target = Vec3::new(4.0, 6.0, -3.0);
+        robot.drag_handle(HANDLE_TIP, target);
+        assert!((end_effector(robot.angles, false) - target).length() < 0.05);
+        robot.drag_handle(HANDLE_TIP, Vec3::new(30.0, 2.0, 0.0));
+        assert!(robot
+            .report(Language::En)
+            .notices
+            .iter()
+            .any(|n| n.severity == Severity::Warning));
+    }
+
+    #[test]
+    fn a_target_beyond_the_joint_limits_or_with_the_slides_axes_is_reported() {
+        let warned = |robot: &Robot, key: &str| {
+            let text = robot.text(Language::En).get(key).to_owned();
+            robot
+                .report(Language::En)
+                .notices
+                .iter()
+                .any(|n| n.text == text)
+        };
+        // Next to the shoulder the elbow would fold to ψ ≈ −179°; ψ stops at −170°.
+        let mut robot = Robot::default();
+        let shoulder = Vec3::new(0.0, BASE_HEIGHT, 0.0);
+        robot.drag_handle(HANDLE_TIP, shoulder + Vec3::new(0.1, 0.0, 0.0));
+        assert_eq!(robot.last_reach, Reach::BeyondJointLimits);
+        assert!(robot.angles.psi_deg >= -170.0);
+        assert!(warned(&robot, "notice_joint_limits"));
+        // A reachable one clears it.
+        robot.drag_handle(HANDLE_TIP, Vec3::new(4.0, 6.0, -3.0));
+        assert_eq!(robot.last_reach, Reach::Exact);
+        assert!(!warned(&robot, "notice_joint_limits"));
+        // The slide's axes: nothing is solved, and the lesson says why.
+        robot.slide_axes = true;
+        let before = robot.angles;
+        robot.drag_handle(HANDLE_TIP, Vec3::new(2.0, 3.0, 1.0));
+        assert_eq!(robot.angles, before);
+        assert!(warned(&robot, "notice_slide_drag"));
+        // Back to the correct axes, the advice to do so goes away.
+        robot.slide_axes = false;
+        robot.settle();
+        assert!(!warned(&robot, "notice_slide_drag"));
+    }
+
+    #[test]
+    fn switching_the_elbow_keeps_the_tip_and_mirrors_the_arm() {
+        let mut robot = Robot::default();
+        robot.drag_handle(HANDLE_TIP, Vec3::new(5.0, 5.0, 2.0));
+        let tip = end_effector(robot.angles, false);
+        let up = robot.angles;
+        assert!(up.psi_deg < 0.0);
+        robot.switch_elbow(Elbow::Down);
+        assert!(robot.state_query().contains("elbow=down"));
+        assert!(robot.angles.psi_deg > 0.0, "{:?}", robot.angles);
+        assert!((robot.angles.psi_deg + up.psi_deg).abs() < 0.05);
+        assert!((end_effector(robot.angles, false) - tip).length() < 0.05);
+        // Dragging now solves on the chosen side.
+        robot.drag_handle(HANDLE_TIP, Vec3::new(4.0, 6.0, -3.0));
+        assert!(robot.angles.psi_deg > 0.0);
+        assert!((end_effector(robot.angles, false) - Vec3::new(4.0, 6.0, -3.0)).length() < 0.05);
+    }
+}
