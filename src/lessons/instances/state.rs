@@ -1,0 +1,382 @@
+//! The lesson's parameters, its link (keys in README.md; the table's rows are `i1` … `i8`),
+//! what `settle` guarantees, and the handles: a row's to move and select it, the chassis'.
+
+use glam::Vec3;
+
+use super::math::{Instance, Symbol, SYMBOLS};
+use super::Instances;
+use crate::lesson::params::{Int, OrbitParams, Scalar, Vector3, XYZ};
+use crate::url_state::{format_number, Expected, StateReader, StateWriter, Warning};
+
+/// At most this many rows in the table (`i1` … `i8`).
+pub(super) const MAX_ROWS: usize = 8;
+pub(super) const SCALE: Vector3 = Vector3 {
+    key: "s",
+    names: XYZ,
+    min: 0.05,
+    max: 10.0,
+    default: Vec3::ONE,
+    step: 0.01,
+    unit: "",
+};
+pub(super) const ROTATION: Vector3 = Vector3 {
+    key: "r",
+    names: XYZ,
+    min: -180.0,
+    max: 180.0,
+    default: Vec3::ZERO,
+    step: 0.5,
+    unit: "°",
+};
+pub(super) const TRANSLATION: Vector3 = Vector3 {
+    key: "t",
+    names: XYZ,
+    min: -10.0,
+    max: 10.0,
+    default: Vec3::ZERO,
+    step: 0.01,
+    unit: "",
+};
+/// The selected row, counted from 1 in the link.
+const SEL: Int = Int {
+    key: "sel",
+    min: 1,
+    max: MAX_ROWS,
+    default: 1,
+};
+/// The car's wheel angle θ.
+pub(super) const ANGLE: Scalar = Scalar {
+    key: "angle",
+    min: -36000.0,
+    max: 36000.0,
+    default: 0.0,
+    step: 0.1,
+    unit: "°",
+};
+pub(super) const SPEED: Scalar = Scalar {
+    key: "speed",
+    min: -720.0,
+    max: 720.0,
+    default: 90.0,
+    step: 1.0,
+    unit: "°/s",
+};
+/// The wheels' radius.
+pub(super) const RADIUS: Scalar = Scalar {
+    key: "r",
+    min: 0.2,
+    max: 1.0,
+    default: 0.45,
+    step: 0.01,
+    unit: "",
+};
+/// Where the car starts along x.
+pub(super) const START: Scalar = Scalar {
+    key: "x0",
+    min: -8.0,
+    max: 8.0,
+    default: -3.0,
+    step: 0.01,
+    unit: "",
+};
+/// How far the chassis alone was dragged in the flat list.
+pub(super) const OFFSET: Scalar = Scalar {
+    key: "dx",
+    min: -8.0,
+    max: 8.0,
+    default: 0.0,
+    step: 0.01,
+    unit: "",
+};
+/// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
+pub(super) const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::new(0.0, 1.0, 0.0),
+    yaw_deg: 30.0,
+    pitch_deg: 25.0,
+    distance: 13.0,
+    min_distance: 1.0,
+};
+
+pub(super) const HANDLE_CHASSIS: u32 = 1;
+/// Row i (0-based) has handle `HANDLE_ROW + i`.
+const HANDLE_ROW: u32 = 100;
+
+/// Which half of the lesson is shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    Table,
+    Car,
+}
+
+/// How the car is described.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Model {
+    /// A tree: the car node carries the chassis and the wheels.
+    Tree,
+    /// A flat list of draw calls, each with its own world matrix.
+    Flat,
+}
+
+const PARTS: [(&str, Part); 2] = [("table", Part::Table), ("car", Part::Car)];
+const MODELS: [(&str, Model); 2] = [("tree", Model::Tree), ("flat", Model::Flat)];
+
+/// `i1=none`: the link of an emptied table (no `i…` key at all means the default table).
+const NO_ROW: &str = "none";
+
+/// One row of the table.
+pub(super) fn row(symbol: Symbol, s: [f32; 3], r: [f32; 3], t: [f32; 3]) -> Instance {
+    Instance {
+        symbol,
+        scale: Vec3::from(s),
+        rotation_deg: Vec3::from(r),
+        translation: Vec3::from(t),
+    }
+}
+
+/// A small table with a vase: a top, four legs, a sphere.
+pub(super) fn default_rows() -> Vec<Instance> {
+    let leg = |x: f32, z: f32| {
+        row(
+            Symbol::Cylinder,
+            [0.2, 1.5, 0.2],
+            [0.0, 0.0, 0.0],
+            [x, 0.75, z],
+        )
+    };
+    vec![
+        row(
+            Symbol::Cube,
+            [3.0, 0.2, 2.0],
+            [0.0, 0.0, 0.0],
+            [0.0, 1.6, 0.0],
+        ),
+        leg(1.3, 0.8),
+        leg(-1.3, 0.8),
+        leg(1.3, -0.8),
+        leg(-1.3, -0.8),
+        row(
+            Symbol::Cone,
+            [0.35, 0.8, 0.35],
+            [0.0, 0.0, 0.0],
+            [0.6, 1.7, 0.2],
+        ),
+        row(
+            Symbol::Sphere,
+            [0.3, 0.3, 0.3],
+            [0.0, 0.0, 0.0],
+            [-0.7, 2.0, -0.2],
+        ),
+    ]
+}
+
+/// The handle of row `index` (0-based).
+pub(super) fn row_handle(index: usize) -> u32 {
+    HANDLE_ROW + (index % MAX_ROWS) as u32
+}
+
+/// Which row `handle` is, if it is a row's.
+fn row_of_handle(handle: u32) -> Option<usize> {
+    handle
+        .checked_sub(HANDLE_ROW)
+        .map(|i| i as usize)
+        .filter(|i| *i < MAX_ROWS)
+}
+
+impl Instances {
+    /// Resets to the defaults, then applies a link's query.
+    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+        *self = Self::default();
+        let mut r = StateReader::new(query);
+        self.part = r.choice("part", &PARTS, Part::Table);
+        // No row key: the default table; any row key: exactly the rows the link lists.
+        if (1..=MAX_ROWS).any(|i| r.has(&format!("i{i}"))) {
+            self.rows = (1..=MAX_ROWS).filter_map(|i| read_row(&mut r, i)).collect();
+        }
+        self.selected = SEL.read(&mut r).saturating_sub(1);
+        self.wheel_angle_deg = ANGLE.read(&mut r);
+        self.speed_deg_s = SPEED.read(&mut r);
+        self.playing = r.boolean("play", false);
+        self.wheel_radius = RADIUS.read(&mut r);
+        self.model = r.choice("model", &MODELS, Model::Tree);
+        self.start_x = START.read(&mut r);
+        self.chassis_offset = OFFSET.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
+        self.settle();
+        r.finish()
+    }
+
+    /// The whole state as a link query, every key in a fixed order.
+    pub(super) fn write_link(&self) -> String {
+        let mut w = StateWriter::new();
+        w.option("part", &PARTS, &self.part);
+        for (i, row) in self.rows.iter().enumerate() {
+            write_row(&mut w, i + 1, row);
+        }
+        if self.rows.is_empty() {
+            w.choice("i1", NO_ROW);
+        }
+        SEL.write(&mut w, self.selected + 1);
+        ANGLE.write(&mut w, self.wheel_angle_deg);
+        SPEED.write(&mut w, self.speed_deg_s);
+        w.boolean("play", self.playing);
+        RADIUS.write(&mut w, self.wheel_radius);
+        w.option("model", &MODELS, &self.model);
+        START.write(&mut w, self.start_x);
+        OFFSET.write(&mut w, self.chassis_offset);
+        CAMERA.write(&mut w, &self.camera);
+        w.finish()
+    }
+
+    /// At most `MAX_ROWS` rows, each within its limits and on its steps; a selected row
+    /// that exists (row 1 when the table is empty); the car's values within their limits.
+    pub(super) fn settle(&mut self) {
+        self.rows.truncate(MAX_ROWS);
+        for row in &mut self.rows {
+            row.scale = SCALE.settle(row.scale);
+            row.rotation_deg = ROTATION.settle(row.rotation_deg);
+            row.translation = TRANSLATION.settle(row.translation);
+        }
+        self.selected = self.selected.min(self.rows.len().saturating_sub(1));
+        // Within the limits but not rounded to the slider's step: a slow car turns its
+        // wheels by less than a step per frame (the link rounds when it is written).
+        self.wheel_angle_deg = ANGLE.limit(self.wheel_angle_deg);
+        self.speed_deg_s = SPEED.settle(self.speed_deg_s);
+        self.wheel_radius = RADIUS.settle(self.wheel_radius);
+        self.start_x = START.settle(self.start_x);
+        self.chassis_offset = OFFSET.settle(self.chassis_offset);
+        self.camera = CAMERA.settle(self.camera);
+    }
+
+    /// A handle was dragged: the chassis moves the car (see `drag_chassis`), a
+    /// row's moves that instance and selects it.
+    pub(super) fn drag(&mut self, handle: u32, point_in_world: Vec3) {
+        if handle == HANDLE_CHASSIS {
+            self.drag_chassis(point_in_world.x);
+        } else if let Some(i) = row_of_handle(handle) {
+            if let Some(row) = self.rows.get_mut(i) {
+                row.translation = point_in_world;
+                self.selected = i;
+            }
+        }
+        self.settle();
+    }
+
+    /// A row's handle was clicked: that row is selected.
+    pub(super) fn pick(&mut self, handle: u32) {
+        if let Some(i) = row_of_handle(handle) {
+            self.selected = i;
+        }
+        self.settle();
+    }
+}
+
+/// Row `i<index>`: `symbol,s_x,s_y,s_z,θ_x,θ_y,θ_z,d_x,d_y,d_z`, or nothing when it is absent,
+/// `none` or unusable (then said so).
+fn read_row(r: &mut StateReader, index: usize) -> Option<Instance> {
+    let key = format!("i{index}");
+    let text = r.raw(&key)?;
+    if text.trim().eq_ignore_ascii_case(NO_ROW) {
+        return None;
+    }
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let symbol = parts
+        .first()
+        .and_then(|name| SYMBOLS.iter().find(|(n, _)| n.eq_ignore_ascii_case(name)))
+        .map(|(_, s)| *s);
+    let numbers: Option<Vec<f32>> = parts
+        .iter()
+        .skip(1)
+        .map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match (symbol, numbers) {
+        (Some(symbol), Some(n)) if n.len() == 9 => {
+            let v = |i: usize| Vec3::new(n[i], n[i + 1], n[i + 2]);
+            let (s, rot, t) = (v(0), v(3), v(6));
+            let inside =
+                |v: Vec3, p: &Vector3| v.min_element() >= p.min && v.max_element() <= p.max;
+            if inside(s, &SCALE) && inside(rot, &ROTATION) && inside(t, &TRANSLATION) {
+                Some(Instance {
+                    symbol,
+                    scale: s,
+                    rotation_deg: rot,
+                    translation: t,
+                })
+            } else {
+                r.reject(
+                    &key,
+                    text,
+                    Expected::OneOf(vec!["scale 0.05…10, angles −180…180, translation −10…10"]),
+                );
+                None
+            }
+        }
+        _ => {
+            r.reject(
+                &key,
+                text,
+                Expected::OneOf(vec!["<cube|cylinder|sphere|cone>,s,s,s,θ,θ,θ,d,d,d"]),
+            );
+            None
+        }
+    }
+}
+
+fn write_row(w: &mut StateWriter, index: usize, row: &Instance) {
+    let numbers: Vec<String> = [row.scale, row.rotation_deg, row.translation]
+        .iter()
+        .flat_map(|v| [v.x, v.y, v.z])
+        .map(format_number)
+        .collect();
+    w.choice(
+        &format!("i{index}"),
+        &format!("{},{}", row.symbol.name(), numbers.join(",")),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::Lesson;
+
+    #[test]
+    fn a_full_link_reads_back_as_written() {
+        let link = "part=car&i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=cone,0.35,0.8,0.35,10,0,-20,0.6,1.7,0.2&sel=2&angle=720&speed=120&play=0&r=0.5&model=flat&x0=-2&dx=1.5&yaw=10&pitch=20&dist=15";
+        let mut lesson = Instances::default();
+        assert!(lesson.load_state(link).is_empty());
+        assert_eq!(lesson.state_query(), link);
+    }
+
+    #[test]
+    fn an_emptied_table_round_trips_as_i1_none() {
+        let mut lesson = Instances::default();
+        lesson.rows.clear();
+        lesson.settle();
+        let link = lesson.state_query();
+        assert!(link.contains("i1=none"), "{link}");
+        let mut reopened = Instances::default();
+        assert!(reopened.load_state(&link).is_empty());
+        assert!(reopened.rows.is_empty());
+        assert_eq!(reopened.state_query(), link);
+    }
+
+    #[test]
+    fn bad_rows_are_reported_and_skipped() {
+        let mut lesson = Instances::default();
+        let warnings = lesson.load_state("i1=cube,1,1,1,0,0,0,0,0,0&i2=teapot,1,1,1,0,0,0,0,0,0&i3=cube,1,2&i4=cube,0,1,1,0,0,0,0,0,0");
+        assert_eq!(warnings.len(), 3, "{warnings:?}");
+        assert_eq!(lesson.rows.len(), 1);
+    }
+
+    #[test]
+    fn a_rows_handle_selects_and_moves_that_row() {
+        let mut lesson = Instances::default();
+        lesson.pick_handle(row_handle(2));
+        assert!(lesson.state_query().contains("sel=3&"));
+        lesson.drag_handle(row_handle(4), Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(lesson.rows[4].translation, Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(lesson.selected, 4);
+        // A handle past the rows moves nothing, and the selection stays on a row.
+        lesson.pick_handle(row_handle(7));
+        assert_eq!(lesson.selected, lesson.rows.len() - 1);
+    }
+}
