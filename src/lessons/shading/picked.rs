@@ -1,0 +1,300 @@
+//! The picked surface point: its link key `pick`, the click that moves it, the cached search
+//! for its triangle, and the CPU reference there — exactly what the shader computes, mode by
+//! mode (tests compare rendered pixels with it).
+
+use std::rc::Rc;
+
+use glam::{Mat4, Vec3, Vec4};
+
+use super::phong::{self, phong, Terms};
+use super::pick::{self, Hit};
+use super::state::{FLOOR_HALF, FLOOR_Y};
+use super::Shading;
+use crate::lesson::Lesson;
+use crate::scene::mesh::MeshData;
+use crate::scene::{Light, Material, MeshKind, ShadingMode};
+use crate::url_state::{format_number, snap, Expected, StateReader, StateWriter};
+
+/// The picked surface point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Picked {
+    /// On the sphere, by latitude and longitude in degrees.
+    Sphere { lat_deg: f32, lon_deg: f32 },
+    /// On the floor, by x and z.
+    Floor { x: f32, z: f32 },
+}
+
+impl Picked {
+    /// `pick=sphere,<lat>,<lon>` or `pick=floor,<x>,<z>`; `self` when absent or unusable
+    /// (that is a warning).
+    pub(super) fn read(self, r: &mut StateReader) -> Self {
+        let Some(text) = r.raw("pick") else {
+            return self;
+        };
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        let numbers: Option<Vec<f32>> = parts
+            .iter()
+            .skip(1)
+            .map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
+            .collect();
+        match (parts.first().copied(), numbers.as_deref()) {
+            (Some("sphere"), Some([lat, lon])) if lat.abs() <= 90.0 && lon.abs() <= 180.0 => {
+                Picked::Sphere {
+                    lat_deg: *lat,
+                    lon_deg: *lon,
+                }
+            }
+            (Some("floor"), Some([x, z])) if x.abs() <= FLOOR_HALF && z.abs() <= FLOOR_HALF => {
+                Picked::Floor { x: *x, z: *z }
+            }
+            _ => {
+                r.reject(
+                    "pick",
+                    text,
+                    Expected::OneOf(vec!["sphere,<lat>,<lon>", "floor,<x>,<z>"]),
+                );
+                self
+            }
+        }
+    }
+
+    pub(super) fn write(self, w: &mut StateWriter) {
+        let (surface, a, b) = match self {
+            Picked::Sphere { lat_deg, lon_deg } => ("sphere", lat_deg, lon_deg),
+            Picked::Floor { x, z } => ("floor", x, z),
+        };
+        let value = format!("{surface},{},{}", format_number(a), format_number(b));
+        w.choice("pick", &value);
+    }
+
+    /// Within its surface's range, on a step of 0.1° (sphere) or 0.01 (floor).
+    pub(super) fn settle(self) -> Self {
+        match self {
+            Picked::Sphere { lat_deg, lon_deg } => Picked::Sphere {
+                lat_deg: snap(lat_deg.clamp(-90.0, 90.0), 0.1),
+                lon_deg: snap(lon_deg.clamp(-180.0, 180.0), 0.1),
+            },
+            Picked::Floor { x, z } => Picked::Floor {
+                x: snap(x.clamp(-FLOOR_HALF, FLOOR_HALF), 0.01),
+                z: snap(z.clamp(-FLOOR_HALF, FLOOR_HALF), 0.01),
+            },
+        }
+    }
+
+    /// The sphere's point seen from its centre in `direction`.
+    fn on_sphere(direction: Vec3) -> Self {
+        let d = direction.normalize_or(Vec3::Y);
+        Picked::Sphere {
+            lat_deg: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
+            lon_deg: d.x.atan2(d.z).to_degrees(),
+        }
+    }
+}
+
+/// One picked-point search: what was searched, and what was found.
+pub(super) struct PickSearch {
+    picked: Picked,
+    mesh_kind: MeshKind,
+    world_from_object: Mat4,
+    found: Option<(Hit, Rc<MeshData>)>,
+}
+
+/// What the reference says about the picked point in the current mode.
+pub struct PointReport {
+    pub position: Vec3,
+    /// The normal the mode lights with at the point (the interpolated one in colour-only
+    /// and Gouraud modes, where the pixel itself is not lit with it).
+    pub normal: Vec3,
+    pub terms: Terms,
+    /// The colour the GPU should write, in linear RGB.
+    pub color: Vec3,
+}
+
+impl Shading {
+    /// The picked point: its triangle on the mesh it lies on, that mesh, where the mesh is
+    /// and its material.
+    fn picked_hit(&self) -> Option<(Hit, Rc<MeshData>, Mat4, Material)> {
+        let objects = self.objects();
+        let (object, origin, direction) = match self.picked {
+            Picked::Sphere { lat_deg, lon_deg } => {
+                let (lat, lon) = (lat_deg.to_radians(), lon_deg.to_radians());
+                let direction = Vec3::new(lat.cos() * lon.sin(), lat.sin(), lat.cos() * lon.cos());
+                (&objects[0], Vec3::ZERO, direction)
+            }
+            Picked::Floor { x, z } => (&objects[1], Vec3::new(x, FLOOR_Y + 5.0, z), Vec3::NEG_Y),
+        };
+        let mut cache = self.pick_cache.borrow_mut();
+        let fresh = cache.as_ref().is_some_and(|c| {
+            c.picked == self.picked
+                && c.mesh_kind == object.mesh
+                && c.world_from_object == object.world_from_object
+        });
+        if !fresh {
+            let mesh = Rc::new(object.mesh.build());
+            let found = pick::ray_mesh(&mesh, object.world_from_object, origin, direction)
+                .map(|hit| (hit, mesh));
+            *cache = Some(PickSearch {
+                picked: self.picked,
+                mesh_kind: object.mesh,
+                world_from_object: object.world_from_object,
+                found,
+            });
+        }
+        let (hit, mesh) = cache.as_ref()?.found.clone()?;
+        let material = if matches!(self.picked, Picked::Sphere { .. }) {
+            self.material()
+        } else {
+            self.object_material(object)
+        };
+        Some((hit, mesh, object.world_from_object, material))
+    }
+
+    /// The reference at the picked point, lit by the active lights; `None` when the pick
+    /// misses its surface.
+    pub(super) fn picked_point(&self) -> Option<PointReport> {
+        let (hit, mesh, world_from_object, material) = self.picked_hit()?;
+        Some(reference_at(
+            &hit,
+            &mesh,
+            world_from_object,
+            &material,
+            &self.active_lights(),
+            self.ambient,
+            self.eye(),
+        ))
+    }
+
+    /// A click on the world view: the nearest of the sphere and the floor under the ray is
+    /// picked, unless the cylinder (which cannot be picked) is in front of it.
+    pub(super) fn pick_on_ray(&mut self, origin: Vec3, direction: Vec3) {
+        let [sphere, floor, cylinder] = self
+            .objects()
+            .map(|o| pick::ray_mesh(&o.mesh.build(), o.world_from_object, origin, direction));
+        // The cylinder hides what is behind it, and is not pickable itself.
+        let nearest_other = [sphere, floor]
+            .iter()
+            .flatten()
+            .map(|h| h.t)
+            .reduce(f32::min);
+        self.clicked_cylinder = cylinder.is_some_and(|c| nearest_other.is_none_or(|t| c.t < t));
+        if self.clicked_cylinder {
+            return;
+        }
+        match (sphere, floor) {
+            (Some(s), f) if f.is_none_or(|f| s.t <= f.t) => {
+                self.picked = Picked::on_sphere(s.position);
+            }
+            (_, Some(f)) => {
+                self.picked = Picked::Floor {
+                    x: f.position.x,
+                    z: f.position.z,
+                }
+            }
+            _ => {}
+        }
+        self.settle();
+    }
+}
+
+/// The CPU reference at a hit: exactly what the shader computes there, mode by mode.
+pub fn reference_at(
+    hit: &Hit,
+    mesh: &MeshData,
+    world_from_object: Mat4,
+    material: &Material,
+    lights: &[Light],
+    ambient: Vec3,
+    eye: Vec4,
+) -> PointReport {
+    let corners = pick::triangle(mesh, world_from_object, hit);
+    let w = hit.weights;
+    let smooth_normal =
+        (corners[0].1 * w.x + corners[1].1 * w.y + corners[2].1 * w.z).normalize_or(Vec3::Y);
+    let face = (corners[1].0 - corners[0].0)
+        .cross(corners[2].0 - corners[0].0)
+        .normalize_or(Vec3::Y);
+    // Two-sided: a face seen from behind is lit with the flipped normal.
+    let seen_from_behind = face.dot(phong::to_eye(eye, hit.position)) < 0.0;
+    let flipped = |n: Vec3| if seen_from_behind { -n } else { n };
+    let lit =
+        |position: Vec3, normal: Vec3| phong(position, normal, eye, material, lights, ambient);
+    let (normal, color) = match material.shading {
+        ShadingMode::Unlit => (smooth_normal, Some(material.diffuse)),
+        ShadingMode::Flat => (flipped(face), None),
+        ShadingMode::Gouraud => {
+            // Lit at the vertices with their normals, then interpolated.
+            let at = |k: usize| lit(corners[k].0, corners[k].1.normalize_or(Vec3::Y)).sum();
+            (smooth_normal, Some(at(0) * w.x + at(1) * w.y + at(2) * w.z))
+        }
+        ShadingMode::Phong => (flipped(smooth_normal), None),
+    };
+    let terms = lit(hit.position, normal);
+    PointReport {
+        position: hit.position,
+        normal,
+        // Lit at the pixel (flat, Phong): the terms' sum.
+        color: color.unwrap_or_else(|| terms.sum()),
+        terms,
+    }
+}
+
+/// The picked point's hit and reference colour, for tests that probe pixels.
+pub fn picked_reference(state: &str) -> Option<(Vec3, Vec3)> {
+    let mut lesson = Shading::default();
+    lesson.load_state(state);
+    let at = lesson.picked_point()?;
+    Some((at.position, at.color))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::i18n::Language;
+
+    #[test]
+    fn the_cylinder_hides_what_is_behind_it_from_a_click() {
+        let mut lesson = Shading::default();
+        let before = lesson.picked;
+        let cylinder = lesson.objects()[2]
+            .world_from_object
+            .transform_point3(Vec3::ZERO);
+        // From above and in front, down through the cylinder's centre: the floor is behind
+        // it, and without the cylinder the click would pick the floor there.
+        let origin = cylinder + Vec3::new(0.0, 6.0, 6.0);
+        let direction = (cylinder - origin).normalize();
+        let floor = &lesson.objects()[1];
+        let behind = pick::ray_mesh(
+            &floor.mesh.build(),
+            floor.world_from_object,
+            origin,
+            direction,
+        );
+        assert!(
+            behind.is_some(),
+            "the ray must reach the floor behind the cylinder"
+        );
+        lesson.click("world", origin, direction);
+        assert_eq!(lesson.picked, before, "picked through the cylinder");
+        let text = lesson
+            .text(Language::En)
+            .get("notice_cylinder_not_pickable")
+            .to_owned();
+        let notices = lesson.report(Language::En).notices;
+        assert!(notices.iter().any(|n| n.text == text));
+        // A click on the sphere picks it and clears the notice.
+        lesson.click("world", Vec3::new(0.0, 0.0, 8.0), Vec3::NEG_Z);
+        assert!(matches!(lesson.picked, Picked::Sphere { .. }));
+        assert!(!lesson
+            .report(Language::En)
+            .notices
+            .iter()
+            .any(|n| n.text == text));
+    }
+
+    #[test]
+    fn adding_a_directional_light_changes_the_picked_colour() {
+        let (_, before) = picked_reference("").expect("picked");
+        let (_, after) = picked_reference("l1=point&l2=dir&l2d=-1,0.3,1").expect("picked");
+        assert!(after.element_sum() > before.element_sum());
+    }
+}
