@@ -326,14 +326,17 @@ impl StateReader {
     }
 }
 
-/// The known key an unknown one most likely meant: one a typo or two away (at most a third of
-/// its length), or the short key a long name starts with (`left` → `l`, `distance` → `dist`).
+/// The known key an unknown one most likely meant: one typo away (two for keys of four letters
+/// or more), or the short key a long name starts with (`left` → `l`, `distance` → `dist`).
 fn closest_key(unknown: &str, known: &[String]) -> Option<String> {
     let unknown_lower = unknown.to_lowercase();
     let by_typo = known
         .iter()
         .map(|k| (edit_distance(&unknown_lower, &k.to_lowercase()), k))
-        .filter(|(d, k)| *d > 0 && *d <= (k.chars().count().max(3) / 3).max(1))
+        .filter(|(d, k)| {
+            let max_edits = if k.chars().count() <= 3 { 1 } else { 2 };
+            k.as_str() != unknown && *d <= max_edits && *d < unknown.chars().count()
+        })
         .min_by_key(|(d, _)| *d)
         .map(|(_, k)| k.clone());
     by_typo.or_else(|| {
