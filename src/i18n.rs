@@ -197,6 +197,17 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
             &[("key", shown(key)), ("suggestion", suggestion.clone())],
         ),
         Warning::DuplicateKey(key) => s.fill(lang, "warn_duplicate_key", &[("key", shown(key))]),
+        Warning::Needs { key, needs } => {
+            let needs: Vec<String> = needs.iter().map(|n| format!("\"{n}\"")).collect();
+            s.fill(
+                lang,
+                "warn_needs",
+                &[
+                    ("key", shown(key)),
+                    ("needs", needs.join(s.get(lang, "word_or"))),
+                ],
+            )
+        }
         Warning::Malformed {
             key,
             value,
@@ -301,6 +312,10 @@ mod tests {
                 suggestion: Some("left".into()),
             },
             Warning::DuplicateKey("k".into()),
+            Warning::Needs {
+                key: "l1p".into(),
+                needs: vec!["l1=point".into(), "l1=spot".into()],
+            },
             Warning::Malformed {
                 key: "k".into(),
                 value: "v".into(),

@@ -54,6 +54,9 @@ pub enum Warning {
     },
     /// The same key twice; the first one is used.
     DuplicateKey(String),
+    /// A key that only means something beside another one (`l1p`, a light's position, needs
+    /// `l1=point` or `l1=spot`): `needs` lists the links that would give it a meaning.
+    Needs { key: String, needs: Vec<String> },
     /// The value could not be read as the expected kind.
     Malformed {
         key: String,
@@ -165,6 +168,24 @@ impl StateReader {
             used,
             warnings,
             asked: Vec::new(),
+        }
+    }
+
+    /// Whether the link has `key` and nobody has used it yet.
+    pub fn unused(&self, key: &str) -> bool {
+        self.pairs
+            .iter()
+            .zip(&self.used)
+            .any(|((k, _), used)| k == key && !used)
+    }
+
+    /// Uses `key` and records that it only means something beside one of `needs`.
+    pub fn needs(&mut self, key: &str, needs: Vec<String>) {
+        if self.take(key).is_some() {
+            self.warnings.push(Warning::Needs {
+                key: key.to_owned(),
+                needs,
+            });
         }
     }
 

@@ -107,7 +107,7 @@ impl LightKind {
     }
 
     /// Whether it has a position (and so a distance attenuation).
-    fn is_positioned(self) -> bool {
+    pub(super) fn is_positioned(self) -> bool {
         self != LightKind::Directional
     }
 
@@ -297,6 +297,37 @@ impl LightSetting {
     }
 }
 
+/// A light's keys that no light of the link used (`l1p=…` without `l1=point`, or `l1cut=…`
+/// for a point light): each is said to need a light of a kind that has it.
+fn report_keys_without_their_light(r: &mut StateReader) {
+    let any_kind = [LightKind::Point, LightKind::Directional, LightKind::Spot];
+    let positioned = [LightKind::Point, LightKind::Spot];
+    let directed = [LightKind::Directional, LightKind::Spot];
+    let spot = [LightKind::Spot];
+    let params: [(&str, &[LightKind]); 7] = [
+        ("on", &any_kind),
+        (COLOR.key, &any_kind),
+        (POSITION.key, &positioned),
+        (ATTENUATION.key, &positioned),
+        (DIRECTION.key, &directed),
+        (CUTOFF.key, &spot),
+        (EXPONENT.key, &spot),
+    ];
+    for index in 1..=MAX_LIGHTS {
+        for (param, kinds) in params {
+            let key = format!("l{index}{param}");
+            if r.unused(&key) {
+                let needs = KIND_OPTIONS
+                    .iter()
+                    .filter(|(_, kind)| kinds.contains(kind))
+                    .map(|(name, _)| format!("l{index}={name}"))
+                    .collect();
+                r.needs(&key, needs);
+            }
+        }
+    }
+}
+
 impl Shading {
     /// The lights that shine (on, and well defined), as the renderer receives them.
     pub fn active_lights(&self) -> Vec<Light> {
@@ -325,6 +356,7 @@ impl Shading {
                 .filter_map(|i| LightSetting::read(r, i))
                 .collect();
         }
+        report_keys_without_their_light(r);
     }
 
     /// The ambient light and every light, or `l1=none` when there are none.
@@ -388,6 +420,44 @@ impl Shading {
 mod tests {
     use super::*;
     use crate::lesson::Lesson;
+
+    #[test]
+    fn a_lights_key_without_a_light_of_its_kind_says_which_kind_it_needs() {
+        use crate::url_state::Warning;
+        let needs = |link: &str| {
+            let mut lesson = Shading::default();
+            lesson
+                .load_state(link)
+                .into_iter()
+                .map(|w| match w {
+                    Warning::Needs { key, needs } => (key, needs.join("|")),
+                    other => panic!("{link}: {other:?}"),
+                })
+                .collect::<Vec<_>>()
+        };
+        let pair = |k: &str, n: &str| (k.to_owned(), n.to_owned());
+        assert_eq!(
+            needs("l1p=0,0,5&l1k=1,0,0&l1c=1,1,1"),
+            vec![
+                pair("l1c", "l1=point|l1=dir|l1=spot"),
+                pair("l1p", "l1=point|l1=spot"),
+                pair("l1k", "l1=point|l1=spot"),
+            ]
+        );
+        assert_eq!(
+            needs("l1=dir&l1cut=30&l2=point&l2d=0,-1,0"),
+            vec![pair("l1cut", "l1=spot"), pair("l2d", "l2=dir|l2=spot")]
+        );
+        assert!(needs("l1=point&l1p=0,0,5&l1k=1,0,0&l1c=1,1,1").is_empty());
+        let text = crate::i18n::warning_text(
+            crate::i18n::Language::En,
+            &Warning::Needs {
+                key: "l1p".into(),
+                needs: vec!["l1=point".into(), "l1=spot".into()],
+            },
+        );
+        assert!(text.contains("\"l1=point\" or \"l1=spot\""), "{text}");
+    }
 
     #[test]
     fn no_light_key_is_the_default_light_and_no_lights_is_l1_none() {

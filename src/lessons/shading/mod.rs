@@ -137,7 +137,10 @@ impl Lesson for Shading {
             "l1=point&l1p=0.2,0,0",
             "l1=point&l1on=0",
             "dist=0.5",
+            "l1=point&l1k=0,0,0",
+            "l1=spot&l1k=0,0,0",
             "pick=floor,1.5,-2",
+            "pick=sphere,0,180",
         ]
     }
 

@@ -21,7 +21,8 @@ pub struct LightShare {
     pub l: Vec3,
     /// The mirror direction of l about n.
     pub r: Vec3,
-    /// max(l·n, 0).
+    /// l·n, not clamped (shown as it is); the diffuse term uses max(l·n, 0), and the
+    /// specular one is 0 where l·n ≤ 0.
     pub l_dot_n: f32,
     /// r·v (not clamped; the shader clamps it to at least 1e-6 before the power).
     pub r_dot_v: f32,
@@ -95,17 +96,18 @@ pub fn phong(
                 factor *= cos_angle.max(MIN_COSINE).powf(spot.exponent);
             }
         }
-        let l_dot_n = l.dot(normal).max(0.0);
+        let l_dot_n = l.dot(normal);
+        let lambert = l_dot_n.max(0.0);
         let r = reflect(-l, normal);
         let r_dot_v = r.dot(v);
-        let cos_alpha = if l_dot_n > 0.0 {
+        let cos_alpha = if lambert > 0.0 {
             r_dot_v
                 .max(MIN_COSINE)
                 .powf(material.shininess.max(MIN_SHININESS))
         } else {
             0.0
         };
-        let diffuse = factor * light.color * material.diffuse * l_dot_n;
+        let diffuse = factor * light.color * material.diffuse * lambert;
         let specular = factor * light.color * material.specular * cos_alpha;
         terms.diffuse += diffuse;
         terms.specular += specular;

@@ -108,12 +108,24 @@ pub struct PointReport {
     pub terms: Terms,
     /// The colour the GPU should write, in linear RGB.
     pub color: Vec3,
+    /// The point is on the far side of a closed surface (the sphere): the camera cannot see
+    /// it, and it is lit with its outward normal, which points away from the eye.
+    pub faces_away: bool,
+}
+
+/// Whether a surface is closed (the sphere: only its outside can be seen, so a point facing
+/// away from the eye is hidden) or open (the floor: both sides can be seen, and the side the
+/// eye is on is lit, as the shader does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Surface {
+    Closed,
+    Open,
 }
 
 impl Shading {
     /// The picked point: its triangle on the mesh it lies on, that mesh, where the mesh is
     /// and its material.
-    fn picked_hit(&self) -> Option<(Hit, Rc<MeshData>, Mat4, Material)> {
+    fn picked_hit(&self) -> Option<(Hit, Rc<MeshData>, Mat4, Material, Surface)> {
         let objects = self.objects();
         let (object, origin, direction) = match self.picked {
             Picked::Sphere { lat_deg, lon_deg } => {
@@ -141,23 +153,24 @@ impl Shading {
             });
         }
         let (hit, mesh) = cache.as_ref()?.found.clone()?;
-        let material = if matches!(self.picked, Picked::Sphere { .. }) {
-            self.material()
+        let (material, surface) = if matches!(self.picked, Picked::Sphere { .. }) {
+            (self.material(), Surface::Closed)
         } else {
-            self.object_material(object)
+            (self.object_material(object), Surface::Open)
         };
-        Some((hit, mesh, object.world_from_object, material))
+        Some((hit, mesh, object.world_from_object, material, surface))
     }
 
     /// The reference at the picked point, lit by the active lights; `None` when the pick
     /// misses its surface.
     pub(super) fn picked_point(&self) -> Option<PointReport> {
-        let (hit, mesh, world_from_object, material) = self.picked_hit()?;
+        let (hit, mesh, world_from_object, material, surface) = self.picked_hit()?;
         Some(reference_at(
             &hit,
             &mesh,
             world_from_object,
             &material,
+            surface,
             &self.active_lights(),
             self.ambient,
             self.eye(),
@@ -196,12 +209,20 @@ impl Shading {
     }
 }
 
-/// The CPU reference at a hit: exactly what the shader computes there, mode by mode.
+/// The CPU reference at a hit: exactly what the shader computes there, mode by mode. On an
+/// open surface seen from behind the shader lights the side the eye sees (the normal
+/// flipped); a point on the far side of a closed surface is hidden, and is lit with its
+/// outward normal (its terms are what the light does there).
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the inputs of the shader's formula, each named as in the shader"
+)]
 pub fn reference_at(
     hit: &Hit,
     mesh: &MeshData,
     world_from_object: Mat4,
     material: &Material,
+    surface: Surface,
     lights: &[Light],
     ambient: Vec3,
     eye: Vec4,
@@ -213,9 +234,16 @@ pub fn reference_at(
     let face = (corners[1].0 - corners[0].0)
         .cross(corners[2].0 - corners[0].0)
         .normalize_or(Vec3::Y);
-    // Two-sided: a face seen from behind is lit with the flipped normal.
     let seen_from_behind = face.dot(phong::to_eye(eye, hit.position)) < 0.0;
-    let flipped = |n: Vec3| if seen_from_behind { -n } else { n };
+    let faces_away = seen_from_behind && surface == Surface::Closed;
+    // Two-sided: an open surface seen from behind is lit with the flipped normal.
+    let flipped = |n: Vec3| {
+        if seen_from_behind && !faces_away {
+            -n
+        } else {
+            n
+        }
+    };
     let lit =
         |position: Vec3, normal: Vec3| phong(position, normal, eye, material, lights, ambient);
     let (normal, color) = match material.shading {
@@ -235,6 +263,7 @@ pub fn reference_at(
         // Lit at the pixel (flat, Phong): the terms' sum.
         color: color.unwrap_or_else(|| terms.sum()),
         terms,
+        faces_away,
     }
 }
 
@@ -250,6 +279,34 @@ pub fn picked_reference(state: &str) -> Option<(Vec3, Vec3)> {
 mod tests {
     use super::*;
     use crate::i18n::Language;
+
+    #[test]
+    fn a_point_on_the_far_side_of_the_sphere_is_lit_with_its_outward_normal() {
+        // The back of the sphere (longitude 180°, facing −z) and its left side (−90°), with
+        // a point light straight in front at (0, 0, 5): l points towards +z, the outward
+        // normal away from it, so l·n = −1 and there is neither diffuse nor specular light.
+        let lights = "l1=point&l1p=0,0,5";
+        let material = "ka=0.1,0.2,0.3&kd=0.6,0.5,0.4&ks=0.8,0.7,0.9&amb=0.2,0.3,0.4&alpha=32";
+        for (pick, outward) in [
+            ("pick=sphere,0,180", Vec3::NEG_Z),
+            ("pick=sphere,-90,0", Vec3::NEG_Y),
+        ] {
+            let mut lesson = Shading::default();
+            let warnings = lesson.load_state(&format!("{material}&{pick}&{lights}"));
+            assert!(warnings.is_empty(), "{warnings:?}");
+            let at = lesson.picked_point().expect("the pick hits the sphere");
+            assert!(
+                (at.normal - outward).length() < 0.05,
+                "{pick}: n = {}",
+                at.normal
+            );
+            if pick.ends_with("180") {
+                assert!((at.terms.lights[0].l_dot_n + 1.0).abs() < 0.01, "{pick}");
+                assert_eq!(at.terms.diffuse, Vec3::ZERO, "{pick}");
+                assert_eq!(at.terms.specular, Vec3::ZERO, "{pick}");
+            }
+        }
+    }
 
     #[test]
     fn the_cylinder_hides_what_is_behind_it_from_a_click() {

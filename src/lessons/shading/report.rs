@@ -20,15 +20,19 @@ impl Shading {
             t.get("fact_triangles"),
             format!("{} (4 · 4^{})", self.triangles(), self.level),
         )];
+        let mut notices = self.notices(t);
         if let Some(at) = self.picked_point() {
             facts.extend(self.picked_point_facts(t, &at));
+            if at.faces_away {
+                notices.push(Notice::info(t.get("notice_pick_faces_away")));
+            }
         }
         Report {
             matrices: self.cylinder_matrices(t),
             chains: Vec::new(),
             vertex: Vec::new(),
             facts,
-            notices: self.notices(t),
+            notices,
         }
     }
 
@@ -73,6 +77,10 @@ impl Shading {
                 && light.position.length() < SPHERE_RADIUS
             {
                 notices.push(Notice::warning(fill("notice_light_inside")));
+            }
+            // a = b = c = 0: 1/(a + b·d + c·d²) divides by zero at every distance.
+            if light.on && light.kind.is_positioned() && light.attenuation == glam::Vec3::ZERO {
+                notices.push(Notice::warning(fill("notice_attenuation_zero")));
             }
         }
         notices
@@ -164,6 +172,9 @@ mod tests {
             ("l1=point&l1p=0.2,0,0", "notice_light_inside"),
             ("l1=point&l1on=0", "notice_all_off"),
             ("dist=0.5", "notice_inside_sphere"),
+            ("l1=point&l1k=0,0,0", "notice_attenuation_zero"),
+            ("l1=spot&l1k=0,0,0", "notice_attenuation_zero"),
+            ("pick=sphere,0,180", "notice_pick_faces_away"),
         ];
         for (case, key) in cases {
             let mut lesson = Shading::default();
