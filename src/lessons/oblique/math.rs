@@ -10,8 +10,10 @@ use glam::{Mat4, Vec3};
 
 use crate::math::mat4_from_rows;
 
-/// |sin| below this makes cot undefined (θ at 0° or 180°).
-pub const MIN_SINE: f32 = 1e-3;
+/// |cot| above this is treated as undefined: it is infinite at 0° and 180°, and within about
+/// 0.06° of them (|cot| > 1000) the projectors run so nearly along the plane that the image
+/// lies beyond any view. The notice says so in these words.
+pub const MAX_COT: f64 = 1000.0;
 
 /// Why a shear does not exist.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,10 +22,13 @@ pub enum Degenerate {
     PhiFlat,
 }
 
-/// cot of an angle in degrees, or `None` at 0° and 180°.
+/// cot of an angle in degrees, or `None` at and next to 0° and 180° (|cot| > [`MAX_COT`]).
+/// Computed in f64 as tan(90° − θ), so that it is exactly 0 at 90° and keeps its digits near
+/// 180° (cot 179.5° = −114.5887, which f32 sine and cosine miss in the fourth decimal).
 pub fn cot_deg(angle_deg: f32) -> Option<f32> {
-    let a = angle_deg.to_radians();
-    (a.sin().abs() >= MIN_SINE).then(|| a.cos() / a.sin())
+    let complement = 90.0 - f64::from(angle_deg).rem_euclid(180.0);
+    let cot = complement.to_radians().tan();
+    (cot.is_finite() && cot.abs() <= MAX_COT).then_some(cot as f32)
 }
 
 /// H_x(θ): the shear of x by y.
@@ -84,6 +89,24 @@ mod tests {
     use super::*;
     use crate::lessons::ortho::math::{m_orth, normalization, Volume};
     use proptest::prelude::*;
+
+    #[test]
+    fn cot_is_exact_at_90_and_keeps_its_digits_near_180() {
+        assert_eq!(cot_deg(90.0), Some(0.0));
+        assert_eq!(shear(90.0, 90.0), Ok(Mat4::IDENTITY));
+        // cot 179.5° = −cot 0.5° = −114.588 650 …, written independently: 1 / tan(0.5°).
+        let expected = -1.0 / 0.5f64.to_radians().tan();
+        let got = f64::from(cot_deg(179.5).expect("defined"));
+        assert!((got - expected).abs() < 1e-4, "{got} vs {expected}");
+        assert!((got - -114.5887).abs() < 1e-3, "{got}");
+        // Undefined exactly where the words say: at 0° and 180°, and where |cot| > 1000.
+        for angle in [0.0, 180.0, 0.05, 179.95] {
+            assert_eq!(cot_deg(angle), None, "{angle}");
+        }
+        for angle in [0.06, 179.94, 1.0, 45.0, 135.0] {
+            assert!(cot_deg(angle).is_some(), "{angle}");
+        }
+    }
 
     #[test]
     fn shear_x_moves_x_by_y_cot_theta() {
