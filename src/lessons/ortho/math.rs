@@ -153,10 +153,56 @@ pub fn morph(a: Mat4, t: f32) -> Mat4 {
     }))
 }
 
+/// Where the morph `(1 − t) · I + t · A` flattens the scene: the t in (0, 1] at which its z
+/// scale (1 − t) + t · A_zz passes through 0, when A mirrors z (A_zz < 0, as S does for
+/// near < far: the canonical volume is left-handed).
+pub fn morph_flat_at(a: Mat4) -> Option<f32> {
+    let z_scale = a.z_axis.z;
+    (z_scale < 0.0).then(|| 1.0 / (1.0 - z_scale))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn the_slides_sign_sends_near_and_far_out_of_the_cube() {
+        let v = volume();
+        let slide = slide_normalization(&v).expect("defined");
+        let (n, f) = (v.near, v.far);
+        let near = slide.transform_point3(Vec3::new(0.0, 0.0, -n)).z;
+        let far = slide.transform_point3(Vec3::new(0.0, 0.0, -f)).z;
+        assert!((near - (3.0 * n + f) / (f - n)).abs() < 1e-5, "{near}");
+        assert!((far - (3.0 * f + n) / (f - n)).abs() < 1e-5, "{far}");
+        assert!(near > 1.0 && far > 1.0);
+        // The correct one: near to −1, far to +1.
+        let p = normalization(&v).expect("defined");
+        assert!((p.transform_point3(Vec3::new(0.0, 0.0, -n)).z + 1.0).abs() < 1e-5);
+        assert!((p.transform_point3(Vec3::new(0.0, 0.0, -f)).z - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn the_morph_goes_flat_where_its_z_scale_passes_zero() {
+        // The lesson's default volume: n = 1, f = 8, S_z = 2/(1 − 8) = −2/7; flat at
+        // t = 1/(1 + 2/7) = 7/9 ≈ 0.78.
+        let v = Volume {
+            left: -2.0,
+            right: 2.0,
+            bottom: -1.5,
+            top: 1.5,
+            near: 1.0,
+            far: 8.0,
+        };
+        let p = normalization(&v).expect("defined");
+        let t = morph_flat_at(p).expect("S mirrors z");
+        assert!((t - 7.0 / 9.0).abs() < 1e-5, "{t}");
+        assert!(morph(p, t).determinant().abs() < 1e-5);
+        assert!(morph(p, t - 0.1).determinant() > 0.0);
+        assert!(morph(p, t + 0.1).determinant() < 0.0, "mirrored after");
+        // T alone does not mirror anything.
+        assert_eq!(morph_flat_at(to_centre(&v)), None);
+    }
 
     fn volume() -> Volume {
         Volume {

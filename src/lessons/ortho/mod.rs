@@ -94,6 +94,8 @@ impl Lesson for Ortho {
             "step=3",
             "m=0",
             "anim=1",
+            "m=0.8",
+            "m=0.5",
         ]
     }
 

@@ -4,12 +4,16 @@
 
 use glam::{Mat4, Vec3};
 
-use super::math::{normalization, slide_normalization, slide_scale, viewport, Degenerate, Volume};
+use super::math::{
+    morph_flat_at, normalization, slide_normalization, slide_scale, viewport, Degenerate, Volume,
+};
 use super::state::{factor_values, CHAIN};
 use super::Ortho;
 use crate::i18n::Text;
-use crate::numfmt::{vec3, vec4};
-use crate::report::{vertex_stages, Fact, MatrixEntry, MatrixValue, Notice, Report};
+use crate::numfmt::{num, vec3, vec4};
+use crate::report::{
+    partial_product, vertex_stages, Fact, MatrixEntry, MatrixValue, Notice, Report,
+};
 
 /// The chain's factors, left to right as written.
 const FACTOR_IDS: [&str; 3] = ["M_orth", "S", "T"];
@@ -44,6 +48,7 @@ impl Ortho {
             if v.near < 0.0 {
                 notices.push(Notice::info(t.get("notice_near_negative")));
             }
+            notices.extend(self.morph_flip_notice(t, v));
             if v.far < v.near {
                 notices.push(Notice::info(t.get("notice_far_before_near")));
             }
@@ -55,6 +60,16 @@ impl Ortho {
             facts,
             notices,
         }
+    }
+
+    /// While the morph is between its ends, past or near the t at which it squashes the
+    /// scene flat in z (the canonical volume is left-handed): say so.
+    fn morph_flip_notice(&self, t: Text, v: &Volume) -> Option<Notice> {
+        let values = factor_values(v, "");
+        let applied = partial_product(&values, self.step).ok()?;
+        let flat_at = morph_flat_at(applied)?;
+        (self.morph < 1.0 && self.morph > flat_at - 0.05)
+            .then(|| Notice::info(t.fill("notice_morph_flip", &[("t", num(flat_at, 2))])))
     }
 
     /// The followed vertex at every stage of the pipeline object → world → eye → clip → NDC
