@@ -90,6 +90,36 @@ mod tests {
     use proptest::prelude::*;
 
     #[test]
+    fn the_table_cannot_always_be_read_back_from_m() {
+        let row = |scale: Vec3, rotation_deg: Vec3| Instance {
+            symbol: Symbol::Cube,
+            scale,
+            rotation_deg,
+            translation: Vec3::new(1.0, 2.0, 3.0),
+        };
+        let same = |a: Instance, b: Instance| a.matrix().abs_diff_eq(b.matrix(), 1e-5);
+        // −1 on two axes is a half turn about the third.
+        assert!(same(
+            row(Vec3::new(-1.0, -1.0, 1.0), Vec3::ZERO),
+            row(Vec3::ONE, Vec3::new(0.0, 0.0, 180.0))
+        ));
+        // Gimbal lock: at θ_y = +90° only θ_x − θ_z counts, at −90° only θ_x + θ_z.
+        assert!(same(
+            row(Vec3::ONE, Vec3::new(30.0, 90.0, 0.0)),
+            row(Vec3::ONE, Vec3::new(0.0, 90.0, -30.0))
+        ));
+        assert!(same(
+            row(Vec3::ONE, Vec3::new(30.0, -90.0, 0.0)),
+            row(Vec3::ONE, Vec3::new(0.0, -90.0, 30.0))
+        ));
+        // Away from both, two different rows never give the same M.
+        assert!(!same(
+            row(Vec3::ONE, Vec3::new(30.0, 45.0, 0.0)),
+            row(Vec3::ONE, Vec3::new(0.0, 45.0, -30.0))
+        ));
+    }
+
+    #[test]
     fn trs_applies_scale_first() {
         let i = Instance {
             symbol: Symbol::Cube,
