@@ -68,3 +68,147 @@ fn a_plane_through_the_centre_is_not_said_to_meet_every_projector_only_there() {
         }
     }
 }
+
+#[test]
+fn texts_that_the_app_has_outgrown_are_gone() {
+    // (lesson, a phrase that is no longer true, a phrase that must be there instead)
+    let cases = [
+        (
+            "robot",
+            Language::Pt,
+            "(com o cotovelo para cima)",
+            "cotovelo para baixo",
+        ),
+        ("robot", Language::En, "(elbow up)", "elbow down"),
+        (
+            "instances",
+            Language::Pt,
+            "Dá para ler a tabela de volta",
+            "nem sempre é única",
+        ),
+        (
+            "instances",
+            Language::En,
+            "The table can be read back from M",
+            "not always unique",
+        ),
+        (
+            "shading",
+            Language::Pt,
+            "cobre todas as direções e ele age como uma luz pontual",
+            "Só com expoente e = 0",
+        ),
+        (
+            "shading",
+            Language::En,
+            "covers every direction and it acts as a point light",
+            "Only with exponent e = 0",
+        ),
+    ];
+    for (id, lang, gone, there) in cases {
+        let catalog = lesson(id).catalog();
+        let all: String = catalog.texts(lang).map(|(_, text)| text).collect();
+        assert!(
+            !all.contains(gone),
+            "{id} [{}] still says {gone:?}",
+            lang.code()
+        );
+        assert!(
+            all.contains(there),
+            "{id} [{}] lacks {there:?}",
+            lang.code()
+        );
+    }
+}
+
+#[test]
+fn the_orthographic_lesson_explains_what_the_slides_and_the_morph_leave_out() {
+    let catalog = lesson("ortho").catalog();
+    for (lang, words) in [
+        (
+            Language::Pt,
+            [
+                "transformação projetiva",
+                "z = −(near+far)/2",
+                "(3·near+far)/(far−near)",
+                "mão esquerda",
+            ],
+        ),
+        (
+            Language::En,
+            [
+                "projective transformation",
+                "z = −(near+far)/2",
+                "(3·near+far)/(far−near)",
+                "left-handed",
+            ],
+        ),
+    ] {
+        let body = catalog.get(lang, "body");
+        for word in words {
+            assert!(body.contains(word), "[{}] lacks {word:?}", lang.code());
+        }
+        assert!(
+            !body.contains("uma transformação afim leva o volume de visualização ao cubo")
+                && !body.contains(
+                    "an affine transformation takes the view volume to the canonical cube"
+                ),
+            "[{}] says an affine map takes every volume to the cube",
+            lang.code()
+        );
+    }
+    // In the middle of the morph, past the flat point, a notice says why the scene flipped.
+    let mut ortho = lesson("ortho");
+    ortho.load_state("m=0.8");
+    let notices = ortho.report(Language::En).notices;
+    assert!(
+        notices.iter().any(|n| n.text.contains("0.78")),
+        "{:?}",
+        notices.iter().map(|n| &n.text).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn every_slip_of_the_slides_is_named_under_one_heading() {
+    // (lesson, what the slide says, as quoted in the erratum) — in both languages, under
+    // "Errata do slide" / "Slide errata".
+    let slips = [
+        ("perspective", ["x/z/d", "x/z/d"]),
+        ("shadow", ["−p_x/p_y/y_l", "−p_x/p_y/y_l"]),
+        (
+            "oblique",
+            ["escala x proporcional a y", "scale x in proportion to y"],
+        ),
+        (
+            "shading",
+            ["coeficiente de absorção", "absorption coefficient"],
+        ),
+        (
+            "shading",
+            [
+                "inversamente proporcional à distância",
+                "inversely proportional to the distance",
+            ],
+        ),
+        ("shading", ["seis variáveis", "six variables"]),
+        ("ortho", ["2/(left−right)", "2/(left−right)"]),
+    ];
+    for (id, quoted) in slips {
+        let catalog = lesson(id).catalog();
+        for (lang, (quote, heading)) in Language::ALL.into_iter().zip(
+            quoted
+                .into_iter()
+                .zip(["## Errata do slide", "## Slide errata"]),
+        ) {
+            let body = catalog.get(lang, "body");
+            let Some((_, errata)) = body.split_once(heading) else {
+                panic!("{id} [{}] has no {heading:?}", lang.code());
+            };
+            assert!(
+                errata.contains(quote),
+                "{id} [{}]: {quote:?} not named",
+                lang.code()
+            );
+        }
+    }
+}

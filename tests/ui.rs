@@ -413,9 +413,12 @@ fn ortho_lesson_shows_the_slide_errata_beside_the_correct_matrix() {
             .count()
             >= 1
     );
-    assert!(harness
-        .query_by_label_contains("Erratas do slide")
-        .is_some());
+    assert!(
+        harness
+            .query_all_by_label_contains("Errata do slide")
+            .count()
+            >= 1
+    );
     // A flat volume: S is undefined and the notice says why.
     harness
         .get_by_role_and_label(egui::accesskit::Role::Slider, "right")
