@@ -1,6 +1,7 @@
 //! The lessons, one folder each, and the one list of them: adding a lesson is its folder,
 //! its `lessons/<id>.toml` and one line in [`registry`].
 
+pub mod frustum;
 pub mod instances;
 pub mod oblique;
 pub mod ortho;
@@ -17,6 +18,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::new(perspective::Perspective::default()),
         Box::new(shadow::Shadow::default()),
         Box::new(ortho::Ortho::default()),
+        Box::new(frustum::PerspectiveNormalization::default()),
         Box::new(oblique::Oblique::default()),
         Box::new(instances::Instances::default()),
         Box::new(robot::Robot::default()),

@@ -353,12 +353,13 @@ await test("the shading lesson opens by deep link, and a link with a directional
   assert((await hash(page)).includes("l2=dir"), "the light is not in the link");
 });
 
-await test("the ortho, oblique, instances and robot lessons open by deep link, draw, and keep their state", async () => {
+await test("the ortho, frustum, oblique, instances and robot lessons open by deep link, draw, and keep their state", async () => {
   const links = [
     "#instances?part=table&i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=sphere,0.5,0.5,0.5,0,0,0,-1,2,0&sel=2&angle=0&speed=90&play=0&r=0.45&model=tree&x0=-3&dx=0&yaw=30&pitch=25&dist=13",
     "#instances?part=car&angle=500&speed=90&play=0&r=0.5&model=flat&x0=-3&dx=1.5&yaw=30&pitch=25&dist=13",
     "#robot?theta=-40&phi=50&psi=-60&shape=cyl&axes=1&sel=upper&step=5&trav=10&slide=0&yaw=40&pitch=18&dist=21",
     "#ortho?l=-3&r=2&b=-1.5&t=1.5&n=1&f=8&step=2&m=0.5&anim=0&track=c8&yaw=50&pitch=22&dist=11",
+    "#frustum?mode=perspective&fovy=60&aspect=1.33&n=1&f=6&step=4&m=0.6&track=c7&yaw=60&pitch=20&dist=12",
     "#oblique?theta=54.74&phi=54.74&step=4&m=0.5&track=c8&yaw=40&pitch=20&dist=12",
   ];
   let previous = null;

@@ -98,3 +98,43 @@ fn oblique_projection_by_projectors_and_by_shear_give_the_same_image() {
         );
     }
 }
+
+#[test]
+fn the_frustum_window_is_glfrustum_and_the_followed_corner_lands_where_p_says() {
+    use lousa::lessons::frustum::math::{gl_frustum, Frustum};
+    let mut gpu = gpu();
+    let lesson = lesson_at("#frustum?l=-1.2&r=0.8&b=-0.75&t=0.75&n=1&f=6&track=c7");
+    let (picture, view) = crate::render_view(&mut gpu, lesson.as_ref(), "window");
+    let frustum = Frustum {
+        left: -1.2,
+        right: 0.8,
+        bottom: -0.75,
+        top: 0.75,
+        near: 1.0,
+        far: 6.0,
+    };
+    // The window's projection is exactly the manual page's glFrustum.
+    let p = gl_frustum(&frustum).expect("defined");
+    assert!(view.camera.clip_from_eye(1.0).abs_diff_eq(p, 1e-5));
+    // The far cube's corner c7, placed by the lesson, lands where P and ÷w put it.
+    let corner = lesson
+        .report(Language::Pt)
+        .vertex
+        .first()
+        .and_then(|stage| stage.homogeneous)
+        .expect("the followed vertex")
+        .truncate();
+    let ndc = p.project_point3(corner);
+    assert!(ndc.abs().max_element() < 1.0, "c7 is inside the frustum");
+    let pixel = (
+        ((ndc.x * 0.5 + 0.5) * SIZE[0] as f32) as u32,
+        ((0.5 - ndc.y * 0.5) * SIZE[1] as f32) as u32,
+    );
+    assert_pixel(
+        &picture,
+        pixel,
+        followed(),
+        12,
+        "the followed corner in the window",
+    );
+}

@@ -1,0 +1,215 @@
+//! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
+
+use glam::{Mat4, Vec3};
+
+use super::math::{factors, from_perspective, morph, Degenerate, Frustum};
+use super::scene::objects;
+use super::PerspectiveNormalization;
+use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
+use crate::report::{partial_product, MatrixValue};
+use crate::url_state::{StateReader, StateWriter, Warning};
+
+const fn plane(key: &'static str, min: f32, max: f32, default: f32) -> Scalar {
+    Scalar {
+        key,
+        min,
+        max,
+        default,
+        step: 0.01,
+        unit: "",
+    }
+}
+
+/// glFrustum's planes; the default frustum is asymmetric (left ≠ −right).
+pub(super) const LEFT: Scalar = plane("l", -10.0, 10.0, -1.2);
+pub(super) const RIGHT: Scalar = plane("r", -10.0, 10.0, 0.8);
+pub(super) const BOTTOM: Scalar = plane("b", -10.0, 10.0, -0.75);
+pub(super) const TOP: Scalar = plane("t", -10.0, 10.0, 0.75);
+pub(super) const NEAR: Scalar = plane("n", -5.0, 50.0, 1.0);
+pub(super) const FAR: Scalar = plane("f", -5.0, 100.0, 6.0);
+/// gluPerspective's field of view (degrees) and aspect ratio.
+pub(super) const FOVY: Scalar = Scalar {
+    key: "fovy",
+    min: 0.0,
+    max: 180.0,
+    default: 60.0,
+    step: 0.1,
+    unit: "°",
+};
+pub(super) const ASPECT: Scalar = plane("aspect", 0.0, 4.0, 1.33);
+/// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
+pub(super) const MORPH: Scalar = plane("m", 0.0, 1.0, 1.0);
+/// `S·T·N` then ÷w: 0 = eye coordinates, 1 = N, 2 = T·N, 3 = S·T·N (clip), 4 = ÷w (NDC).
+pub(super) const CHAIN: Chain = Chain {
+    id: "P",
+    key: "step",
+    steps: 4,
+    default: 4,
+};
+/// The followed corner of the far cube.
+pub(super) const TRACK: Corner = Corner {
+    key: "track",
+    default: 6,
+};
+/// The camera of the world view and its link keys `yaw`, `pitch`, `dist`.
+pub(super) const CAMERA: OrbitParams = OrbitParams {
+    target: Vec3::new(0.0, 0.0, -3.0),
+    yaw_deg: 60.0,
+    pitch_deg: 20.0,
+    distance: 12.0,
+    min_distance: 1.0,
+};
+
+/// How the frustum is given: by its six planes (glFrustum) or by a field of view
+/// (gluPerspective).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Planes,
+    FieldOfView,
+}
+
+pub(super) const MODE_OPTIONS: [(&str, Mode); 2] = [
+    ("frustum", Mode::Planes),
+    ("perspective", Mode::FieldOfView),
+];
+
+impl PerspectiveNormalization {
+    /// Resets to the defaults, then applies a link's query.
+    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+        *self = Self::default();
+        let mut r = StateReader::new(query);
+        self.mode = r.choice("mode", &MODE_OPTIONS, Mode::Planes);
+        if self.mode == Mode::Planes {
+            self.planes.left = LEFT.read(&mut r);
+            self.planes.right = RIGHT.read(&mut r);
+            self.planes.bottom = BOTTOM.read(&mut r);
+            self.planes.top = TOP.read(&mut r);
+        } else {
+            self.fovy_deg = FOVY.read(&mut r);
+            self.aspect = ASPECT.read(&mut r);
+        }
+        self.planes.near = NEAR.read(&mut r);
+        self.planes.far = FAR.read(&mut r);
+        self.step = CHAIN.read(&mut r);
+        self.morph = MORPH.read(&mut r);
+        self.tracked = TRACK.read(&mut r);
+        self.camera = CAMERA.read(&mut r);
+        self.settle();
+        r.finish()
+    }
+
+    /// The whole state as a link query, every key in a fixed order: the planes or the field
+    /// of view, whichever gives the frustum.
+    pub(super) fn write_link(&self) -> String {
+        let mut w = StateWriter::new();
+        w.option("mode", &MODE_OPTIONS, &self.mode);
+        if self.mode == Mode::Planes {
+            LEFT.write(&mut w, self.planes.left);
+            RIGHT.write(&mut w, self.planes.right);
+            BOTTOM.write(&mut w, self.planes.bottom);
+            TOP.write(&mut w, self.planes.top);
+        } else {
+            FOVY.write(&mut w, self.fovy_deg);
+            ASPECT.write(&mut w, self.aspect);
+        }
+        NEAR.write(&mut w, self.planes.near);
+        FAR.write(&mut w, self.planes.far);
+        CHAIN.write(&mut w, self.step);
+        MORPH.write(&mut w, self.morph);
+        TRACK.write(&mut w, self.tracked);
+        CAMERA.write(&mut w, &self.camera);
+        w.finish()
+    }
+
+    /// Every parameter within its limits and on its step; with a field of view, the planes
+    /// follow from it; remembers the last frustum that exists.
+    pub(super) fn settle(&mut self) {
+        self.planes = Frustum {
+            left: LEFT.settle(self.planes.left),
+            right: RIGHT.settle(self.planes.right),
+            bottom: BOTTOM.settle(self.planes.bottom),
+            top: TOP.settle(self.planes.top),
+            near: NEAR.settle(self.planes.near),
+            far: FAR.settle(self.planes.far),
+        };
+        self.fovy_deg = FOVY.settle(self.fovy_deg);
+        self.aspect = ASPECT.settle(self.aspect);
+        self.step = CHAIN.settle(self.step);
+        self.morph = MORPH.settle(self.morph);
+        self.tracked %= 8;
+        self.camera = CAMERA.settle(self.camera);
+        if let Ok(frustum) = self.frustum() {
+            self.last_valid = frustum;
+        }
+    }
+
+    /// The frustum the state describes, or why there is none.
+    pub(super) fn frustum(&self) -> Result<Frustum, Degenerate> {
+        match self.mode {
+            Mode::Planes => self.planes.check().map(|()| self.planes),
+            Mode::FieldOfView => from_perspective(
+                self.fovy_deg,
+                self.aspect,
+                self.planes.near,
+                self.planes.far,
+            ),
+        }
+    }
+
+    /// The frustum the picture is drawn with (the last valid one while there is none).
+    pub(super) fn picture_frustum(&self) -> Frustum {
+        self.frustum().unwrap_or(self.last_valid)
+    }
+
+    /// The followed corner of the far cube: its name in the chain and its position.
+    pub(super) fn tracked_vertex(&self) -> (String, Vec3) {
+        let i = usize::from(self.tracked) % 8;
+        (
+            format!("v{}", i + 1),
+            crate::scene::mesh::cube_corners(objects()[1].world_from_object)[i],
+        )
+    }
+
+    /// The matrix the world view applies to the scene: the factors applied so far, morphed
+    /// in (projective: the GPU's division by w draws what it does).
+    pub(super) fn scene_transform(&self, frustum: &Frustum) -> Mat4 {
+        let values = factor_values(frustum, "");
+        let applied = partial_product(&values, self.step).unwrap_or(Mat4::IDENTITY);
+        morph(applied, self.morph)
+    }
+}
+
+/// The factors S, T, N of a frustum (each `undefined` while there is no frustum).
+pub(super) fn factor_values(frustum: &Frustum, undefined: &str) -> [MatrixValue; 3] {
+    match factors(frustum) {
+        Ok(f) => f.map(Ok),
+        Err(_) => std::array::from_fn(|_| Err(undefined.to_owned())),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::Lesson;
+
+    #[test]
+    fn a_full_link_reads_back_as_written() {
+        for link in [
+            "mode=frustum&l=-1&r=0.5&b=-0.6&t=0.7&n=0.8&f=9&step=2&m=0.5&track=c3&yaw=10&pitch=20&dist=14",
+            "mode=perspective&fovy=45&aspect=1.5&n=0.5&f=20&step=4&m=1&track=c7&yaw=60&pitch=20&dist=12",
+        ] {
+            let mut lesson = PerspectiveNormalization::default();
+            assert!(lesson.load_state(link).is_empty(), "{link}");
+            assert_eq!(lesson.state_query(), link);
+        }
+    }
+
+    #[test]
+    fn the_field_of_view_gives_the_planes() {
+        let mut lesson = PerspectiveNormalization::default();
+        lesson.load_state("mode=perspective&fovy=90&aspect=2&n=1&f=10");
+        let f = lesson.frustum().expect("defined");
+        assert!((f.top - 1.0).abs() < 1e-5 && (f.right - 2.0).abs() < 1e-5);
+        assert!((f.left + 2.0).abs() < 1e-5 && (f.bottom + 1.0).abs() < 1e-5);
+    }
+}
