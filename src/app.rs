@@ -33,6 +33,10 @@ struct PendingPng {
 }
 
 /// The application.
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "the shell's independent switches: playing, menus open, the GPU there"
+)]
 pub struct LousaApp {
     lessons: Vec<Box<dyn Lesson>>,
     current: usize,
@@ -46,6 +50,7 @@ pub struct LousaApp {
     pending_png: Option<PendingPng>,
     status: Option<String>,
     show_lesson_menu: bool,
+    show_glossary: bool,
     gpu_available: bool,
 }
 
@@ -78,6 +83,7 @@ impl LousaApp {
             pending_png: None,
             status: None,
             show_lesson_menu: false,
+            show_glossary: false,
             gpu_available,
         };
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
@@ -198,6 +204,8 @@ impl LousaApp {
                 ui.ctx().copy_text(link.clone());
                 self.status = Some(format!("{} {link}", tr(self.lang, "link_copied")));
             }
+            ui.toggle_value(&mut self.show_glossary, tr(self.lang, "glossary"))
+                .on_hover_text(tr(self.lang, "glossary_hint"));
         });
     }
 
@@ -530,6 +538,13 @@ impl eframe::App for LousaApp {
                 });
             });
         }
+        let lang = self.lang;
+        egui::Window::new(tr(lang, "glossary"))
+            .open(&mut self.show_glossary)
+            .collapsible(false)
+            .resizable(true)
+            .default_width(440.0)
+            .show(&ctx, |ui| crate::ui::glossary::show(ui, lang));
         if !narrow || self.show_lesson_menu {
             egui::Panel::left("lesson_list")
                 .resizable(false)

@@ -2,6 +2,7 @@
 //! the 3D views. They read a [`crate::report::Report`] and never compute matrices themselves.
 
 pub mod chain;
+pub mod glossary;
 pub mod matrix_view;
 pub mod prose;
 pub mod tree;
