@@ -212,3 +212,62 @@ fn every_slip_of_the_slides_is_named_under_one_heading() {
         }
     }
 }
+
+#[test]
+fn the_portuguese_uses_the_fields_own_terms() {
+    // Colloquial or borrowed forms a lecturer asked to replace, in every Portuguese text.
+    let avoided = [
+        "Quando a conta quebra",
+        "o certo é",
+        "está ao contrário",
+        "somam-se",
+        "\"brigar\"",
+        "o stencil",
+    ];
+    let mut catalogs: Vec<&lousa::i18n::Catalog> = registry().iter().map(|l| l.catalog()).collect();
+    catalogs.push(lousa::i18n::shell());
+    for catalog in catalogs {
+        for (key, text) in catalog.texts(Language::Pt) {
+            for phrase in avoided {
+                assert!(!text.contains(phrase), "{key}: {phrase:?} in {text:?}");
+            }
+        }
+    }
+    // And the field's terms are there.
+    for (id, terms) in [
+        (
+            "perspective",
+            &["Casos degenerados", "encurtamento perspectivo (o escorço)"][..],
+        ),
+        (
+            "shadow",
+            &[
+                "buffer de estêncil",
+                "z-fighting",
+                "deslocamento de profundidade",
+            ][..],
+        ),
+        ("oblique", &["arestas fugantes", "Cabinet"][..]),
+        (
+            "shading",
+            &[
+                "sombreamento de Gouraud",
+                "expoente de brilho",
+                "interreflexões",
+            ][..],
+        ),
+        (
+            "ortho",
+            &[
+                "volume de visualização canônico",
+                "coordenadas normalizadas de dispositivo",
+            ][..],
+        ),
+        ("robot", &["efetuador"][..]),
+    ] {
+        let body = lesson(id).catalog().get(Language::Pt, "body");
+        for term in terms {
+            assert!(body.contains(term), "{id}: {term:?}");
+        }
+    }
+}

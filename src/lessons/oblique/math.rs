@@ -61,6 +61,13 @@ pub fn projector_direction(theta_deg: f32, phi_deg: f32) -> Result<Vec3, Degener
     Ok(Vec3::new(ct, cp, 1.0))
 }
 
+/// β, the angle between a projector of direction `d` and the plane z = 0, in degrees:
+/// tan β = d_z / |(d_x, d_y)| (90° for the orthographic projection). Textbooks define
+/// cavalier (β = 45°) and cabinet (β = arctan 2 ≈ 63.43°) by it.
+pub fn projector_plane_angle_deg(d: Vec3) -> f32 {
+    d.z.abs().atan2(d.truncate().length()).to_degrees()
+}
+
 /// Parallel projection onto z = 0 along `direction` (d_z ≠ 0), built from the direction alone:
 /// `p − (p_z / d_z) · d`, with z set to 0. The equivalence the lecture states is that this is
 /// `M_orth · H(θ, φ)`.
@@ -89,6 +96,26 @@ mod tests {
     use super::*;
     use crate::lessons::ortho::math::{m_orth, normalization, Volume};
     use proptest::prelude::*;
+
+    #[test]
+    fn the_presets_are_the_textbooks_projector_angles() {
+        // Cavalier: β = 45°; cabinet: tan β = 2. Written independently of the presets.
+        for (length, beta) in [(1.0f32, 45.0f32), (0.5, 2.0f32.atan().to_degrees())] {
+            let angle = preset_angle_deg(length);
+            let d = projector_direction(angle, angle).expect("defined");
+            assert!(
+                (projector_plane_angle_deg(d) - beta).abs() < 0.01,
+                "{length}: β = {}",
+                projector_plane_angle_deg(d)
+            );
+        }
+        assert!((preset_angle_deg(1.0) - 54.7356).abs() < 1e-3);
+        assert!((preset_angle_deg(0.5) - 70.5288).abs() < 1e-3);
+        assert_eq!(
+            projector_plane_angle_deg(projector_direction(90.0, 90.0).expect("defined")),
+            90.0
+        );
+    }
 
     #[test]
     fn cot_is_exact_at_90_and_keeps_its_digits_near_180() {

@@ -3,7 +3,9 @@
 //! P = M_orth·S·T·H, the chain on the followed corner, the projector direction, and a notice
 //! for each flat angle.
 
-use super::math::{project_along, projector_direction, shear, shear_x, Degenerate};
+use super::math::{
+    project_along, projector_direction, projector_plane_angle_deg, shear, shear_x, Degenerate,
+};
 use super::state::{CHAIN, VIEW_VOLUME};
 use super::Oblique;
 use crate::i18n::Text;
@@ -37,6 +39,10 @@ impl Oblique {
                 facts.push(Fact::new(
                     "cot θ, cot φ",
                     format!("{}, {}", num(d.x, 3), num(d.y, 3)),
+                ));
+                facts.push(Fact::new(
+                    t.get("fact_beta"),
+                    format!("{}°", num(projector_plane_angle_deg(d), 2)),
                 ));
             }
             Err(d) => {

@@ -83,6 +83,7 @@ impl Oblique {
         add_objects(&mut scene, &drawn);
         add_window(&mut scene, t);
         add_projectors(&mut scene, &drawn);
+        add_angles(&mut scene, d);
         self.add_followed_vertex(&mut scene, &drawn);
         scene
     }
@@ -242,6 +243,52 @@ fn add_window(scene: &mut Scene, t: Text) {
         VOLUME,
         LAYER_DIRECT | LAYER_SHEARED,
     );
+}
+
+/// How long the drawn projector direction and its shadows on the xz and yz planes are.
+const ANGLE_LINE: f32 = 1.6;
+/// The radius of the angle arcs.
+const ANGLE_ARC: f32 = 0.55;
+
+/// The angles that define the projectors, at the origin: θ between the x axis and the
+/// projector seen from above (in the xz plane), φ between the y axis and the projector seen
+/// from the side (in the yz plane), and β between the projector and the plane z = 0 (the
+/// angle textbooks quote: 45° for cavalier, 63.4° for cabinet).
+fn add_angles(scene: &mut Scene, d: Vec3) {
+    let u = d.normalize_or(Vec3::Z);
+    let in_xz = Vec3::new(u.x, 0.0, u.z).normalize_or(Vec3::Z);
+    let in_yz = Vec3::new(0.0, u.y, u.z).normalize_or(Vec3::Z);
+    let on_plane = Vec3::new(u.x, u.y, 0.0);
+    scene.line(Vec3::ZERO, u * ANGLE_LINE, VOLUME, 2.5, LAYER_3D);
+    for (shadow, color) in [(in_xz, Rgba::AXIS_X), (in_yz, Rgba::AXIS_Y)] {
+        scene
+            .line(Vec3::ZERO, shadow * ANGLE_LINE, color, 1.5, LAYER_3D)
+            .dash_px = 5.0;
+    }
+    let theta = in_xz.z.atan2(in_xz.x);
+    let phi = in_yz.z.atan2(in_yz.y);
+    add_arc(scene, Vec3::X, Vec3::Z, theta, Rgba::AXIS_X, "θ");
+    add_arc(scene, Vec3::Y, Vec3::Z, phi, Rgba::AXIS_Y, "φ");
+    // β: from the projector's foot on the plane up to the projector (90° when it is
+    // perpendicular, the orthographic case).
+    let foot = on_plane.normalize_or(Vec3::X);
+    let beta = u.z.clamp(-1.0, 1.0).asin();
+    add_arc(scene, foot, Vec3::Z, beta, VOLUME, "β");
+}
+
+/// An arc of `angle` radians at the origin, from `from` towards `towards` (unit and
+/// perpendicular), with its name at the middle.
+fn add_arc(scene: &mut Scene, from: Vec3, towards: Vec3, angle: f32, color: Rgba, name: &str) {
+    const SEGMENTS: usize = 16;
+    let at = |a: f32| (from * a.cos() + towards * a.sin()) * ANGLE_ARC;
+    for k in 0..SEGMENTS {
+        let (a, b) = (
+            angle * k as f32 / SEGMENTS as f32,
+            angle * (k + 1) as f32 / SEGMENTS as f32,
+        );
+        scene.line(at(a), at(b), color, 1.5, LAYER_3D);
+    }
+    scene.label(at(angle * 0.5) * 1.25, name, color, LAYER_3D);
 }
 
 /// The projectors of the cube's corners (parallel, along d), down to z = 0.
