@@ -7,7 +7,7 @@ use std::sync::Arc;
 use egui::RichText;
 
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{link_of, open_link, Lesson};
+use crate::lesson::{link_in, open_link_with_language, Lesson};
 use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
@@ -95,15 +95,18 @@ impl LousaApp {
 
     /// Opens a deep link (unknown parts become notices).
     pub fn open(&mut self, link: &str) {
-        let (index, warnings) = open_link(&mut self.lessons, link);
-        self.current = index;
-        self.link_warnings = warnings;
+        let opened = open_link_with_language(&mut self.lessons, link);
+        self.current = opened.index;
+        self.link_warnings = opened.warnings;
+        if let Some(lang) = opened.language {
+            self.lang = lang;
+        }
         self.playing = false;
     }
 
     /// The link of the current state.
     pub fn current_link(&self) -> String {
-        link_of(self.lesson())
+        link_in(self.lesson(), self.lang)
     }
 
     pub fn lesson(&self) -> &dyn Lesson {

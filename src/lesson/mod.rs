@@ -107,11 +107,33 @@ pub fn find(lessons: &[Box<dyn Lesson>], id: &str) -> Option<usize> {
     lessons.iter().position(|l| l.id() == id)
 }
 
+/// The link key of the interface language, which every lesson's link may carry (`lang=en`).
+pub const LANGUAGE_KEY: &str = "lang";
+
+/// What a link opens.
+pub struct Opened {
+    /// The lesson's index in the list.
+    pub index: usize,
+    /// The language the link asks for, if it names one.
+    pub language: Option<Language>,
+    /// What could not be used, in plain language.
+    pub warnings: Vec<Warning>,
+}
+
 /// Opens a link (`#<id>?<state>`): picks the lesson (the first one when the id is unknown or
 /// missing) and loads its state. Returns the lesson's index and what could not be used.
 pub fn open_link(lessons: &mut [Box<dyn Lesson>], hash: &str) -> (usize, Vec<Warning>) {
-    let link = crate::url_state::Link::parse(hash);
-    let mut warnings = Vec::new();
+    let opened = open_link_with_language(lessons, hash);
+    (opened.index, opened.warnings)
+}
+
+/// [`open_link`], also reading the interface language (`lang=pt|en`), which is the shell's
+/// and not the lesson's.
+pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> Opened {
+    let mut link = crate::url_state::Link::parse(hash);
+    let (language, query, language_warning) = take_language(&link.query);
+    link.query = query;
+    let mut warnings: Vec<Warning> = language_warning.into_iter().collect();
     let index = if link.lesson.is_empty() {
         0
     } else {
@@ -123,7 +145,54 @@ pub fn open_link(lessons: &mut [Box<dyn Lesson>], hash: &str) -> (usize, Vec<War
     if let Some(lesson) = lessons.get_mut(index) {
         warnings.extend(lesson.load_state(&link.query));
     }
-    (index, warnings)
+    Opened {
+        index,
+        language,
+        warnings,
+    }
+}
+
+/// Takes `lang=…` out of a link's query: the language (a code that is not one is a
+/// warning), and the query without it.
+fn take_language(query: &str) -> (Option<Language>, String, Option<Warning>) {
+    let mut language = None;
+    let mut warning = None;
+    let rest: Vec<&str> = query
+        .split('&')
+        .filter(|pair| {
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            if crate::url_state::percent_decode(key).trim() != LANGUAGE_KEY {
+                return true;
+            }
+            let value = crate::url_state::percent_decode(value).trim().to_owned();
+            match Language::from_code(&value) {
+                Some(lang) => language = Some(lang),
+                None => {
+                    warning = Some(Warning::Malformed {
+                        key: LANGUAGE_KEY.to_owned(),
+                        value,
+                        expected: crate::url_state::Expected::OneOf(
+                            Language::ALL.iter().map(|l| l.code()).collect(),
+                        ),
+                    });
+                }
+            }
+            false
+        })
+        .collect();
+    (language, rest.join("&"), warning)
+}
+
+/// The link of a lesson's state in a language: [`link_of`], with `lang=en` at the end when
+/// the language is not the default one.
+pub fn link_in(lesson: &dyn Lesson, lang: Language) -> String {
+    let link = link_of(lesson);
+    if lang == Language::default() {
+        link
+    } else {
+        let separator = if link.contains('?') { "&" } else { "?" };
+        format!("{link}{separator}{LANGUAGE_KEY}={}", lang.code())
+    }
 }
 
 /// The link of a lesson's current state.
@@ -133,4 +202,33 @@ pub fn link_of(lesson: &dyn Lesson) -> String {
         query: lesson.state_query(),
     }
     .to_hash()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_language_travels_in_the_link_and_a_bad_one_is_reported() {
+        let mut lessons = crate::lessons::registry();
+        let opened = open_link_with_language(&mut lessons, "#shadow?n=4&lang=en");
+        assert_eq!(opened.language, Some(Language::En));
+        assert!(opened.warnings.is_empty(), "{:?}", opened.warnings);
+        let shadow = &lessons[opened.index];
+        let link = link_in(shadow.as_ref(), Language::En);
+        assert!(
+            link.starts_with("#shadow?") && link.ends_with("&lang=en"),
+            "{link}"
+        );
+        assert!(!link_in(shadow.as_ref(), Language::Pt).contains("lang="));
+        let reopened = open_link_with_language(&mut lessons, &link);
+        assert_eq!(reopened.language, Some(Language::En));
+        assert!(reopened.warnings.is_empty());
+        let bad = open_link_with_language(&mut lessons, "#shadow?lang=fr");
+        assert_eq!(bad.language, None);
+        assert!(matches!(
+            bad.warnings.as_slice(),
+            [Warning::Malformed { key, .. }] if key == "lang"
+        ));
+    }
 }
