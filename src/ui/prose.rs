@@ -185,7 +185,7 @@ pub fn spans(text: &str) -> Vec<Span> {
     spans
 }
 
-fn rich_line(ui: &mut egui::Ui, text: &str) {
+fn rich_line(ui: &mut egui::Ui, text: &str) -> egui::Response {
     let mut job = egui::text::LayoutJob::default();
     let style = ui.style();
     let body = egui::TextStyle::Body.resolve(style);
@@ -207,7 +207,7 @@ fn rich_line(ui: &mut egui::Ui, text: &str) {
         job.append(&span.text, 0.0, format);
     }
     job.wrap.max_width = ui.available_width();
-    ui.label(job);
+    ui.label(job)
 }
 
 /// A fraction written `a/b` at the top level (outside brackets), as (sign, numerator,
@@ -267,16 +267,20 @@ fn cell(ui: &mut egui::Ui, text: &str) {
         }
         let stacked = ui.vertical_centered(|ui| {
             ui.spacing_mut().item_spacing.y = 1.0;
-            rich_line(ui, numerator);
-            let rule = ui.available_rect_before_wrap();
+            let top = rich_line(ui, numerator).rect;
             ui.add_space(2.0);
-            rich_line(ui, denominator);
-            rule.top()
+            let bottom = rich_line(ui, denominator).rect;
+            (top, bottom)
         });
-        let y = stacked.inner;
-        let rect = stacked.response.rect;
+        // The rule spans the wider of the two parts, between them.
+        let (top, bottom) = stacked.inner;
+        let (left, right) = (
+            top.left().min(bottom.left()),
+            top.right().max(bottom.right()),
+        );
+        let y = (top.bottom() + bottom.top()) * 0.5;
         ui.painter().line_segment(
-            [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)],
+            [egui::pos2(left - 1.0, y), egui::pos2(right + 1.0, y)],
             egui::Stroke::new(1.0, ui.visuals().text_color()),
         );
     });
@@ -332,7 +336,9 @@ pub fn show(ui: &mut egui::Ui, text: &str) {
                 ui.add_space(6.0);
                 ui.label(RichText::new(h).heading().size(17.0));
             }
-            Block::Paragraph(p) => rich_line(ui, &p),
+            Block::Paragraph(p) => {
+                rich_line(ui, &p);
+            }
             Block::Bullet(item) => {
                 ui.horizontal_wrapped(|ui| {
                     ui.label("•");

@@ -248,9 +248,12 @@ fn add_window(scene: &mut Scene, t: Text) {
 /// How long the drawn projector direction and its shadows on the xz and yz planes are.
 const ANGLE_LINE: f32 = 1.6;
 /// The radius of the angle arcs.
-const ANGLE_ARC: f32 = 0.55;
+const ANGLE_ARC: f32 = 0.7;
+/// Where on the plane z = 0 the angles are drawn: in the window's lower right, clear of the
+/// objects (which lie behind its left half).
+const ANGLE_ORIGIN: Vec3 = Vec3::new(2.0, -1.4, 0.0);
 
-/// The angles that define the projectors, at the origin: θ between the x axis and the
+/// The angles that define the projectors, at [`ANGLE_ORIGIN`]: θ between the x axis and the
 /// projector seen from above (in the xz plane), φ between the y axis and the projector seen
 /// from the side (in the yz plane), and β between the projector and the plane z = 0 (the
 /// angle textbooks quote: 45° for cavalier, 63.4° for cabinet).
@@ -259,10 +262,11 @@ fn add_angles(scene: &mut Scene, d: Vec3) {
     let in_xz = Vec3::new(u.x, 0.0, u.z).normalize_or(Vec3::Z);
     let in_yz = Vec3::new(0.0, u.y, u.z).normalize_or(Vec3::Z);
     let on_plane = Vec3::new(u.x, u.y, 0.0);
-    scene.line(Vec3::ZERO, u * ANGLE_LINE, VOLUME, 2.5, LAYER_3D);
+    let o = ANGLE_ORIGIN;
+    scene.line(o, o + u * ANGLE_LINE, VOLUME, 2.5, LAYER_3D);
     for (shadow, color) in [(in_xz, Rgba::AXIS_X), (in_yz, Rgba::AXIS_Y)] {
         scene
-            .line(Vec3::ZERO, shadow * ANGLE_LINE, color, 1.5, LAYER_3D)
+            .line(o, o + shadow * ANGLE_LINE, color, 1.5, LAYER_3D)
             .dash_px = 5.0;
     }
     let theta = in_xz.z.atan2(in_xz.x);
@@ -276,11 +280,11 @@ fn add_angles(scene: &mut Scene, d: Vec3) {
     add_arc(scene, foot, Vec3::Z, beta, VOLUME, "β");
 }
 
-/// An arc of `angle` radians at the origin, from `from` towards `towards` (unit and
+/// An arc of `angle` radians at [`ANGLE_ORIGIN`], from `from` towards `towards` (unit and
 /// perpendicular), with its name at the middle.
 fn add_arc(scene: &mut Scene, from: Vec3, towards: Vec3, angle: f32, color: Rgba, name: &str) {
     const SEGMENTS: usize = 16;
-    let at = |a: f32| (from * a.cos() + towards * a.sin()) * ANGLE_ARC;
+    let at = |a: f32| ANGLE_ORIGIN + (from * a.cos() + towards * a.sin()) * ANGLE_ARC;
     for k in 0..SEGMENTS {
         let (a, b) = (
             angle * k as f32 / SEGMENTS as f32,
@@ -288,7 +292,13 @@ fn add_arc(scene: &mut Scene, from: Vec3, towards: Vec3, angle: f32, color: Rgba
         );
         scene.line(at(a), at(b), color, 1.5, LAYER_3D);
     }
-    scene.label(at(angle * 0.5) * 1.25, name, color, LAYER_3D);
+    let middle = at(angle * 0.5);
+    scene.label(
+        ANGLE_ORIGIN + (middle - ANGLE_ORIGIN) * 1.25,
+        name,
+        color,
+        LAYER_3D,
+    );
 }
 
 /// The projectors of the cube's corners (parallel, along d), down to z = 0.

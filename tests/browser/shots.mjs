@@ -1,0 +1,71 @@
+// Screenshots of every lesson as a user sees them, for looking at before calling UI work
+// done: 1440×900 and 1280×720 desktops and a 390×844 touch phone, in Portuguese and English.
+//
+//   node tests/browser/shots.mjs <dist dir> <out dir> [lesson ...]
+//
+// Serves <dist dir> on 127.0.0.1 and writes <out dir>/<lesson>-<lang>-<width>x<height>.png.
+
+import { chromium } from "playwright-core";
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+
+const distDir = path.resolve(process.argv[2] ?? "dist");
+const outDir = path.resolve(process.argv[3] ?? "shots");
+const only = process.argv.slice(4);
+const lessons = only.length
+  ? only
+  : ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading"];
+const sizes = [
+  { width: 1440, height: 900, mobile: false },
+  { width: 1280, height: 720, mobile: false },
+  { width: 390, height: 844, mobile: true },
+];
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
+
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, "http://x");
+  const file = path.join(distDir, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
+  if (!file.startsWith(distDir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+    res.writeHead(404).end();
+    return;
+  }
+  res.writeHead(200, { "Content-Type": types[path.extname(file)] ?? "application/octet-stream" });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+const base = `http://127.0.0.1:${server.address().port}/`;
+fs.mkdirSync(outDir, { recursive: true });
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+  args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run"],
+});
+try {
+  for (const size of sizes) {
+    const context = await browser.newContext({
+      viewport: { width: size.width, height: size.height },
+      isMobile: size.mobile,
+      hasTouch: size.mobile,
+      deviceScaleFactor: 1,
+    });
+    for (const [lesson, lang] of lessons.flatMap((l) => [[l, "pt"], [l, "en"]])) {
+      const page = await context.newPage();
+      await page.goto(`${base}#${lesson}?lang=${lang}`);
+      await page.waitForFunction(
+        () => window.lousaProblem || (window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1),
+        null,
+        { timeout: 60_000 },
+      );
+      await page.waitForTimeout(800);
+      const file = path.join(outDir, `${lesson}-${lang}-${size.width}x${size.height}.png`);
+      await page.screenshot({ path: file });
+      console.log(file);
+      await page.close();
+    }
+    await context.close();
+  }
+} finally {
+  await browser.close();
+  server.close();
+}
