@@ -19,6 +19,19 @@ pub struct View {
     pub background: Rgba,
 }
 
+impl View {
+    /// A view on the lessons' usual background ([`crate::scene::palette::BACKGROUND`]).
+    pub fn new(id: &'static str, title: impl Into<String>, camera: Camera, layers: Layers) -> Self {
+        Self {
+            id,
+            title: title.into(),
+            camera,
+            layers,
+            background: crate::scene::palette::BACKGROUND,
+        }
+    }
+}
+
 /// How a view looks at the world.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Camera {

@@ -9,7 +9,7 @@ use super::math::{frustum_matrix, Frustum};
 use super::PerspectiveNormalization;
 use crate::i18n::Text;
 use crate::scene::mesh::{cube_corners, CUBE_EDGES};
-use crate::scene::palette::{BACKGROUND, FOLLOWED, TEXT, VOLUME};
+use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The morphing scene (world and side views).
@@ -84,21 +84,14 @@ impl PerspectiveNormalization {
     pub(super) fn build_views(&self, t: Text) -> Vec<View> {
         let frustum = self.picture_frustum();
         let p = frustum_matrix(&frustum).unwrap_or(Mat4::IDENTITY);
-        let view = |id, title: &str, camera, layers| View {
-            id,
-            title: title.to_owned(),
-            camera,
-            layers,
-            background: BACKGROUND,
-        };
         vec![
-            view(
+            View::new(
                 "world",
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_MORPH | LAYER_TEXT,
             ),
-            view(
+            View::new(
                 "window",
                 t.get("view_window"),
                 Camera::Projection {
@@ -107,7 +100,7 @@ impl PerspectiveNormalization {
                 },
                 LAYER_WINDOW,
             ),
-            view(
+            View::new(
                 "side",
                 t.get("view_side"),
                 side_camera(&frustum),

@@ -11,7 +11,7 @@ use super::Oblique;
 use crate::i18n::Text;
 use crate::lessons::ortho::math::{m_orth, morph};
 use crate::scene::mesh::{cube_corners, CUBE_EDGES};
-use crate::scene::palette::{BACKGROUND, FOLLOWED, HELPER, PLANE, VOLUME};
+use crate::scene::palette::{FOLLOWED, HELPER, PLANE, VOLUME};
 use crate::scene::{
     Camera, Layers, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View,
     LAYER_WORLD,
@@ -95,23 +95,16 @@ impl Oblique {
             eye_from_world: Mat4::IDENTITY,
             clip_from_eye: image_projection(),
         };
-        let view = |id, title: &str, camera, layers| View {
-            id,
-            title: title.to_owned(),
-            camera,
-            layers,
-            background: BACKGROUND,
-        };
         vec![
-            view(
+            View::new(
                 "world",
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_3D | LAYER_TEXT,
             ),
-            view("direct", t.get("view_direct"), image, LAYER_DIRECT),
+            View::new("direct", t.get("view_direct"), image, LAYER_DIRECT),
             // The sheared scene (model H), seen orthographically: the same image as route A.
-            view("sheared", t.get("view_sheared"), image, LAYER_SHEARED),
+            View::new("sheared", t.get("view_sheared"), image, LAYER_SHEARED),
         ]
     }
 

@@ -13,7 +13,7 @@ use super::Ortho;
 use crate::i18n::Text;
 use crate::scene::clip::{box_half_spaces, clip_mesh};
 use crate::scene::mesh::{cube_corners, CUBE_EDGES};
-use crate::scene::palette::{BACKGROUND, FOLLOWED, TEXT, VOLUME};
+use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The morphing scene (world and top views).
@@ -91,21 +91,14 @@ impl Ortho {
     pub(super) fn build_views(&self, t: Text) -> Vec<View> {
         let volume = self.picture_volume();
         let p = normalization(&volume).unwrap_or(Mat4::IDENTITY);
-        let view = |id, title: &str, camera, layers| View {
-            id,
-            title: title.to_owned(),
-            camera,
-            layers,
-            background: BACKGROUND,
-        };
         vec![
-            view(
+            View::new(
                 "world",
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_MORPH | LAYER_TEXT,
             ),
-            view(
+            View::new(
                 "window",
                 t.get("view_window"),
                 // Exactly P = S·T as the projection: what glOrtho puts in the window.
@@ -115,7 +108,7 @@ impl Ortho {
                 },
                 LAYER_WINDOW,
             ),
-            view("top", t.get("view_top"), top_camera(&volume), LAYER_MORPH),
+            View::new("top", t.get("view_top"), top_camera(&volume), LAYER_MORPH),
         ]
     }
 

@@ -9,7 +9,7 @@ use super::state::{CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_P};
 use super::Perspective;
 use crate::i18n::Text;
 use crate::numfmt::{num, vec3};
-use crate::scene::palette::{BACKGROUND, FOLLOWED, HELPER, PLANE, TEXT};
+use crate::scene::palette::{FOLLOWED, HELPER, PLANE, TEXT};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View, LAYER_IMAGE,
     LAYER_WORLD,
@@ -79,21 +79,14 @@ impl Perspective {
         let top_half = extent.x.max(extent.z) * 1.2 + 0.3;
         let side_half = extent.y.max(extent.z) * 1.2 + 0.3;
         let image_half = self.image_half(projection.as_ref(), d);
-        let view = |id, title: &str, camera, layers| View {
-            id,
-            title: title.to_owned(),
-            camera,
-            layers,
-            background: BACKGROUND,
-        };
         vec![
-            view(
+            View::new(
                 "world",
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_WORLD | LAYER_WORLD_TEXT,
             ),
-            view(
+            View::new(
                 "image",
                 t.get("view_image"),
                 // From the centre of projection, looking down −z: screen x = x_p, y = y_p.
@@ -106,7 +99,7 @@ impl Perspective {
                 ),
                 LAYER_IMAGE,
             ),
-            view(
+            View::new(
                 "top",
                 t.get("view_top"),
                 Camera::ortho_looking_at(
@@ -118,7 +111,7 @@ impl Perspective {
                 ),
                 LAYER_WORLD | LAYER_TOP,
             ),
-            view(
+            View::new(
                 "side",
                 t.get("view_side"),
                 Camera::ortho_looking_at(

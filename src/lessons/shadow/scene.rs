@@ -20,7 +20,7 @@ use crate::i18n::Text;
 use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::mesh::MeshData;
-use crate::scene::palette::{BACKGROUND, FOLLOWED};
+use crate::scene::palette::FOLLOWED;
 use crate::scene::{
     darkening_per_pass, Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene,
     ShadowDraw, ShadowPaint, View, LAYER_WORLD,
@@ -102,13 +102,6 @@ impl Shadow {
         } else {
             t.get("view_world").to_owned()
         };
-        let view = |id, title, camera, layers| View {
-            id,
-            title,
-            camera,
-            layers,
-            background: BACKGROUND,
-        };
         let top = Camera::ortho_looking_at(
             Vec3::new(0.0, 30.0, 0.0),
             Vec3::ZERO,
@@ -117,19 +110,19 @@ impl Shadow {
             60.0,
         );
         vec![
-            view(
+            View::new(
                 "world",
                 world_title,
                 Camera::Orbit(world_camera),
                 world_layers,
             ),
-            view(
+            View::new(
                 "hard",
                 t.get("view_hard").to_owned(),
                 Camera::Orbit(self.camera),
                 LAYER_WORLD | LAYER_FLOOR | LAYER_HARD,
             ),
-            view(
+            View::new(
                 "top",
                 t.get("view_top").to_owned(),
                 top,
