@@ -271,3 +271,41 @@ fn the_portuguese_uses_the_fields_own_terms() {
         }
     }
 }
+
+#[test]
+fn the_phong_text_has_the_clamps_the_renderer_has_and_the_calls_the_lecture_asks_about() {
+    let catalog = lesson("shading").catalog();
+    for (lang, words) in [
+        (
+            Language::Pt,
+            &[
+                "max(l·n, 0)",
+                "max(r·v, 0)^α",
+                "vale 0 quando l·n ≤ 0",
+                "renormalizada",
+                "L_o(x, ω_o) = L_e(x, ω_o) + ∫_Ω",
+                "glLightfv(GL_LIGHT0, GL_POSITION, pos)",
+                "glEnable(GL_LIGHTING)",
+                "w = 0",
+            ][..],
+        ),
+        (
+            Language::En,
+            &[
+                "max(l·n, 0)",
+                "max(r·v, 0)^α",
+                "it is 0 where l·n ≤ 0",
+                "renormalized",
+                "L_o(x, ω_o) = L_e(x, ω_o) + ∫_Ω",
+                "glLightfv(GL_LIGHT0, GL_POSITION, pos)",
+                "glEnable(GL_LIGHTING)",
+                "w = 0",
+            ][..],
+        ),
+    ] {
+        let body = catalog.get(lang, "body");
+        for word in words {
+            assert!(body.contains(word), "[{}] lacks {word:?}", lang.code());
+        }
+    }
+}
