@@ -10,7 +10,7 @@
 
 use glam::{Mat4, Vec3};
 
-use crate::lessons::ortho::math::{to_centre, to_cube, Volume, MIN_EXTENT};
+use crate::lessons::ortho::math::{to_centre, to_cube, Degenerate as OrthoDegenerate, Volume};
 use crate::math::mat4_from_rows;
 
 /// glFrustum's arguments: the near rectangle [left, right] × [bottom, top] at distance near,
@@ -45,18 +45,19 @@ impl Frustum {
     /// Whether glFrustum's matrix exists for these planes.
     pub fn check(&self) -> Result<(), Degenerate> {
         if self.near <= 0.0 {
-            Err(Degenerate::NearNotPositive)
-        } else if self.far <= 0.0 {
-            Err(Degenerate::FarNotPositive)
-        } else if (self.far - self.near).abs() < MIN_EXTENT {
-            Err(Degenerate::NearEqualsFar)
-        } else if (self.right - self.left).abs() < MIN_EXTENT {
-            Err(Degenerate::LeftEqualsRight)
-        } else if (self.top - self.bottom).abs() < MIN_EXTENT {
-            Err(Degenerate::BottomEqualsTop)
-        } else {
-            Ok(())
+            return Err(Degenerate::NearNotPositive);
         }
+        if self.far <= 0.0 {
+            return Err(Degenerate::FarNotPositive);
+        }
+        // The flat cases are the box's, which the orthographic normalization already names.
+        self.box_after_division()
+            .check()
+            .map_err(|flat| match flat {
+                OrthoDegenerate::LeftEqualsRight => Degenerate::LeftEqualsRight,
+                OrthoDegenerate::BottomEqualsTop => Degenerate::BottomEqualsTop,
+                OrthoDegenerate::NearEqualsFar => Degenerate::NearEqualsFar,
+            })
     }
 
     /// The eight corners, numbered like [`crate::scene::mesh::cube_corners`] (bit 0: left or
