@@ -30,7 +30,7 @@ const PRESETS: [(&str, &str); 3] = [
 impl PerspectiveNormalization {
     pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(t.get("param_mode"));
             for (name, mode) in MODE_OPTIONS {
                 ui.radio_value(&mut self.mode, mode, t.get(&format!("mode_{name}")));
