@@ -37,6 +37,18 @@ fn note_rounding(reader: &mut StateReader, key: &str, read: &[f32], used: &[f32]
 }
 
 impl Scalar {
+    /// A unitless number moving in steps of 0.01 (a plane, a distance, a fraction).
+    pub const fn hundredths(key: &'static str, min: f32, max: f32, default: f32) -> Self {
+        Self {
+            key,
+            min,
+            max,
+            default,
+            step: 0.01,
+            unit: "",
+        }
+    }
+
     pub fn read(&self, reader: &mut StateReader) -> f32 {
         self.read_or(reader, self.default)
     }

@@ -9,24 +9,13 @@ use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::report::{partial_product, MatrixValue};
 use crate::url_state::{StateReader, StateWriter, Warning};
 
-const fn plane(key: &'static str, min: f32, max: f32, default: f32) -> Scalar {
-    Scalar {
-        key,
-        min,
-        max,
-        default,
-        step: 0.01,
-        unit: "",
-    }
-}
-
 /// glFrustum's planes; the default frustum is asymmetric (left ≠ −right).
-pub(super) const LEFT: Scalar = plane("l", -10.0, 10.0, -1.2);
-pub(super) const RIGHT: Scalar = plane("r", -10.0, 10.0, 0.8);
-pub(super) const BOTTOM: Scalar = plane("b", -10.0, 10.0, -0.75);
-pub(super) const TOP: Scalar = plane("t", -10.0, 10.0, 0.75);
-pub(super) const NEAR: Scalar = plane("n", -5.0, 50.0, 1.0);
-pub(super) const FAR: Scalar = plane("f", -5.0, 100.0, 6.0);
+pub(super) const LEFT: Scalar = Scalar::hundredths("l", -10.0, 10.0, -1.2);
+pub(super) const RIGHT: Scalar = Scalar::hundredths("r", -10.0, 10.0, 0.8);
+pub(super) const BOTTOM: Scalar = Scalar::hundredths("b", -10.0, 10.0, -0.75);
+pub(super) const TOP: Scalar = Scalar::hundredths("t", -10.0, 10.0, 0.75);
+pub(super) const NEAR: Scalar = Scalar::hundredths("n", -5.0, 50.0, 1.0);
+pub(super) const FAR: Scalar = Scalar::hundredths("f", -5.0, 100.0, 6.0);
 /// gluPerspective's field of view (degrees) and aspect ratio.
 pub(super) const FOVY: Scalar = Scalar {
     key: "fovy",
@@ -36,9 +25,9 @@ pub(super) const FOVY: Scalar = Scalar {
     step: 0.1,
     unit: "°",
 };
-pub(super) const ASPECT: Scalar = plane("aspect", 0.0, 4.0, 1.33);
+pub(super) const ASPECT: Scalar = Scalar::hundredths("aspect", 0.0, 4.0, 1.33);
 /// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
-pub(super) const MORPH: Scalar = plane("m", 0.0, 1.0, 1.0);
+pub(super) const MORPH: Scalar = Scalar::hundredths("m", 0.0, 1.0, 1.0);
 /// `S·T·N` then ÷w: 0 = eye coordinates, 1 = N, 2 = T·N, 3 = S·T·N (clip), 4 = ÷w (NDC).
 pub(super) const CHAIN: Chain = Chain {
     id: "P",

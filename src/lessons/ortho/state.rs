@@ -10,33 +10,14 @@ use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::report::{partial_product, MatrixValue};
 use crate::url_state::{StateReader, StateWriter, Warning};
 
-/// One of glOrtho's six arguments.
-const fn argument(key: &'static str, min: f32, max: f32, default: f32) -> Scalar {
-    Scalar {
-        key,
-        min,
-        max,
-        default,
-        step: 0.01,
-        unit: "",
-    }
-}
-
-pub(super) const LEFT: Scalar = argument("l", -10.0, 10.0, -2.0);
-pub(super) const RIGHT: Scalar = argument("r", -10.0, 10.0, 2.0);
-pub(super) const BOTTOM: Scalar = argument("b", -10.0, 10.0, -1.5);
-pub(super) const TOP: Scalar = argument("t", -10.0, 10.0, 1.5);
-pub(super) const NEAR: Scalar = argument("n", -10.0, 20.0, 1.0);
-pub(super) const FAR: Scalar = argument("f", -10.0, 20.0, 8.0);
+pub(super) const LEFT: Scalar = Scalar::hundredths("l", -10.0, 10.0, -2.0);
+pub(super) const RIGHT: Scalar = Scalar::hundredths("r", -10.0, 10.0, 2.0);
+pub(super) const BOTTOM: Scalar = Scalar::hundredths("b", -10.0, 10.0, -1.5);
+pub(super) const TOP: Scalar = Scalar::hundredths("t", -10.0, 10.0, 1.5);
+pub(super) const NEAR: Scalar = Scalar::hundredths("n", -10.0, 20.0, 1.0);
+pub(super) const FAR: Scalar = Scalar::hundredths("f", -10.0, 20.0, 8.0);
 /// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
-pub(super) const MORPH: Scalar = Scalar {
-    key: "m",
-    min: 0.0,
-    max: 1.0,
-    default: 1.0,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const MORPH: Scalar = Scalar::hundredths("m", 0.0, 1.0, 1.0);
 /// `M_orth·S·T`: 0 = the vertex in eye coordinates, 1 = T, 2 = S·T, 3 = M_orth·S·T.
 pub(super) const CHAIN: Chain = Chain {
     id: "P_final",
