@@ -169,12 +169,6 @@ pub fn clip_tests(clip: glam::Vec4) -> [(bool, bool); 3] {
     [clip.x, clip.y, clip.z].map(|c| (-clip.w <= c, c <= clip.w))
 }
 
-/// `(1 − t) · I + t · A` for a projective A: every in-between matrix keeps w > 0 inside the
-/// frustum (w = 1 − t − t·z with z < 0), so the morph can be drawn by the GPU's division.
-pub fn morph(a: Mat4, t: f32) -> Mat4 {
-    crate::lessons::ortho::math::morph(a, t)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

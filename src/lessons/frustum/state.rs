@@ -2,10 +2,11 @@
 
 use glam::{Mat4, Vec3};
 
-use super::math::{factors, from_perspective, morph, Degenerate, Frustum};
+use super::math::{factors, from_perspective, Degenerate, Frustum};
 use super::scene::objects;
 use super::PerspectiveNormalization;
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
+use crate::lessons::ortho::math::morph;
 use crate::report::{partial_product, MatrixValue};
 use crate::url_state::{StateReader, StateWriter, Warning};
 
@@ -160,7 +161,8 @@ impl PerspectiveNormalization {
     }
 
     /// The matrix the world view applies to the scene: the factors applied so far, morphed
-    /// in (projective: the GPU's division by w draws what it does).
+    /// in. It is projective, and every in-between matrix keeps w > 0 inside the frustum
+    /// (w = 1 − t − t·z with z < 0), so the GPU's division by w draws what it does.
     pub(super) fn scene_transform(&self, frustum: &Frustum) -> Mat4 {
         let values = factor_values(frustum, "");
         let applied = partial_product(&values, self.step).unwrap_or(Mat4::IDENTITY);
