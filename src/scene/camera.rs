@@ -54,6 +54,15 @@ pub enum Camera {
 }
 
 impl Camera {
+    /// The eye at the world's origin looking down −z through exactly `clip_from_eye` (what
+    /// glOrtho or glFrustum puts in the window).
+    pub fn through(clip_from_eye: Mat4) -> Self {
+        Camera::Projection {
+            eye_from_world: Mat4::IDENTITY,
+            clip_from_eye,
+        }
+    }
+
     /// An orthographic camera at `eye` looking at `target`, `up` pointing up on screen.
     pub fn ortho_looking_at(
         eye: Vec3,

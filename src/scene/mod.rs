@@ -447,6 +447,23 @@ impl Scene {
         );
     }
 
+    /// The twelve edges of a box whose corners are numbered as [`mesh::cube_corners`] numbers
+    /// them (a view volume, a frustum, a cube).
+    pub fn box_edges(&mut self, corners: &[Vec3; 8], color: Rgba, width_px: f32, layers: Layers) {
+        for (a, b) in mesh::CUBE_EDGES {
+            self.line(corners[a], corners[b], color, width_px, layers);
+        }
+    }
+
+    /// The canonical view volume [−1, 1]³, dashed: where normalization takes a view volume.
+    pub fn canonical_cube(&mut self, layers: Layers) {
+        let cube = mesh::cube_corners(Mat4::from_scale(Vec3::splat(2.0)));
+        for (a, b) in mesh::CUBE_EDGES {
+            self.line(cube[a], cube[b], palette::CANONICAL_CUBE, 1.5, layers)
+                .dash_px = 6.0;
+        }
+    }
+
     /// The three coordinate axes from the origin (x red, y green, z blue), with labels.
     pub fn axes(&mut self, length: f32, layers: Layers) {
         let axes = [

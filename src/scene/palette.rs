@@ -17,5 +17,7 @@ pub const VOLUME: Rgba = Rgba::rgb(1.0, 0.85, 0.3);
 pub const PLANE: Rgba = Rgba::rgb(0.45, 0.7, 1.0);
 /// A floor that receives shadows.
 pub const FLOOR: Rgba = Rgba::rgb(0.35, 0.37, 0.4);
+/// The canonical view volume [−1, 1]³, where normalization takes a view volume.
+pub const CANONICAL_CUBE: Rgba = Rgba::rgb(0.6, 0.62, 0.66);
 /// Helper lines (similar triangles, projectors' guides).
 pub const HELPER: Rgba = Rgba::rgb(0.7, 0.72, 0.75);

@@ -8,7 +8,7 @@ use glam::{Mat4, Vec3};
 use super::math::{frustum_matrix, Frustum};
 use super::PerspectiveNormalization;
 use crate::i18n::Text;
-use crate::scene::mesh::{cube_corners, CUBE_EDGES};
+use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
@@ -18,7 +18,6 @@ const LAYER_MORPH: Layers = LAYER_WORLD;
 const LAYER_WINDOW: Layers = 2;
 const LAYER_TEXT: Layers = 4;
 
-const CUBE_OUTLINE: Rgba = Rgba::rgb(0.6, 0.62, 0.66);
 const EDGE_COLOR: Rgba = Rgba::rgb(0.1, 0.12, 0.14);
 
 /// One solid of the scene, in eye coordinates (the eye is the origin, looking down −z).
@@ -94,10 +93,7 @@ impl PerspectiveNormalization {
             View::new(
                 "window",
                 t.get("view_window"),
-                Camera::Projection {
-                    eye_from_world: Mat4::IDENTITY,
-                    clip_from_eye: p,
-                },
+                Camera::through(p),
                 LAYER_WINDOW,
             ),
             View::new(
@@ -113,9 +109,7 @@ impl PerspectiveNormalization {
     /// canonical cube where they end up.
     fn add_frustum_and_cube(&self, scene: &mut Scene, t: Text, f: &Frustum, transform: Mat4) {
         let corners = f.corners().map(|c| through(transform, c));
-        for (a, b) in CUBE_EDGES {
-            scene.line(corners[a], corners[b], VOLUME, 2.5, LAYER_MORPH);
-        }
+        scene.box_edges(&corners, VOLUME, 2.5, LAYER_MORPH);
         scene.label(
             corners[7] + Vec3::new(0.1, 0.1, 0.0),
             t.get("label_frustum"),
@@ -123,12 +117,7 @@ impl PerspectiveNormalization {
             LAYER_TEXT,
         );
         if self.step >= 3 {
-            let cube = cube_corners(Mat4::from_scale(Vec3::splat(2.0)));
-            for (a, b) in CUBE_EDGES {
-                scene
-                    .line(cube[a], cube[b], CUBE_OUTLINE, 1.5, LAYER_MORPH)
-                    .dash_px = 6.0;
-            }
+            scene.canonical_cube(LAYER_MORPH);
         }
     }
 
@@ -165,9 +154,7 @@ fn add_objects(scene: &mut Scene, transform: Mat4) {
         );
         if object.mesh == MeshKind::Cube {
             let corners = cube_corners(object.world_from_object).map(|c| through(transform, c));
-            for (a, b) in CUBE_EDGES {
-                scene.line(corners[a], corners[b], EDGE_COLOR, 1.5, LAYER_MORPH);
-            }
+            scene.box_edges(&corners, EDGE_COLOR, 1.5, LAYER_MORPH);
         }
         scene.mesh(
             object.mesh,

@@ -10,7 +10,7 @@ use super::state::VIEW_VOLUME;
 use super::Oblique;
 use crate::i18n::Text;
 use crate::lessons::ortho::math::{m_orth, morph};
-use crate::scene::mesh::{cube_corners, CUBE_EDGES};
+use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, VOLUME};
 use crate::scene::{
     Camera, Layers, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View,
@@ -91,10 +91,7 @@ impl Oblique {
     /// The world, and the two image views: the window (the volume's front, z = 0) and a
     /// margin around it, seen orthographically.
     pub(super) fn build_views(&self, t: Text) -> Vec<View> {
-        let image = Camera::Projection {
-            eye_from_world: Mat4::IDENTITY,
-            clip_from_eye: image_projection(),
-        };
+        let image = Camera::through(image_projection());
         vec![
             View::new(
                 "world",
@@ -151,9 +148,7 @@ fn add_volume(scene: &mut Scene, t: Text, drawn: &Drawn) {
             .transform
             .transform_point3(h_inverse.transform_point3(c))
     });
-    for (a, b) in CUBE_EDGES {
-        scene.line(corners[a], corners[b], VOLUME, 2.0, LAYER_3D);
-    }
+    scene.box_edges(&corners, VOLUME, 2.0, LAYER_3D);
     scene.label(
         corners[7] + Vec3::new(0.1, 0.1, 0.0),
         t.get("label_volume"),

@@ -12,7 +12,6 @@ use super::math::{normalization, Volume};
 use super::Ortho;
 use crate::i18n::Text;
 use crate::scene::clip::{box_half_spaces, clip_mesh};
-use crate::scene::mesh::{cube_corners, CUBE_EDGES};
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
@@ -22,7 +21,6 @@ const LAYER_MORPH: Layers = LAYER_WORLD;
 const LAYER_WINDOW: Layers = 2;
 const LAYER_TEXT: Layers = 4;
 
-const CUBE_OUTLINE: Rgba = Rgba::rgb(0.6, 0.62, 0.66);
 const OBJECT_COLORS: [Rgba; 3] = [
     Rgba::rgb(0.35, 0.7, 0.9),
     Rgba::rgb(0.9, 0.45, 0.35),
@@ -102,10 +100,7 @@ impl Ortho {
                 "window",
                 t.get("view_window"),
                 // Exactly P = S·T as the projection: what glOrtho puts in the window.
-                Camera::Projection {
-                    eye_from_world: Mat4::IDENTITY,
-                    clip_from_eye: p,
-                },
+                Camera::through(p),
                 LAYER_WINDOW,
             ),
             View::new("top", t.get("view_top"), top_camera(&volume), LAYER_MORPH),
@@ -116,9 +111,7 @@ impl Ortho {
     /// ends up.
     fn add_volume_and_cube(&self, scene: &mut Scene, t: Text, volume: &Volume, transform: Mat4) {
         let corners = volume.corners().map(|c| transform.transform_point3(c));
-        for (a, b) in CUBE_EDGES {
-            scene.line(corners[a], corners[b], VOLUME, 2.5, LAYER_MORPH);
-        }
+        scene.box_edges(&corners, VOLUME, 2.5, LAYER_MORPH);
         scene.label(
             corners[7] + Vec3::new(0.1, 0.1, 0.0),
             t.get("label_volume"),
@@ -126,12 +119,7 @@ impl Ortho {
             LAYER_TEXT,
         );
         if self.step >= 2 {
-            let cube = cube_corners(Mat4::from_scale(Vec3::splat(2.0)));
-            for (a, b) in CUBE_EDGES {
-                scene
-                    .line(cube[a], cube[b], CUBE_OUTLINE, 1.5, LAYER_MORPH)
-                    .dash_px = 6.0;
-            }
+            scene.canonical_cube(LAYER_MORPH);
         }
     }
 
