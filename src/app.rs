@@ -222,12 +222,6 @@ impl LousaApp {
                 chosen = Some(i);
             }
         }
-        ui.add_space(8.0);
-        ui.label(
-            RichText::new(tr(self.lang, "more_lessons_soon"))
-                .weak()
-                .small(),
-        );
         if let Some(i) = chosen {
             self.current = i;
             self.playing = false;

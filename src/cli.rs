@@ -41,6 +41,13 @@ pub enum Command {
         size: [u32; 2],
         frames: usize,
     },
+    /// Times the particles' CPU step (`bench particles --json`).
+    BenchSimulation {
+        state: String,
+        steps: u32,
+        /// The compute shader on the GPU instead of the CPU step.
+        gpu: bool,
+    },
     Help,
 }
 
@@ -56,6 +63,9 @@ usage:
                                           render a view headlessly (software GPU is fine)
   lousa bench <lesson> [--state S] [--view ID] [--size WxH] [--frames N]
                                           time the rendering of a view (ms per frame)
+  lousa bench particles [--state S] --json [--steps N]
+                                          time the particles' step on one core, as JSON
+                                          {integrator, particles, steps, ns_per_particle_step}
 
 S is the state part of a link, e.g. 'd=-2&p=1,0.5,-4&step=2'.";
 
@@ -69,6 +79,9 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
     let mut view = None;
     let mut link = None;
     let mut frames = 30;
+    let mut json = false;
+    let mut on_gpu = false;
+    let mut steps = 20;
     let mut i = 0;
     while i < args.len() {
         let arg = args[i].as_str();
@@ -96,6 +109,15 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
                     .filter(|n| (1..=10_000).contains(n))
                     .ok_or("--frames needs a number from 1 to 10000")?;
             }
+            "--json" => json = true,
+            "--gpu" => on_gpu = true,
+            "--steps" => {
+                steps = value()?
+                    .parse::<u32>()
+                    .ok()
+                    .filter(|n| (1..=100_000).contains(n))
+                    .ok_or("--steps needs a number from 1 to 100000")?;
+            }
             "-h" | "--help" | "help" => return Ok(Command::Help),
             _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
             _ => positional.push(arg.to_owned()),
@@ -119,6 +141,17 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             size: size.ok_or("render needs --size WxH")?,
             out: out.ok_or("render needs --out FILE.png")?,
         }),
+        [cmd, lesson] if cmd == "bench" && json => {
+            if lesson == "particles" {
+                Ok(Command::BenchSimulation {
+                    state,
+                    steps,
+                    gpu: on_gpu,
+                })
+            } else {
+                Err("--json times a simulation step; only `particles` has one".to_owned())
+            }
+        }
         [cmd, lesson] if cmd == "bench" => Ok(Command::Bench {
             lesson: lesson.clone(),
             state,
@@ -167,7 +200,110 @@ fn lesson_in_state(
         return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
     }
     let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
-    Ok((lessons.swap_remove(index), warnings))
+    let mut lesson = lessons.swap_remove(index);
+    settle_in_time(lesson.as_mut());
+    Ok((lesson, warnings))
+}
+
+/// Lets a lesson finish what it does over frames in the app (the particles take a link's
+/// steps so), without waiting for real time; an endless animation stops after a bound.
+pub fn settle_in_time(lesson: &mut dyn Lesson) {
+    for _ in 0..100_000 {
+        if !lesson.tick(0.0) {
+            break;
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+/// Times the particles' step in `state` as the JSON `bench particles --json` prints: the CPU
+/// step on this thread, or (`gpu`) the compute shader on the GPU adapter.
+pub fn simulation_bench_json(
+    state: &str,
+    steps: u32,
+    gpu: bool,
+) -> Result<serde_json::Value, String> {
+    let mut lesson = crate::lessons::particles::Particles::default();
+    let warnings = lesson.load_state(state);
+    for w in &warnings {
+        eprintln!("warning: {}", warning_text(Language::En, w));
+    }
+    let bench = crate::lessons::particles::bench::time_steps;
+    let timing = if gpu {
+        gpu_step_timing(lesson.config(), steps)?
+    } else {
+        bench(lesson.config(), steps)
+    };
+    serde_json::to_value(timing).map_err(|e| e.to_string())
+}
+
+/// The compute shader's step: milliseconds per step on the headless adapter (best of three
+/// rounds of `steps` steps, waiting for the GPU each round).
+#[cfg(not(target_arch = "wasm32"))]
+fn gpu_step_timing(
+    config: &crate::lessons::particles::state::Config,
+    steps: u32,
+) -> Result<crate::lessons::particles::bench::StepTiming, String> {
+    use crate::lessons::particles::cloud::Cloud;
+    use crate::lessons::particles::gpu_params::{
+        params_bytes, ENTRY_POINT, STEP_WGSL, WORKGROUP_SIZE,
+    };
+    use crate::render::compute::{ColumnCompute, Columns};
+    let gpu = crate::render::headless::HeadlessGpu::new()?;
+    let cloud = Cloud::emit(&config.emitter(), config.seed_u32(), config.count);
+    let params = params_bytes(
+        &config.field(),
+        Some(&config.emitter()),
+        config.integrator,
+        config.dt,
+        config.seed_u32(),
+        u32::try_from(cloud.len()).map_err(|e| e.to_string())?,
+    );
+    let compute = ColumnCompute::new(
+        &gpu.device,
+        STEP_WGSL,
+        ENTRY_POINT,
+        WORKGROUP_SIZE,
+        &params,
+        &Columns {
+            floats: [
+                &cloud.x, &cloud.y, &cloud.z, &cloud.vx, &cloud.vy, &cloud.vz, &cloud.age,
+            ],
+            generation: &cloud.generation,
+        },
+    )?;
+    let steps = steps.max(1);
+    let run = |steps: u32| -> Result<f64, String> {
+        let started = std::time::Instant::now();
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor::default());
+        compute.record(&mut encoder, steps);
+        gpu.queue.submit([encoder.finish()]);
+        gpu.device
+            .poll(egui_wgpu::wgpu::PollType::Wait {
+                submission_index: None,
+                timeout: Some(std::time::Duration::from_mins(1)),
+            })
+            .map_err(|e| e.to_string())?;
+        Ok(started.elapsed().as_secs_f64())
+    };
+    run(1)?;
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        best = best.min(run(steps)?);
+    }
+    eprintln!(
+        "GPU step on {}: {:.3} ms per step",
+        gpu.adapter_info.name,
+        best * 1e3 / f64::from(steps)
+    );
+    Ok(crate::lessons::particles::bench::StepTiming {
+        integrator: config.integrator.code(),
+        particles: config.count,
+        steps,
+        ns_per_particle_step: best * 1e9 / (config.count.max(1) as f64 * f64::from(steps)),
+    })
 }
 
 /// The `matrices` JSON for a lesson and state. Errors on an unknown lesson id.
@@ -351,6 +487,8 @@ pub fn run(command: Command) -> i32 {
             frames,
         } => bench(&lesson, &state, view.as_deref(), size, frames)
             .and_then(|line| print_out(&(line + "\n"))),
+        Command::BenchSimulation { state, steps, gpu } => simulation_bench_json(&state, steps, gpu)
+            .and_then(|json| print_out(&(json.to_string() + "\n"))),
         Command::App { link } => crate::native::run_app(link),
     };
     match result {

@@ -18,9 +18,13 @@ pub struct MatrixEntry {
     pub name: String,
     /// Short symbolic form, e.g. `T(x_l, y_l, z_l)`.
     pub symbolic: String,
-    /// Symbolic entries, row by row, when the lesson spells them out.
+    /// Symbolic entries, row by row, when the lesson spells them out (the top-left
+    /// `size`×`size` of them are shown).
     pub symbolic_cells: Option<[[String; 4]; 4]>,
+    /// The value; a matrix smaller than 4×4 is its top-left `size`×`size` block.
     pub value: MatrixValue,
+    /// Rows and columns shown: 4, or fewer for a smaller matrix (the particles' 2×2 step).
+    pub size: usize,
 }
 
 /// The reason given to a matrix with an infinite or NaN entry; [`reason_text`] puts it in
@@ -56,7 +60,26 @@ impl MatrixEntry {
             symbolic: symbolic.into(),
             symbolic_cells: None,
             value,
+            size: 4,
         }
+    }
+
+    /// A `size`×`size` matrix (2, 3 or 4), kept in the top-left block of a 4×4.
+    pub fn with_size(mut self, size: usize) -> Self {
+        self.size = size.clamp(1, 4);
+        self
+    }
+
+    /// The shown rows: the top-left `size`×`size` block, in mathematical order.
+    pub fn rows(&self) -> Option<Vec<Vec<f32>>> {
+        let m = self.value.as_ref().ok()?;
+        Some(
+            rows_of(m)
+                .iter()
+                .take(self.size)
+                .map(|row| row[..self.size].to_vec())
+                .collect(),
+        )
     }
 
     pub fn with_cells(mut self, rows: [[&str; 4]; 4]) -> Self {
@@ -246,8 +269,15 @@ impl Report {
                 "id": m.id,
                 "name": m.name,
                 "symbolic": m.symbolic,
-                "symbolic_cells": m.symbolic_cells,
-                "rows": m.value.as_ref().ok().map(rows_of),
+                "symbolic_cells": m.symbolic_cells.as_ref().map(|cells| {
+                    cells
+                        .iter()
+                        .take(m.size)
+                        .map(|row| row[..m.size].to_vec())
+                        .collect::<Vec<_>>()
+                }),
+                "size": m.size,
+                "rows": m.rows(),
                 "undefined_reason": m.value.as_ref().err(),
             })
         };

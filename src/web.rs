@@ -77,6 +77,17 @@ impl WebHandle {
         crate::render::callback::pictures_drawn() as f64
     }
 
+    /// Times the particles' CPU step in the browser for the link state `state` (the JSON of
+    /// `lousa bench particles --json`), for `cargo xtask bench`.
+    #[wasm_bindgen(js_name = benchParticles)]
+    pub fn bench_particles(&self, state: &str, steps: u32) -> String {
+        use crate::lesson::Lesson;
+        let mut lesson = crate::lessons::particles::Particles::default();
+        let _ = lesson.load_state(state);
+        let timing = crate::lessons::particles::bench::time_steps(lesson.config(), steps);
+        serde_json::to_string(&timing).unwrap_or_default()
+    }
+
     /// Stops the app.
     pub fn destroy(&self) {
         self.runner.destroy();

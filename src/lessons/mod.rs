@@ -5,6 +5,7 @@ pub mod frustum;
 pub mod instances;
 pub mod oblique;
 pub mod ortho;
+pub mod particles;
 pub mod perspective;
 pub mod robot;
 pub mod shading;
@@ -23,6 +24,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::new(instances::Instances::default()),
         Box::new(robot::Robot::default()),
         Box::new(shading::Shading::default()),
+        Box::new(particles::Particles::default()),
     ]
 }
 

@@ -16,13 +16,37 @@ pub const MAX_PICTURE_SIDE: u32 = 4096;
 /// The limits Lousa runs under on every backend: WebGL2's, except that textures may be as
 /// large as the adapter allows up to 8192 (4k screens; WebGL2 itself promises only 2048,
 /// and pictures are clamped to what the device has, see `render::clamp_size`).
+///
+/// Where the adapter can compute, the limits the particles' compute step needs are asked
+/// for too (eight storage buffers of up to 64 MiB, workgroups of 64); WebGL2 cannot, and
+/// gets none of them.
 pub fn required_limits(adapter_limits: &wgpu::Limits) -> wgpu::Limits {
     let webgl2 = wgpu::Limits::downlevel_webgl2_defaults();
-    wgpu::Limits {
+    let limits = wgpu::Limits {
         max_texture_dimension_2d: adapter_limits
             .max_texture_dimension_2d
             .clamp(webgl2.max_texture_dimension_2d, 8192),
         ..webgl2
+    };
+    let can_compute = adapter_limits.max_storage_buffers_per_shader_stage >= 8
+        && adapter_limits.max_compute_invocations_per_workgroup >= 64
+        && adapter_limits.max_compute_workgroup_size_x >= 64
+        && adapter_limits.max_compute_workgroups_per_dimension >= 1 << 14
+        && adapter_limits.max_storage_buffer_binding_size >= 1 << 22;
+    if !can_compute {
+        return limits;
+    }
+    wgpu::Limits {
+        max_storage_buffers_per_shader_stage: 8,
+        max_storage_buffer_binding_size: adapter_limits
+            .max_storage_buffer_binding_size
+            .min(64 << 20),
+        max_compute_invocations_per_workgroup: 64,
+        max_compute_workgroup_size_x: 64,
+        max_compute_workgroup_size_y: 1,
+        max_compute_workgroup_size_z: 1,
+        max_compute_workgroups_per_dimension: adapter_limits.max_compute_workgroups_per_dimension,
+        ..limits
     }
 }
 
@@ -100,6 +124,13 @@ mod tests {
             limits.max_uniform_buffer_binding_size,
             webgl2.max_uniform_buffer_binding_size
         );
-        assert_eq!(limits.max_storage_buffers_per_shader_stage, 0);
+        // An adapter that computes gets what the particles' step needs, and no more.
+        assert_eq!(limits.max_storage_buffers_per_shader_stage, 8);
+        assert_eq!(limits.max_compute_invocations_per_workgroup, 64);
+        assert!(limits.check_limits(&wgpu::Limits::default()));
+        // A WebGL2 adapter gets WebGL2's limits: no storage buffers, no compute.
+        let on_webgl2 = required_limits(&webgl2);
+        assert_eq!(on_webgl2.max_storage_buffers_per_shader_stage, 0);
+        assert_eq!(on_webgl2.max_compute_workgroups_per_dimension, 0);
     }
 }

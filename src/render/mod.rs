@@ -6,9 +6,11 @@
 //! [`readback`] module copies out for PNG export and tests.
 
 pub mod callback;
+pub mod compute;
 pub mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
+mod particles;
 mod pipelines;
 pub mod readback;
 pub mod target;
@@ -66,6 +68,8 @@ struct GpuFrame {
     eye: [f32; 4],
     viewport: [f32; 4],
     ambient: [f32; 4],
+    /// Particles: diameter in pixels, 1 / full speed, unused, unused.
+    particle_style: [f32; 4],
     lights: [GpuLight; MAX_LIGHTS],
 }
 
@@ -144,6 +148,7 @@ pub struct ViewResources {
     meshes: GrowingBuffer,
     lines: GrowingBuffer,
     points: GrowingBuffer,
+    particles: particles::ParticleBuffers,
 }
 
 impl ViewResources {
@@ -169,6 +174,7 @@ impl ViewResources {
             meshes: GrowingBuffer::default(),
             lines: GrowingBuffer::default(),
             points: GrowingBuffer::default(),
+            particles: particles::ParticleBuffers::default(),
         }
     }
 
@@ -190,7 +196,9 @@ pub fn clamp_size(device: &wgpu::Device, size: [u32; 2]) -> [u32; 2] {
 
 /// The scene shader: the lighting guards shared with the CPU reference, then the WGSL file.
 fn scene_shader_source() -> String {
-    crate::scene::lighting::wgsl() + include_str!("shaders/scene.wgsl")
+    crate::scene::lighting::wgsl()
+        + &crate::scene::particles::wgsl()
+        + include_str!("shaders/scene.wgsl")
 }
 
 /// Which pipeline a mesh draw uses.
@@ -327,6 +335,9 @@ impl SceneRenderer {
             bytemuck::cast_slice(&instances),
         );
         let overlays = upload_overlays(device, queue, resources, scene, frame);
+        resources
+            .particles
+            .upload(device, queue, visible_particles(scene, frame));
         let mut pass = begin_view_pass(encoder, resources, frame);
         pass.set_bind_group(0, &resources.frame_bind_group, &[]);
         self.record(&mut pass, resources, &draws, &overlays);
@@ -370,6 +381,8 @@ impl SceneRenderer {
             POINT_STRIDE,
             overlays.points_depth(),
         );
+        pass.set_pipeline(&overlay.particles);
+        resources.particles.draw(pass);
         // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
@@ -456,8 +469,27 @@ fn frame_uniform(scene: &Scene, frame: &ViewFrame, [w, h]: [u32; 2]) -> GpuFrame
         eye: frame.eye_in_world.to_array(),
         viewport: [w as f32, h as f32, 1.0 / w as f32, 1.0 / h as f32],
         ambient: scene.ambient.extend(light_count as f32).to_array(),
+        particle_style: visible_particles(scene, frame).map_or([0.0; 4], |p| {
+            let inverse_full_speed = if p.full_speed > 0.0 {
+                1.0 / p.full_speed
+            } else {
+                0.0
+            };
+            [p.size_px, inverse_full_speed, 0.0, 0.0]
+        }),
         lights,
     }
+}
+
+/// The particle cloud a view draws: the first one in its layers.
+fn visible_particles<'s>(
+    scene: &'s Scene,
+    frame: &ViewFrame,
+) -> Option<&'s crate::scene::particles::ParticleDraw> {
+    scene
+        .particles
+        .iter()
+        .find(|p| p.layers & frame.layers != 0)
 }
 
 /// Mesh instances and their draws: opaque (grouped by mesh), shadows (in pass order),

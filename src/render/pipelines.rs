@@ -258,6 +258,8 @@ pub(super) struct OverlayPipelines {
     pub line_on_top: wgpu::RenderPipeline,
     pub point_depth: wgpu::RenderPipeline,
     pub point_on_top: wgpu::RenderPipeline,
+    /// Particle clouds: opaque, depth tested, one quad per particle.
+    pub particles: wgpu::RenderPipeline,
 }
 
 /// Every pipeline the scene shader needs.
@@ -346,5 +348,14 @@ fn overlay_pipelines(maker: &Maker) -> OverlayPipelines {
             &POINT_BUFFERS,
             true,
         )),
+        particles: maker.make(Spec {
+            blend: None,
+            ..Spec::overlay(
+                "lousa particles",
+                ("vs_particle", "fs_particle"),
+                &super::particles::BUFFERS,
+                false,
+            )
+        }),
     }
 }

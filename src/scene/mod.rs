@@ -10,6 +10,7 @@ pub mod color;
 pub mod hierarchy;
 pub mod mesh;
 pub mod palette;
+pub mod particles;
 
 use glam::{Mat4, Vec3};
 
@@ -303,6 +304,8 @@ pub struct Scene {
     pub ambient: Vec3,
     /// Geometry for [`MeshKind::Custom`] keys.
     pub custom_meshes: std::collections::HashMap<u64, std::sync::Arc<mesh::MeshData>>,
+    /// Particle clouds; a view draws the first one in its layers.
+    pub particles: Vec<particles::ParticleDraw>,
 }
 
 impl Default for Scene {
@@ -320,6 +323,7 @@ impl Default for Scene {
             )],
             ambient: Vec3::splat(0.35),
             custom_meshes: std::collections::HashMap::new(),
+            particles: Vec::new(),
         }
     }
 }

@@ -29,13 +29,24 @@ pub fn number_grid(
     value: &Mat4,
     previous: Option<&Mat4>,
 ) {
+    sized_number_grid(ui, id, value, previous, 4);
+}
+
+/// [`number_grid`] of the top-left `size`×`size` block.
+fn sized_number_grid(
+    ui: &mut egui::Ui,
+    id: impl std::hash::Hash + std::fmt::Debug,
+    value: &Mat4,
+    previous: Option<&Mat4>,
+    size: usize,
+) {
     let rows = rows_of(value);
     let previous = previous.map(rows_of);
     egui::Grid::new(("numbers", id))
         .spacing([4.0, 2.0])
         .show(ui, |ui| {
-            for (r, row) in rows.iter().enumerate() {
-                for (c, v) in row.iter().enumerate() {
+            for (r, row) in rows.iter().enumerate().take(size) {
+                for (c, v) in row.iter().enumerate().take(size) {
                     let mut text = RichText::new(format!("{:>6}", cell_text(*v))).monospace();
                     if previous.is_some_and(|p| (p[r][c] - v).abs() > 1e-6) {
                         text = text
@@ -53,12 +64,13 @@ fn symbolic_grid(
     ui: &mut egui::Ui,
     id: impl std::hash::Hash + std::fmt::Debug,
     cells: &[[String; 4]; 4],
+    size: usize,
 ) {
     egui::Grid::new(("symbolic", id))
         .spacing([4.0, 2.0])
         .show(ui, |ui| {
-            for row in cells {
-                for cell in row {
+            for row in cells.iter().take(size) {
+                for cell in row.iter().take(size) {
                     ui.label(RichText::new(format!("{cell:>5}")).monospace().weak());
                 }
                 ui.end_row();
@@ -99,15 +111,18 @@ pub fn matrix_card(
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(&entry.name).strong());
             ui.label(RichText::new(&entry.symbolic).monospace());
-            copy_menu(ui, lang, &entry.symbolic, &entry.value);
+            // The export formats are 4×4 ones (mat4, glMultMatrixf, ...).
+            if entry.size == 4 {
+                copy_menu(ui, lang, &entry.symbolic, &entry.value);
+            }
         });
         let body = |ui: &mut egui::Ui| {
             if let Some(cells) = &entry.symbolic_cells {
-                symbolic_grid(ui, &entry.id, cells);
+                symbolic_grid(ui, &entry.id, cells, entry.size);
                 ui.label("=");
             }
             match &entry.value {
-                Ok(m) => number_grid(ui, &entry.id, m, previous),
+                Ok(m) => sized_number_grid(ui, &entry.id, m, previous, entry.size),
                 Err(reason) => {
                     ui.vertical(|ui| {
                         ui.label(

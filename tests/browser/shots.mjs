@@ -15,7 +15,7 @@ const outDir = path.resolve(process.argv[3] ?? "shots");
 const only = process.argv.slice(4);
 const lessons = only.length
   ? only
-  : ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading"];
+  : ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading", "particles"];
 const sizes = [
   { width: 1440, height: 900, mobile: false },
   { width: 1280, height: 720, mobile: false },

@@ -8,6 +8,7 @@
 
 mod hierarchy;
 mod normalization;
+mod particles;
 mod perspective;
 mod renderer;
 mod shading;

@@ -380,7 +380,48 @@ fn bench() -> Result {
         ]);
         run(command, &format!("bench {lesson} {state}"))?;
     }
-    Ok(())
+    bench_particles(&binary)
+}
+
+/// The particles' field of the speed target: gravity, two attractors and drag.
+const BENCH_FIELD: &str = "spring=0&gravity=1&att=2&drag=1&emit=box&es=4&speed=1";
+
+/// ns per particle-step of every integrator at 10k, 100k and 1M particles: natively on one
+/// core, then in headless Chromium (the release wasm); and the GPU step where the adapter
+/// computes.
+fn bench_particles(binary: &Path) -> Result {
+    println!("particles, CPU step on one core (native):");
+    for integrator in ["euler", "symplectic", "verlet", "rk4"] {
+        for (count, steps) in [(10_000, 400), (100_000, 60), (1_000_000, 8)] {
+            let state = format!("{BENCH_FIELD}&int={integrator}&n={count}");
+            let mut command = Command::new(binary);
+            command.args(["bench", "particles", "--state", &state, "--json"]);
+            command.args(["--steps", &steps.to_string()]);
+            run(command, &format!("bench particles {state}"))?;
+        }
+    }
+    let mut gpu = Command::new(binary);
+    gpu.args([
+        "bench",
+        "particles",
+        "--state",
+        &format!("{BENCH_FIELD}&int=symplectic&n=1000000"),
+        "--json",
+        "--gpu",
+        "--steps",
+        "20",
+    ]);
+    if let Err(e) = run(gpu, "particles, GPU step") {
+        println!("(no GPU step: {e})");
+    }
+    build_web(true)?;
+    install_deps()?;
+    println!("particles, CPU step in headless Chromium (wasm):");
+    let mut browser = Command::new("node");
+    browser
+        .args(["tests/browser/bench.mjs", "dist", BENCH_FIELD])
+        .current_dir(root());
+    run(browser, "particles in headless Chromium")
 }
 
 fn measure() -> Result {

@@ -1,0 +1,161 @@
+//! Lesson 8 — EP #1, particles in a force field (docs/lessons.md §8), id `particles`.
+//!
+//! Particles of unit mass move under a field that is a sum of terms (gravity, point
+//! attractors, a vortex, drag, a spring to an anchor; the ground bounces them), stepped by
+//! one of four integrators. For a linear field one step is a 2×2 matrix on (x, v) per
+//! axis, whose eigenvalues say whether the energy grows. The files: `field.rs`,
+//! `integrator.rs`, `cloud.rs` (the particles as columns and the stepping kernel),
+//! `emitter.rs`, `random.rs` (the hash both CPU and GPU draw from), `energy.rs`,
+//! `trace.rs` (one particle through an integrator's stages), `linear.rs` (the step as a
+//! matrix), `run.rs` (the running simulation), `state.rs` (link keys — listed in README.md),
+//! `presets.rs`, `report.rs`, `scene.rs`, `ui.rs`, `gpu_params.rs` + `step.wgsl` (the
+//! same step as a compute shader), `bench.rs`.
+
+pub mod bench;
+pub mod cloud;
+pub mod emitter;
+pub mod energy;
+pub mod field;
+pub mod gpu_params;
+pub mod integrator;
+pub mod kernel;
+pub mod linear;
+mod presets;
+pub mod random;
+mod report;
+pub mod run;
+mod scene;
+pub mod state;
+pub mod trace;
+mod ui;
+
+use glam::Vec3;
+
+use self::run::Run;
+use self::state::{Config, CAMERA};
+use crate::i18n::{Catalog, Language};
+use crate::lesson::params::OrbitParams;
+use crate::lesson::Lesson;
+use crate::report::Report;
+use crate::scene::{OrbitCamera, Scene, View};
+use crate::url_state::Warning;
+
+fn catalog() -> &'static Catalog {
+    crate::bundled_catalog!("particles.toml")
+}
+
+/// The lesson and its state.
+pub struct Particles {
+    config: Config,
+    /// The particle whose step is traced and whose phase is plotted.
+    track: usize,
+    /// The component (x, y, z) the phase plot shows.
+    axis: usize,
+    camera: OrbitCamera,
+    run: Run,
+}
+
+impl Default for Particles {
+    fn default() -> Self {
+        Self::with_config(Config::default())
+    }
+}
+
+impl Particles {
+    /// Freshly emitted particles for `config`, paused, default camera.
+    pub fn with_config(mut config: Config) -> Self {
+        config.settle();
+        Self {
+            run: Run::new(&config),
+            config,
+            track: 0,
+            axis: 0,
+            camera: CAMERA.default_camera(),
+        }
+    }
+
+    /// The parameters.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The running simulation.
+    pub fn run(&self) -> &Run {
+        &self.run
+    }
+
+    /// Takes the steps a link asked for (the app does it over frames; the command line and
+    /// tests at once).
+    pub fn finish_catching_up(&mut self) {
+        while self.run.pending() > 0 {
+            self.run.advance(&self.config, self.track, self.axis, 0.0);
+        }
+    }
+
+    /// After a control moved: a change in the emission emits again, any other change goes
+    /// on with the same particles.
+    fn apply(&mut self, before: &Config) {
+        self.settle();
+        if self.config.emission() != before.emission() || self.config.compare != before.compare {
+            let playing = self.run.playing;
+            self.run = Run::new(&self.config);
+            self.run.playing = playing;
+        } else if self.config != *before {
+            self.run.parameters_changed();
+        }
+    }
+}
+
+impl Lesson for Particles {
+    fn id(&self) -> &'static str {
+        "particles"
+    }
+
+    fn catalog(&self) -> &'static Catalog {
+        catalog()
+    }
+
+    fn load_state(&mut self, query: &str) -> Vec<Warning> {
+        self.read_link(query)
+    }
+
+    fn state_query(&self) -> String {
+        self.write_link()
+    }
+
+    fn notable_states(&self) -> &'static [&'static str] {
+        presets::NOTABLE
+    }
+
+    fn report(&self, lang: Language) -> Report {
+        self.build_report(self.text(lang))
+    }
+
+    fn scene(&self, lang: Language) -> Scene {
+        self.build_scene(self.text(lang))
+    }
+
+    fn views(&self, lang: Language) -> Vec<View> {
+        self.build_views(self.text(lang))
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
+        self.controls(ui, lang);
+    }
+
+    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
+        self.drag(handle, point_in_world);
+    }
+
+    fn click(&mut self, _view: &str, ray_origin: Vec3, ray_direction: Vec3) {
+        self.pick(ray_origin, ray_direction);
+    }
+
+    fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
+        Some((CAMERA, &mut self.camera))
+    }
+
+    fn tick(&mut self, dt: f32) -> bool {
+        self.run.advance(&self.config, self.track, self.axis, dt)
+    }
+}
