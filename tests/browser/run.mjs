@@ -378,6 +378,23 @@ await test("the ortho, frustum, oblique, instances and robot lessons open by dee
   assert(findColor(previous, IMAGE_COLOR).count > 40, "the followed vertex is not drawn");
 });
 
+await test("the particles lesson opens by deep link at the link's step, draws its particles and keeps its state", async () => {
+  const start = "#particles?n=3000&seed=7&dt=0.01&int=verlet&gravity=1&g=0,-9.81,0&spring=0&ground=1&e=0.7&emit=box&ec=0,3,0&es=2&speed=0&arrows=0";
+  await openLesson(page, start + "&steps=0", 1);
+  const atRest = await shot(page);
+  // Particles at rest are drawn in the ramp's first colour (blue).
+  assert(findColor(atRest, [63, 124, 243]).count > 200, "the particles are not drawn");
+  await openLesson(page, start + "&steps=120", 1);
+  await page.waitForFunction(() => decodeURIComponent(window.location.hash).includes("steps=120"), null, { timeout: 30_000 });
+  await page.waitForTimeout(1500);
+  const fallen = await shot(page);
+  assert(differingFraction(atRest, fallen) > 0.01, "120 steps later the particles have not moved");
+  const now = await hash(page);
+  for (const pair of (start + "&steps=120").slice(start.indexOf("?") + 1).split("&")) {
+    assert(now.includes(pair), `${pair} lost: ${now}`);
+  }
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");

@@ -1,8 +1,9 @@
 //! The particles, as a structure of arrays, and their in-place step.
 //!
-//! `step` walks the cloud in chunks of `kernel::LANES` particles (the last chunk padded with
-//! zeros that are never stored), loads each chunk once, runs all the requested steps on it and
-//! stores it back: no allocation, no per-particle dispatch. Particles are independent, so the
+//! `step` walks the cloud in chunks of `kernel::LANES` particles, borrowed straight from the
+//! arrays (the last, partial chunk is copied into zero-padded lanes that are computed but never
+//! stored), and runs all the requested steps on one chunk before the next: no allocation, no
+//! per-particle dispatch, one monomorphised loop per integrator. Particles are independent, so the
 //! result does not depend on how the chunks fall.
 
 use glam::Vec3;
@@ -170,22 +171,14 @@ impl Cloud {
         };
         // One monomorphised loop per integrator: the match is taken once per call.
         match integrator {
-            Integrator::ExplicitEuler => {
-                self.run(&run, |w, t, h| w.advance(t, Integrator::ExplicitEuler, h))
-            }
-            Integrator::SemiImplicitEuler => {
-                self.run(&run, |w, t, h| {
-                    w.advance(t, Integrator::SemiImplicitEuler, h)
-                });
-            }
-            Integrator::VelocityVerlet => {
-                self.run(&run, |w, t, h| w.advance(t, Integrator::VelocityVerlet, h))
-            }
-            Integrator::Rk4 => self.run(&run, |w, t, h| w.advance(t, Integrator::Rk4, h)),
+            Integrator::ExplicitEuler => self.run(&run, Workspace::explicit_euler),
+            Integrator::SemiImplicitEuler => self.run(&run, Workspace::semi_implicit_euler),
+            Integrator::VelocityVerlet => self.run(&run, Workspace::velocity_verlet),
+            Integrator::Rk4 => self.run(&run, Workspace::rk4),
         }
     }
 
-    fn run(&mut self, run: &Run, advance: impl Fn(&mut Workspace, &Terms, f32)) {
+    fn run(&mut self, run: &Run, advance: impl Fn(&mut Workspace, &mut Motion<'_>, &Terms, f32)) {
         let len = self.len();
         let mut work = Workspace::ZERO;
         let Self {
@@ -217,7 +210,7 @@ impl Cloud {
             .zip(age)
             .zip(generation);
         for (index, (((((((x, y), z), vx), vy), vz), age), generation)) in full.enumerate() {
-            let mut slots = Slots {
+            let slots = Slots {
                 x,
                 y,
                 z,
@@ -227,7 +220,7 @@ impl Cloud {
                 age,
                 generation,
             };
-            run.chunk(&mut work, &mut slots, index * LANES, LANES, &advance);
+            run.chunk(&mut work, slots, index * LANES, LANES, &advance);
         }
         // The tail, padded with zeros that are computed but never stored.
         let count = x_tail.len();
@@ -237,7 +230,7 @@ impl Cloud {
                 [x_tail, y_tail, z_tail, vx_tail, vy_tail, vz_tail, age_tail],
                 generation_tail,
             );
-            run.chunk(&mut work, &mut padded.slots(), len - count, count, &advance);
+            run.chunk(&mut work, padded.slots(), len - count, count, &advance);
             padded.store(
                 [x_tail, y_tail, z_tail, vx_tail, vy_tail, vz_tail, age_tail],
                 generation_tail,
@@ -258,49 +251,48 @@ struct Run {
 
 impl Run {
     /// All the steps for one chunk whose first particle is `start` and whose first `count` lanes
-    /// are particles: the chunk is loaded once into the workspace and stored once.
+    /// are particles, worked in place in the cloud's arrays.
     #[inline]
     fn chunk(
         &self,
         work: &mut Workspace,
-        slots: &mut Slots,
+        slots: Slots<'_>,
         start: usize,
         count: usize,
-        advance: &impl Fn(&mut Workspace, &Terms, f32),
+        advance: &impl Fn(&mut Workspace, &mut Motion<'_>, &Terms, f32),
     ) {
-        let motion = &mut work.motion;
-        (motion.position.x, motion.position.y, motion.position.z) = (*slots.x, *slots.y, *slots.z);
-        (motion.velocity.x, motion.velocity.y, motion.velocity.z) =
-            (*slots.vx, *slots.vy, *slots.vz);
+        let Slots {
+            x,
+            y,
+            z,
+            vx,
+            vy,
+            vz,
+            age,
+            generation,
+        } = slots;
+        let mut motion = Motion {
+            position: [x, y, z],
+            velocity: [vx, vy, vz],
+        };
         for _ in 0..self.steps {
-            advance(work, &self.terms, self.dt);
+            advance(work, &mut motion, &self.terms, self.dt);
             if let Some(ground) = &self.ground {
-                work.motion.apply_ground(ground);
+                motion.apply_ground(ground);
             }
-            for age in slots.age.iter_mut() {
+            for age in age.iter_mut() {
                 *age += self.dt;
             }
             if let Some(emitter) = &self.respawn {
-                self.respawn(
-                    emitter,
-                    &mut work.motion,
-                    slots.age,
-                    slots.generation,
-                    start,
-                    count,
-                );
+                self.respawn(emitter, &mut motion, age, generation, start, count);
             }
         }
-        let motion = &work.motion;
-        (*slots.x, *slots.y, *slots.z) = (motion.position.x, motion.position.y, motion.position.z);
-        (*slots.vx, *slots.vy, *slots.vz) =
-            (motion.velocity.x, motion.velocity.y, motion.velocity.z);
     }
 
     fn respawn(
         &self,
         emitter: &Emitter,
-        motion: &mut Motion,
+        motion: &mut Motion<'_>,
         ages: &mut Lane,
         generations: &mut [u32; LANES],
         start: usize,
@@ -311,8 +303,7 @@ impl Run {
             if *age >= emitter.lifetime {
                 *generation = generation.wrapping_add(1);
                 let (x, v) = emitter.spawn(self.seed, (start + lane) as u32, *generation);
-                motion.position.set(lane, x);
-                motion.velocity.set(lane, v);
+                motion.set(lane, x, v);
                 *age = 0.0;
             }
         }
@@ -449,8 +440,9 @@ mod tests {
     fn chunked_step_equals_the_scalar_reference_bit_for_bit() {
         let field = busy_field();
         for integrator in Integrator::ALL {
-            // 21 particles: two full chunks and a padded tail; no emitter, so no respawn.
-            let emitted = Cloud::emit(&fountain(0.0), 9, 21);
+            // 150 particles: two full chunks and a padded tail; no emitter, so no respawn.
+            const { assert!(150 > 2 * LANES && 150 % LANES != 0) };
+            let emitted = Cloud::emit(&fountain(0.0), 9, 150);
             let states: Vec<(Vec3, Vec3)> = (0..emitted.len())
                 .filter_map(|i| Some((emitted.position(i)?, emitted.velocity(i)?)))
                 .collect();
@@ -476,24 +468,27 @@ mod tests {
 
     #[test]
     fn the_same_seed_gives_the_same_particles_however_the_chunks_fall() {
+        // Particles 960..1000 sit in a padded tail of 40 or 43 lanes, or in a full chunk.
         let field = busy_field();
         for integrator in Integrator::ALL {
             let mut small = Cloud::emit(&fountain(0.3), 1234, 1000);
-            let mut large = Cloud::emit(&fountain(0.3), 1234, 1003);
             for _ in 0..50 {
                 small.step(&field, integrator, 0.01, 1);
             }
-            large.step(&field, integrator, 0.01, 50);
             assert!(
                 small.generation.iter().any(|&generation| generation > 0),
                 "respawns happened"
             );
-            for index in 0..small.len() {
-                assert_eq!(
-                    bits(&small, index),
-                    bits(&large, index),
-                    "{integrator:?} particle {index}"
-                );
+            for count in [1003, 1030] {
+                let mut large = Cloud::emit(&fountain(0.3), 1234, count);
+                large.step(&field, integrator, 0.01, 50);
+                for index in 0..small.len() {
+                    assert_eq!(
+                        bits(&small, index),
+                        bits(&large, index),
+                        "{integrator:?} {count}: {index}"
+                    );
+                }
             }
         }
     }

@@ -25,7 +25,7 @@ pub struct Attractor {
     pub softening: f32,
 }
 
-/// A swirl about an axis: a = s·(â × r) / (1 + |r⊥|²), r = x − c, r⊥ the part of r across â.
+/// A swirl about an axis: a = s·(â × r) / (1 + |r_perp|²), r = x − c, r_perp the part of r across â.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vortex {
     /// A point on the axis.
@@ -118,7 +118,7 @@ impl Vortex {
     }
 }
 
-/// s·(n × r) / (1 + |r⊥|²) with r = x − center, n a unit axis: shared by the reference and the
+/// s·(n × r) / (1 + |r_perp|²) with r = x − center, n a unit axis: shared by the reference and the
 /// chunked kernel (which calls it with the axis normalised once).
 pub fn swirl(center: Vec3, n: Vec3, strength: f32, x: Vec3) -> Vec3 {
     let rx = x.x - center.x;

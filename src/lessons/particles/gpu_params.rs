@@ -275,7 +275,7 @@ mod tests {
             let name = member.name.as_deref().unwrap_or("");
             let ok = match name {
                 "count" => word(at) == 1000,
-                "integrator" => word(at) == 2,
+                "integrator" => word(at) == integrator_code(Integrator::VelocityVerlet),
                 "dt" => float(at) == 0.02,
                 "seed" => word(at) == 99,
                 "gravity" => vec3(at) == Vec3::new(0.5, -9.5, 0.25),
@@ -286,10 +286,10 @@ mod tests {
                 "vortex_strength" => float(at) == 1.25,
                 "vortex_axis" => vec3(at) == unit_axis,
                 "drag" => float(at) == 0.125,
-                "attractor_count" => word(at) == 2,
+                "attractor_count" => word(at) == busy_field().attractors.len() as u32,
                 "ground_height" => float(at) == -2.0,
                 "ground_restitution" => float(at) == 0.75,
-                "emitter_shape" => word(at) == 2,
+                "emitter_shape" => word(at) == emitter_shape_code(EmitterShape::Sphere),
                 "emitter_center" => vec3(at) == Vec3::new(10.0, 11.0, 12.0),
                 "emitter_size" => float(at) == 1.5,
                 "emitter_direction" => (vec3(at) - unit_direction).length() < 1e-6,

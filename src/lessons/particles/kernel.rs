@@ -5,22 +5,87 @@
 //! particle. Each lane calls the very reference formulas of `field.rs` (`Attractor::acceleration`,
 //! `swirl`, `Spring::acceleration`, `Ground::apply`) and the integrators repeat the operations of
 //! `integrator::advance` in the same order, so a chunk computes bit for bit what the scalar
-//! reference computes for each of its particles (tested in `cloud.rs`). Everything works in place
-//! in a [`Workspace`] made once per step call: no chunk-sized value is ever returned or moved.
+//! reference computes for each of its particles (tested in `cloud.rs`). Everything works in place:
+//! the chunk's positions and velocities are borrowed straight from the cloud's arrays
+//! ([`Motion`]), the integrators' intermediate states live in a [`Workspace`] made once per step
+//! call, and no chunk-sized value is ever returned or moved.
 
 use glam::Vec3;
 
-use super::field::{Attractor, Field, Ground, Spring, Vortex, MAX_ATTRACTORS};
-use super::integrator::{Integrator, Real};
+use super::field::{swirl, Attractor, Field, Ground, Spring, Vortex, MAX_ATTRACTORS};
+use super::integrator::Real;
 
-/// Particles per chunk (64: long enough vector loops to hide sqrt and division latency, small
-/// enough that a chunk and its scratch stay in L1).
-pub const LANES: usize = 128;
+/// Particles per chunk (64: long enough vector loops to hide the latency of sqrt and division,
+/// small enough that a chunk and its scratch stay in L1).
+pub const LANES: usize = 64;
 
 /// One number per particle of a chunk.
 pub type Lane = [f32; LANES];
 
-/// The three components of a vector for each particle of a chunk.
+/// A read-only vector per lane: its x, y and z lanes.
+pub type View<'a> = [&'a Lane; 3];
+
+/// A writable vector per lane.
+pub type ViewMut<'a> = [&'a mut Lane; 3];
+
+/// Reads a writable vector.
+#[inline]
+pub fn read<'a>(vector: &'a ViewMut<'_>) -> View<'a> {
+    let [x, y, z] = vector;
+    [&**x, &**y, &**z]
+}
+
+/// target ← target + source·s, lane by lane.
+#[inline]
+fn add_scaled(target: &mut ViewMut<'_>, source: View<'_>, s: f32) {
+    for (target, source) in target.iter_mut().zip(source) {
+        for (t, o) in target.iter_mut().zip(source) {
+            *t += *o * s;
+        }
+    }
+}
+
+/// target ← target + source, lane by lane.
+#[inline]
+fn add(target: &mut ViewMut<'_>, source: View<'_>) {
+    for (target, source) in target.iter_mut().zip(source) {
+        for (t, o) in target.iter_mut().zip(source) {
+            *t += *o;
+        }
+    }
+}
+
+/// target ← base + source·s, lane by lane.
+#[inline]
+fn set_sum_scaled(target: &mut ViewMut<'_>, base: View<'_>, source: View<'_>, s: f32) {
+    for (target, (base, source)) in target.iter_mut().zip(base.into_iter().zip(source)) {
+        for (t, (b, o)) in target.iter_mut().zip(base.iter().zip(source)) {
+            *t = *b + *o * s;
+        }
+    }
+}
+
+/// target ← source.
+#[inline]
+fn copy(target: &mut ViewMut<'_>, source: View<'_>) {
+    for (target, source) in target.iter_mut().zip(source) {
+        **target = *source;
+    }
+}
+
+/// out ← out + f(lane's vector at `at`), lane by lane.
+#[inline]
+fn accumulate(out: &mut Lanes3, f: impl Fn(Vec3) -> Vec3, at: View<'_>) {
+    let [x, y, z] = at;
+    for lane in 0..LANES {
+        let a = f(Vec3::new(x[lane], y[lane], z[lane]));
+        out.x[lane] += a.x;
+        out.y[lane] += a.y;
+        out.z[lane] += a.z;
+    }
+}
+
+/// The three components of a vector for each particle of a chunk, owned.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lanes3 {
     /// x components.
@@ -39,75 +104,23 @@ impl Lanes3 {
         z: [0.0; LANES],
     };
 
+    /// Read-only view.
+    #[inline]
+    pub fn view(&self) -> View<'_> {
+        [&self.x, &self.y, &self.z]
+    }
+
+    /// Writable view.
+    #[inline]
+    pub fn view_mut(&mut self) -> ViewMut<'_> {
+        [&mut self.x, &mut self.y, &mut self.z]
+    }
+
     /// The vector of lane `lane` (zero past the end).
     pub fn get(&self, lane: usize) -> Vec3 {
         match (self.x.get(lane), self.y.get(lane), self.z.get(lane)) {
             (Some(&x), Some(&y), Some(&z)) => Vec3::new(x, y, z),
             _ => Vec3::ZERO,
-        }
-    }
-
-    /// Sets lane `lane` (ignored past the end).
-    pub fn set(&mut self, lane: usize, value: Vec3) {
-        if let (Some(x), Some(y), Some(z)) = (
-            self.x.get_mut(lane),
-            self.y.get_mut(lane),
-            self.z.get_mut(lane),
-        ) {
-            (*x, *y, *z) = (value.x, value.y, value.z);
-        }
-    }
-
-    /// Adds `f(lane's vector)` to every lane.
-    #[inline]
-    fn accumulate(&mut self, f: impl Fn(Vec3) -> Vec3, at: &Self) {
-        for lane in 0..LANES {
-            let a = f(Vec3::new(at.x[lane], at.y[lane], at.z[lane]));
-            self.x[lane] += a.x;
-            self.y[lane] += a.y;
-            self.z[lane] += a.z;
-        }
-    }
-
-    /// self ← self + other·s, lane by lane.
-    #[inline]
-    fn add_scaled(&mut self, other: &Self, s: f32) {
-        for (target, source) in [
-            (&mut self.x, &other.x),
-            (&mut self.y, &other.y),
-            (&mut self.z, &other.z),
-        ] {
-            for (t, o) in target.iter_mut().zip(source) {
-                *t += *o * s;
-            }
-        }
-    }
-
-    /// self ← self + other, lane by lane.
-    #[inline]
-    fn add(&mut self, other: &Self) {
-        for (target, source) in [
-            (&mut self.x, &other.x),
-            (&mut self.y, &other.y),
-            (&mut self.z, &other.z),
-        ] {
-            for (t, o) in target.iter_mut().zip(source) {
-                *t += *o;
-            }
-        }
-    }
-
-    /// self ← base + other·s, lane by lane.
-    #[inline]
-    fn set_sum_scaled(&mut self, base: &Self, other: &Self, s: f32) {
-        for (target, (b, source)) in [
-            (&mut self.x, (&base.x, &other.x)),
-            (&mut self.y, (&base.y, &other.y)),
-            (&mut self.z, (&base.z, &other.z)),
-        ] {
-            for (t, (b, o)) in target.iter_mut().zip(b.iter().zip(source)) {
-                *t = *b + *o * s;
-            }
         }
     }
 }
@@ -154,67 +167,80 @@ impl Terms {
     /// The acceleration of every lane, term by term in the reference order (gravity or zero,
     /// then attractors, vortex, drag, spring).
     #[inline]
-    pub fn acceleration(&self, position: &Lanes3, velocity: &Lanes3, a: &mut Lanes3) {
+    pub fn acceleration(&self, position: View<'_>, velocity: View<'_>, a: &mut Lanes3) {
         let g = self.gravity.unwrap_or(Vec3::ZERO);
         a.x = [g.x; LANES];
         a.y = [g.y; LANES];
         a.z = [g.z; LANES];
         for attractor in self.attractors.iter().take(self.attractor_count) {
-            a.accumulate(|x| attractor.acceleration(x), position);
+            accumulate(a, |x| attractor.acceleration(x), position);
         }
         if let Some(vortex) = self.vortex {
-            a.accumulate(
-                |x| super::field::swirl(vortex.center, vortex.axis, vortex.strength, x),
+            accumulate(
+                a,
+                |x| swirl(vortex.center, vortex.axis, vortex.strength, x),
                 position,
             );
         }
         if let Some(c) = self.drag {
-            a.accumulate(|v| v * -c, velocity);
+            accumulate(a, |v| v * -c, velocity);
         }
         if let Some(spring) = self.spring {
-            a.accumulate(|x| spring.acceleration(x), position);
+            accumulate(a, |x| spring.acceleration(x), position);
         }
     }
 }
 
-/// Positions and velocities of one chunk.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Motion {
-    /// x, y, z per lane.
-    pub position: Lanes3,
-    /// vx, vy, vz per lane.
-    pub velocity: Lanes3,
+/// A chunk's positions and velocities, borrowed from the cloud's arrays.
+pub struct Motion<'a> {
+    /// x, y, z lanes.
+    pub position: ViewMut<'a>,
+    /// vx, vy, vz lanes.
+    pub velocity: ViewMut<'a>,
 }
 
-impl Motion {
+impl Motion<'_> {
     /// The floor, lane by lane.
     #[inline]
     pub fn apply_ground(&mut self, ground: &Ground) {
-        for (y, vy) in self.position.y.iter_mut().zip(self.velocity.y.iter_mut()) {
+        for (y, vy) in self.position[1].iter_mut().zip(self.velocity[1].iter_mut()) {
             (*y, *vy) = ground.apply(*y, *vy);
+        }
+    }
+
+    /// Sets lane `lane` (ignored past the end).
+    pub fn set(&mut self, lane: usize, x: Vec3, v: Vec3) {
+        for (component, value) in self
+            .position
+            .iter_mut()
+            .chain(self.velocity.iter_mut())
+            .zip([x.x, x.y, x.z, v.x, v.y, v.z])
+        {
+            if let Some(slot) = component.get_mut(lane) {
+                *slot = value;
+            }
         }
     }
 }
 
-/// A chunk's motion and the scratch lanes of the integrators, made once per step call.
+/// The integrators' intermediate states for one chunk, made once per step call.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Workspace {
-    /// The chunk being advanced.
-    pub motion: Motion,
+    /// a(x, v) of Euler, a0 of Verlet, each k of RK4.
     acceleration: Lanes3,
+    /// a1 (then a0 + a1) of Verlet, the velocity slope sum of RK4.
     second: Lanes3,
+    /// RK4's trial positions x2, x3, x4.
     trial_position: Lanes3,
+    /// Verlet's predicted v*, RK4's trial velocities v2, v3, v4.
     trial_velocity: Lanes3,
+    /// RK4's position slope sum.
     slope_position: Lanes3,
 }
 
 impl Workspace {
     /// All zero.
     pub const ZERO: Self = Self {
-        motion: Motion {
-            position: Lanes3::ZERO,
-            velocity: Lanes3::ZERO,
-        },
         acceleration: Lanes3::ZERO,
         second: Lanes3::ZERO,
         trial_position: Lanes3::ZERO,
@@ -222,101 +248,82 @@ impl Workspace {
         slope_position: Lanes3::ZERO,
     };
 
-    /// One step of `integrator` for every lane of `motion` (without the ground).
-    #[inline]
-    pub fn advance(&mut self, terms: &Terms, integrator: Integrator, h: f32) {
-        match integrator {
-            Integrator::ExplicitEuler => self.explicit_euler(terms, h),
-            Integrator::SemiImplicitEuler => self.semi_implicit_euler(terms, h),
-            Integrator::VelocityVerlet => self.velocity_verlet(terms, h),
-            Integrator::Rk4 => self.rk4(terms, h),
-        }
-    }
-
     /// a = a(x, v); x' = x + v·h; v' = v + a·h.
     #[inline]
-    pub fn explicit_euler(&mut self, terms: &Terms, h: f32) {
-        let Self {
-            motion,
-            acceleration,
-            ..
-        } = self;
-        terms.acceleration(&motion.position, &motion.velocity, acceleration);
-        motion.position.add_scaled(&motion.velocity, h);
-        motion.velocity.add_scaled(acceleration, h);
+    pub fn explicit_euler(&mut self, motion: &mut Motion<'_>, terms: &Terms, h: f32) {
+        let a = &mut self.acceleration;
+        terms.acceleration(read(&motion.position), read(&motion.velocity), a);
+        add_scaled(&mut motion.position, read(&motion.velocity), h);
+        add_scaled(&mut motion.velocity, a.view(), h);
     }
 
     /// v' = v + a(x, v)·h; x' = x + v'·h.
     #[inline]
-    pub fn semi_implicit_euler(&mut self, terms: &Terms, h: f32) {
-        let Self {
-            motion,
-            acceleration,
-            ..
-        } = self;
-        terms.acceleration(&motion.position, &motion.velocity, acceleration);
-        motion.velocity.add_scaled(acceleration, h);
-        motion.position.add_scaled(&motion.velocity, h);
+    pub fn semi_implicit_euler(&mut self, motion: &mut Motion<'_>, terms: &Terms, h: f32) {
+        let a = &mut self.acceleration;
+        terms.acceleration(read(&motion.position), read(&motion.velocity), a);
+        add_scaled(&mut motion.velocity, a.view(), h);
+        add_scaled(&mut motion.position, read(&motion.velocity), h);
     }
 
     /// a0 = a(x, v); x' = x + v·h + a0·(½·h·h); v* = v + a0·h; v' = v + (a0 + a(x', v*))·(½·h).
     #[inline]
-    pub fn velocity_verlet(&mut self, terms: &Terms, h: f32) {
+    pub fn velocity_verlet(&mut self, motion: &mut Motion<'_>, terms: &Terms, h: f32) {
         let Self {
-            motion,
             acceleration: a0,
             second: a1,
             trial_velocity: predicted,
             ..
         } = self;
-        terms.acceleration(&motion.position, &motion.velocity, a0);
-        motion.position.add_scaled(&motion.velocity, h);
-        motion.position.add_scaled(a0, 0.5 * h * h);
-        predicted.set_sum_scaled(&motion.velocity, a0, h);
-        terms.acceleration(&motion.position, predicted, a1);
-        // a1 ← a0 + a1 (the sum in that order), then v' = v + (a0 + a1)·(½·h).
-        for (sum, first) in [(&mut a1.x, &a0.x), (&mut a1.y, &a0.y), (&mut a1.z, &a0.z)] {
-            for (s, f) in sum.iter_mut().zip(first) {
-                *s = *f + *s;
-            }
-        }
-        motion.velocity.add_scaled(a1, 0.5 * h);
+        terms.acceleration(read(&motion.position), read(&motion.velocity), a0);
+        add_scaled(&mut motion.position, read(&motion.velocity), h);
+        add_scaled(&mut motion.position, a0.view(), 0.5 * h * h);
+        set_sum_scaled(
+            &mut predicted.view_mut(),
+            read(&motion.velocity),
+            a0.view(),
+            h,
+        );
+        terms.acceleration(read(&motion.position), predicted.view(), a1);
+        // a1 ← a1 + a0 (IEEE addition commutes exactly, so this is the reference's a0 + a1).
+        add(&mut a1.view_mut(), a0.view());
+        add_scaled(&mut motion.velocity, a1.view(), 0.5 * h);
     }
 
     /// Classical RK4 on (x, v), as in `integrator::advance`: the slopes are summed as they come,
     /// ((v + v2·2) + v3·2) + v4 and ((k1 + k2·2) + k3·2) + k4.
     #[inline]
-    pub fn rk4(&mut self, terms: &Terms, h: f32) {
+    pub fn rk4(&mut self, motion: &mut Motion<'_>, terms: &Terms, h: f32) {
         let Self {
-            motion,
             acceleration: k,
             second: slope_velocity,
             trial_position: x,
             trial_velocity: v,
             slope_position,
         } = self;
+        let (position, velocity) = (read(&motion.position), read(&motion.velocity));
         let half = 0.5 * h;
-        terms.acceleration(&motion.position, &motion.velocity, k);
-        *slope_position = motion.velocity;
+        terms.acceleration(position, velocity, k);
+        copy(&mut slope_position.view_mut(), velocity);
         *slope_velocity = *k;
-        x.set_sum_scaled(&motion.position, &motion.velocity, half);
-        v.set_sum_scaled(&motion.velocity, k, half);
-        terms.acceleration(x, v, k);
-        slope_position.add_scaled(v, 2.0);
-        slope_velocity.add_scaled(k, 2.0);
-        x.set_sum_scaled(&motion.position, v, half);
-        v.set_sum_scaled(&motion.velocity, k, half);
-        terms.acceleration(x, v, k);
-        slope_position.add_scaled(v, 2.0);
-        slope_velocity.add_scaled(k, 2.0);
-        x.set_sum_scaled(&motion.position, v, h);
-        v.set_sum_scaled(&motion.velocity, k, h);
-        terms.acceleration(x, v, k);
-        slope_position.add(v);
-        slope_velocity.add(k);
+        set_sum_scaled(&mut x.view_mut(), position, velocity, half);
+        set_sum_scaled(&mut v.view_mut(), velocity, k.view(), half);
+        terms.acceleration(x.view(), v.view(), k);
+        add_scaled(&mut slope_position.view_mut(), v.view(), 2.0);
+        add_scaled(&mut slope_velocity.view_mut(), k.view(), 2.0);
+        set_sum_scaled(&mut x.view_mut(), position, v.view(), half);
+        set_sum_scaled(&mut v.view_mut(), velocity, k.view(), half);
+        terms.acceleration(x.view(), v.view(), k);
+        add_scaled(&mut slope_position.view_mut(), v.view(), 2.0);
+        add_scaled(&mut slope_velocity.view_mut(), k.view(), 2.0);
+        set_sum_scaled(&mut x.view_mut(), position, v.view(), h);
+        set_sum_scaled(&mut v.view_mut(), velocity, k.view(), h);
+        terms.acceleration(x.view(), v.view(), k);
+        add(&mut slope_position.view_mut(), v.view());
+        add(&mut slope_velocity.view_mut(), k.view());
         let weight = h * <f32 as Real>::SIXTH;
-        motion.position.add_scaled(slope_position, weight);
-        motion.velocity.add_scaled(slope_velocity, weight);
+        add_scaled(&mut motion.position, slope_position.view(), weight);
+        add_scaled(&mut motion.velocity, slope_velocity.view(), weight);
     }
 }
 
@@ -370,7 +377,7 @@ mod tests {
         let terms = Terms::new(&field);
         let (position, velocity) = (sample_lanes(0.1), sample_lanes(0.7));
         let mut a = Lanes3::ZERO;
-        terms.acceleration(&position, &velocity, &mut a);
+        terms.acceleration(position.view(), velocity.view(), &mut a);
         for lane in 0..LANES {
             let expected = field.acceleration(position.get(lane), velocity.get(lane));
             assert_eq!(
@@ -381,10 +388,16 @@ mod tests {
     }
 
     #[test]
-    fn lane_getters_ignore_lanes_past_the_end() {
-        let mut lanes = Lanes3::ZERO;
-        lanes.set(LANES, Vec3::ONE);
-        assert_eq!(lanes, Lanes3::ZERO);
-        assert_eq!(lanes.get(LANES + 3), Vec3::ZERO);
+    fn lane_access_ignores_lanes_past_the_end() {
+        let (mut position, mut velocity) = (Lanes3::ZERO, Lanes3::ZERO);
+        let mut motion = Motion {
+            position: position.view_mut(),
+            velocity: velocity.view_mut(),
+        };
+        motion.set(LANES, Vec3::ONE, Vec3::ONE);
+        motion.set(1, Vec3::ONE, Vec3::X);
+        assert_eq!((position.get(1), velocity.get(1)), (Vec3::ONE, Vec3::X));
+        assert_eq!(position.get(LANES + 3), Vec3::ZERO);
+        assert_eq!(position.get(0), Vec3::ZERO);
     }
 }

@@ -417,7 +417,8 @@ mod tests {
                 // Grown: a thousandfold (or overflowed) within 2000 steps.
                 let grew = (0..2000).any(|_| {
                     cloud.step(&f, integrator, h, 1);
-                    !(mean_energy(&cloud, &f, 1).total <= 1e3 * initial)
+                    let energy = mean_energy(&cloud, &f, 1).total;
+                    energy.is_nan() || energy > 1e3 * initial
                 });
                 assert_eq!(
                     radius > 1.0,

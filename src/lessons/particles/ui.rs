@@ -221,8 +221,9 @@ fn integration_controls(ui: &mut egui::Ui, t: Text, config: &mut Config) {
             .clamping(egui::SliderClamping::Always),
     );
     ui.horizontal_wrapped(|ui| {
-        ui.label(t.get("param_seed"));
-        ui.add(egui::DragValue::new(&mut config.seed).range(SEED.min..=SEED.max));
+        let label = ui.label(t.get("param_seed"));
+        ui.add(egui::DragValue::new(&mut config.seed).range(SEED.min..=SEED.max))
+            .labelled_by(label.id);
     });
     ui.horizontal_wrapped(|ui| {
         ui.label(t.get("param_integrator"));
