@@ -66,6 +66,9 @@ impl LousaApp {
         let gpu_available = match &cc.wgpu_render_state {
             Some(render_state) => {
                 RenderResources::install(render_state);
+                crate::scene::particles::set_gpu_compute_available(
+                    crate::render::compute::supported(&render_state.device),
+                );
                 true
             }
             None => false,

@@ -432,3 +432,64 @@ fn ortho_lesson_shows_the_slide_errata_beside_the_correct_matrix() {
     assert!(harness.query_by_label_contains("left = right").is_some());
     harness.render().expect("draws the last valid volume");
 }
+
+#[test]
+fn particles_step_play_compare_and_presets_through_the_ui() {
+    let mut harness = harness("#particles?n=300&steps=0");
+    // One step: the link now says one step was taken, and the energy plot has two samples.
+    harness.get_by_label("Um passo").click();
+    harness.run();
+    assert!(
+        query(harness.state()).contains("steps=1&"),
+        "{}",
+        query(harness.state())
+    );
+    // The step's matrix A is shown for the spring (a linear field), with its eigenvalues.
+    assert!(harness
+        .query_by_label_contains("Um passo do Euler semi-implícito")
+        .is_some());
+    assert!(harness.query_by_label_contains("Raio espectral").is_some());
+    // Switching to explicit Euler keeps the particles going and warns that the energy
+    // grows; the link, which can no longer reproduce them, starts from the emission.
+    harness.get_by_label("Euler explícito").click();
+    harness.run();
+    let state = query(harness.state());
+    assert!(state.contains("int=euler") && state.contains("steps=0&"), "{state}");
+    assert!(harness
+        .query_by_label_contains("a energia cresce sem parar")
+        .is_some());
+    assert!(harness
+        .query_by_label_contains("não são mais as que o link reproduz")
+        .is_some());
+    // Reset, play and pause: the link holds the step the run paused at.
+    harness.get_by_label("Reiniciar").click();
+    harness.run();
+    harness.get_by_label("▶ Rodar").click();
+    for _ in 0..5 {
+        harness.step();
+    }
+    harness.get_by_label("Pausar").click();
+    harness.run();
+    assert!(!query(harness.state()).contains("steps=0&"));
+    // The comparison shows one view per integrator.
+    harness
+        .get_by_label("comparar os quatro integradores")
+        .click();
+    harness.run();
+    assert_eq!(
+        harness.state().lesson().views(Language::Pt).len(),
+        5,
+        "the world view and the four integrators"
+    );
+    // A preset replaces the field: the orbit has an attractor and no spring.
+    harness.get_by_label("órbita").click();
+    harness.run();
+    let state = query(harness.state());
+    assert!(
+        state.contains("att=1") && state.contains("spring=0"),
+        "{state}"
+    );
+    assert!(harness
+        .query_by_label_contains("o campo não é linear")
+        .is_some());
+}

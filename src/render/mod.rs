@@ -237,6 +237,8 @@ pub struct SceneRenderer {
     frame_layout: wgpu::BindGroupLayout,
     pipelines: pipelines::Pipelines,
     meshes: HashMap<MeshKind, GpuMesh>,
+    /// The particle cloud the GPU steps, when a scene asks for one.
+    gpu_particles: Option<particles::GpuParticles>,
 }
 
 impl SceneRenderer {
@@ -268,6 +270,7 @@ impl SceneRenderer {
             pipelines: pipelines::Pipelines::new(device, &layout, &shader),
             frame_layout,
             meshes: HashMap::new(),
+            gpu_particles: None,
         }
     }
 
@@ -335,12 +338,21 @@ impl SceneRenderer {
             bytemuck::cast_slice(&instances),
         );
         let overlays = upload_overlays(device, queue, resources, scene, frame);
+        let draw = visible_particles(scene, frame);
+        let on_gpu = draw.and_then(|d| d.gpu_step.as_ref()).is_some_and(|step| {
+            particles::GpuParticles::advance(&mut self.gpu_particles, device, queue, encoder, step)
+        });
         resources
             .particles
-            .upload(device, queue, visible_particles(scene, frame));
+            .upload(device, queue, draw.filter(|_| !on_gpu));
+        let gpu_cloud = if on_gpu {
+            self.gpu_particles.as_ref()
+        } else {
+            None
+        };
         let mut pass = begin_view_pass(encoder, resources, frame);
         pass.set_bind_group(0, &resources.frame_bind_group, &[]);
-        self.record(&mut pass, resources, &draws, &overlays);
+        self.record(&mut pass, resources, &draws, &overlays, gpu_cloud);
     }
 
     /// Lesson-made meshes change with the state: forget the ones this scene no longer has
@@ -361,6 +373,7 @@ impl SceneRenderer {
         resources: &ViewResources,
         draws: &[MeshDraw],
         overlays: &OverlayRanges,
+        gpu_cloud: Option<&particles::GpuParticles>,
     ) {
         let meshes = &self.pipelines.mesh;
         let overlay = &self.pipelines.overlay;
@@ -382,7 +395,10 @@ impl SceneRenderer {
             overlays.points_depth(),
         );
         pass.set_pipeline(&overlay.particles);
-        resources.particles.draw(pass);
+        match gpu_cloud {
+            Some(cloud) => cloud.draw(pass),
+            None => resources.particles.draw(pass),
+        }
         // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });

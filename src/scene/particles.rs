@@ -21,7 +21,11 @@ pub trait ParticleColumns: std::fmt::Debug + Send + Sync {
 /// A cloud of particles to draw.
 #[derive(Clone, Debug)]
 pub struct ParticleDraw {
+    /// What is drawn — unless `gpu_step` is set, when these are only the first particles
+    /// (the ones the lesson follows on the CPU) and the GPU's own copy of all of them is drawn.
     pub columns: Arc<dyn ParticleColumns>,
+    /// Step the whole cloud on the GPU with a compute shader (see [`GpuStep`]).
+    pub gpu_step: Option<GpuStep>,
     /// Changes whenever the columns do, and is never reused (see [`next_version`]): the
     /// renderer uploads a cloud again only when it has a version it has not uploaded.
     pub version: u64,
@@ -31,6 +35,43 @@ pub struct ParticleDraw {
     pub full_speed: f32,
     pub layers: Layers,
 }
+
+/// The particles at their emission, as the compute shader takes them: x, y, z, vx, vy, vz
+/// and age, then each particle's generation (how often it respawned).
+pub trait ParticleStart: std::fmt::Debug + Send + Sync {
+    fn floats(&self) -> [&[f32]; 7];
+    fn generation(&self) -> &[u32];
+}
+
+/// A cloud the GPU steps: the renderer copies `start` into storage buffers when it first
+/// sees `run` (or when it must go back), runs `shader` until the copy has taken `steps`
+/// steps, and draws from the buffers the shader wrote — no trip through the CPU.
+#[derive(Clone, Debug)]
+pub struct GpuStep {
+    /// Names one emission: a new number starts again from `start`.
+    pub run: u64,
+    /// Steps the cloud should have taken since its emission.
+    pub steps: u64,
+    pub start: Arc<dyn ParticleStart>,
+    pub shader: &'static str,
+    pub entry_point: &'static str,
+    pub workgroup_size: u32,
+    /// The shader's uniform for the coming steps.
+    pub params: Vec<u8>,
+}
+
+/// Whether the renderer can step particles with compute shaders (set by the app once it has
+/// its device; false on WebGL2, in tests without a GPU, and until then).
+pub fn gpu_compute_available() -> bool {
+    GPU_COMPUTE.load(Ordering::Relaxed)
+}
+
+/// Says whether the device can run compute shaders (see [`gpu_compute_available`]).
+pub fn set_gpu_compute_available(available: bool) {
+    GPU_COMPUTE.store(available, Ordering::Relaxed);
+}
+
+static GPU_COMPUTE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// A version number no cloud has had before in this process.
 pub fn next_version() -> u64 {

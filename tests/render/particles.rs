@@ -146,3 +146,54 @@ fn the_gpu_step_gives_the_cpu_step_s_trajectories() {
         }
     }
 }
+
+/// Share of pixels whose colour differs by more than `tolerance` in a channel.
+fn differing_fraction(
+    a: &lousa::render::readback::Picture,
+    b: &lousa::render::readback::Picture,
+    tolerance: u8,
+) -> f32 {
+    let differing = a
+        .rgba
+        .chunks(4)
+        .zip(b.rgba.chunks(4))
+        .filter(|(p, q)| (0..3).any(|i| p[i].abs_diff(q[i]) > tolerance))
+        .count();
+    differing as f32 / (a.rgba.len() / 4) as f32
+}
+
+#[test]
+fn a_cloud_stepped_on_the_gpu_is_drawn_from_the_gpu_s_buffers_where_the_cpu_would_put_it() {
+    use lousa::scene::particles::set_gpu_compute_available;
+    let mut gpu = gpu();
+    let state = "n=30000&emit=box&ec=0,3,0&es=2&speed=2&spring=0&gravity=1&ground=1&arrows=0";
+    let render = |gpu: &mut lousa::render::headless::HeadlessGpu, on_gpu: bool, steps: u32| {
+        set_gpu_compute_available(on_gpu);
+        let lesson = particles_at(&format!("{state}&steps={steps}"));
+        set_gpu_compute_available(false);
+        let scene = lesson.scene(Language::Pt);
+        assert_eq!(
+            scene.particles[0].gpu_step.is_some(),
+            on_gpu,
+            "the GPU steps the cloud exactly when it can"
+        );
+        let view = lesson
+            .views(Language::Pt)
+            .into_iter()
+            .next()
+            .expect("a view");
+        gpu.render(&scene, &view, SIZE).expect("renders")
+    };
+    let start = render(&mut gpu, false, 0);
+    let on_cpu = render(&mut gpu, false, 60);
+    let on_gpu = render(&mut gpu, true, 60);
+    assert!(
+        differing_fraction(&start, &on_cpu, 8) > 0.02,
+        "60 steps do not change the picture"
+    );
+    let difference = differing_fraction(&on_cpu, &on_gpu, 8);
+    assert!(
+        difference < 0.002,
+        "the GPU-stepped cloud looks different from the CPU-stepped one: {difference}"
+    );
+}

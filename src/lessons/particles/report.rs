@@ -157,6 +157,17 @@ impl Particles {
                 ),
             ),
             Fact::new(t.get("fact_count"), self.config.count.to_string()),
+            Fact::new(
+                t.get("fact_stepped_on"),
+                if run.gpu_start.is_some() {
+                    t.fill(
+                        "stepped_on_gpu",
+                        &[("followed", run.cloud.len().to_string())],
+                    )
+                } else {
+                    t.get("stepped_on_cpu").to_owned()
+                },
+            ),
         ];
         if let Some(last) = run.energy.points.last() {
             facts.push(Fact::new(t.get("fact_energy"), num(last[1] as f32, 4)));
@@ -204,7 +215,7 @@ impl Particles {
         }
         if config.count == 0 {
             notices.push(Notice::info(t.get("notice_no_particles")));
-        } else if config.count > SMOOTH_COUNT {
+        } else if config.count > SMOOTH_COUNT && run.gpu_start.is_none() {
             notices.push(Notice::info(t.fill(
                 "notice_many_particles",
                 &[("count", SMOOTH_COUNT.to_string())],

@@ -17,6 +17,9 @@ use super::state::Config;
 pub const ENERGY_SAMPLE: usize = 2000;
 /// Particles per integrator in comparison mode (the first ones of the cloud).
 pub const COMPARE_COUNT: usize = 400;
+/// Above this many particles the GPU steps the cloud, where it can compute; the CPU then
+/// follows the first ones (for the energy, the tracked particle and the checks).
+pub const GPU_FROM: usize = 20_000;
 /// Samples a history keeps before it halves its resolution.
 const HISTORY_POINTS: usize = 2048;
 /// Steps between the saved good states a run that explodes goes back to.
@@ -75,7 +78,13 @@ pub struct Lane {
 /// The simulation and what was recorded of it.
 #[derive(Clone, Debug)]
 pub struct Run {
+    /// The particles the CPU steps: all of them, or the first [`GPU_FROM`] when the GPU
+    /// steps the cloud.
     pub cloud: Arc<Cloud>,
+    /// The whole cloud at its emission, when the GPU steps it.
+    pub gpu_start: Option<Arc<Cloud>>,
+    /// Names this emission (the GPU's copy starts again when it changes).
+    pub id: u64,
     /// Steps taken since the emission.
     pub steps: u64,
     /// Steps still to take to reach a link's `steps`.
@@ -102,7 +111,13 @@ impl Run {
     /// The particles `config` emits, not stepped yet.
     pub fn new(config: &Config) -> Self {
         let emitter = config.emitter();
-        let cloud = Arc::new(Cloud::emit(&emitter, config.seed_u32(), config.count));
+        let on_gpu = config.count > GPU_FROM
+            && !config.compare
+            && crate::scene::particles::gpu_compute_available();
+        let gpu_start =
+            on_gpu.then(|| Arc::new(Cloud::emit(&emitter, config.seed_u32(), config.count)));
+        let followed = if on_gpu { GPU_FROM } else { config.count };
+        let cloud = Arc::new(Cloud::emit(&emitter, config.seed_u32(), followed));
         let lanes = if config.compare {
             let first = Arc::new(Cloud::emit(
                 &emitter,
@@ -125,6 +140,8 @@ impl Run {
         let mut run = Self {
             good: (Arc::clone(&cloud), 0),
             cloud,
+            gpu_start,
+            id: crate::scene::particles::next_version(),
             steps: 0,
             pending: 0,
             playing: false,
@@ -137,7 +154,7 @@ impl Run {
             unspent_time: 0.0,
             lanes,
         };
-        run.record(config, 0, 0);
+        run.record(config, &config.field(), 0, 0);
         run
     }
 
@@ -160,7 +177,7 @@ impl Run {
     /// the real time `elapsed` covers (at most [`STEPS_PER_FRAME`]). Returns whether there
     /// is more to do (so the app keeps drawing).
     pub fn advance(&mut self, config: &Config, track: usize, axis: usize, elapsed: f32) -> bool {
-        let budget = (WORK_PER_FRAME / (config.count.max(1) as u64)).max(1);
+        let budget = (WORK_PER_FRAME / (self.cloud.len().max(1) as u64)).max(1);
         if self.pending > 0 {
             let steps = self.pending.min(budget);
             self.pending -= steps;
@@ -171,8 +188,9 @@ impl Run {
             return false;
         }
         if config.dt <= 0.0 {
+            // Nothing moves, so nothing is drawn again until a control changes.
             self.unspent_time = 0.0;
-            return true;
+            return false;
         }
         self.unspent_time += elapsed.clamp(0.0, 0.25);
         let due = (self.unspent_time / config.dt).floor() as u64;
@@ -195,7 +213,7 @@ impl Run {
             }
             Arc::make_mut(&mut self.cloud).step(&field, config.integrator, config.dt, 1);
             self.steps += 1;
-            self.record(config, track, axis);
+            self.record(config, &field, track, axis);
             if let Some(stop) = self.health(&field) {
                 self.stop = Some(stop);
                 self.cloud = Arc::clone(&self.good.0);
@@ -234,10 +252,9 @@ impl Run {
         None
     }
 
-    fn record(&mut self, config: &Config, track: usize, axis: usize) {
-        let field = config.field();
+    fn record(&mut self, config: &Config, field: &Field, track: usize, axis: usize) {
         let t = self.steps as f64 * f64::from(config.dt);
-        let energy = mean_energy(&self.cloud, &field, ENERGY_SAMPLE).total;
+        let energy = mean_energy(&self.cloud, field, ENERGY_SAMPLE).total;
         if self.first_energy.is_none() && energy.is_finite() && !self.cloud.is_empty() {
             self.first_energy = Some(energy);
         }

@@ -8,11 +8,12 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3};
 
 use super::emitter::EmitterShape;
+use super::gpu_params::{params_bytes, ENTRY_POINT, STEP_WGSL, WORKGROUP_SIZE};
 use super::report::integrator_key;
 use super::run::Lane;
 use super::Particles;
 use crate::i18n::Text;
-use crate::scene::particles::ParticleDraw;
+use crate::scene::particles::{GpuStep, ParticleDraw, ParticleStart};
 use crate::scene::{palette, Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 pub(super) const HANDLE_ATTRACTOR: u32 = 1;
@@ -67,9 +68,26 @@ impl Particles {
     fn add_particles(&self, scene: &mut Scene) {
         let size_px = particle_size(self.config.count);
         let full_speed = self.full_speed();
+        let gpu_step = self.run.gpu_start.as_ref().map(|start| GpuStep {
+            run: self.run.id,
+            steps: self.run.steps,
+            start: Arc::clone(start) as Arc<dyn ParticleStart>,
+            shader: STEP_WGSL,
+            entry_point: ENTRY_POINT,
+            workgroup_size: WORKGROUP_SIZE,
+            params: params_bytes(
+                &self.config.field(),
+                Some(&self.config.emitter()),
+                self.config.integrator,
+                self.config.dt,
+                self.config.seed_u32(),
+                start.len() as u32,
+            ),
+        });
         scene.particles.push(ParticleDraw {
             columns: Arc::clone(&self.run.cloud)
                 as Arc<dyn crate::scene::particles::ParticleColumns>,
+            gpu_step,
             version: self.run.version,
             size_px,
             full_speed,
@@ -78,6 +96,7 @@ impl Particles {
         for (i, Lane { cloud, version, .. }) in self.run.lanes.iter().enumerate() {
             scene.particles.push(ParticleDraw {
                 columns: Arc::clone(cloud) as Arc<dyn crate::scene::particles::ParticleColumns>,
+                gpu_step: None,
                 version: *version,
                 size_px: particle_size(cloud.len()),
                 full_speed,
@@ -337,6 +356,18 @@ impl Particles {
 impl crate::scene::particles::ParticleColumns for super::cloud::Cloud {
     fn columns(&self) -> [&[f32]; 6] {
         [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz]
+    }
+}
+
+impl ParticleStart for super::cloud::Cloud {
+    fn floats(&self) -> [&[f32]; 7] {
+        [
+            &self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.age,
+        ]
+    }
+
+    fn generation(&self) -> &[u32] {
+        &self.generation
     }
 }
 
