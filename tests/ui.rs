@@ -454,7 +454,10 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
     harness.get_by_label("Euler explícito").click();
     harness.run();
     let state = query(harness.state());
-    assert!(state.contains("int=euler") && state.contains("steps=0&"), "{state}");
+    assert!(
+        state.contains("int=euler") && state.contains("steps=0&"),
+        "{state}"
+    );
     assert!(harness
         .query_by_label_contains("a energia cresce sem parar")
         .is_some());
