@@ -5,6 +5,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod exercise;
 pub mod export;
 pub mod i18n;
 pub mod lesson;

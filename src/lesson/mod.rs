@@ -48,6 +48,11 @@ pub trait Lesson {
         &[]
     }
 
+    /// The lesson's exercises (see [`crate::exercise`]).
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        &[]
+    }
+
     /// Matrices, chains, the tracked vertex, facts and notices for the current state.
     fn report(&self, lang: Language) -> Report;
 

@@ -18,6 +18,12 @@ pub mod palette {
     pub const APPLIED: Color32 = Color32::from_rgb(40, 95, 70);
     pub const WARNING: Color32 = Color32::from_rgb(255, 190, 90);
     pub const INFO: Color32 = Color32::from_rgb(150, 200, 255);
+    /// A right answer.
+    pub const RIGHT: Color32 = Color32::from_rgb(120, 220, 140);
+    /// The background of a wrong matrix cell in an exercise.
+    pub const WRONG_CELL: Color32 = Color32::from_rgb(110, 40, 40);
+    /// Secondary text: hints about a widget, a kind's name.
+    pub const SECONDARY: Color32 = Color32::from_rgb(170, 175, 185);
 }
 
 /// egui's bundled fonts, with Hack as a fallback for proportional text too, so that arrows

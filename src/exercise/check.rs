@@ -1,0 +1,296 @@
+//! Comparing an answer with a problem's reference the way a teacher would: cell by cell
+//! within a tolerance (a homogeneous matrix also up to a scale, where the exercise allows
+//! it), a named mistake recognised by the wrong answer it gives, and otherwise what is off.
+
+use super::draw::{show, show_vector};
+use super::{Answer, Expected, Problem};
+use crate::i18n::{tr, Language};
+
+/// The outcome of checking an answer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Verdict {
+    pub correct: bool,
+    /// The recognised mistake's id.
+    pub mistake: Option<&'static str>,
+    pub feedback: String,
+    /// The matrix cells (row, column) that are wrong.
+    pub wrong_cells: Vec<(usize, usize)>,
+}
+
+impl Verdict {
+    fn right(feedback: String) -> Self {
+        Self {
+            correct: true,
+            mistake: None,
+            feedback,
+            wrong_cells: Vec::new(),
+        }
+    }
+
+    fn wrong(feedback: String) -> Self {
+        Self {
+            correct: false,
+            mistake: None,
+            feedback,
+            wrong_cells: Vec::new(),
+        }
+    }
+}
+
+fn fill(lang: Language, key: &'static str, args: &[(&str, String)]) -> String {
+    crate::i18n::shell().fill(lang, key, args)
+}
+
+/// Whether two numbers agree within `tolerance` (absolute, or relative for large ones).
+fn close(a: f64, b: f64, tolerance: f64) -> bool {
+    (a - b).abs() <= tolerance * b.abs().max(1.0)
+}
+
+/// Whether two answers agree within `tolerance` (the same shape, every number close).
+fn same(a: &Answer, b: &Answer, tolerance: f64) -> bool {
+    match (a, b) {
+        (Answer::Matrix(x), Answer::Matrix(y)) => {
+            x.len() == y.len()
+                && x.iter().zip(y).all(|(r, s)| {
+                    r.len() == s.len() && r.iter().zip(s).all(|(u, v)| close(*u, *v, tolerance))
+                })
+        }
+        (Answer::Point(x), Answer::Point(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(u, v)| close(*u, *v, tolerance))
+        }
+        (Answer::Order(x), Answer::Order(y)) => x == y,
+        (Answer::Choice(x), Answer::Choice(y)) => x == y,
+        (Answer::State(x), Answer::State(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// Checks `answer` against `problem`.
+pub fn check(problem: &Problem, answer: &Answer, lang: Language) -> Verdict {
+    let tolerance = match &problem.expected {
+        Expected::Matrix { tolerance, .. }
+        | Expected::Point { tolerance, .. }
+        | Expected::Place { tolerance, .. } => *tolerance,
+        Expected::Order { .. } | Expected::Choose { .. } => 0.0,
+    };
+    if let Some(shape) = wrong_shape(problem, answer, lang) {
+        return shape;
+    }
+    if let Some(verdict) = right_answer(problem, answer, tolerance, lang) {
+        return verdict;
+    }
+    if let Some(mistake) = problem
+        .mistakes
+        .iter()
+        .find(|m| same(answer, &m.answer, tolerance))
+    {
+        return Verdict {
+            correct: false,
+            mistake: Some(mistake.id),
+            feedback: mistake.feedback.clone(),
+            wrong_cells: wrong_cells(problem, answer, tolerance),
+        };
+    }
+    what_is_off(problem, answer, tolerance, lang)
+}
+
+/// An answer of the wrong kind or size (a 3×3 where a 4×4 is expected, two numbers for a
+/// point): said so, nothing else checked.
+fn wrong_shape(problem: &Problem, answer: &Answer, lang: Language) -> Option<Verdict> {
+    match (&problem.expected, answer) {
+        (Expected::Matrix { rows, .. }, Answer::Matrix(given)) => {
+            let n = rows.len();
+            let square = given.len() == n && given.iter().all(|r| r.len() == n);
+            (!square).then(|| {
+                Verdict::wrong(fill(
+                    lang,
+                    "exercise_wrong_size",
+                    &[("size", format!("{n}×{n}"))],
+                ))
+            })
+        }
+        (Expected::Point { value, .. }, Answer::Point(given)) => {
+            (given.len() != value.len()).then(|| {
+                Verdict::wrong(fill(
+                    lang,
+                    "exercise_wrong_count",
+                    &[("count", value.len().to_string())],
+                ))
+            })
+        }
+        (Expected::Order { factors, .. }, Answer::Order(given)) => {
+            let mut a = factors.clone();
+            let mut b = given.clone();
+            a.sort();
+            b.sort();
+            (a != b).then(|| Verdict::wrong(tr(lang, "exercise_order_incomplete").to_owned()))
+        }
+        (Expected::Choose { options, .. }, Answer::Choice(i)) => (*i >= options.len())
+            .then(|| Verdict::wrong(tr(lang, "exercise_choose_one").to_owned())),
+        (Expected::Place { .. }, Answer::State(_)) => None,
+        _ => Some(Verdict::wrong(tr(lang, "exercise_wrong_kind").to_owned())),
+    }
+}
+
+/// The verdict when the answer is right (for a matrix, also a multiple of the reference
+/// when the exercise accepts one).
+fn right_answer(
+    problem: &Problem,
+    answer: &Answer,
+    tolerance: f64,
+    lang: Language,
+) -> Option<Verdict> {
+    match (&problem.expected, answer) {
+        (
+            Expected::Place {
+                measure,
+                target,
+                tolerance,
+                ..
+            },
+            Answer::State(state),
+        ) => {
+            let got = measure(state)?;
+            (got.len() == target.len()
+                && got
+                    .iter()
+                    .zip(target)
+                    .all(|(g, t)| (g - t).abs() <= *tolerance))
+            .then(|| Verdict::right(tr(lang, "exercise_right_place").to_owned()))
+        }
+        (
+            Expected::Matrix {
+                rows, up_to_scale, ..
+            },
+            Answer::Matrix(given),
+        ) => {
+            if same(answer, &problem.reference(), tolerance) {
+                return Some(Verdict::right(tr(lang, "exercise_right").to_owned()));
+            }
+            let scale = (*up_to_scale)
+                .then(|| scale_between(rows, given))
+                .flatten()?;
+            let scaled: Vec<Vec<f64>> = rows
+                .iter()
+                .map(|r| r.iter().map(|v| v * scale).collect())
+                .collect();
+            same(answer, &Answer::Matrix(scaled), tolerance).then(|| {
+                Verdict::right(fill(
+                    lang,
+                    "exercise_right_up_to_scale",
+                    &[("s", show(scale))],
+                ))
+            })
+        }
+        _ => same(answer, &problem.reference(), tolerance)
+            .then(|| Verdict::right(tr(lang, "exercise_right").to_owned())),
+    }
+}
+
+/// The factor s with given ≈ s · reference, read from the reference's largest cell.
+fn scale_between(reference: &[Vec<f64>], given: &[Vec<f64>]) -> Option<f64> {
+    let (mut best, mut at) = (0.0_f64, (0, 0));
+    for (r, row) in reference.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            if v.abs() > best {
+                best = v.abs();
+                at = (r, c);
+            }
+        }
+    }
+    let s = given.get(at.0)?.get(at.1)? / reference[at.0][at.1];
+    (s.is_finite() && s.abs() > 1e-9).then_some(s)
+}
+
+fn wrong_cells(problem: &Problem, answer: &Answer, tolerance: f64) -> Vec<(usize, usize)> {
+    let (Expected::Matrix { rows, .. }, Answer::Matrix(given)) = (&problem.expected, answer) else {
+        return Vec::new();
+    };
+    let mut cells = Vec::new();
+    for (r, row) in rows.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            let g = given.get(r).and_then(|row| row.get(c)).copied();
+            if g.is_none_or(|g| !close(g, *v, tolerance)) {
+                cells.push((r, c));
+            }
+        }
+    }
+    cells
+}
+
+/// No named mistake: which cells are wrong, how far the point is, which factor is out of
+/// place, why the option is wrong, or how far the goal still is.
+fn what_is_off(problem: &Problem, answer: &Answer, tolerance: f64, lang: Language) -> Verdict {
+    match (&problem.expected, answer) {
+        (Expected::Matrix { .. }, _) => {
+            let cells = wrong_cells(problem, answer, tolerance);
+            let named: Vec<String> = cells
+                .iter()
+                .map(|(r, c)| format!("({}, {})", r + 1, c + 1))
+                .collect();
+            Verdict {
+                wrong_cells: cells,
+                ..Verdict::wrong(fill(
+                    lang,
+                    "exercise_wrong_cells",
+                    &[("cells", named.join(", "))],
+                ))
+            }
+        }
+        (Expected::Point { value, names, .. }, Answer::Point(given)) => {
+            let off: Vec<f64> = given.iter().zip(value).map(|(g, v)| g - v).collect();
+            Verdict::wrong(fill(
+                lang,
+                "exercise_off_by",
+                &[
+                    ("names", format!("({})", names.join(", "))),
+                    ("delta", show_vector(&off)),
+                ],
+            ))
+        }
+        (Expected::Order { factors, .. }, Answer::Order(given)) => {
+            let first_wrong = factors
+                .iter()
+                .zip(given)
+                .position(|(a, b)| a != b)
+                .unwrap_or(0);
+            Verdict::wrong(fill(
+                lang,
+                "exercise_order_wrong",
+                &[
+                    ("position", (first_wrong + 1).to_string()),
+                    ("given", given.get(first_wrong).cloned().unwrap_or_default()),
+                ],
+            ))
+        }
+        (Expected::Choose { explanations, .. }, Answer::Choice(i)) => Verdict::wrong(
+            explanations
+                .get(*i)
+                .cloned()
+                .unwrap_or_else(|| tr(lang, "exercise_choose_one").to_owned()),
+        ),
+        (
+            Expected::Place {
+                measure,
+                target,
+                names,
+                ..
+            },
+            Answer::State(state),
+        ) => match measure(state) {
+            Some(got) => {
+                let off: Vec<f64> = got.iter().zip(target).map(|(g, t)| g - t).collect();
+                Verdict::wrong(fill(
+                    lang,
+                    "exercise_place_off",
+                    &[
+                        ("names", format!("({})", names.join(", "))),
+                        ("delta", show_vector(&off)),
+                    ],
+                ))
+            }
+            None => Verdict::wrong(tr(lang, "exercise_place_undefined").to_owned()),
+        },
+        _ => Verdict::wrong(tr(lang, "exercise_wrong_kind").to_owned()),
+    }
+}
