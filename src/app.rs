@@ -6,8 +6,11 @@ use std::sync::Arc;
 
 use egui::RichText;
 
+use crate::exercise::progress::{MemoryStore, Progress, ProgressStore};
+use crate::exercise::ui::Session;
+use crate::exercise::{Answer, Spec};
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{link_in, open_link_with_language, Lesson};
+use crate::lesson::{link_with_exercise, open_link_with_language, Lesson};
 use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
@@ -51,7 +54,12 @@ pub struct LousaApp {
     status: Option<String>,
     show_lesson_menu: bool,
     show_glossary: bool,
+    show_progress: bool,
     gpu_available: bool,
+    /// The open exercise.
+    exercise: Option<Session>,
+    progress: Progress,
+    progress_store: Box<dyn ProgressStore>,
 }
 
 impl LousaApp {
@@ -87,13 +95,33 @@ impl LousaApp {
             status: None,
             show_lesson_menu: false,
             show_glossary: false,
+            show_progress: false,
             gpu_available,
+            exercise: None,
+            progress: Progress::default(),
+            progress_store: Box::new(MemoryStore::default()),
         };
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
             app.open(link);
         }
         // `written_link` stays empty, so the first frame writes the normalized link.
         app
+    }
+
+    /// Keeps the student's progress in `store` (the browser's localStorage, a file), and
+    /// reads what it holds.
+    pub fn with_progress_store(mut self, store: Box<dyn ProgressStore>) -> Self {
+        self.progress = store
+            .load()
+            .map(|text| Progress::from_json(&text))
+            .unwrap_or_default();
+        self.progress_store = store;
+        self
+    }
+
+    /// What the student has tried and solved.
+    pub fn progress(&self) -> &Progress {
+        &self.progress
     }
 
     /// Opens a deep link (unknown parts become notices).
@@ -105,11 +133,186 @@ impl LousaApp {
             self.lang = lang;
         }
         self.playing = false;
+        self.exercise = None;
+        if let Some((spec, seed)) = opened.exercise {
+            self.open_exercise(spec, seed);
+        }
     }
 
-    /// The link of the current state.
+    /// Opens an exercise of the current lesson: its scene in the lesson's views.
+    pub fn open_exercise(&mut self, spec: Spec, seed: u32) {
+        let lesson_id = self.lesson().id();
+        let problem = (spec.make)(seed, self.lesson().text(self.lang));
+        let warnings = self.lesson_mut().load_state(&problem.scene_state);
+        if !warnings.is_empty() {
+            log::warn!("exercise {} scene: {warnings:?}", spec.id);
+        }
+        self.playing = false;
+        self.exercise = Some(Session::new(lesson_id, spec, seed, &problem));
+    }
+
+    /// The open exercise.
+    pub fn exercise(&self) -> Option<&Session> {
+        self.exercise.as_ref()
+    }
+
+    /// The link of the current state (with the open exercise).
     pub fn current_link(&self) -> String {
-        link_in(self.lesson(), self.lang)
+        link_with_exercise(
+            self.lesson(),
+            self.lang,
+            self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
+        )
+    }
+
+    /// An answer was checked: recorded, and saved on the device.
+    fn record_attempt(&mut self, lesson: &str, exercise: &str, correct: bool) {
+        self.progress.record(lesson, exercise, correct);
+        let text = self.progress.to_json();
+        self.progress_store.save(&text);
+    }
+
+    /// The open exercise's panel (at the top of the matrix column) and what it asks for.
+    fn exercise_panel(&mut self, ui: &mut egui::Ui) {
+        let lang = self.lang;
+        let Some(mut session) = self.exercise.take() else {
+            return;
+        };
+        let text = self.lesson().text(lang);
+        let problem = (session.spec.make)(session.seed, text);
+        let title = text.get(session.spec.title).to_owned();
+        let action = crate::exercise::ui::panel(ui, lang, &mut session, &problem, &title);
+        if let Some(answer) = action.check {
+            let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
+            self.record_attempt(session.lesson, session.spec.id, correct);
+        }
+        if action.check_state {
+            let answer = Answer::State(self.lesson().state_query());
+            let was_right = session.verdict.as_ref().is_some_and(|v| v.correct);
+            let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
+            if correct && !was_right {
+                self.record_attempt(session.lesson, session.spec.id, true);
+            }
+        }
+        if action.show_solution {
+            let _ = self.lesson_mut().load_state(&problem.solution_state);
+        }
+        if action.close {
+            return;
+        }
+        if action.another {
+            let next = if session.seed >= *crate::exercise::SEEDS.end() {
+                *crate::exercise::SEEDS.start()
+            } else {
+                session.seed + 1
+            };
+            self.open_exercise(session.spec, next);
+            return;
+        }
+        self.exercise = Some(session);
+    }
+
+    /// The lesson's exercises with the student's record of each, when none is open.
+    fn exercise_list(&mut self, ui: &mut egui::Ui) {
+        let specs = self.lesson().exercises();
+        if specs.is_empty() || self.exercise.is_some() {
+            return;
+        }
+        let lang = self.lang;
+        let lesson_id = self.lesson().id();
+        let text = self.lesson().text(lang);
+        let (solved, _) = self.progress.lesson_summary(lesson_id);
+        let heading = format!(
+            "{} — {}",
+            tr(lang, "exercises"),
+            crate::i18n::shell().fill(
+                lang,
+                "exercises_summary",
+                &[
+                    ("solved", solved.to_string()),
+                    ("count", specs.len().to_string())
+                ],
+            )
+        );
+        let mut chosen = None;
+        egui::CollapsingHeader::new(RichText::new(heading).strong())
+            .id_salt("exercises")
+            .default_open(false)
+            .show(ui, |ui| {
+                for spec in specs {
+                    let record = self.progress.get(lesson_id, spec.id);
+                    ui.horizontal_wrapped(|ui| {
+                        if ui.button(text.get(spec.title)).clicked() {
+                            chosen = Some(*spec);
+                        }
+                        ui.label(
+                            RichText::new(tr(lang, spec.kind.name_key())).color(palette::SECONDARY),
+                        );
+                        if record.solved {
+                            ui.label(
+                                RichText::new(tr(lang, "exercise_solved_mark"))
+                                    .color(palette::RIGHT),
+                            );
+                        } else if record.tried > 0 {
+                            ui.label(crate::i18n::shell().fill(
+                                lang,
+                                "exercise_tried_mark",
+                                &[("tried", record.tried.to_string())],
+                            ));
+                        }
+                    });
+                }
+            });
+        if let Some(spec) = chosen {
+            // A new variant each time: the seed follows the attempts so far.
+            let record = self.progress.get(lesson_id, spec.id);
+            self.open_exercise(spec, 1 + record.tried % *crate::exercise::SEEDS.end());
+        }
+    }
+
+    /// Every lesson's solved and tried exercises, and a way to erase them.
+    fn progress_window(&mut self, ctx: &egui::Context) {
+        let lang = self.lang;
+        let mut open = self.show_progress;
+        let mut reset = false;
+        egui::Window::new(tr(lang, "progress"))
+            .open(&mut open)
+            .collapsible(false)
+            .default_width(380.0)
+            .show(ctx, |ui| {
+                ui.label(RichText::new(tr(lang, "progress_title")).color(palette::SECONDARY));
+                egui::Grid::new("progress_grid")
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for lesson in &self.lessons {
+                            let count = lesson.exercises().len();
+                            if count == 0 {
+                                continue;
+                            }
+                            let (solved, tried) = self.progress.lesson_summary(lesson.id());
+                            ui.label(lesson.title(lang));
+                            ui.label(crate::i18n::shell().fill(
+                                lang,
+                                "progress_lesson",
+                                &[
+                                    ("solved", solved.to_string()),
+                                    ("count", count.to_string()),
+                                    ("tried", tried.to_string()),
+                                ],
+                            ));
+                            ui.end_row();
+                        }
+                    });
+                if ui.button(tr(lang, "progress_reset")).clicked() {
+                    reset = true;
+                }
+            });
+        self.show_progress = open;
+        if reset {
+            self.progress = Progress::default();
+            let text = self.progress.to_json();
+            self.progress_store.save(&text);
+        }
     }
 
     pub fn lesson(&self) -> &dyn Lesson {
@@ -212,6 +415,8 @@ impl LousaApp {
             }
             ui.toggle_value(&mut self.show_glossary, tr(self.lang, "glossary"))
                 .on_hover_text(tr(self.lang, "glossary_hint"));
+            ui.toggle_value(&mut self.show_progress, tr(self.lang, "progress"))
+                .on_hover_text(tr(self.lang, "progress_hint"));
         });
     }
 
@@ -228,6 +433,7 @@ impl LousaApp {
         if let Some(i) = chosen {
             self.current = i;
             self.playing = false;
+            self.exercise = None;
             self.show_lesson_menu = false;
             self.link_warnings.clear();
         }
@@ -329,6 +535,8 @@ impl LousaApp {
         views: &[crate::scene::View],
     ) {
         let lang = self.lang;
+        self.exercise_panel(ui);
+        self.exercise_list(ui);
         ui.heading(tr(lang, "parameters"));
         self.lesson_mut().controls_ui(ui, lang);
         ui.add_space(6.0);
@@ -545,6 +753,7 @@ impl eframe::App for LousaApp {
             .resizable(true)
             .default_width(440.0)
             .show(&ctx, |ui| crate::ui::glossary::show(ui, lang));
+        self.progress_window(&ctx);
         if !narrow || self.show_lesson_menu {
             egui::Panel::left("lesson_list")
                 .resizable(false)

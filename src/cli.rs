@@ -6,7 +6,7 @@
 //!
 //! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
 
-use crate::i18n::{warning_text, Language};
+use crate::i18n::{tr, warning_text, Language};
 use crate::lesson::{open_link, Lesson};
 use crate::lessons::registry;
 use crate::math::rows_of;
@@ -48,6 +48,26 @@ pub enum Command {
         /// The compute shader on the GPU instead of the CPU step.
         gpu: bool,
     },
+    /// `exercises <lesson>`: ids, kinds and titles.
+    Exercises {
+        lesson: String,
+        lang: Language,
+    },
+    /// `exercise <lesson> <id> --seed N [--answer JSON]`.
+    Exercise {
+        lesson: String,
+        id: String,
+        seed: u32,
+        lang: Language,
+        answer: Option<String>,
+    },
+    /// `sheet <lesson> --seeds A..B --out FILE`.
+    Sheet {
+        lesson: String,
+        seeds: std::ops::RangeInclusive<u32>,
+        lang: Language,
+        out: String,
+    },
     Help,
 }
 
@@ -63,6 +83,12 @@ usage:
                                           render a view headlessly (software GPU is fine)
   lousa bench <lesson> [--state S] [--view ID] [--size WxH] [--frames N]
                                           time the rendering of a view (ms per frame)
+  lousa exercises <lesson> [--lang pt|en]   the lesson's exercises (id, kind, title) as JSON
+  lousa exercise <lesson> <id> --seed N [--lang pt|en] [--answer JSON]
+                                          the problem of a seed and its answer as JSON, or
+                                          the verdict on an answer (the app's own checker)
+  lousa sheet <lesson> --seeds 1..30 --out sheet.tex|sheet.md [--lang pt|en]
+                                          a printable problem sheet with an answer key
   lousa bench particles [--state S] --json [--steps N]
                                           time the particles' step on one core, as JSON
                                           {integrator, particles, steps, ns_per_particle_step}
@@ -80,6 +106,9 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
     let mut link = None;
     let mut frames = 30;
     let mut json = false;
+    let mut seed = None;
+    let mut seeds = None;
+    let mut answer = None;
     let mut on_gpu = false;
     let mut steps = 20;
     let mut i = 0;
@@ -110,6 +139,17 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
                     .ok_or("--frames needs a number from 1 to 10000")?;
             }
             "--json" => json = true,
+            "--seed" => {
+                seed = Some(
+                    value()?
+                        .parse::<u32>()
+                        .ok()
+                        .filter(|n| crate::exercise::SEEDS.contains(n))
+                        .ok_or("--seed needs a number from 1 to 999999")?,
+                );
+            }
+            "--seeds" => seeds = Some(parse_seeds(&value()?)?),
+            "--answer" => answer = Some(value()?),
             "--gpu" => on_gpu = true,
             "--steps" => {
                 steps = value()?
@@ -124,8 +164,59 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
         }
         i += 1;
     }
-    let state = state.trim_start_matches('?').to_owned();
-    match positional.as_slice() {
+    let options = Options {
+        state: state.trim_start_matches('?').to_owned(),
+        lang,
+        size,
+        out,
+        view,
+        link,
+        frames,
+        json,
+        seed,
+        seeds,
+        answer,
+        on_gpu,
+        steps,
+    };
+    command(&positional, options)
+}
+
+/// The options given, whatever the command.
+struct Options {
+    state: String,
+    lang: Language,
+    size: Option<[u32; 2]>,
+    out: Option<String>,
+    view: Option<String>,
+    link: Option<String>,
+    frames: usize,
+    json: bool,
+    seed: Option<u32>,
+    seeds: Option<std::ops::RangeInclusive<u32>>,
+    answer: Option<String>,
+    on_gpu: bool,
+    steps: u32,
+}
+
+/// The command the positional arguments name, with its options.
+fn command(positional: &[String], options: Options) -> Result<Command, String> {
+    let Options {
+        state,
+        lang,
+        size,
+        out,
+        view,
+        link,
+        frames,
+        json,
+        seed,
+        seeds,
+        answer,
+        on_gpu,
+        steps,
+    } = options;
+    match positional {
         [] => Ok(Command::App { link }),
         [cmd] if cmd == "lessons" => Ok(Command::Lessons),
         [cmd, lesson] if cmd == "matrices" => Ok(Command::Matrices {
@@ -140,6 +231,23 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             view,
             size: size.ok_or("render needs --size WxH")?,
             out: out.ok_or("render needs --out FILE.png")?,
+        }),
+        [cmd, lesson] if cmd == "exercises" => Ok(Command::Exercises {
+            lesson: lesson.clone(),
+            lang,
+        }),
+        [cmd, lesson, id] if cmd == "exercise" => Ok(Command::Exercise {
+            lesson: lesson.clone(),
+            id: id.clone(),
+            seed: seed.ok_or("exercise needs --seed N")?,
+            lang,
+            answer,
+        }),
+        [cmd, lesson] if cmd == "sheet" => Ok(Command::Sheet {
+            lesson: lesson.clone(),
+            seeds: seeds.ok_or("sheet needs --seeds A..B")?,
+            lang,
+            out: out.ok_or("sheet needs --out FILE.tex or FILE.md")?,
         }),
         [cmd, lesson] if cmd == "bench" && json => {
             if lesson == "particles" {
@@ -161,6 +269,24 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
         }),
         _ => Err(format!("cannot understand: {}", positional.join(" "))),
     }
+}
+
+/// `A..B` (or one seed) within the seeds a problem may have, at most 500 of them.
+fn parse_seeds(text: &str) -> Result<std::ops::RangeInclusive<u32>, String> {
+    let message =
+        || format!("--seeds needs A..B with 1 ≤ A ≤ B ≤ 999999 and at most 500 seeds, not {text}");
+    let (a, b) = text.split_once("..").unwrap_or((text, text));
+    let a = a.trim().parse::<u32>().map_err(|_| message())?;
+    let b = b
+        .trim()
+        .trim_start_matches('=')
+        .parse::<u32>()
+        .map_err(|_| message())?;
+    let ok = crate::exercise::SEEDS.contains(&a)
+        && crate::exercise::SEEDS.contains(&b)
+        && a <= b
+        && b - a < 500;
+    ok.then_some(a..=b).ok_or_else(message)
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {
@@ -203,6 +329,100 @@ fn lesson_in_state(
     let mut lesson = lessons.swap_remove(index);
     settle_in_time(lesson.as_mut());
     Ok((lesson, warnings))
+}
+
+/// A lesson by id with its exercises, or the error the command prints.
+fn lesson_with_exercises(lesson_id: &str) -> Result<Box<dyn Lesson>, String> {
+    let mut lessons = registry();
+    let index = crate::lesson::find(&lessons, lesson_id)
+        .ok_or_else(|| format!("unknown lesson {lesson_id}; try `lousa lessons`"))?;
+    Ok(lessons.swap_remove(index))
+}
+
+/// `exercises <lesson>`: `[{"id","kind","title"}]`.
+pub fn exercises_json(lesson_id: &str, lang: Language) -> Result<serde_json::Value, String> {
+    let lesson = lesson_with_exercises(lesson_id)?;
+    let text = lesson.text(lang);
+    Ok(serde_json::Value::Array(
+        lesson
+            .exercises()
+            .iter()
+            .map(|s| serde_json::json!({"id": s.id, "kind": s.kind.code(), "title": text.get(s.title)}))
+            .collect(),
+    ))
+}
+
+/// `exercise <lesson> <id> --seed N`: the problem and its answer; with `answer`, the
+/// verdict `{"correct","mistake","feedback"}` of the app's own checker.
+pub fn exercise_json(
+    lesson_id: &str,
+    id: &str,
+    seed: u32,
+    lang: Language,
+    answer: Option<&str>,
+) -> Result<serde_json::Value, String> {
+    use serde_json::json;
+    let lesson = lesson_with_exercises(lesson_id)?;
+    let ids: Vec<&str> = lesson.exercises().iter().map(|s| s.id).collect();
+    let spec = crate::exercise::find(lesson.exercises(), id)
+        .ok_or_else(|| format!("unknown exercise {id}; {lesson_id} has: {}", ids.join(", ")))?;
+    let problem = (spec.make)(seed, lesson.text(lang));
+    if let Some(answer) = answer {
+        let value: serde_json::Value =
+            serde_json::from_str(answer).map_err(|e| format!("--answer is not JSON: {e}"))?;
+        let answer = problem.parse_answer(&value)?;
+        let verdict = crate::exercise::check(&problem, &answer, lang);
+        return Ok(json!({
+            "correct": verdict.correct,
+            "mistake": verdict.mistake,
+            "feedback": verdict.feedback,
+        }));
+    }
+    let given: serde_json::Map<String, serde_json::Value> = problem
+        .given
+        .iter()
+        .map(|(name, g)| (name.clone(), crate::exercise::given_json(g)))
+        .collect();
+    Ok(json!({
+        "lesson": lesson_id,
+        "id": spec.id,
+        "kind": spec.kind.code(),
+        "seed": seed,
+        "prompt": problem.prompt,
+        "given": given,
+        "answer": problem.reference_json(),
+    }))
+}
+
+/// `sheet <lesson>`: every exercise for every seed, and the answer key; returns the text.
+pub fn sheet_text(
+    lesson_id: &str,
+    seeds: std::ops::RangeInclusive<u32>,
+    lang: Language,
+    format: crate::exercise::sheet::Format,
+) -> Result<String, String> {
+    let lesson = lesson_with_exercises(lesson_id)?;
+    if lesson.exercises().is_empty() {
+        return Err(format!("{lesson_id} has no exercises"));
+    }
+    let text = lesson.text(lang);
+    let mut entries = Vec::new();
+    for seed in seeds {
+        for spec in lesson.exercises() {
+            entries.push(crate::exercise::sheet::Entry {
+                exercise_title: text.get(spec.title).to_owned(),
+                seed,
+                problem: (spec.make)(seed, text),
+            });
+        }
+    }
+    let title = format!("{} — {}", lesson.title(lang), tr(lang, "exercises"));
+    Ok(crate::exercise::sheet::write(
+        &title,
+        tr(lang, "sheet_answer_key"),
+        &entries,
+        format,
+    ))
 }
 
 /// Lets a lesson finish what it does over frames in the app (the particles take a link's
@@ -489,6 +709,34 @@ pub fn run(command: Command) -> i32 {
             .and_then(|line| print_out(&(line + "\n"))),
         Command::BenchSimulation { state, steps, gpu } => simulation_bench_json(&state, steps, gpu)
             .and_then(|json| print_out(&(json.to_string() + "\n"))),
+        Command::Exercises { lesson, lang } => exercises_json(&lesson, lang).and_then(|json| {
+            print_out(&(serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"))
+        }),
+        Command::Exercise {
+            lesson,
+            id,
+            seed,
+            lang,
+            answer,
+        } => exercise_json(&lesson, &id, seed, lang, answer.as_deref()).and_then(|json| {
+            print_out(&(serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"))
+        }),
+        Command::Sheet {
+            lesson,
+            seeds,
+            lang,
+            out,
+        } => sheet_text(
+            &lesson,
+            seeds,
+            lang,
+            crate::exercise::sheet::Format::for_path(&out),
+        )
+        .and_then(|text| {
+            std::fs::write(&out, text).map_err(|e| format!("cannot write {out}: {e}"))?;
+            eprintln!("wrote {out}");
+            Ok(())
+        }),
         Command::App { link } => crate::native::run_app(link),
     };
     match result {

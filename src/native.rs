@@ -19,7 +19,13 @@ pub fn run_app(link: Option<String>) -> Result<(), String> {
     eframe::run_native(
         "Lousa",
         options,
-        Box::new(move |cc| Ok(Box::new(LousaApp::new(cc, link.as_deref(), None)))),
+        Box::new(move |cc| {
+            Ok(Box::new(
+                LousaApp::new(cc, link.as_deref(), None).with_progress_store(Box::new(
+                    crate::exercise::progress::FileStore::for_user(),
+                )),
+            ))
+        }),
     )
     .map_err(|e| e.to_string())
 }

@@ -45,11 +45,10 @@ impl WebHandle {
                 options,
                 Box::new(move |cc| {
                     let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
-                    Ok(Box::new(LousaApp::new(
-                        cc,
-                        Some(&hash),
-                        Some(Box::new(bridge)),
-                    )))
+                    Ok(Box::new(
+                        LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))
+                            .with_progress_store(Box::new(crate::exercise::progress::LocalStore)),
+                    ))
                 }),
             )
             .await
@@ -86,6 +85,13 @@ impl WebHandle {
         let _ = lesson.load_state(state);
         let timing = crate::lessons::particles::bench::time_steps(lesson.config(), steps);
         serde_json::to_string(&timing).unwrap_or_default()
+    }
+
+    /// The student's progress as the app keeps it in localStorage (for the browser tests).
+    #[wasm_bindgen(js_name = progress)]
+    pub fn progress(&self) -> Option<String> {
+        use crate::exercise::progress::ProgressStore;
+        crate::exercise::progress::LocalStore.load()
     }
 
     /// Stops the app.

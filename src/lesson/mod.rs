@@ -115,8 +115,14 @@ pub fn find(lessons: &[Box<dyn Lesson>], id: &str) -> Option<usize> {
 /// The link key of the interface language, which every lesson's link may carry (`lang=en`).
 pub const LANGUAGE_KEY: &str = "lang";
 
+/// The link keys of an exercise (`ex=<id>&seed=<n>`), which the shell reads.
+pub const EXERCISE_KEY: &str = "ex";
+pub const EXERCISE_SEED_KEY: &str = "seed";
+
 /// What a link opens.
 pub struct Opened {
+    /// The exercise the link asks for, with its seed.
+    pub exercise: Option<(crate::exercise::Spec, u32)>,
     /// The lesson's index in the list.
     pub index: usize,
     /// The language the link asks for, if it names one.
@@ -137,6 +143,7 @@ pub fn open_link(lessons: &mut [Box<dyn Lesson>], hash: &str) -> (usize, Vec<War
 pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> Opened {
     let mut link = crate::url_state::Link::parse(hash);
     let (language, query, language_warning) = take_language(&link.query);
+    let (exercise, query) = take_exercise(&query);
     link.query = query;
     let mut warnings: Vec<Warning> = language_warning.into_iter().collect();
     let index = if link.lesson.is_empty() {
@@ -150,11 +157,75 @@ pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> O
     if let Some(lesson) = lessons.get_mut(index) {
         warnings.extend(lesson.load_state(&link.query));
     }
+    let exercise = exercise.and_then(|(id, seed)| {
+        let specs = lessons.get(index).map_or(&[][..], |l| l.exercises());
+        let Some(spec) = crate::exercise::find(specs, &id) else {
+            warnings.push(Warning::Malformed {
+                key: EXERCISE_KEY.to_owned(),
+                value: id,
+                expected: crate::url_state::Expected::OneOf(specs.iter().map(|s| s.id).collect()),
+            });
+            return None;
+        };
+        let seed = match seed {
+            None => 1,
+            Some(text) => match text.trim().parse::<u32>() {
+                Ok(seed) if crate::exercise::SEEDS.contains(&seed) => seed,
+                _ => {
+                    warnings.push(Warning::OutOfRange {
+                        key: EXERCISE_SEED_KEY.to_owned(),
+                        value: text,
+                        min: *crate::exercise::SEEDS.start() as f32,
+                        max: *crate::exercise::SEEDS.end() as f32,
+                    });
+                    1
+                }
+            },
+        };
+        Some((spec, seed))
+    });
     Opened {
+        exercise,
         index,
         language,
         warnings,
     }
+}
+
+/// Takes `ex=<id>` and, beside it, `seed=<n>` out of a link's query (without `ex`, `seed`
+/// stays: it is then a lesson's own key, as the particles' seed is).
+fn take_exercise(query: &str) -> (Option<(String, Option<String>)>, String) {
+    let pairs: Vec<(String, String, &str)> = query
+        .split('&')
+        .filter(|p| !p.is_empty())
+        .map(|pair| {
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            (
+                crate::url_state::percent_decode(key).trim().to_owned(),
+                crate::url_state::percent_decode(value).trim().to_owned(),
+                pair,
+            )
+        })
+        .collect();
+    let Some(ex_at) = pairs.iter().position(|(k, _, _)| k == EXERCISE_KEY) else {
+        return (None, query.to_owned());
+    };
+    let id = pairs[ex_at].1.clone();
+    // The exercise's `seed` follows `ex` (a lesson's own `seed` may come before it).
+    let seed_at = pairs
+        .iter()
+        .enumerate()
+        .skip(ex_at)
+        .find(|(_, (k, _, _))| k == EXERCISE_SEED_KEY)
+        .map(|(i, _)| i);
+    let seed = seed_at.map(|i| pairs[i].1.clone());
+    let rest: Vec<&str> = pairs
+        .iter()
+        .enumerate()
+        .filter(|(i, (k, _, _))| k != EXERCISE_KEY && Some(*i) != seed_at)
+        .map(|(_, (_, _, pair))| *pair)
+        .collect();
+    (Some((id, seed)), rest.join("&"))
 }
 
 /// Takes `lang=…` out of a link's query: the language (a code that is not one is a
@@ -197,6 +268,22 @@ pub fn link_in(lesson: &dyn Lesson, lang: Language) -> String {
     } else {
         let separator = if link.contains('?') { "&" } else { "?" };
         format!("{link}{separator}{LANGUAGE_KEY}={}", lang.code())
+    }
+}
+
+/// [`link_in`] with an open exercise's `ex=<id>&seed=<n>` at the end.
+pub fn link_with_exercise(
+    lesson: &dyn Lesson,
+    lang: Language,
+    exercise: Option<(&str, u32)>,
+) -> String {
+    let link = link_in(lesson, lang);
+    match exercise {
+        None => link,
+        Some((id, seed)) => {
+            let separator = if link.contains('?') { "&" } else { "?" };
+            format!("{link}{separator}{EXERCISE_KEY}={id}&{EXERCISE_SEED_KEY}={seed}")
+        }
     }
 }
 
