@@ -294,3 +294,162 @@ fn what_is_off(problem: &Problem, answer: &Answer, tolerance: f64, lang: Languag
         _ => Verdict::wrong(tr(lang, "exercise_wrong_kind").to_owned()),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exercise::{Mistake, Problem};
+
+    fn problem(expected: Expected, mistakes: Vec<Mistake>) -> Problem {
+        Problem {
+            prompt: "p".to_owned(),
+            given: Vec::new(),
+            expected,
+            mistakes,
+            hints: Vec::new(),
+            solution: Vec::new(),
+            scene_state: String::new(),
+            solution_state: String::new(),
+        }
+    }
+
+    fn shear() -> Vec<Vec<f64>> {
+        vec![vec![1.0, 2.0], vec![0.0, 1.0]]
+    }
+
+    #[test]
+    fn a_matrix_is_checked_cell_by_cell_and_its_mistakes_are_named() {
+        let transposed = vec![vec![1.0, 0.0], vec![2.0, 1.0]];
+        let p = problem(
+            Expected::Matrix {
+                rows: shear(),
+                tolerance: 1e-3,
+                up_to_scale: false,
+            },
+            vec![Mistake {
+                id: "transposed",
+                answer: Answer::Matrix(transposed.clone()),
+                feedback: "swapped rows and columns".to_owned(),
+            }],
+        );
+        let lang = Language::En;
+        assert!(check(&p, &Answer::Matrix(shear()), lang).correct);
+        // Within the tolerance.
+        let close = vec![vec![1.0004, 2.0], vec![0.0, 0.9996]];
+        assert!(check(&p, &Answer::Matrix(close), lang).correct);
+        let named = check(&p, &Answer::Matrix(transposed), lang);
+        assert_eq!(named.mistake, Some("transposed"));
+        assert_eq!(named.wrong_cells, vec![(0, 1), (1, 0)]);
+        let off = check(
+            &p,
+            &Answer::Matrix(vec![vec![1.0, 2.0], vec![0.5, 1.0]]),
+            lang,
+        );
+        assert!(!off.correct && off.mistake.is_none());
+        assert_eq!(off.wrong_cells, vec![(1, 0)]);
+        assert!(off.feedback.contains("(2, 1)"), "{}", off.feedback);
+        // A 3×3 where a 2×2 is asked: said so.
+        let size = check(&p, &Answer::Matrix(vec![vec![0.0; 3]; 3]), lang);
+        assert!(
+            !size.correct && size.feedback.contains("2×2"),
+            "{}",
+            size.feedback
+        );
+        // A multiple is not accepted unless the exercise allows it.
+        let double = vec![vec![2.0, 4.0], vec![0.0, 2.0]];
+        assert!(!check(&p, &Answer::Matrix(double.clone()), lang).correct);
+        let homogeneous = problem(
+            Expected::Matrix {
+                rows: shear(),
+                tolerance: 1e-3,
+                up_to_scale: true,
+            },
+            Vec::new(),
+        );
+        let verdict = check(&homogeneous, &Answer::Matrix(double), lang);
+        assert!(
+            verdict.correct && verdict.feedback.contains('2'),
+            "{verdict:?}"
+        );
+        let zero = vec![vec![0.0; 2]; 2];
+        assert!(!check(&homogeneous, &Answer::Matrix(zero), lang).correct);
+    }
+
+    #[test]
+    fn a_point_off_says_by_how_much_and_orders_and_choices_explain_themselves() {
+        let lang = Language::En;
+        let p = problem(
+            Expected::Point {
+                value: vec![1.0, -2.0, 0.5],
+                names: vec!["x".into(), "y".into(), "z".into()],
+                tolerance: 1e-2,
+            },
+            Vec::new(),
+        );
+        let off = check(&p, &Answer::Point(vec![1.0, -1.5, 0.5]), lang);
+        assert!(!off.correct);
+        assert!(off.feedback.contains("(0, 0.5, 0)"), "{}", off.feedback);
+        assert!(!check(&p, &Answer::Point(vec![1.0, -2.0]), lang).correct);
+        let order = problem(
+            Expected::Order {
+                factors: vec!["T(L)".into(), "M".into(), "T(−L)".into()],
+                shown: vec!["M".into(), "T(−L)".into(), "T(L)".into()],
+            },
+            vec![Mistake {
+                id: "order",
+                answer: Answer::Order(vec!["T(−L)".into(), "M".into(), "T(L)".into()]),
+                feedback: "reversed".into(),
+            }],
+        );
+        let right = Answer::Order(vec!["T(L)".into(), "M".into(), "T(−L)".into()]);
+        assert!(check(&order, &right, lang).correct);
+        let reversed = Answer::Order(vec!["T(−L)".into(), "M".into(), "T(L)".into()]);
+        assert_eq!(check(&order, &reversed, lang).mistake, Some("order"));
+        let missing = Answer::Order(vec!["M".into(), "M".into(), "T(L)".into()]);
+        assert!(!check(&order, &missing, lang).correct);
+        let choose = problem(
+            Expected::Choose {
+                options: vec!["a".into(), "b".into()],
+                correct: 1,
+                explanations: vec!["a is the slide's slip".into(), "right".into()],
+            },
+            Vec::new(),
+        );
+        assert!(check(&choose, &Answer::Choice(1), lang).correct);
+        assert_eq!(
+            check(&choose, &Answer::Choice(0), lang).feedback,
+            "a is the slide's slip"
+        );
+        assert!(!check(&choose, &Answer::Choice(7), lang).correct);
+        assert!(!check(&choose, &Answer::Point(vec![1.0]), lang).correct);
+    }
+
+    #[test]
+    fn a_place_goal_is_measured_on_the_state() {
+        fn measure(state: &str) -> Option<Vec<f64>> {
+            state
+                .strip_prefix("x=")?
+                .parse::<f64>()
+                .ok()
+                .map(|x| vec![x])
+        }
+        let p = problem(
+            Expected::Place {
+                measure,
+                target: vec![2.0],
+                names: vec!["x".into()],
+                tolerance: 0.05,
+            },
+            Vec::new(),
+        );
+        let lang = Language::En;
+        assert!(check(&p, &Answer::State("x=2.03".into()), lang).correct);
+        let far = check(&p, &Answer::State("x=1.5".into()), lang);
+        assert!(
+            !far.correct && far.feedback.contains("0.5"),
+            "{}",
+            far.feedback
+        );
+        assert!(!check(&p, &Answer::State("nonsense".into()), lang).correct);
+    }
+}

@@ -263,3 +263,24 @@ pub fn latex_is_well_formed(text: &str) -> Result<(), String> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_checker_of_well_formed_latex_finds_what_breaks_a_document() {
+        let ok = "\\documentclass{article}\\begin{document}\\begin{enumerate}\\item \\{x\\}\\end{enumerate}\\end{document}";
+        assert!(latex_is_well_formed(ok).is_ok());
+        assert!(
+            latex_is_well_formed("\\documentclass{article}\\begin{document}{\\end{document}")
+                .is_err()
+        );
+        assert!(latex_is_well_formed(
+            "\\documentclass{article}\\begin{document}\\begin{itemize}\\end{document}"
+        )
+        .is_err());
+        assert!(latex_is_well_formed("\\begin{document}\\end{document}").is_err());
+        assert_eq!(tex("a_b & 50% {x}"), "a\\_b \\& 50\\% \\{x\\}");
+    }
+}

@@ -417,3 +417,21 @@ pub fn apply_check(
     session.verdict = Some(verdict);
     correct
 }
+
+#[cfg(test)]
+mod tests {
+    use super::parse_number;
+
+    #[test]
+    fn numbers_are_read_as_students_write_them() {
+        assert_eq!(parse_number("-1.5"), Some(-1.5));
+        assert_eq!(parse_number(" −1,5 "), Some(-1.5));
+        assert_eq!(parse_number("1/4"), Some(0.25));
+        assert_eq!(parse_number("-2/4"), Some(-0.5));
+        assert_eq!(parse_number(""), None);
+        assert_eq!(parse_number("abc"), None);
+        assert_eq!(parse_number("1/0"), None);
+        assert_eq!(parse_number("1e300"), None);
+        assert_eq!(parse_number("NaN"), None);
+    }
+}

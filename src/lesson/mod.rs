@@ -301,6 +301,37 @@ mod tests {
     use super::*;
 
     #[test]
+    fn an_exercise_link_takes_its_own_seed_and_leaves_the_lesson_s() {
+        let (exercise, rest) = take_exercise("n=5&seed=7&ex=enter_a&seed=3&dt=0.1");
+        assert_eq!(exercise, Some(("enter_a".to_owned(), Some("3".to_owned()))));
+        assert_eq!(rest, "n=5&seed=7&dt=0.1");
+        let (none, rest) = take_exercise("n=5&seed=7");
+        assert_eq!(none, None);
+        assert_eq!(rest, "n=5&seed=7");
+        let mut lessons = crate::lessons::registry();
+        let opened = open_link_with_language(&mut lessons, "#shadow?n=4&ex=no_such_thing&seed=2");
+        assert!(opened.exercise.is_none());
+        assert!(matches!(
+            opened.warnings.as_slice(),
+            [Warning::Malformed { key, value, .. }] if key == "ex" && value == "no_such_thing"
+        ));
+        for lesson in &lessons {
+            for spec in lesson.exercises() {
+                let link = format!("#{}?ex={}&seed=999999999", lesson.id(), spec.id);
+                let opened = open_link_with_language(&mut crate::lessons::registry(), &link);
+                let Some((found, seed)) = opened.exercise else {
+                    panic!("{link} opens no exercise");
+                };
+                assert_eq!((found.id, seed), (spec.id, 1), "{link}");
+                assert!(matches!(
+                    opened.warnings.as_slice(),
+                    [Warning::OutOfRange { key, .. }] if key == "seed"
+                ));
+            }
+        }
+    }
+
+    #[test]
     fn the_language_travels_in_the_link_and_a_bad_one_is_reported() {
         let mut lessons = crate::lessons::registry();
         let opened = open_link_with_language(&mut lessons, "#shadow?n=4&lang=en");
