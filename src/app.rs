@@ -156,6 +156,28 @@ impl LousaApp {
         self.exercise.as_ref()
     }
 
+    /// Checks an answer to the open exercise given as JSON (the shape `lousa exercise
+    /// --answer` takes) as if typed: the verdict is shown and the attempt recorded. For a
+    /// host page or a test driving the app from outside.
+    pub fn answer_json(&mut self, json: &str) -> Result<crate::exercise::Verdict, String> {
+        let lang = self.lang;
+        let mut session = self.exercise.take().ok_or("no exercise is open")?;
+        let problem = (session.spec.make)(session.seed, self.lesson().text(lang));
+        let parsed = serde_json::from_str(json)
+            .map_err(|e| e.to_string())
+            .and_then(|value| problem.parse_answer(&value));
+        let result = parsed.map(|answer| {
+            crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
+            session.verdict.clone()
+        });
+        let lesson = session.lesson;
+        let id = session.spec.id;
+        self.exercise = Some(session);
+        let verdict = result?.ok_or("no verdict")?;
+        self.record_attempt(lesson, id, verdict.correct);
+        Ok(verdict)
+    }
+
     /// The link of the current state (with the open exercise).
     pub fn current_link(&self) -> String {
         link_with_exercise(
@@ -190,7 +212,8 @@ impl LousaApp {
             let answer = Answer::State(self.lesson().state_query());
             let was_right = session.verdict.as_ref().is_some_and(|v| v.correct);
             let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
-            if correct && !was_right {
+            // Reaching the goal counts once, and not after the solution was shown.
+            if correct && !was_right && !session.solution_shown {
                 self.record_attempt(session.lesson, session.spec.id, true);
             }
         }

@@ -94,6 +94,28 @@ impl WebHandle {
         crate::exercise::progress::LocalStore.load()
     }
 
+    /// Answers the open exercise with JSON (as `lousa exercise --answer` takes it); returns
+    /// the verdict as JSON, or the reason it could not be checked.
+    #[wasm_bindgen(js_name = answerExercise)]
+    pub fn answer_exercise(&self, answer: &str) -> String {
+        let Some(mut app) = self.runner.app_mut::<LousaApp>() else {
+            return serde_json::json!({ "error": "the app is not running" }).to_string();
+        };
+        match app.answer_json(answer) {
+            Ok(v) => serde_json::json!({ "correct": v.correct, "mistake": v.mistake, "feedback": v.feedback }),
+            Err(e) => serde_json::json!({ "error": e }),
+        }
+        .to_string()
+    }
+
+    /// The progress the running app holds (what it read from the device, plus this visit).
+    #[wasm_bindgen(js_name = appProgress)]
+    pub fn app_progress(&self) -> Option<String> {
+        self.runner
+            .app_mut::<LousaApp>()
+            .map(|app| app.progress().to_json())
+    }
+
     /// Stops the app.
     pub fn destroy(&self) {
         self.runner.destroy();

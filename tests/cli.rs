@@ -184,3 +184,136 @@ fn a_closed_pipe_ends_the_output_quietly() {
         assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
     }
 }
+
+/// A command that must succeed, as JSON.
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = lousa(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+#[test]
+fn every_lesson_lists_exercises_and_each_prints_its_problem_and_judges_answers() {
+    let lessons = String::from_utf8_lossy(&lousa(&["lessons"]).stdout).to_string();
+    for lesson in lessons.lines().filter_map(|l| l.split('\t').next()) {
+        let list = json_of(&["exercises", lesson, "--lang", "en"]);
+        let list = list.as_array().expect("an array");
+        assert!(list.len() >= 4, "{lesson}: {} exercises", list.len());
+        let kinds: std::collections::BTreeSet<&str> =
+            list.iter().filter_map(|e| e["kind"].as_str()).collect();
+        assert!(kinds.len() >= 3, "{lesson}: kinds {kinds:?}");
+        for entry in list {
+            let id = entry["id"].as_str().expect("an id");
+            assert!(entry["title"].as_str().is_some_and(|t| !t.is_empty()));
+            let problem = json_of(&["exercise", lesson, id, "--seed", "17", "--lang", "en"]);
+            for key in ["lesson", "id", "kind", "seed", "prompt", "given", "answer"] {
+                assert!(
+                    !problem[key].is_null(),
+                    "{lesson}/{id}: no {key}: {problem}"
+                );
+            }
+            assert_eq!(problem["seed"], 17);
+            assert!(problem["given"].is_object());
+            // The reference answer, given back, is right.
+            let answer = problem["answer"].to_string();
+            let verdict = json_of(&["exercise", lesson, id, "--seed", "17", "--answer", &answer]);
+            assert_eq!(verdict["correct"], true, "{lesson}/{id}: {verdict}");
+            assert!(verdict["mistake"].is_null());
+            assert!(verdict["feedback"].as_str().is_some());
+        }
+    }
+}
+
+#[test]
+fn exercise_errors_are_words_not_panics() {
+    for args in [
+        vec!["exercise", "shadow", "no_such", "--seed", "1"],
+        vec!["exercise", "shadow", "x"],
+        vec!["exercise", "shadow", "x", "--seed", "0"],
+        vec!["exercises", "nowhere"],
+        vec!["sheet", "shadow", "--seeds", "5..1", "--out", "/tmp/x.md"],
+        vec![
+            "sheet",
+            "shadow",
+            "--seeds",
+            "1..9999",
+            "--out",
+            "/tmp/x.md",
+        ],
+    ] {
+        let out = lousa(&args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.starts_with("error: ") && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+    // A malformed or mis-shaped answer is reported, not judged.
+    let first = json_of(&["exercises", "shadow"]);
+    let id = first[0]["id"].as_str().expect("an id").to_owned();
+    for answer in ["not json", "[[1,2],[3]]", "\"words\""] {
+        let out = lousa(&["exercise", "shadow", &id, "--seed", "1", "--answer", answer]);
+        let text = String::from_utf8_lossy(&out.stdout);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !err.contains("panicked")
+                && (!out.status.success() || text.contains("\"correct\": false")),
+            "{answer}: {text} {err}"
+        );
+    }
+}
+
+#[test]
+fn a_sheet_has_every_variant_and_its_answer_key_and_is_well_formed_latex() {
+    let dir = std::env::temp_dir().join(format!("lousa-sheet-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let tex = dir.join("sheet.tex");
+    let md = dir.join("sheet.md");
+    for (path, lang) in [(&tex, "pt"), (&md, "en")] {
+        let out = lousa(&[
+            "sheet",
+            "shadow",
+            "--seeds",
+            "1..3",
+            "--out",
+            path.to_str().expect("a path"),
+            "--lang",
+            lang,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let text = std::fs::read_to_string(&tex).expect("the sheet");
+    lousa::exercise::sheet::latex_is_well_formed(&text).expect("well-formed LaTeX");
+    assert!(text.contains("Gabarito"));
+    assert!(
+        text.matches("(seed 2)").count() >= 4,
+        "every exercise for seed 2"
+    );
+    let markdown = std::fs::read_to_string(&md).expect("the sheet");
+    assert!(markdown.contains("# Answer key"));
+    // Compile it where a TeX installation is there (CI installs none; the check above
+    // stands for it then).
+    let pdflatex = Command::new("pdflatex").arg("--version").output();
+    if pdflatex.is_ok_and(|o| o.status.success()) {
+        let out = Command::new("pdflatex")
+            .args(["-interaction=nonstopmode", "-halt-on-error", "sheet.tex"])
+            .current_dir(&dir)
+            .output()
+            .expect("pdflatex runs");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -364,19 +364,18 @@ fn order_widget(ui: &mut egui::Ui, lang: Language, session: &mut Session) {
                         "exercise_move_right",
                         &[("factor", factor.clone())],
                     );
-                    if ui
-                        .add_enabled(i > 0, egui::Button::new("◀").small())
-                        .on_hover_text(&left)
-                        .clicked()
-                    {
+                    let button = |ui: &mut egui::Ui, text: &str, enabled: bool, name: &str| {
+                        let response = ui.add_enabled(enabled, egui::Button::new(text).small());
+                        response.widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::Button, enabled, name)
+                        });
+                        response.on_hover_text(name).clicked()
+                    };
+                    if button(ui, "◀", i > 0, &left) {
                         swap = Some((i - 1, i));
                     }
                     ui.label(RichText::new(factor).monospace().strong());
-                    if ui
-                        .add_enabled(i + 1 < n, egui::Button::new("▶").small())
-                        .on_hover_text(&right)
-                        .clicked()
-                    {
+                    if button(ui, "▶", i + 1 < n, &right) {
                         swap = Some((i, i + 1));
                     }
                 });
