@@ -496,3 +496,142 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
         .query_by_label_contains("o campo não é linear")
         .is_some());
 }
+
+/// The first lesson (in course order) with an exercise of `kind`, and that exercise.
+fn first_exercise_of(
+    kind: lousa::exercise::Kind,
+) -> Option<(Box<dyn lousa::lesson::Lesson>, lousa::exercise::Spec)> {
+    registry().into_iter().find_map(|lesson| {
+        let spec = lesson
+            .exercises()
+            .iter()
+            .find(|s| s.kind == kind)
+            .copied()?;
+        Some((lesson, spec))
+    })
+}
+
+#[test]
+fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it() {
+    use lousa::exercise::{Expected, Kind};
+    let seed = 3;
+    for kind in [Kind::Matrix, Kind::Point, Kind::Order, Kind::Choose] {
+        let Some((lesson, spec)) = first_exercise_of(kind) else {
+            panic!("no lesson has an exercise of kind {kind:?}");
+        };
+        let mut harness = harness(&format!("#{}?ex={}&seed={seed}", lesson.id(), spec.id));
+        assert_eq!(
+            harness.state().exercise().map(|e| (e.spec.id, e.seed)),
+            Some((spec.id, seed)),
+            "the deep link opens the exercise"
+        );
+        let problem = (spec.make)(seed, lesson.text(Language::Pt));
+        // A wrong answer first (a choice, or nothing typed): rejected, the typing kept.
+        match &problem.expected {
+            Expected::Matrix { rows, .. } => {
+                for (r, row) in rows.iter().enumerate() {
+                    for (c, value) in row.iter().enumerate() {
+                        harness
+                            .get_by_label(&format!("linha {}, coluna {}", r + 1, c + 1))
+                            .type_text(&format!("{value}"));
+                        harness.run();
+                    }
+                }
+            }
+            Expected::Point { value, names, .. } => {
+                for (v, name) in value.iter().zip(names) {
+                    harness
+                        .get_by_label(&format!("{name} ="))
+                        .type_text(&format!("{v}"));
+                    harness.run();
+                }
+            }
+            Expected::Order { factors, .. } => {
+                // Bubble each factor to its place with the ◀ buttons.
+                for (target, factor) in factors.iter().enumerate() {
+                    loop {
+                        let order = harness
+                            .state()
+                            .exercise()
+                            .map(|e| e.order.clone())
+                            .unwrap_or_default();
+                        let Some(at) = order.iter().position(|f| f == factor) else {
+                            panic!("{factor} is not offered");
+                        };
+                        if at <= target {
+                            break;
+                        }
+                        harness
+                            .get_by_label(&format!("Mover {factor} para a esquerda"))
+                            .click();
+                        harness.run();
+                    }
+                }
+            }
+            Expected::Choose {
+                options, correct, ..
+            } => {
+                let wrong = (correct + 1) % options.len();
+                let label = |i: usize| format!("({}) {}", char::from(b'a' + i as u8), options[i]);
+                harness.get_by_label(&label(wrong)).click();
+                harness.run();
+                harness.get_by_label("Conferir").click();
+                harness.run();
+                assert!(
+                    harness.query_by_label_contains("✗").is_some(),
+                    "a wrong option is not refused"
+                );
+                harness.get_by_label(&label(*correct)).click();
+                harness.run();
+            }
+            Expected::Place { .. } => unreachable!(),
+        }
+        harness.get_by_label("Conferir").click();
+        harness.run();
+        let verdict = harness.state().exercise().and_then(|e| e.verdict.clone());
+        assert!(
+            verdict.as_ref().is_some_and(|v| v.correct),
+            "{}/{}: {verdict:?}",
+            lesson.id(),
+            spec.id
+        );
+        assert!(
+            harness.query_by_label_contains("✔").is_some(),
+            "the verdict is shown"
+        );
+        assert!(harness.state().progress().get(lesson.id(), spec.id).solved);
+        // The overview counts it.
+        harness.get_by_label("Progresso").click();
+        harness.run();
+        assert!(
+            harness.query_by_label_contains("1 de ").is_some(),
+            "the progress overview does not show the solved exercise"
+        );
+    }
+}
+
+#[test]
+fn a_place_exercise_is_checked_live_and_showing_the_solution_reaches_the_goal() {
+    let Some((lesson, spec)) = first_exercise_of(lousa::exercise::Kind::Place) else {
+        panic!("no lesson has a place exercise");
+    };
+    let mut harness = harness(&format!("#{}?ex={}&seed=5", lesson.id(), spec.id));
+    let verdict = harness.state().exercise().and_then(|e| e.verdict.clone());
+    assert!(
+        verdict.is_some_and(|v| !v.correct),
+        "the start already satisfies the goal"
+    );
+    harness.get_by_label("Dica").click();
+    harness.run();
+    assert!(harness.query_by_label_contains("Dica 1").is_some());
+    harness.get_by_label("Mostrar a solução").click();
+    harness.run();
+    harness.run();
+    let verdict = harness.state().exercise().and_then(|e| e.verdict.clone());
+    assert!(
+        verdict.is_some_and(|v| v.correct),
+        "the solution does not reach the goal"
+    );
+    // Shown, not solved.
+    assert!(!harness.state().progress().get(lesson.id(), spec.id).solved);
+}

@@ -395,6 +395,22 @@ await test("the particles lesson opens by deep link at the link's step, draws it
   }
 });
 
+await test("an exercise deep link opens it, an answer is checked, and the progress survives a reload", async () => {
+  await openLesson(page, "#perspective?ex=image_point&seed=12", 1);
+  await page.waitForFunction(() => decodeURIComponent(window.location.hash).includes("ex=image_point&seed=12"), null, { timeout: 30_000 });
+  const wrong = JSON.parse(await page.evaluate(() => window.lousaHandle.answerExercise("[0, 0, 0]")));
+  assert(wrong.correct === false && typeof wrong.feedback === "string", `a wrong answer: ${JSON.stringify(wrong)}`);
+  const shown = JSON.parse(await page.evaluate(() => window.lousaHandle.answerExercise("not json")));
+  assert(typeof shown.error === "string", "unreadable JSON is reported");
+  // The attempt is recorded (what is right is tested natively, in tests/ui.rs and tests/cli.rs).
+  const before = JSON.parse(await page.evaluate(() => window.lousaHandle.appProgress()));
+  assert(before.records["perspective/image_point"].tried === 1, `one attempt recorded: ${JSON.stringify(before)}`);
+  await page.reload();
+  await page.waitForFunction(() => window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1, null, { timeout: 60_000 });
+  const after = JSON.parse(await page.evaluate(() => window.lousaHandle.appProgress()));
+  assert(after.records["perspective/image_point"]?.tried === 1, `the progress did not survive the reload: ${JSON.stringify(after)}`);
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
