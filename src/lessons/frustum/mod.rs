@@ -8,6 +8,7 @@
 //! the objects morphing into the cube, the window view), `ui.rs` (controls and the plot of
 //! z_ndc against z_eye), `math.rs` (pure formulas).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -129,5 +130,9 @@ impl Lesson for PerspectiveNormalization {
 
     fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
         (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 }
