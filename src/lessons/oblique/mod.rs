@@ -8,6 +8,7 @@
 //! objects, the world, the two image views), `ui.rs` (controls and presets), `math.rs`
 //! (pure formulas).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -106,5 +107,9 @@ impl Lesson for Oblique {
 
     fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
         (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 }
