@@ -586,7 +586,7 @@ mod tests {
                     "T({}, {}, {})",
                     show(-(l + r) / 2.0),
                     show(-(b + t) / 2.0),
-                    show((n + f) / 2.0)
+                    show(f64::midpoint(n, f))
                 ),
                 format!("N({}, {})", show(n), show(f)),
             ];

@@ -10,6 +10,7 @@
 //! `math.rs` (pure formulas).
 
 mod car;
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -126,5 +127,9 @@ impl Lesson for Instances {
 
     fn tick(&mut self, dt: f32) -> bool {
         self.roll(dt)
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 }
