@@ -151,6 +151,17 @@ impl LousaApp {
         self.exercise = Some(Session::new(lesson_id, spec, seed, &problem));
     }
 
+    /// Whether the lesson's numbers (matrices, chains, the tracked vertex, facts) are held
+    /// back because they would give away the open exercise's answer: until it is solved or
+    /// its solution shown (a place exercise keeps them — they are what the student moves).
+    pub fn answer_hidden(&self) -> bool {
+        self.exercise.as_ref().is_some_and(|e| {
+            e.spec.kind != crate::exercise::Kind::Place
+                && !e.solution_shown
+                && !e.verdict.as_ref().is_some_and(|v| v.correct)
+        })
+    }
+
     /// The open exercise.
     pub fn exercise(&self) -> Option<&Session> {
         self.exercise.as_ref()
@@ -560,6 +571,10 @@ impl LousaApp {
         let lang = self.lang;
         self.exercise_panel(ui);
         self.exercise_list(ui);
+        if self.answer_hidden() {
+            ui.label(RichText::new(tr(lang, "exercise_answer_hidden")).color(palette::SECONDARY));
+            return;
+        }
         ui.heading(tr(lang, "parameters"));
         self.lesson_mut().controls_ui(ui, lang);
         ui.add_space(6.0);

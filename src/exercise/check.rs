@@ -79,11 +79,18 @@ pub fn check(problem: &Problem, answer: &Answer, lang: Language) -> Verdict {
     if let Some(verdict) = right_answer(problem, answer, tolerance, lang) {
         return verdict;
     }
-    if let Some(mistake) = problem
-        .mistakes
-        .iter()
-        .find(|m| same(answer, &m.answer, tolerance))
-    {
+    // A place exercise's mistake is a state: it is recognised by what it measures (the
+    // camera or another control may differ), not by its text.
+    let matches = |m: &&super::Mistake| match (&problem.expected, answer, &m.answer) {
+        (Expected::Place { measure, .. }, Answer::State(given), Answer::State(wrong)) => {
+            match (measure(given), measure(wrong)) {
+                (Some(a), Some(b)) => same(&Answer::Point(a), &Answer::Point(b), tolerance),
+                _ => given == wrong,
+            }
+        }
+        _ => same(answer, &m.answer, tolerance),
+    };
+    if let Some(mistake) = problem.mistakes.iter().find(matches) {
         return Verdict {
             correct: false,
             mistake: Some(mistake.id),
