@@ -8,6 +8,7 @@
 //! notices), `scene.rs` (the objects, the morphing world, the window and top views), `ui.rs`
 //! (controls), `math.rs` (pure formulas).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -72,6 +73,10 @@ impl Lesson for Ortho {
 
     fn catalog(&self) -> &'static Catalog {
         catalog()
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn load_state(&mut self, query: &str) -> Vec<Warning> {

@@ -5,6 +5,7 @@
 //! `report.rs` (M, the chain (M · p) ÷ w, the closed form beside it, notices), `scene.rs`
 //! (what the four views draw), `ui.rs` (controls and presets), `math.rs` (pure formulas).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -64,6 +65,10 @@ impl Lesson for Perspective {
 
     fn catalog(&self) -> &'static Catalog {
         catalog()
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn load_state(&mut self, query: &str) -> Vec<Warning> {

@@ -8,6 +8,7 @@
 //! objects, shadows, the chain's steps and the three views), `ui.rs` (controls and presets),
 //! `math.rs` (pure formulas).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -73,6 +74,10 @@ impl Lesson for Shadow {
 
     fn catalog(&self) -> &'static Catalog {
         catalog()
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn load_state(&mut self, query: &str) -> Vec<Warning> {

@@ -1,0 +1,3 @@
+//! The lesson's exercises.
+
+pub(super) const SPECS: &[crate::exercise::Spec] = &[];
