@@ -531,17 +531,22 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
             Expected::Matrix { rows, .. } => {
                 for (r, row) in rows.iter().enumerate() {
                     for (c, value) in row.iter().enumerate() {
-                        harness
-                            .get_by_label(&format!("linha {}, coluna {}", r + 1, c + 1))
-                            .type_text(&format!("{value}"));
+                        let label = format!("linha {}, coluna {}", r + 1, c + 1);
+                        harness.get_by_label(&label).focus();
+                        harness.run();
+                        harness.get_by_label(&label).type_text(&format!("{value}"));
                         harness.run();
                     }
                 }
             }
             Expected::Point { value, names, .. } => {
                 for (v, name) in value.iter().zip(names) {
+                    let label = format!("{name} =");
+                    let input = egui::accesskit::Role::TextInput;
+                    harness.get_by_role_and_label(input, &label).focus();
+                    harness.run();
                     harness
-                        .get_by_label(&format!("{name} ="))
+                        .get_by_role_and_label(input, &label)
                         .type_text(&format!("{v}"));
                     harness.run();
                 }
@@ -577,9 +582,10 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
                 harness.run();
                 harness.get_by_label("Conferir").click();
                 harness.run();
+                let refused = harness.state().exercise().and_then(|e| e.verdict.clone());
                 assert!(
-                    harness.query_by_label_contains("✗").is_some(),
-                    "a wrong option is not refused"
+                    refused.is_some_and(|v| !v.correct && !v.feedback.is_empty()),
+                    "a wrong option is not refused with its explanation"
                 );
                 harness.get_by_label(&label(*correct)).click();
                 harness.run();
@@ -591,12 +597,16 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
         let verdict = harness.state().exercise().and_then(|e| e.verdict.clone());
         assert!(
             verdict.as_ref().is_some_and(|v| v.correct),
-            "{}/{}: {verdict:?}",
+            "{}/{}: {verdict:?} {:?}",
             lesson.id(),
-            spec.id
+            spec.id,
+            harness
+                .state()
+                .exercise()
+                .map(|e| (e.cells.clone(), e.unreadable.clone()))
         );
         assert!(
-            harness.query_by_label_contains("✔").is_some(),
+            harness.query_all_by_label_contains("√").count() > 0,
             "the verdict is shown"
         );
         assert!(harness.state().progress().get(lesson.id(), spec.id).solved);
@@ -604,7 +614,7 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
         harness.get_by_label("Progresso").click();
         harness.run();
         assert!(
-            harness.query_by_label_contains("1 de ").is_some(),
+            harness.query_all_by_label_contains("1 de ").count() > 0,
             "the progress overview does not show the solved exercise"
         );
     }

@@ -294,7 +294,7 @@ fn answer_widget(
                             egui::WidgetInfo::labeled(egui::Role::TextInput, true, &label)
                         });
                         if marked {
-                            ui.label(RichText::new("✗").color(palette::WARNING));
+                            ui.label(RichText::new("×").color(palette::WARNING));
                         }
                         if c + 1 == n {
                             ui.end_row();
@@ -305,13 +305,16 @@ fn answer_widget(
         Expected::Point { names, .. } => {
             ui.horizontal_wrapped(|ui| {
                 for (cell, name) in session.cells.iter_mut().zip(names) {
-                    let label = ui.label(format!("{name} ="));
-                    ui.add(
+                    let label = format!("{name} =");
+                    ui.label(&label);
+                    let response = ui.add(
                         egui::TextEdit::singleline(cell)
                             .desired_width(70.0)
                             .hint_text("0"),
-                    )
-                    .labelled_by(label.id);
+                    );
+                    response.widget_info(|| {
+                        egui::WidgetInfo::labeled(egui::Role::TextInput, true, &label)
+                    });
                 }
             });
         }
@@ -393,9 +396,9 @@ fn verdict_lines(ui: &mut egui::Ui, session: &Session) {
         return;
     };
     let (mark, color) = if verdict.correct {
-        ("✔", palette::RIGHT)
+        ("√", palette::RIGHT)
     } else {
-        ("✗", palette::WARNING)
+        ("×", palette::WARNING)
     };
     ui.label(
         RichText::new(format!("{mark} {}", verdict.feedback))
