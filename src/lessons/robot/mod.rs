@@ -8,6 +8,7 @@
 //! parts, the chain in progress, joints and handles; the views), `ui.rs` (joint controls,
 //! the tree and the stack traversal), `math.rs` (pure formulas, inverse kinematics).
 
+mod exercises;
 pub mod math;
 mod report;
 mod scene;
@@ -101,6 +102,10 @@ impl Lesson for Robot {
             "elbow=down",
             "theta=-180&phi=-150&psi=170",
         ]
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn report(&self, lang: Language) -> Report {
