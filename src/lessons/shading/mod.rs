@@ -12,6 +12,7 @@
 //! term alone), `ui.rs` (controls), `phong.rs` (the Phong formula), `pick.rs` (ray–triangle
 //! picking).
 
+mod exercises;
 mod lights;
 mod materials;
 pub mod phong;
@@ -142,6 +143,10 @@ impl Lesson for Shading {
             "pick=floor,1.5,-2",
             "pick=sphere,0,180",
         ]
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn report(&self, lang: Language) -> Report {
