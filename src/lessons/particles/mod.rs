@@ -15,6 +15,7 @@ pub mod bench;
 pub mod cloud;
 pub mod emitter;
 pub mod energy;
+mod exercises;
 pub mod field;
 pub mod gpu_params;
 pub mod integrator;
@@ -125,6 +126,10 @@ impl Lesson for Particles {
 
     fn notable_states(&self) -> &'static [&'static str] {
         presets::NOTABLE
+    }
+
+    fn exercises(&self) -> &'static [crate::exercise::Spec] {
+        exercises::SPECS
     }
 
     fn report(&self, lang: Language) -> Report {
