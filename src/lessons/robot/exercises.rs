@@ -338,7 +338,11 @@ fn reach(seed: u32, t: Text) -> Problem {
         })
         .find(|pose| far(*pose))
         .unwrap_or(angles(-90.0, -60.0, -60.0));
-    let target = vector(end_effector(pose, false));
+    // As it is written (four decimals), well within the tolerance.
+    let target: Vec<f64> = vector(end_effector(pose, false))
+        .into_iter()
+        .map(|x| (x * 1e4).round() / 1e4)
+        .collect();
     let elbow = if pose.psi_deg <= 0.0 { "up" } else { "down" };
     Problem {
         prompt: t.fill("exercise_reach_prompt", &[("target", show_vector(&target))]),

@@ -43,8 +43,10 @@ pub(super) const SPECS: &[Spec] = &[
     },
 ];
 
-/// How close a typed term must be (relative above 1).
-const TOLERANCE: f64 = 0.005;
+/// How close a typed term must be (relative above 1): three decimals.
+const TOLERANCE: f64 = 0.002;
+/// The smallest term asked for, so that the tolerance stays a small fraction of it.
+const MIN_TERM: f64 = 0.1;
 /// How close the placed light must bring the diffuse term.
 const PLACE_TOLERANCE: f64 = 0.01;
 /// From a floor point to the light: vectors with whole lengths (3, 5 or 7), above the floor.
@@ -157,7 +159,20 @@ fn in_the_open(p: [f64; 3]) -> bool {
 /// The floor's height and diffuse colour, from the lesson's own objects.
 fn floor() -> (f64, Vec3) {
     let floor = &Shading::default().objects()[1];
-    (f64::from(floor.world_from_object.w_axis.y), floor.diffuse)
+    (
+        tidy(f64::from(floor.world_from_object.w_axis.y)),
+        floor.diffuse,
+    )
+}
+
+/// A number read from f32 constants, as it is written (four decimals).
+fn tidy(x: f64) -> f64 {
+    (x * 1e4).round() / 1e4
+}
+
+/// A colour's channels, as they are written.
+fn tidy_colour(c: Vec3) -> Vec<f64> {
+    numbers(c).into_iter().map(tidy).collect()
 }
 
 /// The numbers of a point light's diffuse term: f, l·n, d, and (P − p)_y (l·n before
@@ -209,24 +224,42 @@ fn diffuse_mistakes(
     )
 }
 
-/// The diffuse term a point light gives a floor point.
-fn diffuse(seed: u32, t: Text) -> Problem {
-    let mut draw = Draw::new(seed);
-    let (floor_y, kd) = floor();
-    let (point, offset, scale) = (0..64)
+/// A floor point, the offset to the light and its scale, the light's intensity and b: a
+/// light in the open that lights the point well above the tolerance.
+fn draw_point_light(
+    draw: &mut Draw,
+    floor_y: f64,
+    kd: Vec3,
+) -> ([f64; 3], [f64; 3], f64, f64, f64) {
+    (0..64)
         .map(|_| {
             let point = [
                 draw.stepped(-3.0, 2.5, 0.5) + 0.25,
                 floor_y,
                 draw.stepped(-3.0, 2.5, 0.5) + 0.25,
             ];
-            (point, draw.pick(&OFFSETS), draw.pick(&[0.5, 1.0]))
+            let (offset, scale) = (draw.pick(&OFFSETS), draw.pick(&[0.5, 1.0]));
+            let (intensity, b) = (
+                draw.stepped(0.5, 1.5, 0.25),
+                draw.pick(&[0.0, 0.1, 0.2, 0.5]),
+            );
+            (point, offset, scale, intensity, b)
         })
-        .find(|(p, w, s)| in_the_open([p[0] + s * w[0], p[1] + s * w[1], p[2] + s * w[2]]))
-        .unwrap_or(([1.25, floor_y, 1.25], OFFSETS[0], 1.0));
-    let light = [0, 1, 2].map(|i| point[i] + scale * offset[i]);
-    let intensity = draw.stepped(0.5, 1.5, 0.25);
-    let b = draw.pick(&[0.0, 0.1, 0.2, 0.5]);
+        .find(|(p, w, s, i, b)| {
+            let length = dot(*w, *w).sqrt();
+            let lit = i * w[1] / length / (1.0 + b * s * length);
+            in_the_open([p[0] + s * w[0], p[1] + s * w[1], p[2] + s * w[2]])
+                && lit * f64::from(kd.min_element()) >= MIN_TERM
+        })
+        .unwrap_or(([1.25, floor_y, 1.25], OFFSETS[0], 1.0, 1.0, 0.0))
+}
+
+/// The diffuse term a point light gives a floor point.
+fn diffuse(seed: u32, t: Text) -> Problem {
+    let mut draw = Draw::new(seed);
+    let (floor_y, kd) = floor();
+    let (point, offset, scale, intensity, b) = draw_point_light(&mut draw, floor_y, kd);
+    let light = [0, 1, 2].map(|i| tidy(point[i] + scale * offset[i]));
     let lights = format!(
         "l1=point&l1p={}&l1c={i},{i},{i}&l1k=1,{},0",
         link_vector(light),
@@ -273,7 +306,7 @@ fn diffuse(seed: u32, t: Text) -> Problem {
                 Given::Vector(light.to_vec()),
             ),
             ("I".to_owned(), Given::Vector(vec![intensity; 3])),
-            ("k_d".to_owned(), Given::Vector(numbers(kd))),
+            ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
             ("(a, b, c)".to_owned(), Given::Vector(vec![1.0, b, 0.0])),
         ],
         expected: Expected::Point {
@@ -347,18 +380,31 @@ fn specular_mistakes(
     )
 }
 
+/// l, v, k_s, I and α of a highlight well above the tolerance (n = (0, 1, 0)).
+fn draw_highlight(draw: &mut Draw) -> ([f64; 3], [f64; 3], f64, f64, f64) {
+    let mirror = |l: [f64; 3]| [-l[0], l[1], -l[2]];
+    (0..256)
+        .map(|_| {
+            (
+                draw.pick(&UNITS),
+                draw.pick(&UNITS),
+                draw.pick(&[0.5, 0.6, 0.8, 1.0]),
+                draw.pick(&[0.5, 0.8, 1.0, 1.2, 1.5]),
+                draw.pick(&[2.0, 3.0, 4.0, 5.0, 8.0, 10.0, 16.0]),
+            )
+        })
+        .find(|(l, v, ks, i, alpha)| {
+            let r_dot_v = dot(mirror(*l), *v);
+            l != v && r_dot_v > 0.0 && ks * i * r_dot_v.powf(*alpha) >= MIN_TERM
+        })
+        .unwrap_or((UNITS[0], UNITS[2], 1.0, 1.0, 2.0))
+}
+
 /// The specular term for given unit l, n and v.
 fn specular(seed: u32, t: Text) -> Problem {
     let mut draw = Draw::new(seed);
     let n = [0.0, 1.0, 0.0];
-    let mirror = |l: [f64; 3]| [-l[0], l[1], -l[2]];
-    let (l, v) = (0..64)
-        .map(|_| (draw.pick(&UNITS), draw.pick(&UNITS)))
-        .find(|(l, v)| dot(mirror(*l), *v) >= 0.3 && l != v)
-        .unwrap_or((UNITS[0], UNITS[1]));
-    let ks = draw.pick(&[0.5, 0.6, 0.8, 1.0]);
-    let intensity = draw.pick(&[0.5, 0.8, 1.0, 1.2, 1.5]);
-    let alpha = draw.pick(&[2.0, 3.0, 4.0, 5.0, 8.0, 10.0, 16.0]);
+    let (l, v, ks, intensity, alpha) = draw_highlight(&mut draw);
     let material = Material {
         ambient: Vec3::ZERO,
         diffuse: Vec3::ZERO,
@@ -552,7 +598,7 @@ fn place_light(seed: u32, t: Text) -> Problem {
         .unwrap_or(([-2.25, floor_y, 2.25], sides[0]));
     let goal = light_at(point, side, 4.0 * cosine, 4.0 * sine);
     let start = light_at(point, [-side[0], -side[1]], 0.5, 3.5);
-    let target = f64::from(kd.x) * intensity * cosine;
+    let target = tidy(f64::from(kd.x) * intensity * cosine);
     let rest = format!(
         "l1c={i},{i},{i}&l1k=1,0,0&pick=floor,{},{}",
         link_number(point[0]),
@@ -569,7 +615,7 @@ fn place_light(seed: u32, t: Text) -> Problem {
                 t.get("exercise_given_point").to_owned(),
                 Given::Vector(point.to_vec()),
             ),
-            ("k_d".to_owned(), Given::Vector(numbers(kd))),
+            ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
             ("I".to_owned(), Given::Vector(vec![intensity; 3])),
             (
                 t.get("exercise_given_goal").to_owned(),
@@ -589,7 +635,7 @@ fn place_light(seed: u32, t: Text) -> Problem {
                 "exercise_place_hint_2",
                 &[
                     ("cos", show(cosine)),
-                    ("kd", show(f64::from(kd.x))),
+                    ("kd", show(tidy(f64::from(kd.x)))),
                     ("i", show(intensity)),
                 ],
             ),
