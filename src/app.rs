@@ -8,7 +8,7 @@ use egui::RichText;
 
 use crate::exercise::progress::{MemoryStore, Progress, ProgressStore};
 use crate::exercise::ui::Session;
-use crate::exercise::{Answer, Spec};
+use crate::exercise::{Answer, Kind, Spec};
 use crate::i18n::{tr, warning_text, Language};
 use crate::lesson::{link_with_exercise, open_link_with_language, Lesson};
 use crate::lessons::registry;
@@ -153,13 +153,12 @@ impl LousaApp {
 
     /// Whether the lesson's numbers (matrices, chains, the tracked vertex, facts) are held
     /// back because they would give away the open exercise's answer: until it is solved or
-    /// its solution shown (a place exercise keeps them — they are what the student moves).
+    /// its solution shown. The controls stay for a place exercise (they are what the
+    /// student moves), and go for the others.
     pub fn answer_hidden(&self) -> bool {
-        self.exercise.as_ref().is_some_and(|e| {
-            e.spec.kind != crate::exercise::Kind::Place
-                && !e.solution_shown
-                && !e.verdict.as_ref().is_some_and(|v| v.correct)
-        })
+        self.exercise
+            .as_ref()
+            .is_some_and(|e| !e.solution_shown && !e.verdict.as_ref().is_some_and(|v| v.correct))
     }
 
     /// The open exercise.
@@ -573,11 +572,20 @@ impl LousaApp {
         self.exercise_list(ui);
         if self.answer_hidden() {
             ui.label(RichText::new(tr(lang, "exercise_answer_hidden")).color(palette::SECONDARY));
-            return;
+            if self
+                .exercise
+                .as_ref()
+                .is_some_and(|e| e.spec.kind != Kind::Place)
+            {
+                return;
+            }
         }
         ui.heading(tr(lang, "parameters"));
         self.lesson_mut().controls_ui(ui, lang);
         ui.add_space(6.0);
+        if self.answer_hidden() {
+            return;
+        }
         for chain in &report.chains {
             let action = chain_card(ui, lang, report, chain, self.playing);
             if let Some(step) = action.step {

@@ -497,6 +497,80 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
         .is_some());
 }
 
+/// Types, orders or chooses the reference answer of `problem` in the open exercise's panel
+/// (a choice is first answered wrongly, which must be refused with its explanation).
+fn answer_through_the_ui(
+    harness: &mut Harness<'static, LousaApp>,
+    problem: &lousa::exercise::Problem,
+) {
+    use lousa::exercise::Expected;
+    match &problem.expected {
+        Expected::Matrix { rows, .. } => {
+            for (r, row) in rows.iter().enumerate() {
+                for (c, value) in row.iter().enumerate() {
+                    let label = format!("linha {}, coluna {}", r + 1, c + 1);
+                    harness.get_by_label(&label).focus();
+                    harness.run();
+                    harness.get_by_label(&label).type_text(&format!("{value}"));
+                    harness.run();
+                }
+            }
+        }
+        Expected::Point { value, names, .. } => {
+            for (v, name) in value.iter().zip(names) {
+                let label = format!("{name} =");
+                let input = egui::accesskit::Role::TextInput;
+                harness.get_by_role_and_label(input, &label).focus();
+                harness.run();
+                harness
+                    .get_by_role_and_label(input, &label)
+                    .type_text(&format!("{v}"));
+                harness.run();
+            }
+        }
+        Expected::Order { factors, .. } => {
+            // Bubble each factor to its place with the ◀ buttons.
+            for (target, factor) in factors.iter().enumerate() {
+                loop {
+                    let order = harness
+                        .state()
+                        .exercise()
+                        .map(|e| e.order.clone())
+                        .unwrap_or_default();
+                    let Some(at) = order.iter().position(|f| f == factor) else {
+                        panic!("{factor} is not offered");
+                    };
+                    if at <= target {
+                        break;
+                    }
+                    harness
+                        .get_by_label(&format!("Mover {factor} para a esquerda"))
+                        .click();
+                    harness.run();
+                }
+            }
+        }
+        Expected::Choose {
+            options, correct, ..
+        } => {
+            let wrong = (correct + 1) % options.len();
+            let label = |i: usize| format!("({}) {}", char::from(b'a' + i as u8), options[i]);
+            harness.get_by_label(&label(wrong)).click();
+            harness.run();
+            harness.get_by_label("Conferir").click();
+            harness.run();
+            let refused = harness.state().exercise().and_then(|e| e.verdict.clone());
+            assert!(
+                refused.is_some_and(|v| !v.correct && !v.feedback.is_empty()),
+                "a wrong option is not refused with its explanation"
+            );
+            harness.get_by_label(&label(*correct)).click();
+            harness.run();
+        }
+        Expected::Place { .. } => unreachable!(),
+    }
+}
+
 /// The first lesson (in course order) with an exercise of `kind`, and that exercise.
 fn first_exercise_of(
     kind: lousa::exercise::Kind,
@@ -513,7 +587,7 @@ fn first_exercise_of(
 
 #[test]
 fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it() {
-    use lousa::exercise::{Expected, Kind};
+    use lousa::exercise::Kind;
     let seed = 3;
     for kind in [Kind::Matrix, Kind::Point, Kind::Order, Kind::Choose] {
         let Some((lesson, spec)) = first_exercise_of(kind) else {
@@ -526,72 +600,7 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
             "the deep link opens the exercise"
         );
         let problem = (spec.make)(seed, lesson.text(Language::Pt));
-        // A wrong answer first (a choice, or nothing typed): rejected, the typing kept.
-        match &problem.expected {
-            Expected::Matrix { rows, .. } => {
-                for (r, row) in rows.iter().enumerate() {
-                    for (c, value) in row.iter().enumerate() {
-                        let label = format!("linha {}, coluna {}", r + 1, c + 1);
-                        harness.get_by_label(&label).focus();
-                        harness.run();
-                        harness.get_by_label(&label).type_text(&format!("{value}"));
-                        harness.run();
-                    }
-                }
-            }
-            Expected::Point { value, names, .. } => {
-                for (v, name) in value.iter().zip(names) {
-                    let label = format!("{name} =");
-                    let input = egui::accesskit::Role::TextInput;
-                    harness.get_by_role_and_label(input, &label).focus();
-                    harness.run();
-                    harness
-                        .get_by_role_and_label(input, &label)
-                        .type_text(&format!("{v}"));
-                    harness.run();
-                }
-            }
-            Expected::Order { factors, .. } => {
-                // Bubble each factor to its place with the ◀ buttons.
-                for (target, factor) in factors.iter().enumerate() {
-                    loop {
-                        let order = harness
-                            .state()
-                            .exercise()
-                            .map(|e| e.order.clone())
-                            .unwrap_or_default();
-                        let Some(at) = order.iter().position(|f| f == factor) else {
-                            panic!("{factor} is not offered");
-                        };
-                        if at <= target {
-                            break;
-                        }
-                        harness
-                            .get_by_label(&format!("Mover {factor} para a esquerda"))
-                            .click();
-                        harness.run();
-                    }
-                }
-            }
-            Expected::Choose {
-                options, correct, ..
-            } => {
-                let wrong = (correct + 1) % options.len();
-                let label = |i: usize| format!("({}) {}", char::from(b'a' + i as u8), options[i]);
-                harness.get_by_label(&label(wrong)).click();
-                harness.run();
-                harness.get_by_label("Conferir").click();
-                harness.run();
-                let refused = harness.state().exercise().and_then(|e| e.verdict.clone());
-                assert!(
-                    refused.is_some_and(|v| !v.correct && !v.feedback.is_empty()),
-                    "a wrong option is not refused with its explanation"
-                );
-                harness.get_by_label(&label(*correct)).click();
-                harness.run();
-            }
-            Expected::Place { .. } => unreachable!(),
-        }
+        answer_through_the_ui(&mut harness, &problem);
         harness.get_by_label("Conferir").click();
         harness.run();
         let verdict = harness.state().exercise().and_then(|e| e.verdict.clone());
