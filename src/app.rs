@@ -74,8 +74,11 @@ impl LousaApp {
         let gpu_available = match &cc.wgpu_render_state {
             Some(render_state) => {
                 RenderResources::install(render_state);
+                // A software adapter (lavapipe) computes, but slower than the CPU step.
+                let hardware =
+                    render_state.adapter.get_info().device_type != egui_wgpu::wgpu::DeviceType::Cpu;
                 crate::scene::particles::set_gpu_compute_available(
-                    crate::render::compute::supported(&render_state.device),
+                    hardware && crate::render::compute::supported(&render_state.device),
                 );
                 true
             }

@@ -14,7 +14,8 @@ pub struct StepTiming {
 }
 
 /// Emits the configuration's particles, takes a few steps to warm up, then times `steps`
-/// steps on this thread (the best of three rounds, so a busy machine counts less).
+/// steps on this thread, one step per call as the app takes them (every step streams the
+/// whole cloud through memory); the best of three rounds, so a busy machine counts less.
 pub fn time_steps(config: &Config, steps: u32) -> StepTiming {
     let field = config.field();
     let mut cloud = Cloud::emit(&config.emitter(), config.seed_u32(), config.count);
@@ -23,7 +24,9 @@ pub fn time_steps(config: &Config, steps: u32) -> StepTiming {
     let mut best = f64::INFINITY;
     for _ in 0..3 {
         let started = web_time_now();
-        cloud.step(&field, config.integrator, config.dt, steps);
+        for _ in 0..steps {
+            cloud.step(&field, config.integrator, config.dt, 1);
+        }
         let elapsed = web_time_now() - started;
         best = best.min(elapsed);
     }
