@@ -3,31 +3,25 @@
 //! Particles of unit mass move under a field that is a sum of terms (gravity, point
 //! attractors, a vortex, drag, a spring to an anchor; the ground bounces them), stepped by
 //! one of four integrators. For a linear field one step is a 2×2 matrix on (x, v) per
-//! axis, whose eigenvalues say whether the energy grows. The files: `field.rs`,
-//! `integrator.rs`, `cloud.rs` (the particles as columns and the stepping kernel),
-//! `emitter.rs`, `random.rs` (the hash both CPU and GPU draw from), `energy.rs`,
-//! `trace.rs` (one particle through an integrator's stages), `linear.rs` (the step as a
-//! matrix), `run.rs` (the running simulation), `state.rs` (link keys — listed in README.md),
-//! `presets.rs`, `report.rs`, `scene.rs`, `ui.rs`, `gpu_params.rs` + `step.wgsl` (the
-//! same step as a compute shader), `bench.rs`.
+//! axis, whose eigenvalues say whether the energy grows. The physics is the crate
+//! `lousa-particles` (crates/particles: `field`, `integrator`, `cloud` and `kernel` — the
+//! particles as columns and the vectorised step —, `emitter`, `random` — the hash both CPU
+//! and GPU draw from —, `energy`, `trace` — one particle through an integrator's stages —,
+//! `linear` — the step as a matrix —, `gpu_params` + `step.wgsl` — the same step as a
+//! compute shader), re-exported here. The lesson's files: `run.rs` (the running
+//! simulation), `state.rs` (link keys — listed in README.md), `presets.rs`, `report.rs`,
+//! `scene.rs`, `ui.rs`, `bench.rs`, `exercises.rs`.
 
 pub mod bench;
-pub mod cloud;
-pub mod emitter;
-pub mod energy;
+pub use lousa_particles::{
+    cloud, emitter, energy, field, gpu_params, integrator, kernel, linear, random, trace,
+};
 mod exercises;
-pub mod field;
-pub mod gpu_params;
-pub mod integrator;
-pub mod kernel;
-pub mod linear;
 mod presets;
-pub mod random;
 mod report;
 pub mod run;
 mod scene;
 pub mod state;
-pub mod trace;
 mod ui;
 
 use glam::Vec3;
