@@ -251,6 +251,21 @@ pub fn given_json(given: &Given) -> serde_json::Value {
     }
 }
 
+/// Keeps the mistakes the checker tells apart: when two slips give the same answer for a
+/// seed (or one gives the right answer), only the first is named.
+pub fn keep_distinct(mut problem: Problem) -> Problem {
+    let mistakes = std::mem::take(&mut problem.mistakes);
+    for mistake in mistakes {
+        let (id, answer) = (mistake.id, mistake.answer.clone());
+        problem.mistakes.push(mistake);
+        let verdict = check(&problem, &answer, crate::i18n::Language::En);
+        if verdict.correct || verdict.mistake != Some(id) {
+            problem.mistakes.pop();
+        }
+    }
+    problem
+}
+
 /// Finds a lesson's exercise by id.
 pub fn find(specs: &[Spec], id: &str) -> Option<Spec> {
     specs.iter().find(|s| s.id == id).copied()

@@ -9,10 +9,8 @@ use super::scene::objects;
 use super::state::{BOTTOM, CHAIN, FAR, LEFT, NEAR, RIGHT, TOP, TRACK};
 use super::Ortho;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 use crate::lesson::Lesson;
 use crate::math::divide_by_w;
 use crate::url_state::StateWriter;
@@ -82,21 +80,6 @@ fn show_rows(rows: &[Vec<f64>]) -> String {
 fn gl_ortho(v: &Volume) -> String {
     let args = [v.left, v.right, v.bottom, v.top, v.near, v.far].map(|x| show(f64::from(x)));
     format!("glOrtho({})", args.join(", "))
-}
-
-/// Keeps the mistakes the checker tells apart: when two slips give the same answer for a
-/// seed (or one gives the right answer), only the first is named.
-fn keep_distinct(mut problem: Problem) -> Problem {
-    let mistakes = std::mem::take(&mut problem.mistakes);
-    for mistake in mistakes {
-        let (id, answer) = (mistake.id, mistake.answer.clone());
-        problem.mistakes.push(mistake);
-        let verdict = check(&problem, &answer, Language::En);
-        if verdict.correct || verdict.mistake != Some(id) {
-            problem.mistakes.pop();
-        }
-    }
-    problem
 }
 
 /// A view volume with short sides (1, 2, 4 or 8 long, so 2/side is short) that is not flat.
@@ -191,7 +174,7 @@ fn matrix_p(seed: u32, t: Text) -> Problem {
         answer: Answer::Matrix(rows4(&m)),
         feedback: t.fill(&format!("exercise_ortho_{id}"), &args),
     }));
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_matrix_p_prompt", &args),
         given: volume_given(&v),
         expected: Expected::Matrix {
@@ -269,7 +252,7 @@ fn ndc_point(seed: u32, t: Text) -> Problem {
             feedback: t.fill(&format!("exercise_ortho_{id}"), &args),
         })
         .collect();
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_ndc_point_prompt", &args),
         given: {
             let mut given = volume_given(&v);
@@ -472,6 +455,7 @@ fn fit_corner(seed: u32, t: Text) -> Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn text(lang: Language) -> Text {
         Text {

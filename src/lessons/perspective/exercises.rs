@@ -8,10 +8,8 @@ use super::math::{project, simple_perspective, Side};
 use super::state::{CHAIN, D, P};
 use super::Perspective;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 use crate::lesson::Lesson;
 use crate::url_state::StateWriter;
 
@@ -74,21 +72,6 @@ fn f64s(v: Vec3) -> Vec<f64> {
     v.to_array().iter().map(|x| f64::from(*x)).collect()
 }
 
-/// Keeps the mistakes the checker tells apart: when two slips give the same answer for a
-/// seed (or one gives the right answer), only the first is named.
-fn keep_distinct(mut problem: Problem) -> Problem {
-    let mistakes = std::mem::take(&mut problem.mistakes);
-    for mistake in mistakes {
-        let (id, answer) = (mistake.id, mistake.answer.clone());
-        problem.mistakes.push(mistake);
-        let verdict = check(&problem, &answer, Language::En);
-        if verdict.correct || verdict.mistake != Some(id) {
-            problem.mistakes.pop();
-        }
-    }
-    problem
-}
-
 /// Enter M(d).
 fn matrix_m(seed: u32, t: Text) -> Problem {
     let mut draw = Draw::new(seed);
@@ -106,7 +89,7 @@ fn matrix_m(seed: u32, t: Text) -> Problem {
         Answer::Matrix(r)
     };
     let args = || [("d", show(d)), ("inv", show(inv))];
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_matrix_m_prompt", &args()),
         given: vec![("d".to_owned(), Given::Number(d))],
         expected: Expected::Matrix {
@@ -203,7 +186,7 @@ fn image_point(seed: u32, t: Text) -> Problem {
             ("image", show_vector(&image)),
         ]
     };
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_image_point_prompt", &args()),
         given: vec![
             ("d".to_owned(), Given::Number(d)),
@@ -419,6 +402,7 @@ fn which_case(seed: u32, t: Text) -> Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn text(lang: Language) -> Text {
         Text {

@@ -10,10 +10,8 @@ use super::math::{
 use super::state::{CHAIN, CUBE, LIGHT, ROT, TRACK};
 use super::Shadow;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 use crate::lesson::Lesson;
 use crate::url_state::StateWriter;
 
@@ -78,21 +76,6 @@ fn show_rows(rows: &[Vec<f64>]) -> String {
     format!("[[{}]]", rows.join("], ["))
 }
 
-/// Keeps the mistakes the checker tells apart: when two slips give the same answer for a
-/// seed (or one gives the right answer), only the first is named.
-fn keep_distinct(mut problem: Problem) -> Problem {
-    let mistakes = std::mem::take(&mut problem.mistakes);
-    for mistake in mistakes {
-        let (id, answer) = (mistake.id, mistake.answer.clone());
-        problem.mistakes.push(mistake);
-        let verdict = check(&problem, &answer, Language::En);
-        if verdict.correct || verdict.mistake != Some(id) {
-            problem.mistakes.pop();
-        }
-    }
-    problem
-}
-
 /// A light above the floor with short coordinates and a defined shadow matrix.
 fn draw_light(draw: &mut Draw) -> [f64; 3] {
     for _ in 0..64 {
@@ -130,7 +113,7 @@ fn matrix_s(seed: u32, t: Text) -> Problem {
         answer: Answer::Matrix(rows4(&product)),
         feedback: t.fill(key, &args()),
     };
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_matrix_s_prompt", &args()),
         given: vec![("L".to_owned(), Given::Vector(light.to_vec()))],
         expected: Expected::Matrix {
@@ -266,7 +249,7 @@ fn shadow_point(seed: u32, t: Text) -> Problem {
             ("q", show_vector(&q)),
         ]
     };
-    keep_distinct(Problem {
+    crate::exercise::keep_distinct(Problem {
         prompt: t.fill("exercise_shadow_point_prompt", &args()),
         given: vec![
             ("L".to_owned(), Given::Vector(light.to_vec())),
@@ -432,6 +415,7 @@ fn order_s(seed: u32, t: Text) -> Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn text(lang: Language) -> Text {
         Text {
