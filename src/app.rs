@@ -154,7 +154,7 @@ impl LousaApp {
         self.exercise = Some(Session::new(lesson_id, spec, seed, &problem));
     }
 
-    /// Whether the lesson's numbers (matrices, chains, the tracked vertex, facts) are held
+    /// Whether the lesson's numbers (matrices, chains, the tracked vertex, facts, notices) are held
     /// back because they would give away the open exercise's answer: until it is solved or
     /// its solution shown. The controls stay for a place exercise (they are what the
     /// student moves), and go for the others.
@@ -497,7 +497,13 @@ impl LousaApp {
         if dismiss {
             self.link_warnings.clear();
         }
-        for notice in &report.notices {
+        // The lesson's notices explain its state, which would give an exercise away.
+        let notices = if self.answer_hidden() {
+            &[][..]
+        } else {
+            &report.notices[..]
+        };
+        for notice in notices {
             let color = match notice.severity {
                 Severity::Warning => palette::WARNING,
                 Severity::Info => palette::INFO,

@@ -654,3 +654,35 @@ fn a_place_exercise_is_checked_live_and_showing_the_solution_reaches_the_goal() 
     // Shown, not solved.
     assert!(!harness.state().progress().get(lesson.id(), spec.id).solved);
 }
+
+#[test]
+fn an_open_exercise_hides_the_lesson_s_notices_and_numbers_until_solved_or_shown() {
+    // Seeds of "what happens to p?" whose scene has notices (d = 0, p behind the centre, …).
+    let mut checked = 0;
+    for seed in 1..=12 {
+        let mut harness = harness(&format!("#perspective?ex=which_case&seed={seed}"));
+        let notices = harness.state().lesson().report(Language::Pt).notices;
+        if notices.is_empty() {
+            continue;
+        }
+        checked += 1;
+        for notice in &notices {
+            assert!(
+                harness.query_by_label(&notice.text).is_none(),
+                "seed {seed}: the notice gives the answer away: {}",
+                notice.text
+            );
+        }
+        assert!(harness.query_by_label_contains("Matrizes").is_none());
+        harness.get_by_label("Mostrar a solução").click();
+        harness.run();
+        let shown = harness.state().lesson().report(Language::Pt).notices;
+        if let Some(notice) = shown.first() {
+            assert!(
+                harness.query_all_by_label(&notice.text).count() > 0,
+                "seed {seed}: the solution does not show the lesson's notices again"
+            );
+        }
+    }
+    assert!(checked > 0, "no seed had a scene with notices");
+}
