@@ -164,6 +164,37 @@ impl LousaApp {
             .is_some_and(|e| !e.solution_shown && !e.verdict.as_ref().is_some_and(|v| v.correct))
     }
 
+    /// What the views draw: the lesson's scene, with an open placing exercise's goal marked.
+    pub fn scene(&self) -> crate::scene::Scene {
+        let mut scene = self.lesson().scene(self.lang);
+        self.mark_exercise_goal(&mut scene);
+        scene
+    }
+
+    /// Marks a placing exercise's goal in every view (a point and the word "goal").
+    fn mark_exercise_goal(&self, scene: &mut crate::scene::Scene) {
+        let Some(session) = &self.exercise else {
+            return;
+        };
+        let problem = (session.spec.make)(session.seed, self.lesson().text(self.lang));
+        for at in crate::exercise::goal_marks(&problem) {
+            scene
+                .point(
+                    at,
+                    crate::scene::palette::GOAL,
+                    16.0,
+                    crate::scene::LAYER_ALL,
+                )
+                .on_top = true;
+            scene.label(
+                at + glam::Vec3::new(0.0, 0.25, 0.0),
+                tr(self.lang, "exercise_goal_mark"),
+                crate::scene::palette::GOAL,
+                crate::scene::LAYER_ALL,
+            );
+        }
+    }
+
     /// The open exercise.
     pub fn exercise(&self) -> Option<&Session> {
         self.exercise.as_ref()
@@ -817,7 +848,7 @@ impl eframe::App for LousaApp {
         }
 
         let report = self.lesson().report(self.lang);
-        let scene = Arc::new(self.lesson().scene(self.lang));
+        let scene = Arc::new(self.scene());
         let views = self.lesson().views(self.lang);
         let mut events = Vec::new();
         egui::CentralPanel::default().show(ui, |ui| {

@@ -686,3 +686,41 @@ fn an_open_exercise_hides_the_lesson_s_notices_and_numbers_until_solved_or_shown
     }
     assert!(checked > 0, "no seed had a scene with notices");
 }
+
+#[test]
+fn a_placing_exercise_marks_its_goal_in_the_views_where_the_solution_puts_it() {
+    use lousa::exercise::{goal_marks, Expected};
+    for seed in [1, 7, 23] {
+        let harness = harness(&format!("#shadow?ex=place_light&seed={seed}"));
+        let lesson = harness.state().lesson();
+        let Some(spec) = lousa::exercise::find(lesson.exercises(), "place_light") else {
+            panic!("shadow has place_light");
+        };
+        let problem = (spec.make)(seed, lesson.text(Language::Pt));
+        let marks = goal_marks(&problem);
+        assert_eq!(marks.len(), 1);
+        let spot = marks[0];
+        // The app draws it, in every view.
+        let scene = harness.state().scene();
+        assert!(
+            scene.points.iter().any(|p| p.position == spot
+                && p.color == lousa::scene::palette::GOAL
+                && p.layers == lousa::scene::LAYER_ALL),
+            "seed {seed}: the goal is not marked"
+        );
+        assert!(scene.labels.iter().any(|l| l.text == "alvo"));
+        // It is where the goal is: in the solution's state v8's shadow (the exercise's own
+        // measure, the lesson's math) falls on the mark.
+        let Expected::Place { measure, .. } = &problem.expected else {
+            panic!("a placing exercise");
+        };
+        let Some(shadow) = measure(&problem.solution_state) else {
+            panic!("the solution's shadow is defined");
+        };
+        assert!(
+            (shadow[0] - f64::from(spot.x)).abs() < 0.1
+                && (shadow[1] - f64::from(spot.z)).abs() < 0.1,
+            "seed {seed}: shadow {shadow:?}, mark {spot}"
+        );
+    }
+}

@@ -446,6 +446,7 @@ mod tests {
                 target: vec![2.0],
                 names: vec!["x".into()],
                 tolerance: 0.05,
+                marks: Vec::new(),
             },
             Vec::new(),
         );

@@ -121,6 +121,9 @@ pub enum Expected {
         target: Vec<f64>,
         names: Vec<String>,
         tolerance: f64,
+        /// World points the views mark as the goal (the spot a shadow must fall on, the
+        /// target of the tip), where the goal has a place.
+        marks: Vec<[f64; 3]>,
     },
 }
 
@@ -264,6 +267,18 @@ pub fn keep_distinct(mut problem: Problem) -> Problem {
         }
     }
     problem
+}
+
+/// The world points a placing exercise's goal is marked at (none for other kinds).
+pub fn goal_marks(problem: &Problem) -> Vec<glam::Vec3> {
+    match &problem.expected {
+        Expected::Place { marks, .. } => marks
+            .iter()
+            .map(|m| glam::Vec3::new(m[0] as f32, m[1] as f32, m[2] as f32))
+            .filter(|m| m.is_finite())
+            .collect(),
+        _ => Vec::new(),
+    }
 }
 
 /// Finds a lesson's exercise by id.

@@ -21,3 +21,5 @@ pub const FLOOR: Rgba = Rgba::rgb(0.35, 0.37, 0.4);
 pub const CANONICAL_CUBE: Rgba = Rgba::rgb(0.6, 0.62, 0.66);
 /// Helper lines (similar triangles, projectors' guides).
 pub const HELPER: Rgba = Rgba::rgb(0.7, 0.72, 0.75);
+/// The goal of a placing exercise (a spot, a target), marked in the views.
+pub const GOAL: Rgba = Rgba::rgb(0.35, 0.95, 0.45);

@@ -421,6 +421,7 @@ fn fovy(seed: u32, t: Text) -> Problem {
             target: vec![top, right],
             names: vec!["t".into(), "r".into()],
             tolerance: PLACE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

@@ -426,6 +426,7 @@ fn roll(seed: u32, t: Text) -> Problem {
             target: vec![goal],
             names: vec!["x".into()],
             tolerance: PLACE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

@@ -312,6 +312,7 @@ fn picture(seed: u32, t: Text) -> Problem {
             target: vec![ct, cp],
             names: vec!["d_x".into(), "d_y".into()],
             tolerance: PLACE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

@@ -436,6 +436,7 @@ fn fit_corner(seed: u32, t: Text) -> Problem {
             target: target.to_vec(),
             names: ndc_names(),
             tolerance: PLACE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

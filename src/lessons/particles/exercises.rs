@@ -383,6 +383,7 @@ fn stable_dt(seed: u32, t: Text) -> Problem {
                 t.get("exercise_given_integrator").to_owned(),
             ],
             tolerance: STABLE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

@@ -293,6 +293,7 @@ fn place_image(seed: u32, t: Text) -> Problem {
             target: spot.to_vec(),
             names: image_names(),
             tolerance: PLACE_TOLERANCE,
+            marks: vec![[spot[0], spot[1], spot[2]]],
         },
         mistakes: Vec::new(),
         hints: vec![

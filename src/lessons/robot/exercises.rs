@@ -355,6 +355,7 @@ fn reach(seed: u32, t: Text) -> Problem {
             target: target.clone(),
             names: ["x", "y", "z"].map(str::to_owned).to_vec(),
             tolerance: REACH_TOLERANCE,
+            marks: vec![[target[0], target[1], target[2]]],
         },
         mistakes: Vec::new(),
         hints: vec![

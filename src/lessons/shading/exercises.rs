@@ -627,6 +627,7 @@ fn place_light(seed: u32, t: Text) -> Problem {
             target: vec![target],
             names: vec![t.get("exercise_place_name").to_owned()],
             tolerance: PLACE_TOLERANCE,
+            marks: Vec::new(),
         },
         mistakes: Vec::new(),
         hints: vec![

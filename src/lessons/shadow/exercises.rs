@@ -348,6 +348,7 @@ fn place_light(seed: u32, t: Text) -> Problem {
             target: spot.to_vec(),
             names: ["q_x", "q_z"].map(str::to_owned).to_vec(),
             tolerance: PLACE_TOLERANCE,
+            marks: vec![[spot[0], 0.0, spot[1]]],
         },
         mistakes: Vec::new(),
         hints: vec![
