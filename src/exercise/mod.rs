@@ -306,21 +306,36 @@ pub fn transposed(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// What every exercise must satisfy, for each seed in `seeds` and both languages: the
-/// problem has a prompt and finite numbers; its reference answer is accepted; each named
-/// mistake differs from the reference and is recognised as itself; answers nudged away from
-/// the reference (and from every mistake) are rejected. Lessons' tests call it over 1,000
-/// seeds; it panics with the seed and what failed.
+/// What every exercise of `lesson` must satisfy, for each seed in `seeds` and both
+/// languages: the problem has a prompt and finite numbers, and no text shows a catalog key or
+/// an unfilled `{placeholder}`; its reference answer is accepted; each named mistake differs
+/// from the reference and is recognised as itself; answers nudged away from the reference
+/// (and from every mistake) are rejected; the scene's and the solution's states open in the
+/// lesson without a warning (every 20th seed). Lessons' tests call it over 1,000 seeds; it
+/// panics with the seed and what failed.
 pub fn audit(
     spec: &Spec,
-    catalog: &'static crate::i18n::Catalog,
+    lesson: &mut dyn crate::lesson::Lesson,
     seeds: std::ops::RangeInclusive<u32>,
 ) {
     use crate::i18n::Language;
+    let catalog = lesson.catalog();
     for seed in seeds {
         for lang in Language::ALL {
             let problem = (spec.make)(seed, Text { catalog, lang });
             let at = format!("{} seed {seed} ({})", spec.id, lang.code());
+            for text in shown_texts(&problem) {
+                assert!(
+                    !text.contains('{') && !text.contains('}'),
+                    "{at}: a placeholder is left: {text}"
+                );
+            }
+            if seed % 20 == 1 && lang == Language::Pt {
+                for state in [&problem.scene_state, &problem.solution_state] {
+                    let warnings = lesson.load_state(state);
+                    assert!(warnings.is_empty(), "{at}: {state}: {warnings:?}");
+                }
+            }
             assert!(!problem.prompt.trim().is_empty(), "{at}: no prompt");
             assert!(
                 !crate::i18n::looks_like_a_key(&problem.prompt),
@@ -370,6 +385,23 @@ pub fn audit(
             }
         }
     }
+}
+
+/// Every text a problem shows: prompt, hints, solution, feedback, options, explanations.
+fn shown_texts(problem: &Problem) -> Vec<String> {
+    let mut texts = vec![problem.prompt.clone()];
+    texts.extend(problem.hints.iter().cloned());
+    texts.extend(problem.solution.iter().cloned());
+    texts.extend(problem.mistakes.iter().map(|m| m.feedback.clone()));
+    if let Expected::Choose {
+        options,
+        explanations,
+        ..
+    } = &problem.expected
+    {
+        texts.extend(options.iter().chain(explanations).cloned());
+    }
+    texts
 }
 
 fn assert_finite(problem: &Problem, at: &str) {

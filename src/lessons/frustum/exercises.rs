@@ -476,25 +476,11 @@ mod tests {
     #[test]
     fn every_exercise_passes_the_audit() {
         for spec in SPECS {
-            crate::exercise::audit(spec, super::super::catalog(), 1..=1000);
-        }
-    }
-
-    #[test]
-    fn the_exercises_links_open_without_a_warning() {
-        for spec in SPECS {
-            for seed in 1..=50 {
-                let problem = (spec.make)(seed, text());
-                for state in [&problem.scene_state, &problem.solution_state] {
-                    let mut lesson = PerspectiveNormalization::default();
-                    let warnings = lesson.read_link(state);
-                    assert!(
-                        warnings.is_empty(),
-                        "{} {seed}: {state}: {warnings:?}",
-                        spec.id
-                    );
-                }
-            }
+            crate::exercise::audit(
+                spec,
+                &mut super::super::PerspectiveNormalization::default(),
+                1..=1000,
+            );
         }
     }
 

@@ -676,24 +676,7 @@ mod tests {
     #[test]
     fn every_exercise_passes_the_audit() {
         for spec in SPECS {
-            audit(spec, super::super::catalog(), 1..=1000);
-        }
-    }
-
-    #[test]
-    fn the_exercises_states_read_without_warnings() {
-        for spec in SPECS {
-            for seed in 1..=40 {
-                let problem = (spec.make)(seed, text());
-                for state in [&problem.scene_state, &problem.solution_state] {
-                    let warnings = Shading::default().load_state(state);
-                    assert!(
-                        warnings.is_empty(),
-                        "{} {seed} {state}: {warnings:?}",
-                        spec.id
-                    );
-                }
-            }
+            audit(spec, &mut super::super::Shading::default(), 1..=1000);
         }
     }
 

@@ -432,44 +432,10 @@ mod tests {
         v.clone()
     }
 
-    /// Every text a problem shows, options and explanations included.
-    fn shown_texts(problem: &Problem) -> Vec<String> {
-        let mut texts = vec![problem.prompt.clone()];
-        texts.extend(problem.hints.iter().cloned());
-        texts.extend(problem.solution.iter().cloned());
-        texts.extend(problem.mistakes.iter().map(|m| m.feedback.clone()));
-        if let Expected::Choose {
-            options,
-            explanations,
-            ..
-        } = &problem.expected
-        {
-            texts.extend(options.iter().chain(explanations).cloned());
-        }
-        texts
-    }
-
-    #[test]
-    fn every_placeholder_is_filled_in_both_languages() {
-        for spec in SPECS {
-            for seed in 1..=100 {
-                for lang in Language::ALL {
-                    for shown in shown_texts(&(spec.make)(seed, text(lang))) {
-                        assert!(
-                            !shown.contains('{') && !shown.contains('}'),
-                            "{} seed {seed}: {shown}",
-                            spec.id
-                        );
-                    }
-                }
-            }
-        }
-    }
-
     #[test]
     fn every_exercise_passes_the_audit() {
         for spec in SPECS {
-            crate::exercise::audit(spec, super::super::catalog(), 1..=1000);
+            crate::exercise::audit(spec, &mut super::super::Shadow::default(), 1..=1000);
         }
     }
 
