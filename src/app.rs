@@ -104,6 +104,8 @@ impl LousaApp {
             progress: Progress::default(),
             progress_store: Box::new(MemoryStore::default()),
         };
+        let remembered = app.bridge.as_ref().and_then(|b| b.remembered_language());
+        app.set_language(remembered.unwrap_or_default());
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
             app.open(link);
         }
@@ -133,7 +135,7 @@ impl LousaApp {
         self.current = opened.index;
         self.link_warnings = opened.warnings;
         if let Some(lang) = opened.language {
-            self.lang = lang;
+            self.set_language(lang);
         }
         self.playing = false;
         self.exercise = None;
@@ -220,6 +222,25 @@ impl LousaApp {
         let verdict = result?.ok_or("no verdict")?;
         self.record_attempt(lesson, id, verdict.correct);
         Ok(verdict)
+    }
+
+    /// What "Copy link" copies: the whole address where the platform has one (a link pasted
+    /// in an e-mail then opens the app), the hash otherwise.
+    pub fn link_to_copy(&self) -> String {
+        let hash = self.current_link();
+        match &self.bridge {
+            Some(bridge) => bridge.full_link(&hash),
+            None => hash,
+        }
+    }
+
+    /// Switches the interface language (remembered where the platform can, and the page
+    /// follows: title, `lang`).
+    pub fn set_language(&mut self, lang: Language) {
+        self.lang = lang;
+        if let Some(bridge) = &mut self.bridge {
+            bridge.language_changed(lang);
+        }
     }
 
     /// The link of the current state (with the open exercise).
@@ -467,7 +488,7 @@ impl LousaApp {
                     .selectable_label(self.lang == lang, name)
                     .on_hover_text(lang.native_name());
                 if response.clicked() {
-                    self.lang = lang;
+                    self.set_language(lang);
                 }
             }
             ui.separator();
@@ -476,7 +497,7 @@ impl LousaApp {
                 .on_hover_text(tr(self.lang, "copy_link_hint"))
                 .clicked()
             {
-                let link = self.current_link();
+                let link = self.link_to_copy();
                 ui.ctx().copy_text(link.clone());
                 self.status = Some(format!("{} {link}", tr(self.lang, "link_copied")));
             }

@@ -28,6 +28,14 @@ impl Language {
         }
     }
 
+    /// The BCP 47 tag a page's `<html lang>` takes (`pt-BR`, `en`).
+    pub fn html_code(self) -> &'static str {
+        match self {
+            Language::Pt => "pt-BR",
+            Language::En => "en",
+        }
+    }
+
     /// The language's own name, for the switch.
     pub fn native_name(self) -> &'static str {
         match self {

@@ -7,6 +7,25 @@ pub trait LinkBridge {
     fn write(&mut self, hash: &str);
     /// A link the user typed or navigated to since the last call (`hashchange`).
     fn take_external(&mut self) -> Option<String>;
+
+    /// The link to copy for `hash`: the whole address (origin, path and hash) where there is
+    /// one, so that it opens the app when pasted; the hash alone otherwise.
+    fn full_link(&self, hash: &str) -> String {
+        hash.to_owned()
+    }
+
+    /// The language the student chose last time, where the platform remembers it.
+    fn remembered_language(&self) -> Option<crate::i18n::Language> {
+        None
+    }
+
+    /// The interface language changed: remember it, and let the page follow (title, `lang`).
+    fn language_changed(&mut self, _lang: crate::i18n::Language) {}
+}
+
+/// The page's title in a language.
+pub fn page_title(lang: crate::i18n::Language) -> &'static str {
+    crate::i18n::tr(lang, "page_title")
 }
 
 /// Saves an exported PNG; returns where it went.

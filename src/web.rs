@@ -116,6 +116,14 @@ impl WebHandle {
             .map(|app| app.progress().to_json())
     }
 
+    /// What the "Copy link" button copies now (the whole address).
+    #[wasm_bindgen(js_name = linkToCopy)]
+    pub fn link_to_copy(&self) -> Option<String> {
+        self.runner
+            .app_mut::<LousaApp>()
+            .map(|app| app.link_to_copy())
+    }
+
     /// Stops the app.
     pub fn destroy(&self) {
         self.runner.destroy();
@@ -170,4 +178,44 @@ impl LinkBridge for WebLinkBridge {
     fn take_external(&mut self) -> Option<String> {
         self.external.borrow_mut().take()
     }
+
+    fn full_link(&self, hash: &str) -> String {
+        let location = web_sys::window().map(|w| w.location());
+        let part = |f: fn(&web_sys::Location) -> Result<String, JsValue>| {
+            location
+                .as_ref()
+                .and_then(|l| f(l).ok())
+                .unwrap_or_default()
+        };
+        format!(
+            "{}{}{}{hash}",
+            part(web_sys::Location::origin),
+            part(web_sys::Location::pathname),
+            part(web_sys::Location::search)
+        )
+    }
+
+    fn remembered_language(&self) -> Option<crate::i18n::Language> {
+        let storage = web_sys::window()?.local_storage().ok()??;
+        let code = storage.get_item(LANGUAGE_STORAGE_KEY).ok()??;
+        crate::i18n::Language::from_code(&code)
+    }
+
+    fn language_changed(&mut self, lang: crate::i18n::Language) {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        if let Some(storage) = window.local_storage().ok().flatten() {
+            let _ = storage.set_item(LANGUAGE_STORAGE_KEY, lang.code());
+        }
+        if let Some(document) = window.document() {
+            document.set_title(crate::platform::page_title(lang));
+            if let Some(html) = document.document_element() {
+                let _ = html.set_attribute("lang", lang.html_code());
+            }
+        }
+    }
 }
+
+/// Where the browser keeps the student's language.
+const LANGUAGE_STORAGE_KEY: &str = "lousa.lang";

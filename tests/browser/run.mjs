@@ -411,6 +411,27 @@ await test("an exercise deep link opens it, an answer is checked, and the progre
   assert(after.records["perspective/image_point"]?.tried === 1, `the progress did not survive the reload: ${JSON.stringify(after)}`);
 });
 
+await test("the copied link is the whole address, and the language travels in it, is remembered and names the page", async () => {
+  await openLesson(page, "#shadow?n=4&lang=en", 1);
+  const copied = await page.evaluate(() => window.lousaHandle.linkToCopy());
+  assert(copied.startsWith(`${baseUrl}/#shadow?`) && copied.includes("lang=en"), `copied: ${copied}`);
+  const english = await page.evaluate(() => [document.title, document.documentElement.lang]);
+  assert(english[0] === "Lousa — interactive computer graphics" && english[1] === "en", `page: ${english}`);
+  await page.reload();
+  await page.waitForFunction(() => window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1, null, { timeout: 60_000 });
+  assert((await hash(page)).includes("lang=en"), "lang=en lost in a reload");
+  // A fresh page with a link without a language opens in the one chosen last time.
+  const fresh = await newPage(context);
+  await openLesson(fresh, "#robot", 1);
+  await fresh.waitForFunction(() => decodeURIComponent(window.location.hash).includes("lang=en"), null, { timeout: 30_000 });
+  assert((await fresh.evaluate(() => document.title)) === "Lousa — interactive computer graphics", "the title did not follow");
+  await fresh.close();
+  // Back to Portuguese for the tests after this one.
+  await openLesson(page, "#robot?lang=pt", 1);
+  const portuguese = await page.evaluate(() => [document.title, document.documentElement.lang, localStorage.getItem("lousa.lang")]);
+  assert(portuguese[0] === "Lousa — computação gráfica interativa" && portuguese[1] === "pt-BR" && portuguese[2] === "pt", `page: ${portuguese}`);
+});
+
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
