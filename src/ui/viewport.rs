@@ -314,6 +314,35 @@ fn zoom(ui: &egui::Ui, response: &egui::Response, view: &View) -> Option<ViewEve
         i.smooth_scroll_delta = egui::Vec2::ZERO;
         (scroll, i.zoom_delta())
     });
-    let factor = pinch * (scroll * 0.003).exp();
+    let factor = pinch * wheel_zoom_factor(scroll);
     ((factor - 1.0).abs() > 1e-4).then(|| ViewEvent::Orbit(orbit.zoomed(factor)))
+}
+
+/// A browser's wheel step, in points of scroll.
+pub const WHEEL_STEP_POINTS: f32 = 100.0;
+/// The largest zoom one wheel step may make (15 %: fine enough to aim at a distance).
+pub const WHEEL_STEP_ZOOM: f32 = 1.15;
+
+/// The camera distance factor for `scroll` points of wheel: exponential, so steps in and
+/// out cancel, and one [`WHEEL_STEP_POINTS`] step is exactly [`WHEEL_STEP_ZOOM`].
+pub fn wheel_zoom_factor(scroll: f32) -> f32 {
+    (scroll / WHEEL_STEP_POINTS * WHEEL_STEP_ZOOM.ln()).exp()
+}
+
+#[cfg(test)]
+mod zoom_tests {
+    use super::*;
+
+    #[test]
+    fn one_wheel_step_zooms_fifteen_percent_and_steps_cancel() {
+        let step = wheel_zoom_factor(WHEEL_STEP_POINTS);
+        assert!((step - 1.15).abs() < 1e-5, "{step}");
+        assert!((wheel_zoom_factor(-WHEEL_STEP_POINTS) * step - 1.0).abs() < 1e-5);
+        // A smooth scroll split over frames adds up to the same zoom.
+        let split: f32 = (0..10)
+            .map(|_| wheel_zoom_factor(WHEEL_STEP_POINTS / 10.0))
+            .product();
+        assert!((split - step).abs() < 1e-4);
+        assert_eq!(wheel_zoom_factor(0.0), 1.0);
+    }
 }
