@@ -629,6 +629,9 @@ impl LousaApp {
         views: &[crate::scene::View],
     ) {
         let lang = self.lang;
+        // Sliders wide enough for their steps (egui's default is 100 points: a 0.01 step over
+        // −10…10 was a fifth of a pixel).
+        ui.spacing_mut().slider_width = (ui.available_width() * 0.45).clamp(140.0, 260.0);
         self.exercise_panel(ui);
         self.exercise_list(ui);
         if self.answer_hidden() {
