@@ -148,6 +148,16 @@ pub struct Mistake {
     pub feedback: String,
 }
 
+impl Mistake {
+    pub fn new(id: &'static str, answer: Answer, feedback: String) -> Self {
+        Self {
+            id,
+            answer,
+            feedback,
+        }
+    }
+}
+
 /// A problem made from a seed.
 #[derive(Clone, Debug)]
 pub struct Problem {

@@ -8,10 +8,8 @@ use super::math::{depth_ndc, factors, frustum_matrix, Frustum};
 use super::state::Mode;
 use super::PerspectiveNormalization;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {
@@ -44,18 +42,6 @@ pub(super) const SPECS: &[Spec] = &[
 const TOLERANCE: f64 = 0.005;
 /// How close the placed frustum's top and right must come.
 const PLACE_TOLERANCE: f64 = 0.01;
-
-/// Keeps the candidate mistakes whose answers the problem rejects and that no earlier
-/// mistake already names (for some seeds two slips give the same answer, or none at all).
-fn with_mistakes(mut problem: Problem, candidates: Vec<Mistake>) -> Problem {
-    for mistake in candidates {
-        let verdict = check(&problem, &mistake.answer, Language::En);
-        if !verdict.correct && verdict.mistake.is_none() {
-            problem.mistakes.push(mistake);
-        }
-    }
-    problem
-}
 
 /// glFrustum's planes from the seed: the widths r − l, t − b and the depth f − n powers of
 /// two, so every entry of P is a short decimal; redrawn while the lesson's math says the
@@ -127,14 +113,6 @@ fn planes_link(f: &Frustum, step: usize) -> String {
     )
 }
 
-fn mistake(id: &'static str, answer: Answer, feedback: String) -> Mistake {
-    Mistake {
-        id,
-        answer,
-        feedback,
-    }
-}
-
 /// Enter P = S·T·N for a drawn frustum.
 fn matrix(seed: u32, t: Text) -> Problem {
     let mut draw = Draw::new(seed);
@@ -188,33 +166,36 @@ fn matrix(seed: u32, t: Text) -> Problem {
     let mut w_sign = rows.clone();
     w_sign[3][2] = -w_sign[3][2];
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "transposed",
             Answer::Matrix(transposed(&rows)),
             t.get("exercise_frustum_matrix_transposed").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "sign",
             Answer::Matrix(sign),
             t.get("exercise_frustum_matrix_sign").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "w_sign",
             Answer::Matrix(w_sign),
             t.get("exercise_frustum_matrix_w_sign").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "order",
             Answer::Matrix(rows4(&(translation * s * n))),
             t.get("exercise_frustum_matrix_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "no_n",
             Answer::Matrix(rows4(&(s * translation))),
             t.get("exercise_frustum_matrix_no_n").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// A point in front of the eye, and where P sends it: its NDC drawn on a half-unit grid (so
@@ -287,23 +268,26 @@ fn ndc(seed: u32, t: Text) -> Problem {
     let (near, far) = (f64::from(f.near), f64::from(f.far));
     let linear = 2.0 * (depth - near) / (far - near) - 1.0;
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "no_divide",
             Answer::Point(as_f64(clip.truncate())),
             t.fill("exercise_frustum_ndc_no_divide", &numbers),
         ),
-        mistake(
+        Mistake::new(
             "sign",
             Answer::Point(value.iter().map(|v| -v).collect()),
             t.fill("exercise_frustum_ndc_sign", &numbers),
         ),
-        mistake(
+        Mistake::new(
             "linear_depth",
             Answer::Point(vec![value[0], value[1], linear]),
             t.get("exercise_frustum_ndc_linear_depth").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// Put S, T and N in the order of P = S·T·N.
@@ -353,18 +337,21 @@ fn chain(seed: u32, t: Text) -> Problem {
         solution_state: planes_link(&f, 4),
     };
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "order",
             Answer::Order(vec![n_name.clone(), t_name.clone(), s_name.clone()]),
             t.get("exercise_frustum_chain_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "scale_first",
             Answer::Order(vec![t_name, s_name, n_name]),
             t.get("exercise_frustum_chain_scale_first").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// The top and right of the frustum gluPerspective gives in the state's field of view
@@ -437,23 +424,27 @@ fn fovy(seed: u32, t: Text) -> Problem {
         solution_state: link(fovy_deg, aspect),
     };
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "half_angle",
             Answer::State(canonical(&link(tenths(ratio.atan().to_degrees()), aspect))),
             t.get("exercise_frustum_fovy_half_angle").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "aspect_inverted",
             Answer::State(canonical(&link(fovy_deg, (100.0 / aspect).round() / 100.0))),
             t.get("exercise_frustum_fovy_aspect_inverted").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn given(problem: &Problem, name: &str) -> f64 {
         problem

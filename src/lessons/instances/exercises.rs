@@ -7,10 +7,8 @@ use glam::{Mat4, Vec3};
 use super::math::{rotation, scale, translation, Instance, SYMBOLS};
 use super::Instances;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {
@@ -45,26 +43,6 @@ const TOLERANCE: f64 = 0.005;
 const PLACE_TOLERANCE: f64 = 0.01;
 /// Angles a student turns by hand.
 const ANGLES: [f64; 7] = [90.0, -90.0, 180.0, 30.0, 60.0, 45.0, -45.0];
-
-/// Keeps the candidate mistakes whose answers the problem rejects and that no earlier
-/// mistake already names (for some seeds two slips give the same answer, or none at all).
-fn with_mistakes(mut problem: Problem, candidates: Vec<Mistake>) -> Problem {
-    for mistake in candidates {
-        let verdict = check(&problem, &mistake.answer, Language::En);
-        if !verdict.correct && verdict.mistake.is_none() {
-            problem.mistakes.push(mistake);
-        }
-    }
-    problem
-}
-
-fn mistake(id: &'static str, answer: Answer, feedback: String) -> Mistake {
-    Mistake {
-        id,
-        answer,
-        feedback,
-    }
-}
 
 fn vec3_f64(v: Vec3) -> Vec<f64> {
     vec![f64::from(v.x), f64::from(v.y), f64::from(v.z)]
@@ -206,35 +184,38 @@ fn matrix(seed: u32, t: Text) -> Problem {
     };
     let slip = slips(&row);
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "transposed",
             Answer::Matrix(transposed(&rows)),
             t.get("exercise_instances_matrix_transposed").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "order",
             Answer::Matrix(rows4(&slip.order)),
             t.get("exercise_instances_matrix_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "rs_swapped",
             Answer::Matrix(rows4(&slip.rs_swapped)),
             t.get("exercise_instances_matrix_rs_swapped").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "inverse_translation",
             Answer::Matrix(rows4(&slip.inverse_translation)),
             t.get("exercise_instances_matrix_inverse_translation")
                 .to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "degrees_as_radians",
             Answer::Matrix(rows4(&slip.degrees_as_radians)),
             t.get("exercise_instances_matrix_degrees_as_radians")
                 .to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// Where a corner of the symbol's unit box lands: M·q.
@@ -284,29 +265,32 @@ fn point(seed: u32, t: Text) -> Problem {
     let slip = slips(&row);
     let at = |m: Mat4| Answer::Point(vec3_f64(m.transform_point3(q)));
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "order",
             at(slip.order),
             t.get("exercise_instances_point_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "rs_swapped",
             at(slip.rs_swapped),
             t.get("exercise_instances_point_rs_swapped").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "inverse_translation",
             at(slip.inverse_translation),
             t.get("exercise_instances_point_inverse_translation")
                 .to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "no_scale",
             at(translation(row.translation) * rotation(row.rotation_deg)),
             t.get("exercise_instances_point_no_scale").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// Put T, R_z, R_y, R_x and S in the order of M = T·R_z·R_y·R_x·S.
@@ -360,23 +344,26 @@ fn chain(seed: u32, t: Text) -> Problem {
     };
     let pick = |order: [usize; 5]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "order",
             Answer::Order(pick([4, 3, 2, 1, 0])),
             t.get("exercise_instances_chain_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "rotation_order",
             Answer::Order(pick([0, 3, 2, 1, 4])),
             t.get("exercise_instances_chain_rotation_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "scale_last",
             Answer::Order(pick([4, 0, 1, 2, 3])),
             t.get("exercise_instances_chain_scale_last").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// Where the car is in a state (x of its root node), by the lesson's rolling.
@@ -442,23 +429,27 @@ fn roll(seed: u32, t: Text) -> Problem {
         solution_state: link(degrees),
     };
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "degrees_as_radians",
             Answer::State(canonical(&link(tenths(radians)))),
             t.fill("exercise_instances_roll_degrees_as_radians", &args),
         ),
-        mistake(
+        Mistake::new(
             "diameter",
             Answer::State(canonical(&link(tenths((radians / 2.0).to_degrees())))),
             t.get("exercise_instances_roll_diameter").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn text() -> Text {
         Text {

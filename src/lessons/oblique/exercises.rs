@@ -8,10 +8,8 @@ use super::math::{cot_deg, projector_direction, shear, shear_x};
 use super::state::VIEW_VOLUME;
 use super::Oblique;
 use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{
-    check, rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec,
-};
-use crate::i18n::{Language, Text};
+use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
+use crate::i18n::Text;
 use crate::lessons::ortho::math::{m_orth, to_centre, to_cube};
 
 pub(super) const SPECS: &[Spec] = &[
@@ -54,26 +52,6 @@ const PLACE_TOLERANCE: f64 = 0.01;
 /// Angles (degrees, on the slider's 0.01° grid) whose cotangents are short: 2, 1, ½, 0, −½,
 /// −1, −2.
 const ANGLES: [f64; 7] = [26.57, 45.0, 63.43, 90.0, 116.57, 135.0, 153.43];
-
-/// Keeps the candidate mistakes whose answers the problem rejects and that no earlier
-/// mistake already names (for some seeds two slips give the same answer, or none at all).
-fn with_mistakes(mut problem: Problem, candidates: Vec<Mistake>) -> Problem {
-    for mistake in candidates {
-        let verdict = check(&problem, &mistake.answer, Language::En);
-        if !verdict.correct && verdict.mistake.is_none() {
-            problem.mistakes.push(mistake);
-        }
-    }
-    problem
-}
-
-fn mistake(id: &'static str, answer: Answer, feedback: String) -> Mistake {
-    Mistake {
-        id,
-        answer,
-        feedback,
-    }
-}
 
 /// cot of an angle in degrees by the lesson's own function (0 where it is undefined, which
 /// the drawn angles never are).
@@ -150,19 +128,19 @@ fn shear_matrix(seed: u32, t: Text) -> Problem {
     sign[0][2] = -sign[0][2];
     sign[1][2] = -sign[1][2];
     let mut candidates = vec![
-        mistake(
+        Mistake::new(
             "sign",
             Answer::Matrix(sign),
             t.get("exercise_oblique_shear_sign").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "transposed",
             Answer::Matrix(transposed(&rows)),
             t.get("exercise_oblique_shear_transposed").to_owned(),
         ),
     ];
     if let Some(swapped) = rows_of_shear(phi, theta) {
-        candidates.push(mistake(
+        candidates.push(Mistake::new(
             "swapped",
             Answer::Matrix(swapped),
             t.get("exercise_oblique_shear_swapped").to_owned(),
@@ -170,13 +148,16 @@ fn shear_matrix(seed: u32, t: Text) -> Problem {
     }
     // The angle's number taken as radians: cot of θ rad.
     if let Some(radians) = rows_of_shear(theta.to_degrees(), phi.to_degrees()) {
-        candidates.push(mistake(
+        candidates.push(Mistake::new(
             "degrees_as_radians",
             Answer::Matrix(radians),
             t.fill("exercise_oblique_shear_degrees_as_radians", &args),
         ));
     }
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// The oblique image M_orth·H(θ, φ)·p, by the lesson's matrices.
@@ -229,30 +210,33 @@ fn image(seed: u32, t: Text) -> Problem {
         solution_state: angles_link(theta, phi, 4, 0.0),
     };
     let mut candidates = vec![
-        mistake(
+        Mistake::new(
             "sign",
             Answer::Point(vec![x + z * cot(theta), y + z * cot(phi), 0.0]),
             t.get("exercise_oblique_image_sign").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "kept_z",
             Answer::Point(vec![value[0], value[1], z]),
             t.get("exercise_oblique_image_kept_z").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "orthographic",
             Answer::Point(vec![x, y, 0.0]),
             t.get("exercise_oblique_image_orthographic").to_owned(),
         ),
     ];
     if let Some(swapped) = oblique_image(phi, theta, p) {
-        candidates.push(mistake(
+        candidates.push(Mistake::new(
             "swapped",
             Answer::Point(swapped),
             t.get("exercise_oblique_image_swapped").to_owned(),
         ));
     }
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// The projector direction's (d_x, d_y) = (cot θ, cot φ) in a state: how a unit edge along
@@ -327,7 +311,7 @@ fn picture(seed: u32, t: Text) -> Problem {
         scene_state: link(90.0, 90.0),
         solution_state: link(theta, phi),
     };
-    let mut candidates = vec![mistake(
+    let mut candidates = vec![Mistake::new(
         "swapped",
         Answer::State(canonical(&link(phi, theta))),
         t.get("exercise_oblique_picture_swapped").to_owned(),
@@ -335,13 +319,16 @@ fn picture(seed: u32, t: Text) -> Problem {
     if alpha == 45.0 {
         // The textbooks' β, the projector's angle to the plane: tan β = 1/L.
         let beta = ((1.0 / length).atan().to_degrees() * 100.0).round() / 100.0;
-        candidates.push(mistake(
+        candidates.push(Mistake::new(
             "beta",
             Answer::State(canonical(&link(beta, beta))),
             t.get("exercise_oblique_picture_beta").to_owned(),
         ));
     }
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 /// What H_x(θ) does to (x, y, 0): the options, each (key of its explanation, mistake id,
@@ -427,9 +414,12 @@ fn shear_x_choice(seed: u32, t: Text) -> Problem {
         .iter()
         .enumerate()
         .filter(|(_, o)| !o.1.is_empty())
-        .map(|(i, o)| mistake(o.1, Answer::Choice(i), t.fill(o.0, &args)))
+        .map(|(i, o)| Mistake::new(o.1, Answer::Choice(i), t.fill(o.0, &args)))
         .collect();
-    with_mistakes(problem, named)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: named,
+        ..problem
+    })
 }
 
 /// Put M_orth, S, T and H in the order of P = M_orth·S·T·H.
@@ -497,28 +487,32 @@ fn chain(seed: u32, t: Text) -> Problem {
     };
     let pick = |order: [usize; 4]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
-        mistake(
+        Mistake::new(
             "order",
             Answer::Order(pick([3, 2, 1, 0])),
             t.get("exercise_oblique_chain_order").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "project_first",
             Answer::Order(pick([1, 2, 3, 0])),
             t.get("exercise_oblique_chain_project_first").to_owned(),
         ),
-        mistake(
+        Mistake::new(
             "shear_last",
             Answer::Order(pick([0, 3, 1, 2])),
             t.get("exercise_oblique_chain_shear_last").to_owned(),
         ),
     ];
-    with_mistakes(problem, candidates)
+    crate::exercise::keep_distinct(Problem {
+        mistakes: candidates,
+        ..problem
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::i18n::Language;
 
     fn text() -> Text {
         Text {
