@@ -154,7 +154,7 @@ impl Run {
             unspent_time: 0.0,
             lanes,
         };
-        run.record(config, &config.field(), 0, 0);
+        let _ = run.record(config, &config.field(), 0, 0);
         run
     }
 
@@ -213,8 +213,8 @@ impl Run {
             }
             Arc::make_mut(&mut self.cloud).step(&field, config.integrator, config.dt, 1);
             self.steps += 1;
-            self.record(config, &field, track, axis);
-            if let Some(stop) = self.health(&field) {
+            let energy = self.record(config, &field, track, axis);
+            if let Some(stop) = self.health(energy) {
                 self.stop = Some(stop);
                 self.cloud = Arc::clone(&self.good.0);
                 self.steps = self.good.1;
@@ -229,19 +229,17 @@ impl Run {
         self.version = crate::scene::particles::next_version();
     }
 
-    /// Whether the particles are still sound (checked on the sample every step, on all of
-    /// them every [`SNAPSHOT_EVERY`] steps).
-    fn health(&self, field: &Field) -> Option<Stop> {
+    /// Whether the particles are still sound (checked on the sample every step — `energy`,
+    /// its mean energy just recorded — and on all of them every [`SNAPSHOT_EVERY`] steps).
+    fn health(&self, energy: f64) -> Option<Stop> {
         let step = self.steps;
-        let energy = self.energy.points.last().map(|p| p[1]);
-        if let (Some(now), Some(first)) = (energy, self.first_energy) {
+        let recorded = self.energy.points.last().map(|p| p[1]);
+        if let (Some(now), Some(first)) = (recorded, self.first_energy) {
             if now.abs() > RUNAWAY_ENERGY_FACTOR * first.abs().max(1.0) {
                 return Some(Stop::Runaway { step });
             }
         }
-        let sample_is_bad = !mean_energy(&self.cloud, field, ENERGY_SAMPLE)
-            .total
-            .is_finite();
+        let sample_is_bad = !energy.is_finite();
         if sample_is_bad || step.is_multiple_of(SNAPSHOT_EVERY) {
             return match check(&self.cloud) {
                 Health::Ok => sample_is_bad.then_some(Stop::NonFinite { step }),
@@ -252,7 +250,8 @@ impl Run {
         None
     }
 
-    fn record(&mut self, config: &Config, field: &Field, track: usize, axis: usize) {
+    /// Records the sample's mean energy and the tracked particle's phase; returns the energy.
+    fn record(&mut self, config: &Config, field: &Field, track: usize, axis: usize) -> f64 {
         let t = self.steps as f64 * f64::from(config.dt);
         let energy = mean_energy(&self.cloud, field, ENERGY_SAMPLE).total;
         if self.first_energy.is_none() && energy.is_finite() && !self.cloud.is_empty() {
@@ -264,6 +263,7 @@ impl Run {
             self.phase
                 .record(self.steps, [f64::from(x[axis]), f64::from(v[axis])]);
         }
+        energy
     }
 
     /// Stops playing; the particles stay.
