@@ -10,29 +10,46 @@ use crate::exercise::progress::{MemoryStore, Progress, ProgressStore};
 use crate::exercise::ui::Session;
 use crate::exercise::{Answer, Kind, Spec};
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{link_with_exercise, open_link_with_language, Lesson};
+use crate::lesson::{link_presenting, link_with_exercise, open_link_with_language, Lesson};
 use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
 use crate::render::readback::Readback;
 use crate::report::camera_entries;
 use crate::report::Severity;
+use crate::ui::theme::{Look, ThemeChoice};
 use crate::ui::viewport::{view_widget, ViewEvent};
 use crate::ui::{
     chain::chain_card, matrix_view::matrix_card, palette, prose, vertex::vertex_table,
 };
 use crate::url_state::Warning;
 
+mod presenter;
+
 /// Seconds between steps while a chain plays.
 const PLAY_INTERVAL_S: f64 = 1.2;
 /// Below this width (points) the layout stacks and the lesson list becomes a menu.
 const NARROW_WIDTH: f32 = 820.0;
-/// Longest side of an exported PNG, in pixels.
-const EXPORT_SIDE_PX: f32 = 1600.0;
 
 struct PendingPng {
     file_name: String,
     readback: Readback,
+    /// What was drawn, for the labels burnt into the picture.
+    scene: Arc<crate::scene::Scene>,
+    view: crate::scene::View,
+    /// Pixels per point of label text.
+    label_scale: f32,
+}
+
+/// Where the device keeps the theme and the text scale.
+const THEME_STORAGE_KEY: &str = "lousa.theme";
+const TEXT_SCALE_STORAGE_KEY: &str = "lousa.text_scale";
+
+/// Presenter mode: which view is shown large, and which chain beside it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Presenter {
+    pub view: Option<String>,
+    pub chain: Option<String>,
 }
 
 /// The application.
@@ -49,7 +66,8 @@ pub struct LousaApp {
     bridge: Option<Box<dyn LinkBridge>>,
     playing: bool,
     next_play_time: f64,
-    aspects: HashMap<&'static str, f32>,
+    /// Each view's size on screen (points), for the cameras' aspect and PNG export.
+    view_sizes: HashMap<&'static str, egui::Vec2>,
     pending_png: Option<PendingPng>,
     status: Option<String>,
     show_lesson_menu: bool,
@@ -60,6 +78,15 @@ pub struct LousaApp {
     exercise: Option<Session>,
     progress: Progress,
     progress_store: Box<dyn ProgressStore>,
+    look: Look,
+    /// The look last applied to the context.
+    applied_look: Option<Look>,
+    /// Presenter mode, when on.
+    presenter: Option<Presenter>,
+    /// The chain ← / → step: the last one the student used (the first one until then).
+    key_chain: Option<String>,
+    /// A chain stepped from the keyboard: its card is scrolled into view.
+    reveal_chain: bool,
 }
 
 impl LousaApp {
@@ -69,8 +96,9 @@ impl LousaApp {
         link: Option<&str>,
         bridge: Option<Box<dyn LinkBridge>>,
     ) -> Self {
-        cc.egui_ctx.set_theme(egui::Theme::Dark);
         crate::ui::install_fonts(&cc.egui_ctx);
+        // Ctrl + / Ctrl − scale the text (the shell's own, remembered), not egui's zoom.
+        cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = false);
         let gpu_available = match &cc.wgpu_render_state {
             Some(render_state) => {
                 RenderResources::install(render_state);
@@ -93,7 +121,7 @@ impl LousaApp {
             bridge,
             playing: false,
             next_play_time: 0.0,
-            aspects: HashMap::new(),
+            view_sizes: HashMap::new(),
             pending_png: None,
             status: None,
             show_lesson_menu: false,
@@ -103,7 +131,13 @@ impl LousaApp {
             exercise: None,
             progress: Progress::default(),
             progress_store: Box::new(MemoryStore::default()),
+            look: Look::default(),
+            applied_look: None,
+            presenter: None,
+            key_chain: None,
+            reveal_chain: false,
         };
+        app.look = app.remembered_look();
         let remembered = app.bridge.as_ref().and_then(|b| b.remembered_language());
         app.set_language(remembered.unwrap_or_default());
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
@@ -139,9 +173,68 @@ impl LousaApp {
         }
         self.playing = false;
         self.exercise = None;
+        self.key_chain = None;
         if let Some((spec, seed)) = opened.exercise {
             self.open_exercise(spec, seed);
         }
+        self.set_presenter(opened.presenting.map(|p| Presenter {
+            view: p.view,
+            chain: None,
+        }));
+    }
+
+    /// The theme and text scale kept on the device.
+    fn remembered_look(&self) -> Look {
+        let recall = |key| self.bridge.as_ref().and_then(|b| b.recall(key));
+        Look {
+            theme: recall(THEME_STORAGE_KEY)
+                .and_then(|c| ThemeChoice::from_code(&c))
+                .unwrap_or_default(),
+            presenter: false,
+            text_scale: recall(TEXT_SCALE_STORAGE_KEY)
+                .and_then(|s| s.parse::<f32>().ok())
+                .map_or(1.0, crate::ui::theme::clamp_text_scale),
+        }
+    }
+
+    /// The look in use (theme, presenter mode, text scale).
+    pub fn look(&self) -> Look {
+        self.look
+    }
+
+    /// Chooses the theme (remembered on the device).
+    pub fn set_theme(&mut self, theme: ThemeChoice) {
+        self.look.theme = theme;
+        if let Some(bridge) = &mut self.bridge {
+            bridge.remember(THEME_STORAGE_KEY, theme.code());
+        }
+    }
+
+    /// Sets the text scale (kept within its limits, remembered on the device).
+    pub fn set_text_scale(&mut self, scale: f32) {
+        self.look.text_scale = crate::ui::theme::clamp_text_scale(scale);
+        if let Some(bridge) = &mut self.bridge {
+            bridge.remember(
+                TEXT_SCALE_STORAGE_KEY,
+                &format!("{:.1}", self.look.text_scale),
+            );
+        }
+    }
+
+    /// Presenter mode on (with its view and chain) or off.
+    pub fn set_presenter(&mut self, presenter: Option<Presenter>) {
+        if presenter.is_none() && self.presenter.is_some() {
+            if let Some(bridge) = &mut self.bridge {
+                bridge.set_fullscreen(false);
+            }
+        }
+        self.look.presenter = presenter.is_some();
+        self.presenter = presenter;
+    }
+
+    /// Presenter mode, when on.
+    pub fn presenter(&self) -> Option<&Presenter> {
+        self.presenter.as_ref()
     }
 
     /// Opens an exercise of the current lesson: its scene in the lesson's views.
@@ -243,13 +336,17 @@ impl LousaApp {
         }
     }
 
-    /// The link of the current state (with the open exercise).
+    /// The link of the current state (with the open exercise, and presenter mode).
     pub fn current_link(&self) -> String {
-        link_with_exercise(
+        let link = link_with_exercise(
             self.lesson(),
             self.lang,
             self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
-        )
+        );
+        match &self.presenter {
+            Some(p) => link_presenting(&link, p.view.as_deref()),
+            None => link,
+        }
     }
 
     /// An answer was checked: recorded, and saved on the device.
@@ -334,12 +431,13 @@ impl LousaApp {
                             chosen = Some(*spec);
                         }
                         ui.label(
-                            RichText::new(tr(lang, spec.kind.name_key())).color(palette::SECONDARY),
+                            RichText::new(tr(lang, spec.kind.name_key()))
+                                .color(palette::of(ui).secondary),
                         );
                         if record.solved {
                             ui.label(
                                 RichText::new(tr(lang, "exercise_solved_mark"))
-                                    .color(palette::RIGHT),
+                                    .color(palette::of(ui).right),
                             );
                         } else if record.tried > 0 {
                             ui.label(crate::i18n::shell().fill(
@@ -368,7 +466,9 @@ impl LousaApp {
             .collapsible(false)
             .default_width(380.0)
             .show(ctx, |ui| {
-                ui.label(RichText::new(tr(lang, "progress_title")).color(palette::SECONDARY));
+                ui.label(
+                    RichText::new(tr(lang, "progress_title")).color(palette::of(ui).secondary),
+                );
                 egui::Grid::new("progress_grid")
                     .striped(true)
                     .show(ui, |ui| {
@@ -420,16 +520,31 @@ impl LousaApp {
         self.lessons[self.current].as_mut()
     }
 
-    fn step_first_chain(&mut self, delta: i64) {
+    /// The chain the arrow keys step: the presenter's, or the one last used, or the first.
+    fn keyed_chain(&self, report: &crate::report::Report) -> Option<crate::report::ChainEntry> {
+        let wanted = self
+            .presenter
+            .as_ref()
+            .and_then(|p| p.chain.clone())
+            .or_else(|| self.key_chain.clone());
+        wanted
+            .and_then(|id| report.chains.iter().find(|c| c.id == id))
+            .or(report.chains.first())
+            .cloned()
+    }
+
+    fn step_keyed_chain(&mut self, delta: i64) {
         let report = self.lesson().report(self.lang);
-        if let Some(chain) = report.chains.first() {
+        if let Some(chain) = self.keyed_chain(&report) {
             let step = (chain.step as i64 + delta).clamp(0, chain.step_count() as i64) as usize;
-            let id = chain.id.clone();
-            self.lesson_mut().set_step(&id, step);
+            self.key_chain = Some(chain.id.clone());
+            self.reveal_chain = true;
+            self.lesson_mut().set_step(&chain.id, step);
         }
     }
 
     fn handle_keys_and_play(&mut self, ctx: &egui::Context) {
+        self.text_scale_keys(ctx);
         if !ctx.egui_wants_keyboard_input() {
             let (left, right) = ctx.input(|i| {
                 (
@@ -439,31 +554,115 @@ impl LousaApp {
             });
             if left {
                 self.playing = false;
-                self.step_first_chain(-1);
+                self.step_keyed_chain(-1);
             }
             if right {
                 self.playing = false;
-                self.step_first_chain(1);
+                self.step_keyed_chain(1);
             }
+            self.presenter_keys(ctx);
         }
         if self.playing {
             let now = ctx.input(|i| i.time);
             if now >= self.next_play_time {
                 let report = self.lesson().report(self.lang);
-                if let Some(chain) = report.chains.first() {
+                if let Some(chain) = self.keyed_chain(&report) {
                     let next = if chain.step >= chain.step_count() {
                         0
                     } else {
                         chain.step + 1
                     };
-                    let id = chain.id.clone();
-                    self.lesson_mut().set_step(&id, next);
+                    self.lesson_mut().set_step(&chain.id, next);
                 }
                 self.next_play_time = now + PLAY_INTERVAL_S;
             }
             ctx.request_repaint_after(std::time::Duration::from_secs_f64(
                 (self.next_play_time - now).max(0.016),
             ));
+        }
+    }
+
+    /// Ctrl + / Ctrl − / Ctrl 0: the text scale.
+    fn text_scale_keys(&mut self, ctx: &egui::Context) {
+        let command = egui::Modifiers::COMMAND;
+        let (bigger, smaller, reset) = ctx.input_mut(|i| {
+            (
+                i.consume_key(command, egui::Key::Plus)
+                    || i.consume_key(command, egui::Key::Equals)
+                    || i.consume_key(command | egui::Modifiers::SHIFT, egui::Key::Equals),
+                i.consume_key(command, egui::Key::Minus),
+                i.consume_key(command, egui::Key::Num0),
+            )
+        });
+        let step = crate::ui::theme::TEXT_SCALE_STEP;
+        if bigger {
+            self.set_text_scale(self.look.text_scale + step);
+        }
+        if smaller {
+            self.set_text_scale(self.look.text_scale - step);
+        }
+        if reset {
+            self.set_text_scale(1.0);
+        }
+    }
+
+    /// P enters presenter mode; in it, digits pick presets, space plays, F is full screen
+    /// and Esc leaves.
+    fn presenter_keys(&mut self, ctx: &egui::Context) {
+        let none = egui::Modifiers::NONE;
+        let key = |k| ctx.input_mut(|i| i.consume_key(none, k));
+        if key(egui::Key::P) {
+            let next = match self.presenter {
+                Some(_) => None,
+                None => Some(Presenter::default()),
+            };
+            self.set_presenter(next);
+            return;
+        }
+        if self.presenter.is_none() {
+            return;
+        }
+        if key(egui::Key::Escape) {
+            self.set_presenter(None);
+            return;
+        }
+        if key(egui::Key::F) {
+            self.toggle_fullscreen(ctx);
+        }
+        if key(egui::Key::Space) {
+            self.toggle_play();
+        }
+        const DIGITS: [egui::Key; 9] = [
+            egui::Key::Num1,
+            egui::Key::Num2,
+            egui::Key::Num3,
+            egui::Key::Num4,
+            egui::Key::Num5,
+            egui::Key::Num6,
+            egui::Key::Num7,
+            egui::Key::Num8,
+            egui::Key::Num9,
+        ];
+        for (index, digit) in DIGITS.into_iter().enumerate() {
+            if key(digit) {
+                self.lesson_mut().apply_preset(index);
+            }
+        }
+    }
+
+    /// Plays the lesson's own animation, or else its chain.
+    fn toggle_play(&mut self) {
+        if !self.lesson_mut().toggle_play() {
+            self.playing = !self.playing;
+            self.next_play_time = 0.0;
+        }
+    }
+
+    fn toggle_fullscreen(&mut self, ctx: &egui::Context) {
+        let on = !ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+        let handled = self.bridge.as_mut().is_some_and(|b| b.set_fullscreen(on));
+        if !handled {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
         }
     }
 
@@ -505,7 +704,47 @@ impl LousaApp {
                 .on_hover_text(tr(self.lang, "glossary_hint"));
             ui.toggle_value(&mut self.show_progress, tr(self.lang, "progress"))
                 .on_hover_text(tr(self.lang, "progress_hint"));
+            ui.separator();
+            self.look_controls(ui);
         });
+    }
+
+    /// Theme, text size and presenter mode.
+    fn look_controls(&mut self, ui: &mut egui::Ui) {
+        let lang = self.lang;
+        let (next, name) = match self.look.theme {
+            ThemeChoice::Dark => (ThemeChoice::Light, tr(lang, "theme_light")),
+            ThemeChoice::Light => (ThemeChoice::Dark, tr(lang, "theme_dark")),
+        };
+        if ui
+            .button(name)
+            .on_hover_text(tr(lang, "theme_hint"))
+            .clicked()
+        {
+            self.set_theme(next);
+        }
+        let step = crate::ui::theme::TEXT_SCALE_STEP;
+        if ui
+            .button("A−")
+            .on_hover_text(tr(lang, "text_smaller"))
+            .clicked()
+        {
+            self.set_text_scale(self.look.text_scale - step);
+        }
+        if ui
+            .button("A+")
+            .on_hover_text(tr(lang, "text_bigger"))
+            .clicked()
+        {
+            self.set_text_scale(self.look.text_scale + step);
+        }
+        if ui
+            .button(tr(lang, "present"))
+            .on_hover_text(tr(lang, "present_hint"))
+            .clicked()
+        {
+            self.set_presenter(Some(Presenter::default()));
+        }
     }
 
     fn lesson_list(&mut self, ui: &mut egui::Ui) {
@@ -535,13 +774,14 @@ impl LousaApp {
                     ui.label(
                         RichText::new(tr(self.lang, "link_problems"))
                             .strong()
-                            .color(palette::WARNING),
+                            .color(palette::of(ui).warning),
                     );
                     dismiss = ui.small_button(tr(self.lang, "dismiss")).clicked();
                 });
                 for warning in &self.link_warnings {
                     ui.label(
-                        RichText::new(warning_text(self.lang, warning)).color(palette::WARNING),
+                        RichText::new(warning_text(self.lang, warning))
+                            .color(palette::of(ui).warning),
                     );
                 }
             });
@@ -557,8 +797,8 @@ impl LousaApp {
         };
         for notice in notices {
             let color = match notice.severity {
-                Severity::Warning => palette::WARNING,
-                Severity::Info => palette::INFO,
+                Severity::Warning => palette::of(ui).warning,
+                Severity::Info => palette::of(ui).info,
             };
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.set_width(ui.available_width());
@@ -576,7 +816,7 @@ impl LousaApp {
         let mut events = Vec::new();
         if !self.gpu_available {
             egui::Frame::group(ui.style()).show(ui, |ui| {
-                ui.label(RichText::new(tr(self.lang, "no_gpu")).color(palette::WARNING));
+                ui.label(RichText::new(tr(self.lang, "no_gpu")).color(palette::of(ui).warning));
             });
             return events;
         }
@@ -585,10 +825,10 @@ impl LousaApp {
         let mut show = |ui: &mut egui::Ui,
                         index: usize,
                         size: egui::Vec2,
-                        aspects: &mut HashMap<&'static str, f32>| {
+                        sizes: &mut HashMap<&'static str, egui::Vec2>| {
             let view = &views[index];
             let key = egui::Id::unique(("view", lesson_id, view.id));
-            aspects.insert(view.id, size.x / size.y.max(1.0));
+            sizes.insert(view.id, size);
             for event in view_widget(ui, self.lang, key, view, scene, size) {
                 events.push((index, event));
             }
@@ -597,7 +837,7 @@ impl LousaApp {
             return events;
         }
         let main_height = (width * 0.62).clamp(200.0, 560.0);
-        show(ui, 0, egui::vec2(width, main_height), &mut self.aspects);
+        show(ui, 0, egui::vec2(width, main_height), &mut self.view_sizes);
         let rest = views.len() - 1;
         if rest > 0 {
             let per_row = if width > 900.0 {
@@ -614,7 +854,7 @@ impl LousaApp {
             for row in (1..views.len()).collect::<Vec<_>>().chunks(per_row) {
                 ui.horizontal(|ui| {
                     for &i in row {
-                        show(ui, i, size, &mut self.aspects);
+                        show(ui, i, size, &mut self.view_sizes);
                     }
                 });
             }
@@ -635,7 +875,9 @@ impl LousaApp {
         self.exercise_panel(ui);
         self.exercise_list(ui);
         if self.answer_hidden() {
-            ui.label(RichText::new(tr(lang, "exercise_answer_hidden")).color(palette::SECONDARY));
+            ui.label(
+                RichText::new(tr(lang, "exercise_answer_hidden")).color(palette::of(ui).secondary),
+            );
             if self
                 .exercise
                 .as_ref()
@@ -650,17 +892,16 @@ impl LousaApp {
         if self.answer_hidden() {
             return;
         }
+        let keyed = self.keyed_chain(report).map(|c| c.id);
         for chain in &report.chains {
-            let action = chain_card(ui, lang, report, chain, self.playing);
-            if let Some(step) = action.step {
-                self.playing = false;
-                let id = chain.id.clone();
-                self.lesson_mut().set_step(&id, step);
+            let response = ui.scope(|ui| chain_card(ui, lang, report, chain, self.playing));
+            let action = response.inner;
+            if self.reveal_chain && keyed.as_ref() == Some(&chain.id) {
+                // Stepped from the keyboard: the card comes into view with what it draws.
+                response.response.scroll_to_me(None);
+                self.reveal_chain = false;
             }
-            if action.toggle_play {
-                self.playing = !self.playing;
-                self.next_play_time = 0.0;
-            }
+            self.apply_chain_action(&chain.id, action);
         }
         if !report.vertex.is_empty() {
             ui.add_space(6.0);
@@ -691,13 +932,35 @@ impl LousaApp {
             .show(ui, |ui| {
                 ui.label(RichText::new(tr(lang, "cameras_hint")).weak());
                 for view in views {
-                    let aspect = self.aspects.get(view.id).copied().unwrap_or(4.0 / 3.0);
+                    let aspect = self.aspect_of(view.id);
                     ui.label(RichText::new(format!("{} — Z · P · V", view.title)).strong());
                     for entry in camera_entries(view, aspect, lang) {
                         matrix_card(ui, lang, &entry, None);
                     }
                 }
             });
+    }
+
+    /// A chain card's buttons: a step or play; that chain becomes the one the keys step.
+    fn apply_chain_action(&mut self, chain: &str, action: crate::ui::chain::ChainAction) {
+        if action.step.is_some() || action.toggle_play {
+            self.key_chain = Some(chain.to_owned());
+        }
+        if let Some(step) = action.step {
+            self.playing = false;
+            self.lesson_mut().set_step(chain, step);
+        }
+        if action.toggle_play {
+            self.playing = !self.playing;
+            self.next_play_time = 0.0;
+        }
+    }
+
+    /// A view's aspect ratio as last shown (4:3 before it was).
+    fn aspect_of(&self, view: &str) -> f32 {
+        self.view_sizes
+            .get(view)
+            .map_or(4.0 / 3.0, |s| s.x / s.y.max(1.0))
     }
 
     fn explanation(&self, ui: &mut egui::Ui) {
@@ -714,6 +977,7 @@ impl LousaApp {
         views: &[crate::scene::View],
         scene: &Arc<crate::scene::Scene>,
         events: Vec<(usize, ViewEvent)>,
+        ctx: &egui::Context,
         frame: &eframe::Frame,
     ) {
         for (index, event) in events {
@@ -727,43 +991,48 @@ impl LousaApp {
                 ViewEvent::Click { origin, direction } => {
                     self.lesson_mut().click(views[index].id, origin, direction);
                 }
-                ViewEvent::ExportPng => self.start_png(frame, scene, &views[index]),
+                ViewEvent::ExportPng(scale) => {
+                    self.start_png(ctx, frame, scene, &views[index], scale);
+                }
             }
         }
     }
 
+    /// Renders `view` offscreen at `scale` times its size on screen (within what the device
+    /// allows) and starts reading it back; its labels are burnt in when it arrives.
     fn start_png(
         &mut self,
+        ctx: &egui::Context,
         frame: &eframe::Frame,
-        scene: &crate::scene::Scene,
+        scene: &Arc<crate::scene::Scene>,
         view: &crate::scene::View,
+        scale: u32,
     ) {
         let Some(render_state) = frame.wgpu_render_state() else {
             self.status = Some(tr(self.lang, "no_gpu").to_owned());
             return;
         };
-        let aspect = self
-            .aspects
+        let points = self
+            .view_sizes
             .get(view.id)
             .copied()
-            .unwrap_or(4.0 / 3.0)
-            .clamp(0.2, 5.0);
-        let size = if aspect >= 1.0 {
-            [
-                EXPORT_SIDE_PX as u32,
-                (EXPORT_SIDE_PX / aspect).round() as u32,
-            ]
-        } else {
-            [
-                (EXPORT_SIDE_PX * aspect).round() as u32,
-                EXPORT_SIDE_PX as u32,
-            ]
-        };
+            .unwrap_or(egui::vec2(800.0, 600.0))
+            .max(egui::vec2(16.0, 16.0));
+        let device = &render_state.device;
+        let limit = device.limits().max_texture_dimension_2d.min(8192) as f32;
+        let wanted = points * ctx.pixels_per_point() * scale.max(1) as f32;
+        // Kept within the device's largest texture, the aspect unchanged.
+        let fit = (limit / wanted.x.max(wanted.y)).min(1.0);
+        let pixels = wanted * fit;
+        let size = [
+            pixels.x.round().max(1.0) as u32,
+            pixels.y.round().max(1.0) as u32,
+        ];
+        let label_scale = ctx.pixels_per_point() * scale.max(1) as f32 * fit;
         let mut renderer = render_state.renderer.write();
         let Some(resources) = renderer.callback_resources.get_mut::<RenderResources>() else {
             return;
         };
-        let device = &render_state.device;
         let mut target = crate::render::ViewResources::new(device, &resources.renderer, size);
         let mut encoder =
             device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor {
@@ -786,8 +1055,11 @@ impl LousaApp {
             target.target.size,
         );
         self.pending_png = Some(PendingPng {
-            file_name: format!("lousa-{}-{}.png", self.lesson().id(), view.id),
+            file_name: format!("lousa-{}-{}-{scale}x.png", self.lesson().id(), view.id),
             readback,
+            scene: Arc::clone(scene),
+            view: view.clone(),
+            label_scale,
         });
     }
 
@@ -804,7 +1076,19 @@ impl LousaApp {
         match pending.readback.try_take() {
             None => ctx.request_repaint_after(std::time::Duration::from_millis(30)),
             Some(result) => {
+                let chip = self.look.palette().chip;
                 let saved = result
+                    .map(|mut picture| {
+                        crate::ui::labels::burn(
+                            ctx,
+                            &mut picture,
+                            &pending.view,
+                            &pending.scene,
+                            pending.label_scale,
+                            chip,
+                        );
+                        picture
+                    })
                     .and_then(|picture| picture.encode_png())
                     .and_then(|bytes| crate::platform::save_file(&pending.file_name, &bytes));
                 self.status = Some(match saved {
@@ -827,6 +1111,46 @@ impl LousaApp {
     }
 }
 
+/// How the page scrolls: by dragging on a touch screen (egui's default), except while two
+/// fingers turn a view.
+fn scroll_source(ctx: &egui::Context) -> egui::scroll_area::ScrollSource {
+    let two_fingers = ctx.input(|i| i.multi_touch().is_some_and(|t| t.num_touches >= 2));
+    egui::scroll_area::ScrollSource {
+        drag: if two_fingers {
+            egui::scroll_area::DragScroll::Never
+        } else {
+            egui::scroll_area::DragScroll::OnTouch
+        },
+        ..Default::default()
+    }
+}
+
+/// A "more below" chip at the foot of a scroll area whose content goes on past its bottom
+/// (a view cut by the window edge otherwise looks like the whole picture).
+fn more_below_hint<R>(
+    ui: &egui::Ui,
+    lang: crate::i18n::Language,
+    output: &egui::scroll_area::ScrollAreaOutput<R>,
+) {
+    let hidden_below =
+        output.content_size.y - (output.state.clamped_offset().y + output.inner_rect.height());
+    if hidden_below <= 8.0 {
+        return;
+    }
+    let palette = palette::of(ui);
+    let rect = output.inner_rect;
+    let font = egui::TextStyle::Small.resolve(ui.style());
+    let painter = ui.painter_at(rect);
+    let galley = painter.layout_no_wrap(tr(lang, "more_below").to_owned(), font, palette.chip_text);
+    let at = egui::pos2(
+        rect.center().x - galley.size().x / 2.0,
+        rect.bottom() - galley.size().y - 8.0,
+    );
+    let chip = egui::Rect::from_min_size(at, galley.size()).expand2(egui::vec2(8.0, 3.0));
+    painter.rect_filled(chip, 8.0, palette.chip.gamma_multiply(0.85));
+    painter.galley(at, galley, palette.chip_text);
+}
+
 impl eframe::App for LousaApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
@@ -838,10 +1162,20 @@ impl eframe::App for LousaApp {
                 self.written_link = link;
             }
         }
+        if self.applied_look != Some(self.look) {
+            crate::ui::theme::apply(&ctx, self.look);
+            self.applied_look = Some(self.look);
+        }
         self.handle_keys_and_play(&ctx);
         let dt = ctx.input(|i| i.stable_dt);
         if self.lesson_mut().tick(dt) {
             ctx.request_repaint();
+        }
+        if self.presenter.is_some() {
+            self.presenter_ui(ui, frame);
+            self.poll_png(&ctx, frame);
+            self.sync_link();
+            return;
         }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
 
@@ -877,41 +1211,47 @@ impl eframe::App for LousaApp {
         let mut events = Vec::new();
         egui::CentralPanel::default().show(ui, |ui| {
             if narrow {
-                egui::ScrollArea::vertical()
+                let output = egui::ScrollArea::vertical()
                     .id_salt("stacked")
+                    .scroll_source(scroll_source(&ctx))
                     .show(ui, |ui| {
                         self.notices(ui, &report);
                         events = self.views(ui, &scene, &views);
                         self.matrix_panel(ui, &report, &views);
                         self.explanation(ui);
                     });
+                more_below_hint(ui, lang, &output);
             } else {
                 let total = ui.available_width();
                 let left = (total * 0.57).floor();
                 ui.horizontal_top(|ui| {
                     ui.vertical(|ui| {
                         ui.set_width(left);
-                        egui::ScrollArea::vertical()
+                        let output = egui::ScrollArea::vertical()
                             .id_salt("views_column")
+                            .scroll_source(scroll_source(&ctx))
                             .show(ui, |ui| {
                                 self.notices(ui, &report);
                                 events = self.views(ui, &scene, &views);
                                 self.explanation(ui);
                             });
+                        more_below_hint(ui, lang, &output);
                     });
                     ui.separator();
                     ui.vertical(|ui| {
                         // Both ways: wide tables (the vertex tracker) scroll instead of being cut.
-                        egui::ScrollArea::both()
+                        let output = egui::ScrollArea::both()
                             .id_salt("matrix_column")
+                            .scroll_source(scroll_source(&ctx))
                             .show(ui, |ui| {
                                 self.matrix_panel(ui, &report, &views);
                             });
+                        more_below_hint(ui, lang, &output);
                     });
                 });
             }
         });
-        self.apply_view_events(&views, &scene, events, frame);
+        self.apply_view_events(&views, &scene, events, &ctx, frame);
         self.poll_png(&ctx, frame);
         self.sync_link();
     }

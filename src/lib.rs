@@ -3,6 +3,8 @@
 //!
 //! See ARCHITECTURE.md for the map of the modules.
 
+#[cfg(target_arch = "wasm32")]
+pub mod a11y_web;
 pub mod app;
 pub mod cli;
 pub mod exercise;

@@ -21,6 +21,20 @@ pub trait LinkBridge {
 
     /// The interface language changed: remember it, and let the page follow (title, `lang`).
     fn language_changed(&mut self, _lang: crate::i18n::Language) {}
+
+    /// A preference kept on the device (theme, text scale), where the platform keeps any.
+    fn recall(&self, _key: &str) -> Option<String> {
+        None
+    }
+
+    /// Keeps a preference on the device.
+    fn remember(&mut self, _key: &str, _value: &str) {}
+
+    /// Enters or leaves full screen; `false` where the platform cannot (the shell then asks
+    /// the window).
+    fn set_fullscreen(&mut self, _on: bool) -> bool {
+        false
+    }
 }
 
 /// The page's title in a language.

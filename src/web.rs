@@ -44,6 +44,7 @@ impl WebHandle {
                 canvas,
                 options,
                 Box::new(move |cc| {
+                    crate::a11y_web::Mirror::install(&cc.egui_ctx);
                     let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
                     Ok(Box::new(
                         LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))
@@ -196,9 +197,33 @@ impl LinkBridge for WebLinkBridge {
     }
 
     fn remembered_language(&self) -> Option<crate::i18n::Language> {
+        crate::i18n::Language::from_code(&self.recall(LANGUAGE_STORAGE_KEY)?)
+    }
+
+    fn recall(&self, key: &str) -> Option<String> {
         let storage = web_sys::window()?.local_storage().ok()??;
-        let code = storage.get_item(LANGUAGE_STORAGE_KEY).ok()??;
-        crate::i18n::Language::from_code(&code)
+        storage.get_item(key).ok()?
+    }
+
+    fn remember(&mut self, key: &str, value: &str) {
+        if let Some(storage) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
+            let _ = storage.set_item(key, value);
+        }
+    }
+
+    fn set_fullscreen(&mut self, on: bool) -> bool {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return false;
+        };
+        // Pressed again while full screen: leave it (the page knows, the app may not).
+        if document.fullscreen_element().is_some() {
+            document.exit_fullscreen();
+        } else if on {
+            if let Some(root) = document.document_element() {
+                let _ = root.request_fullscreen();
+            }
+        }
+        true
     }
 
     fn language_changed(&mut self, lang: crate::i18n::Language) {

@@ -209,7 +209,7 @@ fn matrices_copy_in_every_format() {
 }
 
 #[test]
-fn a_view_exports_as_png() {
+fn a_view_exports_as_png_at_twice_its_size_with_its_labels() {
     let dir = std::env::temp_dir().join(format!("lousa-png-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     std::env::set_var("LOUSA_EXPORT_DIR", &dir);
@@ -219,7 +219,9 @@ fn a_view_exports_as_png() {
         .next()
         .expect("a PNG button")
         .click();
-    let file = dir.join("lousa-perspective-world.png");
+    harness.run();
+    harness.get_by_label("2×").click();
+    let file = dir.join("lousa-perspective-world-2x.png");
     // The readback is asynchronous: give a slow software GPU up to a minute (it usually
     // takes a few frames).
     for _ in 0..6000 {
@@ -231,12 +233,15 @@ fn a_view_exports_as_png() {
     }
     let bytes = std::fs::read(&file).expect("the PNG was written");
     let picture = lousa::render::readback::Picture::decode_png(&bytes).expect("a PNG");
-    assert!(
-        picture.width >= 800 && picture.height >= 400,
-        "{}x{}",
-        picture.width,
-        picture.height
-    );
+    // Twice the view's size on screen.
+    let audit = lousa::ui::labels::audit(&harness.ctx);
+    let (_, rect, _) = audit
+        .views
+        .iter()
+        .find(|(id, _, _)| id == "world")
+        .expect("the world view was drawn");
+    assert_eq!(picture.width, (rect.width() * 2.0).round() as u32);
+    assert_eq!(picture.height, (rect.height() * 2.0).round() as u32);
     let magenta = picture
         .rgba
         .chunks(4)
@@ -246,7 +251,168 @@ fn a_view_exports_as_png() {
         magenta > 100,
         "p' not in the exported picture ({magenta} pixels)"
     );
+    // The labels are burnt in: the same view rendered without them differs only there.
+    let app = harness.state();
+    let view = app
+        .lesson()
+        .views(Language::Pt)
+        .into_iter()
+        .find(|v| v.id == "world")
+        .expect("world view");
+    let mut gpu = lousa::render::headless::HeadlessGpu::new().expect("a software GPU");
+    let plain = gpu
+        .render(&app.scene(), &view, [picture.width, picture.height])
+        .expect("renders");
+    let differing = picture
+        .rgba
+        .chunks(4)
+        .zip(plain.rgba.chunks(4))
+        .filter(|(a, b)| (0..3).any(|i| a[i].abs_diff(b[i]) > 40))
+        .count();
+    assert!(
+        differing > 400,
+        "no labels in the PNG ({differing} pixels differ)"
+    );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn matrix_cells_sit_in_columns_that_never_touch() {
+    // The robot's M_upper has entries like -0.354 and -2.484 side by side.
+    let mut harness = harness("#robot");
+    harness.run();
+    // The numbers of a matrix are the labels of a table node.
+    let table_of = |node: &egui_kittest::Node<'_>| {
+        let mut at = node.parent();
+        while let Some(parent) = at {
+            if parent.accesskit_node().role() == egui::accesskit::Role::Table {
+                return Some(parent.accesskit_node().id());
+            }
+            at = parent.parent();
+        }
+        None
+    };
+    let cells: Vec<_> = harness
+        .query_all_by_role(egui::accesskit::Role::Label)
+        .filter_map(|n| Some((Some(table_of(&n)?), n.rect())))
+        .collect();
+    assert!(cells.len() >= 32, "{} cells", cells.len());
+    assert_columns_aligned(&cells);
+    for (i, (table_a, a)) in cells.iter().enumerate() {
+        for (table_b, b) in &cells[i + 1..] {
+            assert!(!a.intersects(b.shrink(0.5)), "cells overlap: {a:?} {b:?}");
+            let same_row = table_a == table_b && (a.center().y - b.center().y).abs() < 2.0;
+            if same_row {
+                let gap = if a.min.x < b.min.x {
+                    b.min.x - a.max.x
+                } else {
+                    a.min.x - b.max.x
+                };
+                assert!(gap >= 6.0, "cells {gap} points apart: {a:?} {b:?}");
+            }
+        }
+    }
+}
+
+/// Right-aligned columns: in each table the numbers end at no more than 4 places.
+fn assert_columns_aligned<T: Eq + std::hash::Hash + Copy>(cells: &[(Option<T>, egui::Rect)]) {
+    let mut tables: std::collections::HashMap<_, Vec<i64>> = std::collections::HashMap::new();
+    for (table, rect) in cells {
+        let edges = tables.entry(*table).or_default();
+        let edge = (rect.max.x * 2.0).round() as i64;
+        if !edges.contains(&edge) {
+            edges.push(edge);
+        }
+    }
+    for edges in tables.values() {
+        assert!(
+            edges.len() <= 4,
+            "a matrix's numbers end at {} places",
+            edges.len()
+        );
+    }
+}
+
+#[test]
+fn labels_stay_inside_their_view_and_do_not_overlap() {
+    let mut total = 0;
+    for link in [
+        "#ortho",
+        "#instances",
+        "#perspective?step=1",
+        "#oblique",
+        "#robot",
+        "#shadow?step=1",
+    ] {
+        let harness = harness(link);
+        let audit = lousa::ui::labels::audit(&harness.ctx);
+        assert!(!audit.views.is_empty(), "{link}: no view recorded");
+        for (view, rect, labels) in &audit.views {
+            for (i, (a, text)) in labels.iter().enumerate() {
+                assert!(
+                    rect.contains_rect(*a),
+                    "{link} {view}: '{text}' {a:?} outside {rect:?}"
+                );
+                for (b, other) in &labels[i + 1..] {
+                    assert!(
+                        !a.intersects(b.shrink(0.5)),
+                        "{link} {view}: '{text}' and '{other}' overlap"
+                    );
+                }
+            }
+            total += labels.len();
+        }
+    }
+    assert!(total > 20, "only {total} labels placed");
+}
+
+#[test]
+fn presenter_mode_keys_theme_and_text_scale() {
+    let mut harness = harness("#perspective?present=1");
+    assert!(harness.state().presenter().is_some());
+    assert!(harness.state().current_link().contains("present=1"));
+    // The digits pick the presets: 3 is "p at the eye's plane" (z = 0).
+    harness.key_press(egui::Key::Num3);
+    harness.run();
+    assert!(
+        query(harness.state()).contains("p=1.5,1,0"),
+        "{}",
+        query(harness.state())
+    );
+    // ← / → step the chain shown.
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run();
+    assert!(
+        query(harness.state()).contains("step=1"),
+        "{}",
+        query(harness.state())
+    );
+    // Text twice the size.
+    let body = harness.ctx.style_of(harness.ctx.theme()).text_styles[&egui::TextStyle::Body].size;
+    assert!(body >= 25.0, "presenter text {body}");
+    harness.key_press(egui::Key::Escape);
+    harness.run();
+    assert!(harness.state().presenter().is_none());
+    assert!(!harness.state().current_link().contains("present"));
+    harness.key_press(egui::Key::P);
+    harness.run();
+    assert!(harness.state().presenter().is_some());
+    harness.key_press(egui::Key::P);
+    harness.run();
+    // The light theme, and Ctrl + for larger text.
+    harness.get_by_label("Tema claro").click();
+    harness.run();
+    assert_eq!(
+        harness.state().look().theme,
+        lousa::ui::theme::ThemeChoice::Light
+    );
+    assert_eq!(harness.ctx.theme(), egui::Theme::Light);
+    assert!(!harness.ctx.style_of(egui::Theme::Light).visuals.dark_mode);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Plus);
+    harness.run();
+    assert!((harness.state().look().text_scale - 1.1).abs() < 1e-4);
+    let body = harness.ctx.style_of(harness.ctx.theme()).text_styles[&egui::TextStyle::Body].size;
+    assert!((body - 12.5 * 1.1).abs() < 0.01, "{body}");
 }
 
 #[test]

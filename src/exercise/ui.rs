@@ -163,7 +163,7 @@ pub fn panel(
                     tr(lang, "exercise_seed"),
                     session.seed
                 ))
-                .color(palette::SECONDARY),
+                .color(palette::of(ui).secondary),
             );
         });
         crate::ui::prose::show(ui, &problem.prompt);
@@ -279,7 +279,7 @@ fn answer_widget(
                             .desired_width(58.0)
                             .hint_text("0");
                         if marked {
-                            edit = edit.background_color(palette::WRONG_CELL);
+                            edit = edit.background_color(palette::of(ui).wrong_cell);
                         }
                         let response = ui.add(edit);
                         let label = crate::i18n::shell().fill(
@@ -294,7 +294,7 @@ fn answer_widget(
                             egui::WidgetInfo::labeled(egui::Role::TextInput, true, &label)
                         });
                         if marked {
-                            ui.label(RichText::new("×").color(palette::WARNING));
+                            ui.label(RichText::new("×").color(palette::of(ui).warning));
                         }
                         if c + 1 == n {
                             ui.end_row();
@@ -339,18 +339,20 @@ fn answer_widget(
                 ))
                 .strong(),
             );
-            ui.label(RichText::new(tr(lang, "exercise_place_live")).color(palette::SECONDARY));
+            ui.label(
+                RichText::new(tr(lang, "exercise_place_live")).color(palette::of(ui).secondary),
+            );
             action.check_state = true;
         }
     }
     if let Some(why) = &session.unreadable {
-        ui.label(RichText::new(why).color(palette::WARNING));
+        ui.label(RichText::new(why).color(palette::of(ui).warning));
     }
 }
 
 /// The factors as buttons: ◀ / ▶ move one left or right.
 fn order_widget(ui: &mut egui::Ui, lang: Language, session: &mut Session) {
-    ui.label(RichText::new(tr(lang, "exercise_order_hint")).color(palette::SECONDARY));
+    ui.label(RichText::new(tr(lang, "exercise_order_hint")).color(palette::of(ui).secondary));
     let mut swap = None;
     ui.horizontal_wrapped(|ui| {
         let n = session.order.len();
@@ -396,9 +398,9 @@ fn verdict_lines(ui: &mut egui::Ui, session: &Session) {
         return;
     };
     let (mark, color) = if verdict.correct {
-        ("√", palette::RIGHT)
+        ("√", palette::of(ui).right)
     } else {
-        ("×", palette::WARNING)
+        ("×", palette::of(ui).warning)
     };
     ui.label(
         RichText::new(format!("{mark} {}", verdict.feedback))

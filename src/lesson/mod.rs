@@ -65,6 +65,22 @@ pub trait Lesson {
     /// The parameter controls (sliders, toggles).
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language);
 
+    /// The names of the lesson's presets, in order (the digit keys pick them in presenter
+    /// mode).
+    fn presets(&self, _lang: Language) -> Vec<String> {
+        Vec::new()
+    }
+
+    /// Applies preset `index` of [`Lesson::presets`], as its button does (an index out of
+    /// range does nothing).
+    fn apply_preset(&mut self, _index: usize) {}
+
+    /// Starts or stops the lesson's own animation (the particles' run); `false` when it has
+    /// none (the shell then plays the chain).
+    fn toggle_play(&mut self) -> bool {
+        false
+    }
+
     /// A handle (see [`crate::scene::Handle`]) was dragged to a new world position.
     fn drag_handle(&mut self, _handle: u32, _point_in_world: Vec3) {}
 
@@ -119,8 +135,21 @@ pub const LANGUAGE_KEY: &str = "lang";
 pub const EXERCISE_KEY: &str = "ex";
 pub const EXERCISE_SEED_KEY: &str = "seed";
 
+/// The link keys of presenter mode (`present=1&view=<view id>`), which the shell reads.
+pub const PRESENT_KEY: &str = "present";
+pub const PRESENT_VIEW_KEY: &str = "view";
+
+/// What a link asks of presenter mode.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Presenting {
+    /// The view shown large (checked against the lesson's views by the shell).
+    pub view: Option<String>,
+}
+
 /// What a link opens.
 pub struct Opened {
+    /// Presenter mode, when the link asks for it.
+    pub presenting: Option<Presenting>,
     /// The exercise the link asks for, with its seed.
     pub exercise: Option<(crate::exercise::Spec, u32)>,
     /// The lesson's index in the list.
@@ -144,8 +173,22 @@ pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> O
     let mut link = crate::url_state::Link::parse(hash);
     let (language, query, language_warning) = take_language(&link.query);
     let (exercise, query) = take_exercise(&query);
+    let (present, query) = take_key(&query, PRESENT_KEY);
+    let (present_view, query) = take_key(&query, PRESENT_VIEW_KEY);
     link.query = query;
     let mut warnings: Vec<Warning> = language_warning.into_iter().collect();
+    let presenting = match present.as_deref() {
+        Some("1" | "true" | "yes") => Some(Presenting { view: present_view }),
+        None | Some("0" | "false" | "no" | "") => None,
+        Some(other) => {
+            warnings.push(Warning::Malformed {
+                key: PRESENT_KEY.to_owned(),
+                value: other.to_owned(),
+                expected: crate::url_state::Expected::OneOf(vec!["1", "0"]),
+            });
+            None
+        }
+    };
     let index = if link.lesson.is_empty() {
         0
     } else {
@@ -185,6 +228,7 @@ pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> O
         Some((spec, seed))
     });
     Opened {
+        presenting,
         exercise,
         index,
         language,
@@ -226,6 +270,33 @@ fn take_exercise(query: &str) -> (Option<(String, Option<String>)>, String) {
         .map(|(_, (_, _, pair))| *pair)
         .collect();
     (Some((id, seed)), rest.join("&"))
+}
+
+/// Takes `key=…` out of a link's query: its (decoded, trimmed) value, and the query without
+/// it. A key given twice keeps its last value.
+fn take_key(query: &str, key: &str) -> (Option<String>, String) {
+    let mut value = None;
+    let rest: Vec<&str> = query
+        .split('&')
+        .filter(|pair| {
+            let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
+            if crate::url_state::percent_decode(k).trim() != key {
+                return !pair.is_empty();
+            }
+            value = Some(crate::url_state::percent_decode(v).trim().to_owned());
+            false
+        })
+        .collect();
+    (value, rest.join("&"))
+}
+
+/// `link` with presenter mode's keys at the end (`present=1`, and the view shown large).
+pub fn link_presenting(link: &str, view: Option<&str>) -> String {
+    let separator = if link.contains('?') { "&" } else { "?" };
+    match view {
+        Some(view) => format!("{link}{separator}{PRESENT_KEY}=1&{PRESENT_VIEW_KEY}={view}"),
+        None => format!("{link}{separator}{PRESENT_KEY}=1"),
+    }
 }
 
 /// Takes `lang=…` out of a link's query: the language (a code that is not one is a
@@ -329,6 +400,28 @@ mod tests {
                 ));
             }
         }
+    }
+
+    #[test]
+    fn presenter_mode_travels_in_the_link_and_a_bad_value_is_reported() {
+        let mut lessons = crate::lessons::registry();
+        let opened =
+            open_link_with_language(&mut lessons, "#shadow?present=1&view=side&light=1,4,1");
+        assert_eq!(
+            opened.presenting,
+            Some(Presenting {
+                view: Some("side".to_owned())
+            })
+        );
+        assert!(opened.warnings.is_empty(), "{:?}", opened.warnings);
+        let opened = open_link_with_language(&mut lessons, "#shadow?present=maybe");
+        assert_eq!(opened.presenting, None);
+        assert_eq!(opened.warnings.len(), 1);
+        assert_eq!(
+            link_presenting("#shadow?light=1,4,1", Some("world")),
+            "#shadow?light=1,4,1&present=1&view=world"
+        );
+        assert_eq!(link_presenting("#shadow", None), "#shadow?present=1");
     }
 
     #[test]

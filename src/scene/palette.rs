@@ -23,3 +23,57 @@ pub const CANONICAL_CUBE: Rgba = Rgba::rgb(0.6, 0.62, 0.66);
 pub const HELPER: Rgba = Rgba::rgb(0.7, 0.72, 0.75);
 /// The goal of a placing exercise (a spot, a target), marked in the views.
 pub const GOAL: Rgba = Rgba::rgb(0.35, 0.95, 0.45);
+
+/// Relative luminance of an sRGB colour (WCAG), 0…1.
+fn luminance(c: Rgba) -> f32 {
+    let l = c.linear_rgb();
+    0.2126 * l.x + 0.7152 * l.y + 0.0722 * l.z
+}
+
+/// A colour made for the dark views, darkened (hue kept) until it reads on a light one: at
+/// most a quarter of white's luminance.
+pub fn for_light_background_color(c: Rgba) -> Rgba {
+    const MOST: f32 = 0.25;
+    let l = luminance(c);
+    if l <= MOST {
+        return c;
+    }
+    let linear = c.linear_rgb() * (MOST / l);
+    let srgb = |v: f32| super::color::srgb_from_linear(v.clamp(0.0, 1.0));
+    Rgba {
+        r: srgb(linear.x),
+        g: srgb(linear.y),
+        b: srgb(linear.z),
+        a: c.a,
+    }
+}
+
+/// The lines, points and labels of a scene made for the usual dark background, darkened for
+/// a light one (presenter mode); meshes are lit and keep their colours.
+pub fn for_light_background(scene: &mut super::Scene) {
+    for line in &mut scene.lines {
+        line.color = for_light_background_color(line.color);
+    }
+    for point in &mut scene.points {
+        point.color = for_light_background_color(point.color);
+    }
+    for label in &mut scene.labels {
+        label.color = for_light_background_color(label.color);
+    }
+}
+
+#[cfg(test)]
+mod light_tests {
+    use super::*;
+
+    #[test]
+    fn light_colours_are_darkened_for_a_light_view_and_dark_ones_kept() {
+        for c in [TEXT, VOLUME, HELPER, GOAL] {
+            let d = for_light_background_color(c);
+            assert!(luminance(d) <= 0.2501, "{c:?} -> {d:?}");
+            // The hue is kept: the channels keep their order.
+            assert_eq!(c.r >= c.g, d.r >= d.g, "{c:?} -> {d:?}");
+        }
+        assert_eq!(for_light_background_color(FLOOR), FLOOR);
+    }
+}

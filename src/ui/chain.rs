@@ -11,7 +11,7 @@ use crate::i18n::{tr, Language};
 use crate::report::{partial_product, ChainEntry, Report};
 
 /// What the student asked for.
-#[derive(Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ChainAction {
     pub step: Option<usize>,
     pub toggle_play: bool,
@@ -31,37 +31,39 @@ pub fn chain_card(
     let steps = chain.step_count();
     let step = chain.step.min(steps);
     let applied = chain.factors_applied(step);
+    // The formula's size follows the text scale.
+    let formula = 18.0 * crate::ui::theme::current(ui.ctx()).text_factor();
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.label(RichText::new(&chain.name).strong());
         // The formula, factors applied so far highlighted (they apply right to left).
         ui.horizontal_wrapped(|ui| {
             ui.spacing_mut().item_spacing.x = 4.0;
             if chain.divide {
-                let text = RichText::new("(").monospace().size(18.0);
+                let text = RichText::new("(").monospace().size(formula);
                 ui.label(text);
             }
             for (i, id) in chain.factors.iter().enumerate() {
                 let is_applied = i >= n - applied;
-                let mut text = RichText::new(id).monospace().size(18.0);
+                let mut text = RichText::new(id).monospace().size(formula);
                 if is_applied {
                     text = text
-                        .background_color(palette::APPLIED)
-                        .color(egui::Color32::WHITE);
+                        .background_color(palette::of(ui).applied)
+                        .color(palette::of(ui).applied_text);
                 }
                 ui.label(text).on_hover_text(
                     report
                         .matrix(id)
                         .map_or_else(String::new, |m| format!("{} — {}", m.name, m.symbolic)),
                 );
-                ui.label(RichText::new("·").monospace().size(18.0));
+                ui.label(RichText::new("·").monospace().size(formula));
             }
-            ui.label(RichText::new(&chain.vertex_name).monospace().size(18.0));
+            ui.label(RichText::new(&chain.vertex_name).monospace().size(formula));
             if chain.divide {
-                let mut text = RichText::new(") ÷ w").monospace().size(18.0);
+                let mut text = RichText::new(") ÷ w").monospace().size(formula);
                 if step > n {
                     text = text
-                        .background_color(palette::APPLIED)
-                        .color(egui::Color32::WHITE);
+                        .background_color(palette::of(ui).applied)
+                        .color(palette::of(ui).applied_text);
                 }
                 ui.label(text);
             }
@@ -108,16 +110,17 @@ pub fn chain_card(
         } else {
             chain.factors[n - applied..].join("·")
         };
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format!("{}: {names}", tr(lang, "applied_so_far"))).weak());
             copy_menu(ui, lang, &names, &so_far);
             copy_chain_menu(ui, lang, chain, &factors);
         });
         match &so_far {
-            Ok(m) => number_grid(ui, ("chain", &chain.id), m, before.as_ref()),
+            Ok(m) => number_grid(ui, ("chain", &chain.id), m, before.as_ref(), &names),
             Err(reason) => {
                 ui.label(
-                    RichText::new(crate::report::reason_text(lang, reason)).color(palette::WARNING),
+                    RichText::new(crate::report::reason_text(lang, reason))
+                        .color(palette::of(ui).warning),
                 );
             }
         }

@@ -24,8 +24,8 @@ pub fn vertex_table(ui: &mut egui::Ui, lang: Language, stages: &[VertexStage], c
                 let mut label = RichText::new(&stage.label).monospace();
                 if i == current {
                     label = label
-                        .background_color(palette::APPLIED)
-                        .color(egui::Color32::WHITE);
+                        .background_color(palette::of(ui).applied)
+                        .color(palette::of(ui).applied_text);
                 }
                 ui.label(label);
                 match stage.homogeneous {
@@ -37,12 +37,14 @@ pub fn vertex_table(ui: &mut egui::Ui, lang: Language, stages: &[VertexStage], c
                         let mut text = RichText::new(numfmt::vec3(d, 2)).monospace();
                         if divided_step && i == current {
                             text = text
-                                .background_color(palette::APPLIED)
-                                .color(egui::Color32::WHITE);
+                                .background_color(palette::of(ui).applied)
+                                .color(palette::of(ui).applied_text);
                         }
                         ui.label(text)
                     }
-                    (None, Some(note)) => ui.label(RichText::new(note).color(palette::WARNING)),
+                    (None, Some(note)) => {
+                        ui.label(RichText::new(note).color(palette::of(ui).warning))
+                    }
                     (None, None) => ui.label(RichText::new("—").weak()),
                 };
                 ui.end_row();

@@ -30,7 +30,8 @@ pub enum ViewEvent {
         origin: Vec3,
         direction: Vec3,
     },
-    ExportPng,
+    /// Export the view as a PNG at this multiple of its size on screen, labels included.
+    ExportPng(u32),
 }
 
 #[derive(Clone, Copy)]
@@ -67,12 +68,25 @@ pub fn view_widget(
     size: Vec2,
 ) -> Vec<ViewEvent> {
     let mut events = Vec::new();
-    let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-    let response = response.on_hover_text_at_pointer(if view.camera.is_orbit() {
-        tr(lang, "view_hint_orbit")
+    // On a touch screen one finger scrolls the page over a view until a tap takes the view
+    // ("grabs" it); two fingers always turn and zoom it.
+    let touch = ui.input(egui::InputState::has_touch_screen);
+    let grabbed = touch && grabbed_view(ui.ctx()) == Some(key);
+    let sense = if touch && !grabbed {
+        Sense::click()
     } else {
-        tr(lang, "view_hint_fixed")
-    });
+        Sense::click_and_drag()
+    };
+    let (rect, response) = ui.allocate_exact_size(size, sense);
+    let response = if touch {
+        response
+    } else {
+        response.on_hover_text_at_pointer(if view.camera.is_orbit() {
+            tr(lang, "view_hint_orbit")
+        } else {
+            tr(lang, "view_hint_fixed")
+        })
+    };
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,
@@ -93,11 +107,18 @@ pub fn view_widget(
         },
     ));
     let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
-    draw_labels(&painter, view, scene, on_screen);
-    draw_title(&painter, view, rect);
-    if export_button(ui, &painter, lang, key, rect) {
-        events.push(ViewEvent::ExportPng);
+    let title = draw_title(ui, &painter, view, rect);
+    let (button_rect, export) = export_button(ui, &painter, lang, key, rect);
+    if let Some(scale) = export {
+        events.push(ViewEvent::ExportPng(scale));
     }
+    let drawn = draw_labels(ui, &painter, view, scene, on_screen, &[title, button_rect]);
+    crate::ui::labels::record(ui.ctx(), view.id, rect, drawn);
+    let description = describe(lang, view, scene);
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_role(egui::accesskit::Role::Image);
+        node.set_label(description);
+    });
     let handles = Handles {
         on_screen,
         handles: scene
@@ -106,9 +127,97 @@ pub fn view_widget(
             .filter(|h| h.layers & view.layers != 0)
             .collect(),
     };
-    pointer_events(ui, &response, view, &handles, key, &mut events);
+    if touch {
+        let release = touch_chip(ui, &painter, lang, key, rect, grabbed);
+        if !grabbed && response.clicked() {
+            set_grabbed_view(ui.ctx(), Some(key));
+        } else {
+            if grabbed {
+                pointer_events(ui, &response, view, &handles, key, &mut events);
+            }
+            let tapped_elsewhere = ui.input(|i| i.pointer.any_click()) && !response.hovered();
+            if grabbed && (release || tapped_elsewhere) {
+                set_grabbed_view(ui.ctx(), None);
+            }
+        }
+        events.extend(two_finger_orbit(ui, rect, view));
+    } else {
+        pointer_events(ui, &response, view, &handles, key, &mut events);
+    }
     events.extend(zoom(ui, &response, view));
     events
+}
+
+const GRABBED_ID: &str = "lousa.grabbed_view";
+
+/// The view a tap took on a touch screen (one finger then turns it or moves its handles).
+fn grabbed_view(ctx: &egui::Context) -> Option<egui::Id> {
+    ctx.data(|d| d.get_temp::<egui::Id>(egui::Id::unique(GRABBED_ID)))
+}
+
+fn set_grabbed_view(ctx: &egui::Context, view: Option<egui::Id>) {
+    ctx.data_mut(|d| match view {
+        Some(id) => {
+            d.insert_temp(egui::Id::unique(GRABBED_ID), id);
+        }
+        None => d.remove::<egui::Id>(egui::Id::unique(GRABBED_ID)),
+    });
+}
+
+/// The touch hint at the foot of a view: how to take it, or a button to let it go. Returns
+/// whether that button was tapped.
+fn touch_chip(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    lang: Language,
+    key: egui::Id,
+    rect: Rect,
+    grabbed: bool,
+) -> bool {
+    let palette = crate::ui::palette::of(ui);
+    let text = if grabbed {
+        tr(lang, "touch_grabbed")
+    } else {
+        tr(lang, "touch_free")
+    };
+    let font = egui::TextStyle::Small.resolve(ui.style());
+    let mut job =
+        egui::text::LayoutJob::simple_singleline(text.to_owned(), font, palette.chip_text);
+    job.wrap = egui::text::TextWrapping::truncate_at_width((rect.width() - 24.0).max(20.0));
+    let galley = painter.layout_job(job);
+    let at = rect.left_bottom() + Vec2::new(8.0, -galley.size().y - 8.0);
+    let chip = Rect::from_min_size(at, galley.size()).expand2(Vec2::new(6.0, 4.0));
+    let fill = if grabbed {
+        palette.selection
+    } else {
+        palette.chip.gamma_multiply(0.82)
+    };
+    let color = if grabbed {
+        palette.text
+    } else {
+        palette.chip_text
+    };
+    painter.rect_filled(chip, 6.0, fill);
+    painter.galley(at, galley, color);
+    if !grabbed {
+        return false;
+    }
+    let button = ui.interact(chip, key.with("release"), Sense::click());
+    button.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, text));
+    button.clicked()
+}
+
+/// Two fingers on a view turn its orbit camera (the pinch zooms it, see [`zoom`]).
+fn two_finger_orbit(ui: &egui::Ui, rect: Rect, view: &View) -> Option<ViewEvent> {
+    let Camera::Orbit(orbit) = view.camera else {
+        return None;
+    };
+    let touch = ui.input(egui::InputState::multi_touch)?;
+    if touch.num_touches < 2 || !rect.contains(touch.start_pos) {
+        return None;
+    }
+    let delta = touch.translation_delta;
+    (delta != Vec2::ZERO).then(|| ViewEvent::Orbit(orbit.dragged(GVec2::new(delta.x, delta.y))))
 }
 
 /// Where a view is on screen and how world points get there.
@@ -129,67 +238,171 @@ impl OnScreen {
     }
 }
 
-/// The view's labels at their projected positions.
-fn draw_labels(painter: &egui::Painter, view: &View, scene: &Scene, on_screen: OnScreen) {
-    let font = egui::FontId::proportional(13.0);
-    for label in scene.labels.iter().filter(|l| l.layers & view.layers != 0) {
-        if let Some(pos) = on_screen.screen_of(label.position) {
+/// Font size of the labels drawn over a view, in points (before the look's text factor).
+pub const LABEL_SIZE: f32 = 13.0;
+
+/// The view's labels, placed so that they stay inside the view and do not overlap (a leader
+/// line joins a label moved away from its point), each on a chip of the look's colour.
+/// Returns what was placed: (rectangle, text).
+fn draw_labels(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    view: &View,
+    scene: &Scene,
+    on_screen: OnScreen,
+    avoid: &[Rect],
+) -> Vec<(Rect, String)> {
+    let palette = crate::ui::palette::of(ui);
+    let factor = crate::ui::theme::current(ui.ctx()).text_factor().max(1.0);
+    let font = egui::FontId::proportional(LABEL_SIZE * factor);
+    let labels: Vec<_> = scene
+        .labels
+        .iter()
+        .filter(|l| l.layers & view.layers != 0)
+        .filter_map(|l| Some((on_screen.screen_of(l.position)?, l)))
+        .collect();
+    let galleys: Vec<_> = labels
+        .iter()
+        .map(|(_, label)| {
             let [r, g, b] = label.color.to_srgb_u8();
-            painter.text(
-                pos,
-                egui::Align2::LEFT_BOTTOM,
-                &label.text,
-                font.clone(),
-                egui::Color32::from_rgb(r, g, b),
+            let color =
+                crate::ui::theme::readable_on(egui::Color32::from_rgb(r, g, b), palette.chip, 4.5);
+            painter.layout_no_wrap(label.text.clone(), font.clone(), color)
+        })
+        .collect();
+    let wanted: Vec<crate::ui::labels::Wanted> = labels
+        .iter()
+        .zip(&galleys)
+        .map(|((at, _), galley)| crate::ui::labels::Wanted {
+            anchor: *at,
+            size: galley.size() + Vec2::splat(4.0),
+        })
+        .collect();
+    let placed = crate::ui::labels::place(on_screen.rect.shrink(2.0), &wanted, avoid);
+    let chip = palette.chip.gamma_multiply(0.82);
+    let mut drawn = Vec::with_capacity(placed.len());
+    for spot in placed {
+        let galley = &galleys[spot.index];
+        if spot.leader {
+            let end = spot.rect.clamp(spot.anchor);
+            painter.line_segment(
+                [spot.anchor, end],
+                egui::Stroke::new(1.0, galley_color(galley)),
             );
+            painter.circle_filled(spot.anchor, 2.0, galley_color(galley));
         }
+        painter.rect_filled(spot.rect, 3.0, chip);
+        painter.galley(
+            spot.rect.min + Vec2::splat(2.0),
+            galley.clone(),
+            egui::Color32::WHITE,
+        );
+        drawn.push((spot.rect, labels[spot.index].1.text.clone()));
+    }
+    drawn
+}
+
+/// The colour a laid-out label was given.
+fn galley_color(galley: &egui::Galley) -> egui::Color32 {
+    galley
+        .job
+        .sections
+        .first()
+        .map_or(egui::Color32::WHITE, |s| s.format.color)
+}
+
+/// What a view shows, in words, for a screen reader: its title and each labelled thing with
+/// where it is in the world.
+pub fn describe(lang: Language, view: &View, scene: &Scene) -> String {
+    let items: Vec<String> = scene
+        .labels
+        .iter()
+        .filter(|l| l.layers & view.layers != 0)
+        .map(|l| {
+            let p = l.position;
+            format!(
+                "{} {} ({}, {}, {})",
+                l.text,
+                tr(lang, "view_described_at"),
+                crate::numfmt::num(p.x, 2),
+                crate::numfmt::num(p.y, 2),
+                crate::numfmt::num(p.z, 2)
+            )
+        })
+        .collect();
+    if items.is_empty() {
+        view.title.clone()
+    } else {
+        format!("{}: {}", view.title, items.join("; "))
     }
 }
 
 /// The title, on one line, cut with "…" so that it never runs under the export button.
-fn draw_title(painter: &egui::Painter, view: &View, rect: Rect) {
+/// Returns where it went.
+fn draw_title(ui: &egui::Ui, painter: &egui::Painter, view: &View, rect: Rect) -> Rect {
+    let palette = crate::ui::palette::of(ui);
+    let factor = crate::ui::theme::current(ui.ctx()).text_factor().max(1.0);
     let title_pos = rect.left_top() + Vec2::new(8.0, 6.0);
     let mut job = egui::text::LayoutJob::simple_singleline(
         view.title.clone(),
-        egui::FontId::proportional(14.0),
-        egui::Color32::WHITE,
+        egui::FontId::proportional(14.0 * factor),
+        palette.chip_text,
     );
     job.wrap = egui::text::TextWrapping::truncate_at_width((rect.width() - 76.0).max(20.0));
     let galley = painter.layout_job(job);
     let title_rect = Rect::from_min_size(title_pos, galley.size()).expand(4.0);
-    painter.rect_filled(title_rect, 4.0, egui::Color32::from_black_alpha(150));
-    painter.galley(title_pos, galley, egui::Color32::WHITE);
+    painter.rect_filled(title_rect, 4.0, palette.chip.gamma_multiply(0.82));
+    painter.galley(title_pos, galley, palette.chip_text);
+    title_rect
 }
 
-/// The PNG export button in the top right corner; returns whether it was clicked. It is
-/// painted by hand: `ui.put` would move the layout cursor.
+/// The scales a view can be exported at: 1× its size on screen, 2× and 4× for slides.
+pub const EXPORT_SCALES: [u32; 3] = [1, 2, 4];
+
+/// The PNG export button in the top right corner, opening a menu of scales; returns where it
+/// is and the scale chosen. It is painted by hand: `ui.put` would move the layout cursor.
 fn export_button(
     ui: &egui::Ui,
     painter: &egui::Painter,
     lang: Language,
     key: egui::Id,
     rect: Rect,
-) -> bool {
-    let button_rect = Rect::from_min_size(
-        rect.right_top() + Vec2::new(-50.0, 5.0),
-        Vec2::new(44.0, 20.0),
-    );
+) -> (Rect, Option<u32>) {
+    let palette = crate::ui::palette::of(ui);
+    let factor = crate::ui::theme::current(ui.ctx()).text_factor().max(1.0);
+    let size = Vec2::new(44.0, 20.0) * factor;
+    let button_rect = Rect::from_min_size(rect.right_top() + Vec2::new(-size.x - 6.0, 5.0), size);
     let button = ui.interact(button_rect, key.with("png"), Sense::click());
     button.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, "PNG"));
     let fill = if button.hovered() {
-        egui::Color32::from_gray(90)
+        palette.button_hover
     } else {
-        egui::Color32::from_black_alpha(150)
+        palette.chip.gamma_multiply(0.82)
+    };
+    let text = if button.hovered() {
+        palette.text
+    } else {
+        palette.chip_text
     };
     painter.rect_filled(button_rect, 4.0, fill);
     painter.text(
         button_rect.center(),
         egui::Align2::CENTER_CENTER,
         "PNG",
-        egui::FontId::proportional(12.0),
-        egui::Color32::WHITE,
+        egui::FontId::proportional(12.0 * factor),
+        text,
     );
-    button.on_hover_text(tr(lang, "export_png")).clicked()
+    let button = button.on_hover_text(tr(lang, "export_png"));
+    let mut chosen = None;
+    egui::Popup::menu(&button).show(|ui| {
+        ui.label(tr(lang, "export_png"));
+        for scale in EXPORT_SCALES {
+            if ui.button(format!("{scale}×")).clicked() {
+                chosen = Some(scale);
+            }
+        }
+    });
+    (button_rect, chosen)
 }
 
 /// The view's handles and where they are on screen.

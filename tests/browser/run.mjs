@@ -437,7 +437,44 @@ await test("the console has no errors and nothing left the page's origin", async
   assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
 });
 
-await test("a phone-sized touch screen draws the lesson and turns the view by touch", async () => {
+/** One finger from `from` to `to` in `steps` moves (CDP touch events). */
+async function swipe(cdp, page, from, to, steps = 8) {
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [from] });
+  for (let i = 1; i <= steps; i++) {
+    const t = i / steps;
+    const at = { x: from.x + (to.x - from.x) * t, y: from.y + (to.y - from.y) * t };
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [at] });
+    await page.waitForTimeout(30);
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await page.waitForTimeout(400);
+}
+
+async function tap(cdp, page, at) {
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [at] });
+  await page.waitForTimeout(50);
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await page.waitForTimeout(300);
+}
+
+/** The accessibility mirror's elements of a role: their names, values and rectangles. */
+async function mirrored(page, role) {
+  return page.evaluate((role) => {
+    return [...document.querySelectorAll(`#lousa-a11y [role="${role}"]`)].map((e) => {
+      const r = e.getBoundingClientRect();
+      return {
+        label: e.getAttribute("aria-label") ?? e.textContent,
+        value: e.getAttribute("aria-valuenow"),
+        min: e.getAttribute("aria-valuemin"),
+        max: e.getAttribute("aria-valuemax"),
+        rect: { left: r.left, top: r.top, right: r.right, bottom: r.bottom, width: r.width, height: r.height },
+        node: e.getAttribute("data-lousa-node"),
+      };
+    });
+  }, role);
+}
+
+await test("a phone-sized touch screen draws the lesson; a tap takes a view and one finger then turns it", async () => {
   const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
   const mobile = await newPage(phone);
   await openLesson(mobile, DEFAULT_LINK);
@@ -445,19 +482,110 @@ await test("a phone-sized touch screen draws the lesson and turns the view by to
   assert(findColor(picture, IMAGE_COLOR).count > 100, "p' is not drawn on the phone");
   const before = await hash(mobile);
   const cdp = await phone.newCDPSession(mobile);
+  // A first touch tells egui this is a touch screen; a tap then takes the world view.
+  await tap(cdp, mobile, { x: 60, y: 150 });
+  await tap(cdp, mobile, { x: 60, y: 150 });
   // One finger across the empty top-left part of the world view.
-  const start = { x: 60, y: 150 };
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [start] });
-  for (let i = 1; i <= 8; i++) {
-    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: start.x + 12 * i, y: start.y + 2 * i }] });
-    await mobile.waitForTimeout(30);
-  }
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-  await mobile.waitForTimeout(400);
+  await swipe(cdp, mobile, { x: 60, y: 150 }, { x: 156, y: 166 });
   const after = await hash(mobile);
   assert(after !== before && /yaw=/.test(after), `touch did not turn the view: ${before} -> ${after}`);
   assert(mobile.errors.length === 0, mobile.errors.join("\n"));
   await phone.close();
+});
+
+await test("on a phone a vertical swipe on a view scrolls the page instead of turning the view", async () => {
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const mobile = await newPage(phone);
+  await openLesson(mobile, DEFAULT_LINK);
+  const cdp = await phone.newCDPSession(mobile);
+  await tap(cdp, mobile, { x: 380, y: 830 });
+  const viewsBefore = await mirrored(mobile, "img");
+  assert(viewsBefore.length >= 1, "the views are not in the accessibility mirror");
+  const before = await hash(mobile);
+  await swipe(cdp, mobile, { x: 200, y: 300 }, { x: 200, y: 60 }, 10);
+  await mobile.waitForTimeout(600);
+  const viewsAfter = await mirrored(mobile, "img");
+  const moved = viewsBefore[0].rect.top - viewsAfter[0].rect.top;
+  assert(moved > 80, `the page did not scroll: the first view moved ${moved} px`);
+  const after = await hash(mobile);
+  assert(!/yaw=/.test(after) || after === before, `the swipe turned the view: ${before} -> ${after}`);
+  // Nothing is cut at the right edge of a 360 px phone either.
+  await mobile.setViewportSize({ width: 360, height: 780 });
+  await mobile.waitForTimeout(800);
+  for (const role of ["img", "slider", "table"]) {
+    for (const e of await mirrored(mobile, role)) {
+      assert(e.rect.right <= 360.5, `a ${role} (${e.label}) ends at ${e.rect.right} px on a 360 px phone`);
+    }
+  }
+  assert(mobile.errors.length === 0, mobile.errors.join("\n"));
+  await phone.close();
+});
+
+await test("the accessibility mirror exposes the views, the matrices and every slider with its value, and acts on them", async () => {
+  const desk = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const p = await newPage(desk);
+  await openLesson(p, "#perspective?d=-2&p=1,0.5,-4&step=0&lang=en");
+  const sliders = await mirrored(p, "slider");
+  assert(sliders.length >= 1, "no slider in the mirror");
+  for (const s of sliders) {
+    assert(s.label && s.label.length > 0, `a slider without a name: ${JSON.stringify(s)}`);
+    assert(Number.isFinite(Number(s.value)) && Number.isFinite(Number(s.min)) && Number.isFinite(Number(s.max)), `slider values: ${JSON.stringify(s)}`);
+    assert(s.rect.width > 20 && s.rect.height > 5, `a slider is not laid over its widget: ${JSON.stringify(s.rect)}`);
+  }
+  const views = await mirrored(p, "img");
+  assert(views.length === 4, `views in the mirror: ${views.length}`);
+  assert(views.some((v) => /p′ at \(0\.5, 0\.25, -2\)/.test(v.label) || /p′ at \(0\.5, 0\.25, −2\)/.test(v.label)), `no view describes p′: ${views.map((v) => v.label).join(" | ")}`);
+  const tables = await mirrored(p, "table");
+  assert(tables.length >= 2, `matrix tables in the mirror: ${tables.length}`);
+  const cells = await p.evaluate(() => document.querySelectorAll('#lousa-a11y [role="table"] [role="cell"]').length);
+  assert(cells >= 16, `cells inside the tables: ${cells}`);
+  // A button of the mirror does what the widget does: "Forward" steps the chain.
+  const forward = await p.evaluate(() => {
+    const b = [...document.querySelectorAll('#lousa-a11y [role="button"]')].find((e) => (e.getAttribute("aria-label") ?? "").startsWith("Forward"));
+    if (!b) return false;
+    b.dispatchEvent(new MouseEvent("click", { bubbles: true }));
+    return true;
+  });
+  assert(forward, "no Forward button in the mirror");
+  await p.waitForFunction(() => decodeURIComponent(location.hash).includes("step=1"), null, { timeout: 10_000 });
+  // A slider takes the arrow keys.
+  const d = sliders.find((s) => s.label.startsWith("d"));
+  assert(d, `no slider for d: ${sliders.map((s) => s.label).join(", ")}`);
+  await p.evaluate((node) => {
+    const e = document.querySelector(`#lousa-a11y [data-lousa-node="${node}"]`);
+    e.dispatchEvent(new KeyboardEvent("keydown", { key: "ArrowRight", bubbles: true }));
+  }, d.node);
+  await p.waitForFunction(() => !decodeURIComponent(location.hash).includes("d=-2&"), null, { timeout: 10_000 });
+  assert(p.errors.length === 0, p.errors.join("\n"));
+  await desk.close();
+});
+
+await test("presenter mode: in every lesson at 1280×720 the large view, the chain and its matrix lie inside the window", async () => {
+  const room = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const p = await newPage(room);
+  const lessons = ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading", "particles"];
+  for (const lesson of lessons) {
+    await openLesson(p, `#${lesson}?present=1&lang=en`, 1);
+    const inside = (r) => r.left >= -0.5 && r.top >= -0.5 && r.right <= 1280.5 && r.bottom <= 720.5;
+    const views = await mirrored(p, "img");
+    assert(views.length === 1, `${lesson}: ${views.length} views in presenter mode`);
+    assert(inside(views[0].rect) && views[0].rect.width > 500, `${lesson}: the view ${JSON.stringify(views[0].rect)}`);
+    const tables = await mirrored(p, "table");
+    assert(tables.length >= 1, `${lesson}: no matrix beside the view`);
+    for (const t of tables) assert(inside(t.rect), `${lesson}: the matrix ${t.label} at ${JSON.stringify(t.rect)} is cut`);
+    // The view's background is light too (a corner of the large view).
+    const picture = await shot(p);
+    const r = views[0].rect;
+    const i = ((Math.round(r.bottom) - 12) * picture.width + Math.round(r.left) + 12) * 4;
+    const light = picture.data[i] + picture.data[i + 1] + picture.data[i + 2];
+    assert(light > 3 * 190, `${lesson}: the view's corner is ${picture.data.slice(i, i + 3)}`);
+    assert((await hash(p)).includes("present=1"), `${lesson}: the link lost present=1`);
+  }
+  // Esc leaves presenter mode, and the link says so.
+  await p.keyboard.press("Escape");
+  await p.waitForFunction(() => !location.hash.includes("present=1"), null, { timeout: 10_000 });
+  assert(p.errors.length === 0, p.errors.join("\n"));
+  await room.close();
 });
 
 await test("a panic shows a readable message instead of a frozen canvas", async () => {

@@ -4,6 +4,8 @@
 //   node tests/browser/shots.mjs <dist dir> <out dir> [lesson ...]
 //
 // Serves <dist dir> on 127.0.0.1 and writes <out dir>/<lesson>-<lang>-<width>x<height>.png.
+// LOUSA_SHOT_QUERY (e.g. "present=1") is added to every link; LOUSA_SHOT_SIZES="1280x720"
+// keeps only those sizes.
 
 import { chromium } from "playwright-core";
 import http from "node:http";
@@ -16,11 +18,17 @@ const only = process.argv.slice(4);
 const lessons = only.length
   ? only
   : ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading", "particles"];
+const extraQuery = process.env.LOUSA_SHOT_QUERY ? `&${process.env.LOUSA_SHOT_QUERY}` : "";
 const sizes = [
   { width: 1440, height: 900, mobile: false },
   { width: 1280, height: 720, mobile: false },
+  { width: 1920, height: 1080, mobile: false },
   { width: 390, height: 844, mobile: true },
-];
+].filter((s) =>
+  process.env.LOUSA_SHOT_SIZES
+    ? process.env.LOUSA_SHOT_SIZES.split(",").includes(`${s.width}x${s.height}`)
+    : s.width !== 1920,
+);
 const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
 
 const server = http.createServer((req, res) => {
@@ -51,7 +59,7 @@ try {
     });
     for (const [lesson, lang] of lessons.flatMap((l) => [[l, "pt"], [l, "en"]])) {
       const page = await context.newPage();
-      await page.goto(`${base}#${lesson}?lang=${lang}`);
+      await page.goto(`${base}#${lesson}?lang=${lang}${extraQuery}`);
       await page.waitForFunction(
         () => window.lousaProblem || (window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1),
         null,

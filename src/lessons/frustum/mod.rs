@@ -124,6 +124,14 @@ impl Lesson for PerspectiveNormalization {
         self.controls(ui, lang);
     }
 
+    fn presets(&self, lang: Language) -> Vec<String> {
+        self.preset_names(lang)
+    }
+
+    fn apply_preset(&mut self, index: usize) {
+        self.use_preset(index);
+    }
+
     fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
         (view == "world").then_some((CAMERA, &mut self.camera))
     }

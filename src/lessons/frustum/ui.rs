@@ -28,6 +28,24 @@ const PRESETS: [(&str, &str); 3] = [
 ];
 
 impl PerspectiveNormalization {
+    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
+        let t = self.text(lang);
+        PRESETS
+            .iter()
+            .map(|(key, _)| t.get(key).to_owned())
+            .collect()
+    }
+
+    /// A preset's planes, keeping the camera.
+    pub(super) fn use_preset(&mut self, index: usize) {
+        if let Some((_, link)) = PRESETS.get(index) {
+            let camera = self.camera;
+            self.read_link(link);
+            self.camera = camera;
+            self.settle();
+        }
+    }
+
     pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         ui.horizontal_wrapped(|ui| {
@@ -51,11 +69,9 @@ impl PerspectiveNormalization {
         CAMERA.ui(ui, lang, &mut self.camera);
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("presets"));
-            for (key, link) in PRESETS {
+            for (index, (key, _)) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(key)).clicked() {
-                    let camera = self.camera;
-                    self.read_link(link);
-                    self.camera = camera;
+                    self.use_preset(index);
                 }
             }
         });

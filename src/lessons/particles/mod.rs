@@ -142,6 +142,14 @@ impl Lesson for Particles {
         self.controls(ui, lang);
     }
 
+    fn presets(&self, lang: Language) -> Vec<String> {
+        self.preset_names(lang)
+    }
+
+    fn apply_preset(&mut self, index: usize) {
+        self.use_preset(index);
+    }
+
     fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
         self.drag(handle, point_in_world);
     }
@@ -152,6 +160,11 @@ impl Lesson for Particles {
 
     fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
         Some((CAMERA, &mut self.camera))
+    }
+
+    fn toggle_play(&mut self) -> bool {
+        self.run.playing = !self.run.playing;
+        true
     }
 
     fn tick(&mut self, dt: f32) -> bool {

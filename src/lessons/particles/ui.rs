@@ -52,14 +52,26 @@ impl Particles {
         self.stage_table(ui, t);
     }
 
+    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
+        let t = self.text(lang);
+        PRESETS.iter().map(|p| t.get(p.key).to_owned()).collect()
+    }
+
+    /// A preset's field and emitter, keeping the camera.
+    pub(super) fn use_preset(&mut self, index: usize) {
+        if let Some(preset) = PRESETS.get(index) {
+            let camera = self.camera;
+            let _ = self.read_link(preset.query);
+            self.camera = camera;
+        }
+    }
+
     fn preset_buttons(&mut self, ui: &mut egui::Ui, t: Text) {
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("presets"));
-            for preset in &PRESETS {
+            for (index, preset) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(preset.key)).clicked() {
-                    let camera = self.camera;
-                    let _ = self.read_link(preset.query);
-                    self.camera = camera;
+                    self.use_preset(index);
                 }
             }
         });

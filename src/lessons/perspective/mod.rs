@@ -101,6 +101,14 @@ impl Lesson for Perspective {
         self.controls(ui, lang);
     }
 
+    fn presets(&self, lang: Language) -> Vec<String> {
+        self.preset_names(lang)
+    }
+
+    fn apply_preset(&mut self, index: usize) {
+        self.use_preset(index);
+    }
+
     fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
         match handle {
             HANDLE_P => self.p = point_in_world,

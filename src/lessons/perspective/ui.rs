@@ -27,13 +27,28 @@ impl Perspective {
         CAMERA.ui(ui, lang, &mut self.camera);
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("presets"));
-            for (key, d, p) in PRESETS {
+            for (index, (key, _, _)) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(key)).clicked() {
-                    self.d = d;
-                    self.p = p;
+                    self.use_preset(index);
                 }
             }
         });
         self.settle();
+    }
+
+    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
+        let t = self.text(lang);
+        PRESETS
+            .iter()
+            .map(|(key, _, _)| t.get(key).to_owned())
+            .collect()
+    }
+
+    pub(super) fn use_preset(&mut self, index: usize) {
+        if let Some((_, d, p)) = PRESETS.get(index) {
+            self.d = *d;
+            self.p = *p;
+            self.settle();
+        }
     }
 }

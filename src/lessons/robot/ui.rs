@@ -122,8 +122,8 @@ impl Robot {
             let mut rich = egui::RichText::new(stack_call(t, state)).monospace();
             if k + 1 == shown {
                 rich = rich
-                    .background_color(crate::ui::palette::APPLIED)
-                    .color(egui::Color32::WHITE);
+                    .background_color(crate::ui::palette::of(ui).applied)
+                    .color(crate::ui::palette::of(ui).applied_text);
             } else if shown == 0 {
                 rich = rich.weak();
             }
@@ -140,7 +140,7 @@ impl Robot {
                 "stack_now",
                 &[("saved", saved), ("current", state.current_name.clone())],
             ));
-            crate::ui::matrix_view::number_grid(ui, "stack_current", &state.current, None);
+            crate::ui::matrix_view::number_grid(ui, "stack_current", &state.current, None, "M");
         }
     }
 }

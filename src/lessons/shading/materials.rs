@@ -169,6 +169,21 @@ impl Shading {
         }
     }
 
+    pub(super) fn preset_names(&self, lang: crate::i18n::Language) -> Vec<String> {
+        let t = crate::lesson::Lesson::text(self, lang);
+        PRESETS
+            .iter()
+            .map(|p| t.get(&p.text_key()).to_owned())
+            .collect()
+    }
+
+    pub(super) fn use_preset_at(&mut self, index: usize) {
+        if let Some(preset) = PRESETS.get(index) {
+            self.use_preset(preset);
+            self.settle_material();
+        }
+    }
+
     fn use_preset(&mut self, preset: &Preset) {
         (self.ka, self.kd, self.ks, self.alpha) = (preset.ka, preset.kd, preset.ks, preset.alpha);
     }

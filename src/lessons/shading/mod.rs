@@ -165,6 +165,14 @@ impl Lesson for Shading {
         self.controls(ui, lang);
     }
 
+    fn presets(&self, lang: Language) -> Vec<String> {
+        self.preset_names(lang)
+    }
+
+    fn apply_preset(&mut self, index: usize) {
+        self.use_preset_at(index);
+    }
+
     fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
         self.drag_light(handle, point_in_world);
         self.settle();

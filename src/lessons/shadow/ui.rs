@@ -17,14 +17,29 @@ const PRESETS: [(&str, Vec3); 4] = [
 ];
 
 impl Shadow {
+    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
+        let t = self.text(lang);
+        PRESETS
+            .iter()
+            .map(|(key, _)| t.get(key).to_owned())
+            .collect()
+    }
+
+    pub(super) fn use_preset(&mut self, index: usize) {
+        if let Some((_, light)) = PRESETS.get(index) {
+            self.light = *light;
+            self.settle();
+        }
+    }
+
     pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         LIGHT.drag(ui, t.get("param_light"), &mut self.light);
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("presets"));
-            for (key, light) in PRESETS {
+            for (index, (key, _)) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(key)).clicked() {
-                    self.light = light;
+                    self.use_preset(index);
                 }
             }
         });
