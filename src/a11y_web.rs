@@ -151,18 +151,27 @@ impl Dom {
                 order.push((id, parent));
             }
         });
-        for (id, parent) in &order {
+        // The labels of a matrix's grid (anywhere below its table node) are its cells.
+        let mut in_tables = std::collections::HashSet::new();
+        for (id, _) in &order {
+            if nodes.get(id).is_some_and(|n| n.role() == Role::Table) {
+                visit(nodes, *id, None, &mut |below, depth, _| {
+                    if depth > 0 {
+                        in_tables.insert(below);
+                    }
+                });
+            }
+        }
+        for (id, _) in &order {
             if let Some(node) = nodes.get(id) {
-                // The labels of a matrix's grid are its cells.
-                let in_table = parent
-                    .and_then(|p| nodes.get(&p))
-                    .is_some_and(|p| p.role() == Role::Table);
+                let in_table = in_tables.contains(id);
                 let role = match node.role() {
                     Role::Label if in_table => Role::Cell,
                     role => role,
                 };
                 if mirrored(role) {
-                    self.update_element(*id, node, role, scale, canvas_origin);
+                    let name = accessible_name(nodes, node);
+                    self.update_element(*id, node, role, name, scale, canvas_origin);
                     seen.insert(*id);
                 }
             }
@@ -243,6 +252,7 @@ impl Dom {
         id: NodeId,
         node: &Node,
         role: Role,
+        name: Option<String>,
         scale: f64,
         origin: (f64, f64),
     ) {
@@ -260,52 +270,7 @@ impl Dom {
         let Some(element) = self.elements.get_mut(&id) else {
             return;
         };
-        let mut attrs: Vec<(&'static str, Option<String>)> = Vec::new();
-        attrs.push(("role", aria_role(role).map(str::to_owned)));
-        let name = node
-            .label()
-            .map(str::to_owned)
-            .or_else(|| node.value().map(str::to_owned));
-        // Static text is read from the element's text; the others are named by aria-label.
-        let labelled = !matches!(role, Role::Label | Role::Cell);
-        attrs.push(("aria-label", name.clone().filter(|_| labelled)));
-        if let Some(description) = node.description() {
-            attrs.push(("aria-description", Some(description.to_owned())));
-        }
-        if let Some(value) = node.numeric_value() {
-            attrs.push(("aria-valuenow", Some(format_number(value))));
-            attrs.push(("aria-valuemin", node.min_numeric_value().map(format_number)));
-            attrs.push(("aria-valuemax", node.max_numeric_value().map(format_number)));
-            if let Some(text) = node.value() {
-                attrs.push(("aria-valuetext", Some(text.to_owned())));
-            }
-        }
-        if let Some(toggled) = node.toggled() {
-            let state = match toggled {
-                Toggled::True => "true",
-                Toggled::False => "false",
-                Toggled::Mixed => "mixed",
-            };
-            let key = if matches!(role, Role::Button) {
-                "aria-pressed"
-            } else {
-                "aria-checked"
-            };
-            attrs.push((key, Some(state.to_owned())));
-        }
-        if let Some(selected) = node.is_selected() {
-            attrs.push(("aria-selected", Some(selected.to_string())));
-        }
-        attrs.push((
-            "aria-disabled",
-            node.is_disabled().then(|| "true".to_owned()),
-        ));
-        if let Some(index) = node.row_index() {
-            attrs.push(("aria-rowindex", Some((index + 1).to_string())));
-        }
-        if let Some(index) = node.column_index() {
-            attrs.push(("aria-colindex", Some((index + 1).to_string())));
-        }
+        let attrs = aria_attributes(node, role, name.clone());
         for (key, value) in attrs {
             let old = element.written.get(key);
             match value {
@@ -450,25 +415,101 @@ impl Dom {
     }
 }
 
-/// Depth-first over the tree from `id` (depth 0 is the root).
-fn visit(nodes: &HashMap<NodeId, &Node>, id: NodeId, f: &mut impl FnMut(NodeId, usize)) {
+/// What a node is called: its label, or the labels of the nodes that label it (a slider's
+/// text), or its value.
+fn accessible_name(nodes: &HashMap<NodeId, &Node>, node: &Node) -> Option<String> {
+    if let Some(label) = node.label() {
+        return Some(label.to_owned());
+    }
+    let by: Vec<&str> = node
+        .labelled_by()
+        .iter()
+        .filter_map(|id| nodes.get(id))
+        .filter_map(|n| n.label().or_else(|| n.value()))
+        .collect();
+    if by.is_empty() {
+        node.value().map(str::to_owned)
+    } else {
+        Some(by.join(" "))
+    }
+}
+
+/// The ARIA attributes of a node (None: the attribute is absent).
+fn aria_attributes(
+    node: &Node,
+    role: Role,
+    name: Option<String>,
+) -> Vec<(&'static str, Option<String>)> {
+    let mut attrs: Vec<(&'static str, Option<String>)> = Vec::new();
+    attrs.push(("role", aria_role(role).map(str::to_owned)));
+    // Static text is read from the element's text; the others are named by aria-label.
+    let labelled = !matches!(role, Role::Label | Role::Cell);
+    attrs.push(("aria-label", name.filter(|_| labelled)));
+    if let Some(description) = node.description() {
+        attrs.push(("aria-description", Some(description.to_owned())));
+    }
+    if let Some(value) = node.numeric_value() {
+        attrs.push(("aria-valuenow", Some(format_number(value))));
+        attrs.push(("aria-valuemin", node.min_numeric_value().map(format_number)));
+        attrs.push(("aria-valuemax", node.max_numeric_value().map(format_number)));
+        if let Some(text) = node.value() {
+            attrs.push(("aria-valuetext", Some(text.to_owned())));
+        }
+    }
+    if let Some(toggled) = node.toggled() {
+        let state = match toggled {
+            Toggled::True => "true",
+            Toggled::False => "false",
+            Toggled::Mixed => "mixed",
+        };
+        let key = if matches!(role, Role::Button) {
+            "aria-pressed"
+        } else {
+            "aria-checked"
+        };
+        attrs.push((key, Some(state.to_owned())));
+    }
+    if let Some(selected) = node.is_selected() {
+        attrs.push(("aria-selected", Some(selected.to_string())));
+    }
+    attrs.push((
+        "aria-disabled",
+        node.is_disabled().then(|| "true".to_owned()),
+    ));
+    if let Some(index) = node.row_index() {
+        attrs.push(("aria-rowindex", Some((index + 1).to_string())));
+    }
+    if let Some(index) = node.column_index() {
+        attrs.push(("aria-colindex", Some((index + 1).to_string())));
+    }
+    attrs
+}
+
+/// Depth-first over the tree from `id` (depth 0 is the root), with each node's parent.
+fn visit(
+    nodes: &HashMap<NodeId, &Node>,
+    id: NodeId,
+    parent: Option<NodeId>,
+    f: &mut impl FnMut(NodeId, usize, Option<NodeId>),
+) {
     fn go(
         nodes: &HashMap<NodeId, &Node>,
         id: NodeId,
         depth: usize,
-        f: &mut impl FnMut(NodeId, usize),
+        parent: Option<NodeId>,
+        f: &mut impl FnMut(NodeId, usize, Option<NodeId>),
     ) {
         if depth > 64 {
             return;
         }
-        f(id, depth);
+        f(id, depth, parent);
         if let Some(node) = nodes.get(&id) {
             for child in node.children() {
-                go(nodes, *child, depth + 1, f);
+                go(nodes, *child, depth + 1, Some(id), f);
             }
         }
     }
-    go(nodes, id, 0, f);
+    go(nodes, id, 0, parent, f);
 }
 
 /// The nearest mirrored descendants of `node` (looking through unmirrored containers).

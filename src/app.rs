@@ -1118,6 +1118,10 @@ fn scroll_source(ctx: &egui::Context) -> egui::scroll_area::ScrollSource {
     egui::scroll_area::ScrollSource {
         drag: if two_fingers {
             egui::scroll_area::DragScroll::Never
+        } else if crate::ui::viewport::coarse_pointer(ctx) {
+            // A phone: the very first swipe scrolls (egui learns of the touch screen only
+            // from the first touch, one frame too late for that swipe).
+            egui::scroll_area::DragScroll::Always
         } else {
             egui::scroll_area::DragScroll::OnTouch
         },

@@ -45,6 +45,10 @@ impl WebHandle {
                 options,
                 Box::new(move |cc| {
                     crate::a11y_web::Mirror::install(&cc.egui_ctx);
+                    let coarse = web_sys::window()
+                        .and_then(|w| w.match_media("(pointer: coarse)").ok().flatten())
+                        .is_some_and(|m| m.matches());
+                    crate::ui::viewport::set_coarse_pointer(&cc.egui_ctx, coarse);
                     let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
                     Ok(Box::new(
                         LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))

@@ -70,7 +70,7 @@ pub fn view_widget(
     let mut events = Vec::new();
     // On a touch screen one finger scrolls the page over a view until a tap takes the view
     // ("grabs" it); two fingers always turn and zoom it.
-    let touch = ui.input(egui::InputState::has_touch_screen);
+    let touch = ui.input(egui::InputState::has_touch_screen) || coarse_pointer(ui.ctx());
     let grabbed = touch && grabbed_view(ui.ctx()) == Some(key);
     let sense = if touch && !grabbed {
         Sense::click()
@@ -149,6 +149,19 @@ pub fn view_widget(
 }
 
 const GRABBED_ID: &str = "lousa.grabbed_view";
+const COARSE_POINTER_ID: &str = "lousa.coarse_pointer";
+
+/// Says that the device's main pointer is a finger (a phone, a tablet), before the first
+/// touch arrives: the first swipe over a view then already scrolls the page.
+pub fn set_coarse_pointer(ctx: &egui::Context, coarse: bool) {
+    ctx.data_mut(|d| d.insert_temp(egui::Id::unique(COARSE_POINTER_ID), coarse));
+}
+
+/// Whether the device's main pointer is a finger (see [`set_coarse_pointer`]).
+pub fn coarse_pointer(ctx: &egui::Context) -> bool {
+    ctx.data(|d| d.get_temp::<bool>(egui::Id::unique(COARSE_POINTER_ID)))
+        .unwrap_or(false)
+}
 
 /// The view a tap took on a touch screen (one finger then turns it or moves its handles).
 fn grabbed_view(ctx: &egui::Context) -> Option<egui::Id> {

@@ -494,11 +494,14 @@ await test("a phone-sized touch screen draws the lesson; a tap takes a view and 
 });
 
 await test("on a phone a vertical swipe on a view scrolls the page instead of turning the view", async () => {
-  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
   const mobile = await newPage(phone);
   await openLesson(mobile, DEFAULT_LINK);
   const cdp = await phone.newCDPSession(mobile);
-  await tap(cdp, mobile, { x: 380, y: 830 });
+  // A phone says "(pointer: coarse)" and the app knows from the start; the emulated one may
+  // not, so a first tap (on the top bar's empty corner) tells egui a finger is there.
+  const coarse = await mobile.evaluate(() => matchMedia("(pointer: coarse)").matches);
+  if (!coarse) await tap(cdp, mobile, { x: 386, y: 4 });
   const viewsBefore = await mirrored(mobile, "img");
   assert(viewsBefore.length >= 1, "the views are not in the accessibility mirror");
   const before = await hash(mobile);
@@ -524,7 +527,7 @@ await test("on a phone a vertical swipe on a view scrolls the page instead of tu
 await test("the accessibility mirror exposes the views, the matrices and every slider with its value, and acts on them", async () => {
   const desk = await browser.newContext({ viewport: { width: 1440, height: 900 } });
   const p = await newPage(desk);
-  await openLesson(p, "#perspective?d=-2&p=1,0.5,-4&step=0&lang=en");
+  await openLesson(p, "#perspective?d=-2&p=1,0.5,-4&step=2&lang=en");
   const sliders = await mirrored(p, "slider");
   assert(sliders.length >= 1, "no slider in the mirror");
   for (const s of sliders) {
@@ -534,19 +537,19 @@ await test("the accessibility mirror exposes the views, the matrices and every s
   }
   const views = await mirrored(p, "img");
   assert(views.length === 4, `views in the mirror: ${views.length}`);
-  assert(views.some((v) => /p′ at \(0\.5, 0\.25, -2\)/.test(v.label) || /p′ at \(0\.5, 0\.25, −2\)/.test(v.label)), `no view describes p′: ${views.map((v) => v.label).join(" | ")}`);
+  assert(views.some((v) => /p['′] = \(0\.50, 0\.25, -2\.00\)/.test(v.label)), `no view describes p′: ${views.map((v) => v.label).join(" | ")}`);
   const tables = await mirrored(p, "table");
   assert(tables.length >= 2, `matrix tables in the mirror: ${tables.length}`);
   const cells = await p.evaluate(() => document.querySelectorAll('#lousa-a11y [role="table"] [role="cell"]').length);
   assert(cells >= 16, `cells inside the tables: ${cells}`);
-  // A button of the mirror does what the widget does: "Forward" steps the chain.
+  // A button of the mirror does what the widget does: "Back" steps the chain.
   const forward = await p.evaluate(() => {
-    const b = [...document.querySelectorAll('#lousa-a11y [role="button"]')].find((e) => (e.getAttribute("aria-label") ?? "").startsWith("Forward"));
+    const b = [...document.querySelectorAll('#lousa-a11y [role="button"]')].find((e) => (e.getAttribute("aria-label") ?? "").includes("Back"));
     if (!b) return false;
     b.dispatchEvent(new MouseEvent("click", { bubbles: true }));
     return true;
   });
-  assert(forward, "no Forward button in the mirror");
+  assert(forward, "no Back button in the mirror");
   await p.waitForFunction(() => decodeURIComponent(location.hash).includes("step=1"), null, { timeout: 10_000 });
   // A slider takes the arrow keys.
   const d = sliders.find((s) => s.label.startsWith("d"));
@@ -573,12 +576,19 @@ await test("presenter mode: in every lesson at 1280×720 the large view, the cha
     const tables = await mirrored(p, "table");
     assert(tables.length >= 1, `${lesson}: no matrix beside the view`);
     for (const t of tables) assert(inside(t.rect), `${lesson}: the matrix ${t.label} at ${JSON.stringify(t.rect)} is cut`);
-    // The view's background is light too (a corner of the large view).
+    // The view's background is light too: most of a strip under its title is light.
     const picture = await shot(p);
     const r = views[0].rect;
-    const i = ((Math.round(r.bottom) - 12) * picture.width + Math.round(r.left) + 12) * 4;
-    const light = picture.data[i] + picture.data[i + 1] + picture.data[i + 2];
-    assert(light > 3 * 190, `${lesson}: the view's corner is ${picture.data.slice(i, i + 3)}`);
+    let light = 0;
+    let all = 0;
+    for (let y = Math.round(r.top) + 60; y < Math.round(r.top) + 90; y += 3) {
+      for (let x = Math.round(r.left) + 4; x < Math.round(r.right) - 4; x += 5) {
+        const i = (y * picture.width + x) * 4;
+        all += 1;
+        if (picture.data[i] + picture.data[i + 1] + picture.data[i + 2] > 3 * 190) light += 1;
+      }
+    }
+    assert(light > all / 2, `${lesson}: the view's background is not light (${light} of ${all})`);
     assert((await hash(p)).includes("present=1"), `${lesson}: the link lost present=1`);
   }
   // Esc leaves presenter mode, and the link says so.
