@@ -157,6 +157,12 @@ impl Vector3 {
         )
     }
 
+    /// How far a drag value moves per point of drag: the whole range in 400 points (so a
+    /// 30-point drag of a −10…10 coordinate moves 1.5, not 6), never less than one step.
+    pub fn drag_speed(&self) -> f64 {
+        f64::from(((self.max - self.min) / DRAG_POINTS_FOR_RANGE).max(self.step))
+    }
+
     /// Three drag values (x, y, z) after a label; returns whether the value changed.
     pub fn drag(&self, ui: &mut egui::Ui, label: &str, value: &mut Vec3) -> bool {
         let mut changed = false;
@@ -168,7 +174,7 @@ impl Vector3 {
                     .add(
                         egui::DragValue::new(component)
                             .range(self.min..=self.max)
-                            .speed(f64::from(self.step) * 20.0)
+                            .speed(self.drag_speed())
                             .max_decimals(decimals(self.step))
                             .prefix(format!("{name} "))
                             .suffix(self.unit),
@@ -181,6 +187,9 @@ impl Vector3 {
         changed
     }
 }
+
+/// Points of drag that take a drag value across its whole range.
+pub const DRAG_POINTS_FOR_RANGE: f32 = 400.0;
 
 /// A whole-number parameter (a count, a level, a row): read, written and shown as an
 /// integer, with an integer slider — never a float slider with casts.
@@ -460,6 +469,30 @@ mod tests {
         step: 0.01,
         unit: "",
     };
+
+    #[test]
+    fn a_drag_value_crosses_its_range_in_400_points() {
+        let p = Vector3 {
+            key: "p",
+            names: ["x", "y", "z"],
+            min: -10.0,
+            max: 10.0,
+            default: Vec3::ZERO,
+            step: 0.01,
+            unit: "",
+        };
+        // The case: a 30-point drag of a −10…10 coordinate.
+        assert!(
+            (p.drag_speed() * 30.0 - 1.5).abs() < 1e-6,
+            "{}",
+            p.drag_speed()
+        );
+        let coarse = Vector3 { step: 1.0, ..p };
+        assert!(
+            (coarse.drag_speed() - 1.0).abs() < 1e-9,
+            "never below one step"
+        );
+    }
 
     #[test]
     fn settle_clamps_rounds_and_rejects_nan() {

@@ -168,12 +168,14 @@ fn add_row(scene: &mut Scene, index: usize, row: &Instance, selected: bool) {
 /// The instance's own frame: its rotation applied to the axes, at M's origin.
 fn add_instance_frame(scene: &mut Scene, m: Mat4, row: &Instance) {
     let origin = m.transform_point3(Vec3::ZERO);
-    for (axis, color) in [
-        (Vec3::X, Rgba::AXIS_X),
-        (Vec3::Y, Rgba::AXIS_Y),
-        (Vec3::Z, Rgba::AXIS_Z),
+    for (axis, color, name) in [
+        (Vec3::X, Rgba::AXIS_X, "x"),
+        (Vec3::Y, Rgba::AXIS_Y, "y"),
+        (Vec3::Z, Rgba::AXIS_Z, "z"),
     ] {
         let tip = origin + rotation(row.rotation_deg).transform_vector3(axis) * 1.2;
         scene.arrow(origin, tip, color, 2.0, 0.18, LAYER_WORLD);
+        // Named as well as coloured (colour is never the only cue).
+        scene.label(tip, name, color, LAYER_TEXT);
     }
 }

@@ -160,7 +160,12 @@ impl Robot {
         scene.point(elbow_at, Rgba::WHITE, 12.0, LAYER_WORLD).on_top = true;
         scene.point(tip, FOLLOWED, 16.0, LAYER_WORLD).on_top = true;
         scene.handle(HANDLE_ELBOW, elbow_at, None, LAYER_WORLD);
-        scene.handle(HANDLE_TIP, tip, None, LAYER_WORLD);
+        // The tip is dragged in the arm's own vertical plane: the pointer moves it up, down,
+        // in and out, and θ (the base's turn) stays put unless the slider turns it. In the
+        // camera's plane a small move near the base's axis spun the base round.
+        let theta = self.angles.theta_deg.to_radians();
+        let across_arm = Vec3::new(theta.sin(), 0.0, theta.cos());
+        scene.handle(HANDLE_TIP, tip, Some(across_arm), LAYER_WORLD);
         scene.label(
             tip + Vec3::new(0.3, 0.3, 0.0),
             format!("{} = {}", t.get("tip_name"), vec3(tip, 2)),
@@ -181,13 +186,15 @@ impl Robot {
 /// A part's local frame: its x, y, z axes as arrows from its origin.
 fn add_frame(scene: &mut Scene, world_from_part: Mat4) {
     let origin = world_from_part.transform_point3(Vec3::ZERO);
-    for (axis, color) in [
-        (Vec3::X, Rgba::AXIS_X),
-        (Vec3::Y, Rgba::AXIS_Y),
-        (Vec3::Z, Rgba::AXIS_Z),
+    for (axis, color, name) in [
+        (Vec3::X, Rgba::AXIS_X, "x"),
+        (Vec3::Y, Rgba::AXIS_Y, "y"),
+        (Vec3::Z, Rgba::AXIS_Z, "z"),
     ] {
         let tip = world_from_part.transform_point3(axis * 1.5);
         scene.arrow(origin, tip, color, 2.0, 0.25, LAYER_WORLD);
+        // Named as well as coloured (colour is never the only cue).
+        scene.label(tip, name, color, LAYER_TEXT);
     }
 }
 

@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use super::math::{end_effector, factors, inverse_kinematics, Elbow, Reach, BASE_HEIGHT};
+use super::math::{end_effector, factors, inverse_kinematics, Angles, Elbow, Reach, BASE_HEIGHT};
 use super::Robot;
 use crate::lesson::params::{Chain, Int, OrbitParams, Scalar};
 use crate::report::MatrixValue;
@@ -168,7 +168,7 @@ impl Robot {
     /// from reaching is said to be so.
     fn drag_tip(&mut self, target: Vec3) {
         let (angles, reach) = inverse_kinematics(target, self.angles, self.elbow);
-        self.angles = angles;
+        self.angles = self.nearest_equivalent(angles, target);
         self.settle();
         let missed = (end_effector(self.angles, false) - target).length();
         self.last_reach = if reach == Reach::Exact && missed > TIP_TOLERANCE {
@@ -176,6 +176,30 @@ impl Robot {
         } else {
             reach
         };
+    }
+
+    /// The same pose turned half a turn (θ + 180°, −φ, −ψ) when that is nearer the current θ
+    /// and reaches the target as well: the tip passing over the base's axis then does not
+    /// spin the base round (a drag stays smooth).
+    fn nearest_equivalent(&self, angles: Angles, target: Vec3) -> Angles {
+        let wrap = |deg: f32| (deg + 180.0).rem_euclid(360.0) - 180.0;
+        let mirrored = Angles {
+            theta_deg: wrap(angles.theta_deg + 180.0),
+            phi_deg: -angles.phi_deg,
+            psi_deg: -angles.psi_deg,
+        };
+        let settled = |a: Angles| Angles {
+            theta_deg: THETA.settle(a.theta_deg),
+            phi_deg: PHI.settle(a.phi_deg),
+            psi_deg: PSI.settle(a.psi_deg),
+        };
+        let turn = |a: Angles| wrap(a.theta_deg - self.angles.theta_deg).abs();
+        let miss = |a: Angles| (end_effector(settled(a), false) - target).length();
+        if turn(mirrored) < turn(angles) && miss(mirrored) <= miss(angles) + TIP_TOLERANCE {
+            mirrored
+        } else {
+            angles
+        }
     }
 
     /// The elbow moves on a sphere around the shoulder: set θ and φ, keep ψ.
@@ -210,6 +234,30 @@ mod tests {
     use crate::i18n::Language;
     use crate::lesson::Lesson;
     use crate::report::Severity;
+
+    #[test]
+    fn dragging_the_tip_in_its_plane_over_the_base_axis_does_not_spin_the_base() {
+        // The case: the tip near the base's axis, dragged across it in small steps.
+        let mut robot = Robot::default();
+        let start = end_effector(robot.angles, false);
+        let theta = robot.angles.theta_deg.to_radians();
+        let along_arm = Vec3::new(theta.cos(), 0.0, -theta.sin());
+        let mut previous = robot.angles.theta_deg;
+        for i in 0..=40 {
+            // From in front of the axis to behind it, in the arm's plane.
+            let reach = 1.5 - 3.0 * i as f32 / 40.0;
+            let target = Vec3::new(0.0, start.y - 1.0, 0.0) + along_arm * reach;
+            robot.drag_handle(HANDLE_TIP, target);
+            let turn =
+                ((robot.angles.theta_deg - previous + 180.0).rem_euclid(360.0) - 180.0).abs();
+            assert!(
+                turn < 20.0,
+                "step {i}: θ jumped {turn}° to {}",
+                robot.angles.theta_deg
+            );
+            previous = robot.angles.theta_deg;
+        }
+    }
 
     #[test]
     fn a_full_link_reads_back_as_written() {
