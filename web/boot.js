@@ -63,9 +63,40 @@ async function hasGpu() {
   return false;
 }
 
+// A lost GPU context (a laptop waking up, a GPU reset) is usually given back by the
+// browser: the app is then started again on the same canvas at the same link, so the
+// student keeps their place. Only when it does not come back is a reload offered.
+const CONTEXT_RESTORE_WAIT_MS = 8000;
+let restoreTimer = null;
+let restarting = false;
+
 canvas.addEventListener("webglcontextlost", (event) => {
+  // Asking for the context back: without this the browser never restores it.
   event.preventDefault();
-  showProblem("contextLost");
+  loading.classList.remove("hidden");
+  loading.querySelector("p").innerHTML = "Restaurando os gráficos…<br><span class=\"en\">Restoring the graphics…</span>";
+  clearTimeout(restoreTimer);
+  restoreTimer = setTimeout(() => showProblem("contextLost"), CONTEXT_RESTORE_WAIT_MS);
+});
+
+canvas.addEventListener("webglcontextrestored", async () => {
+  clearTimeout(restoreTimer);
+  if (restarting || !window.lousaHandle) return;
+  restarting = true;
+  try {
+    // eframe cannot rebuild its device on a restored context: a new runner, same canvas,
+    // same link (the address bar holds the state).
+    window.lousaHandle.destroy();
+    const handle = new WebHandle();
+    window.lousaHandle = handle;
+    await handle.start(canvas);
+    window.lousaRestarts = (window.lousaRestarts ?? 0) + 1;
+    loading.classList.add("hidden");
+  } catch (error) {
+    showProblem("contextLost", error?.message ?? error);
+  } finally {
+    restarting = false;
+  }
 });
 
 async function main() {
@@ -97,12 +128,20 @@ async function main() {
   setTimeout(() => loading.classList.add("hidden"), 8000);
 
   const pollPanic = setInterval(() => {
-    if (handle.hasPanicked()) {
+    // The handle of the running app (a restored GPU context starts a new one).
+    const running = window.lousaHandle;
+    if (!restarting && running.hasPanicked()) {
       clearInterval(pollPanic);
-      const detail = [handle.panicMessage(), handle.panicCallstack()].filter(Boolean).join("\n\n");
+      const detail = [running.panicMessage(), running.panicCallstack()].filter(Boolean).join("\n\n");
       showProblem("panic", detail);
     }
   }, 250);
 }
 
 main().catch((error) => showProblem("startFailed", error?.message ?? error));
+
+// Offline use and installation: the service worker (dist/sw.js, written by the build) keeps
+// this build's files. Not on a page opened from a file, nor where the browser has none.
+if ("serviceWorker" in navigator && location.protocol.startsWith("http")) {
+  navigator.serviceWorker.register("sw.js").catch((error) => console.warn("no offline copy:", error));
+}

@@ -14,6 +14,7 @@ import { PNG } from "pngjs";
 import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
+import os from "node:os";
 
 const distDir = path.resolve(process.argv[2] ?? "dist");
 const measureOnly = process.argv.includes("--measure");
@@ -43,19 +44,27 @@ const types = {
   ".js": "text/javascript; charset=utf-8",
   ".wasm": "application/wasm",
   ".css": "text/css; charset=utf-8",
+  ".webmanifest": "application/manifest+json",
+  ".png": "image/png",
+  ".svg": "image/svg+xml",
 };
 const requestedPaths = [];
 
-function startServer() {
+function startServer(root = distDir) {
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, "http://x");
     requestedPaths.push(url.pathname);
-    const file = path.join(distDir, url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname));
-    if (!file.startsWith(distDir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+    const file = path.join(root, url.pathname.endsWith("/") ? url.pathname + "index.html" : decodeURIComponent(url.pathname));
+    if (!file.startsWith(root) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
       res.writeHead(404).end("not found");
       return;
     }
-    res.writeHead(200, { "Content-Type": types[path.extname(file)] ?? "application/octet-stream" });
+    // As `cargo xtask serve` does: the page and the worker are revalidated every time.
+    const hashed = /\.[0-9a-f]{12}\./.test(path.basename(file));
+    res.writeHead(200, {
+      "Content-Type": types[path.extname(file)] ?? "application/octet-stream",
+      "Cache-Control": hashed ? "public, max-age=31536000, immutable" : "no-cache",
+    });
     fs.createReadStream(file).pipe(res);
   });
   return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
@@ -434,7 +443,7 @@ await test("the copied link is the whole address, and the language travels in it
 
 await test("the console has no errors and nothing left the page's origin", async () => {
   assert(page.errors.length === 0, page.errors.join("\n"));
-  assert(requestedPaths.includes("/lousa_bg.wasm"), "the wasm module was not loaded from this origin");
+  assert(requestedPaths.some((p) => /^\/lousa_bg\.[0-9a-f]{12}\.wasm$/.test(p)), "the wasm module was not loaded from this origin");
 });
 
 /** One finger from `from` to `to` in `steps` moves (CDP touch events). */
@@ -598,6 +607,47 @@ await test("presenter mode: in every lesson at 1280×720 the large view, the cha
   await room.close();
 });
 
+await test("after one visit the lesson opens offline, and a new build replaces the old one at the next load", async () => {
+  // A copy of dist/ on its own origin, so that a "new build" can be written into it.
+  const copy = fs.mkdtempSync(path.join(os.tmpdir(), "lousa-pwa-"));
+  fs.cpSync(distDir, copy, { recursive: true });
+  const pwa = await startServer(copy);
+  const origin = `http://127.0.0.1:${pwa.address().port}`;
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const p = await ctx.newPage();
+  const drawn = () => p.waitForFunction(() => window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1, null, { timeout: 60_000 });
+  await p.goto(`${origin}/#shadow?n=4`);
+  await drawn();
+  const manifest = await p.evaluate(async () => (await (await fetch(document.querySelector('link[rel="manifest"]').href)).json()).display);
+  assert(manifest === "standalone", `manifest display: ${manifest}`);
+  await p.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 60_000 });
+  const firstCaches = await p.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith("lousa-")));
+  assert(firstCaches.length === 1, `caches: ${firstCaches}`);
+  await ctx.setOffline(true);
+  await p.reload();
+  await drawn();
+  assert((await hash(p)).startsWith("#shadow"), "the offline reload lost the link");
+  // A new build: another id in the worker, a changed page.
+  const worker = fs.readFileSync(path.join(copy, "sw.js"), "utf8");
+  const build = worker.match(/const BUILD = "([^"]+)"/)[1];
+  fs.writeFileSync(path.join(copy, "sw.js"), worker.replace(`const BUILD = "${build}"`, `const BUILD = "${build}-next"`));
+  const page = fs.readFileSync(path.join(copy, "index.html"), "utf8");
+  fs.writeFileSync(path.join(copy, "index.html"), page.replace("<head>", '<head>\n  <meta name="lousa-build" content="next">'));
+  await ctx.setOffline(false);
+  await p.reload();
+  await drawn();
+  const marker = await p.evaluate(() => document.querySelector('meta[name="lousa-build"]')?.content ?? null);
+  assert(marker === "next", "the reload after a new build still showed the old page");
+  await p.waitForFunction(
+    (old) => caches.keys().then((keys) => keys.includes(`${old}-next`) && !keys.includes(old)),
+    firstCaches[0],
+    { timeout: 60_000 },
+  );
+  await ctx.close();
+  pwa.close();
+  fs.rmSync(copy, { recursive: true, force: true });
+});
+
 await test("a panic shows a readable message instead of a frozen canvas", async () => {
   const crashing = await context.newPage();
   await openLesson(crashing, DEFAULT_LINK);
@@ -614,14 +664,41 @@ await test("a panic shows a readable message instead of a frozen canvas", async 
   await crashing.close();
 });
 
-await test("a lost GPU context offers a reload", async () => {
+await test("a lost GPU context comes back: the same state draws again without a reload", async () => {
+  const losing = await newPage(context);
+  await openLesson(losing, DEFAULT_LINK);
+  const before = await shot(losing);
+  const link = await hash(losing);
+  await losing.evaluate(() => {
+    const gl = document.getElementById("lousa_canvas").getContext("webgl2");
+    window.lousaLoseContext = gl.getExtension("WEBGL_lose_context");
+    window.lousaLoseContext.loseContext();
+  });
+  await losing.waitForTimeout(500);
+  await losing.evaluate(() => window.lousaLoseContext.restoreContext());
+  await losing.waitForFunction(() => window.lousaRestarts === 1 && window.lousaHandle.picturesDrawn() >= 1, null, { timeout: 60_000 });
+  await losing.waitForTimeout(1500);
+  assert((await losing.evaluate(() => window.lousaProblem ?? null)) === null, "the page gave up on the context");
+  assert((await hash(losing)) === link, `the state changed: ${link} -> ${await hash(losing)}`);
+  const after = await shot(losing);
+  let differing = 0;
+  for (let i = 0; i < before.data.length; i += 4) {
+    if (Math.abs(before.data[i] - after.data[i]) + Math.abs(before.data[i + 1] - after.data[i + 1]) + Math.abs(before.data[i + 2] - after.data[i + 2]) > 60) differing += 1;
+  }
+  const share = differing / (before.width * before.height);
+  assert(share < 0.03, `the picture after the restore differs in ${(share * 100).toFixed(1)} % of the pixels`);
+  assert(findColor(after, IMAGE_COLOR).count > 100, "p' is not drawn after the restore");
+  await losing.close();
+});
+
+await test("a GPU context that does not come back offers a reload", async () => {
   const losing = await context.newPage();
   await openLesson(losing, DEFAULT_LINK);
   await losing.evaluate(() => {
     const gl = document.getElementById("lousa_canvas").getContext("webgl2");
     gl.getExtension("WEBGL_lose_context").loseContext();
   });
-  await losing.waitForFunction(() => window.lousaProblem === "contextLost", null, { timeout: 5_000 });
+  await losing.waitForFunction(() => window.lousaProblem === "contextLost", null, { timeout: 20_000 });
   assert(await losing.isVisible("#problem_reload"), "no reload button");
   await losing.close();
 });

@@ -183,11 +183,166 @@ fn build_web_with(release: bool, lints: bool) -> Result<PathBuf> {
         std::fs::copy(entry.path(), dist.join("web").join(entry.file_name()))
             .map_err(|e| e.to_string())?;
     }
+    let wasm = fingerprint(&dist)?;
+    compress_all(&dist)?;
     eprintln!(
         "xtask: dist/ ready in {:.0} s",
         started.elapsed().as_secs_f64()
     );
-    Ok(dist.join("lousa_bg.wasm"))
+    Ok(wasm)
+}
+
+/// A short content hash (FNV-1a, 64 bits) for file names: a new build's files get new
+/// names, so every file but the page and the service worker can be cached for ever.
+fn content_hash(bytes: &[u8]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in bytes {
+        hash ^= u64::from(*byte);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{hash:016x}")[..12].to_owned()
+}
+
+/// `name.ext` → `name.<hash>.ext`.
+fn hashed_name(name: &str, hash: &str) -> String {
+    match name.rsplit_once('.') {
+        Some((stem, ext)) => format!("{stem}.{hash}.{ext}"),
+        None => format!("{name}.{hash}"),
+    }
+}
+
+fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result {
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Writes `text` (with `from` replaced by `to`, which must occur) under a hashed name
+/// beside `path`, removes `path`, and returns the new file name.
+fn rewrite_hashed(path: &Path, text: &str) -> Result<String> {
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or("a file without a name")?;
+    let hashed = hashed_name(name, &content_hash(text.as_bytes()));
+    let dir = path.parent().ok_or("a file without a folder")?;
+    write(&dir.join(&hashed), text.as_bytes())?;
+    std::fs::remove_file(path).map_err(|e| e.to_string())?;
+    Ok(hashed)
+}
+
+fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<String> {
+    if text.contains(from) {
+        Ok(text.replace(from, to))
+    } else {
+        Err(format!("{file} no longer mentions {from}"))
+    }
+}
+
+/// Content-hashed names for the wasm, the JS glue, the boot script and the style sheet
+/// (each reference rewritten), and the service worker filled in with the build's id and
+/// files. Returns the wasm's path.
+fn fingerprint(dist: &Path) -> Result<PathBuf> {
+    let wasm_bytes = std::fs::read(dist.join("lousa_bg.wasm")).map_err(|e| e.to_string())?;
+    let wasm_name = hashed_name("lousa_bg.wasm", &content_hash(&wasm_bytes));
+    std::fs::rename(dist.join("lousa_bg.wasm"), dist.join(&wasm_name)).map_err(|e| e.to_string())?;
+    let js = read_text(&dist.join("lousa.js"))?;
+    let js = replace_once(&js, "lousa_bg.wasm", &wasm_name, "lousa.js")?;
+    let js_name = rewrite_hashed(&dist.join("lousa.js"), &js)?;
+    let boot = read_text(&dist.join("web/boot.js"))?;
+    let boot = replace_once(&boot, "\"../lousa.js\"", &format!("\"../{js_name}\""), "boot.js")?;
+    let boot_name = rewrite_hashed(&dist.join("web/boot.js"), &boot)?;
+    let css = read_text(&dist.join("web/lousa.css"))?;
+    let css_name = rewrite_hashed(&dist.join("web/lousa.css"), &css)?;
+    let page = read_text(&dist.join("index.html"))?;
+    let page = replace_once(&page, "web/boot.js", &format!("web/{boot_name}"), "index.html")?;
+    let page = replace_once(&page, "web/lousa.css", &format!("web/{css_name}"), "index.html")?;
+    write(&dist.join("index.html"), page.as_bytes())?;
+    // The manifest and the worker live at the root: the worker's scope is its folder.
+    std::fs::rename(
+        dist.join("web/manifest.webmanifest"),
+        dist.join("manifest.webmanifest"),
+    )
+    .map_err(|e| e.to_string())?;
+    let files = [
+        js_name.clone(),
+        wasm_name.clone(),
+        format!("web/{boot_name}"),
+        format!("web/{css_name}"),
+        "web/favicon.svg".to_owned(),
+        "web/icon-192.png".to_owned(),
+        "web/icon-512.png".to_owned(),
+        "manifest.webmanifest".to_owned(),
+    ];
+    let build = content_hash(files.join(" ").as_bytes());
+    let list = format!(
+        "[{}]",
+        files
+            .iter()
+            .map(|f| format!("\"{f}\""))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let worker = read_text(&dist.join("web/sw.js"))?;
+    let worker = replace_once(&worker, "__LOUSA_BUILD__", &build, "sw.js")?;
+    let worker = replace_once(&worker, "__LOUSA_FILES__", &list, "sw.js")?;
+    write(&dist.join("sw.js"), worker.as_bytes())?;
+    std::fs::remove_file(dist.join("web/sw.js")).map_err(|e| e.to_string())?;
+    Ok(dist.join(wasm_name))
+}
+
+/// Whether a file name carries a content hash (`name.<12 hex>.ext`).
+fn is_hashed(name: &str) -> bool {
+    let parts: Vec<&str> = name.split('.').collect();
+    parts.len() >= 3
+        && parts[parts.len() - 2].len() == 12
+        && parts[parts.len() - 2].chars().all(|c| c.is_ascii_hexdigit())
+}
+
+/// Every file of `dir` (recursively).
+fn files_in(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                out.extend(files_in(&path));
+            } else {
+                out.push(path);
+            }
+        }
+    }
+    out
+}
+
+fn gzip(data: &[u8]) -> Result<Vec<u8>> {
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    std::io::Write::write_all(&mut gz, data).map_err(|e| e.to_string())?;
+    gz.finish().map_err(|e| e.to_string())
+}
+
+fn brotli_best(data: &[u8]) -> Result<Vec<u8>> {
+    let mut br = Vec::new();
+    let params = brotli::enc::BrotliEncoderParams {
+        quality: 11,
+        lgwin: 22,
+        ..Default::default()
+    };
+    brotli::BrotliCompress(&mut &data[..], &mut br, &params).map_err(|e| e.to_string())?;
+    Ok(br)
+}
+
+/// `<file>.br` and `<file>.gz` beside every file, for servers that send them as they are.
+fn compress_all(dist: &Path) -> Result {
+    for path in files_in(dist) {
+        let data = std::fs::read(&path).map_err(|e| e.to_string())?;
+        let name = path.display().to_string();
+        write(Path::new(&format!("{name}.br")), &brotli_best(&data)?)?;
+        write(Path::new(&format!("{name}.gz")), &gzip(&data)?)?;
+    }
+    Ok(())
 }
 
 fn content_type(path: &Path) -> &'static str {
@@ -198,6 +353,7 @@ fn content_type(path: &Path) -> &'static str {
         Some("css") => "text/css; charset=utf-8",
         Some("png") => "image/png",
         Some("svg") => "image/svg+xml",
+        Some("webmanifest") => "application/manifest+json",
         _ => "application/octet-stream",
     }
 }
@@ -215,38 +371,81 @@ fn serve(port: u16) -> Result {
     println!("Lousa is served at http://127.0.0.1:{port}/  (Ctrl-C to stop)");
     println!("Example link: http://127.0.0.1:{port}/#perspective?d=-2&p=1,0.5,-4&step=2");
     for request in server.incoming_requests() {
-        let url = request
-            .url()
-            .split(['?', '#'])
-            .next()
-            .unwrap_or("/")
-            .to_owned();
-        let relative = url.trim_start_matches('/');
-        let relative = if relative.is_empty() {
-            "index.html"
-        } else {
-            relative
-        };
-        let path = dist.join(relative);
-        let inside = path
-            .canonicalize()
-            .ok()
-            .zip(dist.canonicalize().ok())
-            .is_some_and(|(p, d)| p.starts_with(d));
-        let response = match (inside, std::fs::read(&path)) {
-            (true, Ok(bytes)) => {
-                let header = tiny_http::Header::from_bytes(
-                    &b"Content-Type"[..],
-                    content_type(&path).as_bytes(),
-                )
-                .map_err(|()| "bad header")?;
-                tiny_http::Response::from_data(bytes).with_header(header)
-            }
-            _ => tiny_http::Response::from_string("not found").with_status_code(404),
-        };
+        let response = respond(&dist, &request);
         let _ = request.respond(response);
     }
     Ok(())
+}
+
+fn header(name: &str, value: &str) -> Option<tiny_http::Header> {
+    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes()).ok()
+}
+
+/// What the server sends for a request: the file in the compressed form the browser accepts
+/// (brotli, then gzip), its type, and how long it may be cached (for ever for files named by
+/// their content, revalidated every time for the page, the worker and the rest).
+fn respond(dist: &Path, request: &tiny_http::Request) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
+    let url = request
+        .url()
+        .split(['?', '#'])
+        .next()
+        .unwrap_or("/")
+        .to_owned();
+    let relative = url.trim_start_matches('/');
+    let relative = if relative.is_empty() || relative.ends_with('/') {
+        format!("{relative}index.html")
+    } else {
+        relative.to_owned()
+    };
+    let path = dist.join(&relative);
+    let inside = path
+        .canonicalize()
+        .ok()
+        .zip(dist.canonicalize().ok())
+        .is_some_and(|(p, d)| p.starts_with(d));
+    if !inside || !path.is_file() {
+        return tiny_http::Response::from_string("not found").with_status_code(404);
+    }
+    let accepts = request
+        .headers()
+        .iter()
+        .find(|h| h.field.equiv("Accept-Encoding"))
+        .map(|h| h.value.as_str().to_owned())
+        .unwrap_or_default();
+    let encodings = [("br", ".br"), ("gzip", ".gz")];
+    let chosen = encodings.iter().find(|(name, suffix)| {
+        accepts.split(',').any(|a| a.trim().split(';').next() == Some(name))
+            && Path::new(&format!("{}{suffix}", path.display())).is_file()
+    });
+    let (bytes, encoding) = match chosen {
+        Some((name, suffix)) => (
+            std::fs::read(format!("{}{suffix}", path.display())).ok(),
+            Some(*name),
+        ),
+        None => (std::fs::read(&path).ok(), None),
+    };
+    let Some(bytes) = bytes else {
+        return tiny_http::Response::from_string("not found").with_status_code(404);
+    };
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    let cache = if is_hashed(name) {
+        "public, max-age=31536000, immutable"
+    } else {
+        "no-cache"
+    };
+    let mut response = tiny_http::Response::from_data(bytes);
+    for h in [
+        header("Content-Type", content_type(&path)),
+        header("Cache-Control", cache),
+        header("Vary", "Accept-Encoding"),
+        encoding.and_then(|e| header("Content-Encoding", e)),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        response.add_header(h);
+    }
+    response
 }
 
 /// Debian packages the tests need: a software Vulkan driver and a browser.
@@ -427,22 +626,22 @@ fn bench_particles(binary: &Path) -> Result {
 fn measure() -> Result {
     let wasm = build_web(true)?;
     let bytes = std::fs::read(&wasm).map_err(|e| e.to_string())?;
-    let js = std::fs::read(root().join("dist/lousa.js")).map_err(|e| e.to_string())?;
+    let js_path = files_in(&root().join("dist"))
+        .into_iter()
+        .find(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("lousa."))
+                && p.extension().is_some_and(|e| e == "js")
+        })
+        .ok_or("no lousa.<hash>.js in dist/")?;
+    let js = std::fs::read(js_path).map_err(|e| e.to_string())?;
     for (name, data) in [("lousa_bg.wasm", &bytes), ("lousa.js", &js)] {
-        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-        std::io::Write::write_all(&mut gz, data).map_err(|e| e.to_string())?;
-        let gz = gz.finish().map_err(|e| e.to_string())?.len();
-        let mut br = Vec::new();
-        let params = brotli::enc::BrotliEncoderParams {
-            quality: 11,
-            ..Default::default()
-        };
-        brotli::BrotliCompress(&mut &data[..], &mut br, &params).map_err(|e| e.to_string())?;
         println!(
             "{name}: raw {:.2} MB, gzip -9 {:.2} MB, brotli 11 {:.2} MB",
             data.len() as f64 / 1e6,
-            gz as f64 / 1e6,
-            br.len() as f64 / 1e6
+            gzip(data)?.len() as f64 / 1e6,
+            brotli_best(data)?.len() as f64 / 1e6
         );
     }
     install_deps()?;
