@@ -10,7 +10,9 @@ use crate::exercise::progress::{MemoryStore, Progress, ProgressStore};
 use crate::exercise::ui::Session;
 use crate::exercise::{Answer, Kind, Spec};
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{link_presenting, link_with_exercise, open_link_with_language, Lesson};
+use crate::lesson::{
+    link_embedded, link_presenting, link_with_exercise, open_link_with_language, Embedding, Lesson,
+};
 use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
@@ -24,6 +26,7 @@ use crate::ui::{
 };
 use crate::url_state::Warning;
 
+mod embed;
 mod presenter;
 
 /// Seconds between steps while a chain plays.
@@ -83,6 +86,8 @@ pub struct LousaApp {
     applied_look: Option<Look>,
     /// Presenter mode, when on.
     presenter: Option<Presenter>,
+    /// Embed mode (inside a course page), when on.
+    embedding: Option<Embedding>,
     /// The chain ← / → step: the last one the student used (the first one until then).
     key_chain: Option<String>,
     /// A chain stepped from the keyboard: its card is scrolled into view.
@@ -134,6 +139,7 @@ impl LousaApp {
             look: Look::default(),
             applied_look: None,
             presenter: None,
+            embedding: None,
             key_chain: None,
             reveal_chain: false,
         };
@@ -181,6 +187,24 @@ impl LousaApp {
             view: p.view,
             chain: None,
         }));
+        // Embedded once, embedded for good: a host page's `lousa:set` sends lesson links
+        // without the embed keys.
+        if let Some(embedding) = opened.embedding {
+            self.set_embedding(Some(embedding));
+        }
+    }
+
+    /// Embed mode on (one view, the host page allowed to drive the app) or off.
+    pub fn set_embedding(&mut self, embedding: Option<Embedding>) {
+        if let Some(bridge) = &mut self.bridge {
+            bridge.set_host(embedding.as_ref().and_then(|e| e.host.as_deref()));
+        }
+        self.embedding = embedding;
+    }
+
+    /// Embed mode, when on.
+    pub fn embedding(&self) -> Option<&Embedding> {
+        self.embedding.as_ref()
     }
 
     /// The theme and text scale kept on the device.
@@ -311,9 +335,10 @@ impl LousaApp {
         });
         let lesson = session.lesson;
         let id = session.spec.id;
+        let seed = session.seed;
         self.exercise = Some(session);
         let verdict = result?.ok_or("no verdict")?;
-        self.record_attempt(lesson, id, verdict.correct);
+        self.record_attempt(lesson, id, seed, verdict.correct);
         Ok(verdict)
     }
 
@@ -343,14 +368,34 @@ impl LousaApp {
             self.lang,
             self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
         );
-        match &self.presenter {
+        let link = match &self.presenter {
             Some(p) => link_presenting(&link, p.view.as_deref()),
+            None => link,
+        };
+        match &self.embedding {
+            Some(e) => link_embedded(&link, e),
+            None => link,
+        }
+    }
+
+    /// The link of the current state outside embed mode (what "open in Lousa" opens).
+    pub fn standalone_link(&self) -> String {
+        let link = link_with_exercise(
+            self.lesson(),
+            self.lang,
+            self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
+        );
+        match &self.bridge {
+            Some(bridge) => bridge.full_link(&link),
             None => link,
         }
     }
 
     /// An answer was checked: recorded, and saved on the device.
-    fn record_attempt(&mut self, lesson: &str, exercise: &str, correct: bool) {
+    fn record_attempt(&mut self, lesson: &str, exercise: &str, seed: u32, correct: bool) {
+        if let Some(bridge) = &mut self.bridge {
+            bridge.exercise_checked(lesson, exercise, seed, correct);
+        }
         self.progress.record(lesson, exercise, correct);
         let text = self.progress.to_json();
         self.progress_store.save(&text);
@@ -368,7 +413,7 @@ impl LousaApp {
         let action = crate::exercise::ui::panel(ui, lang, &mut session, &problem, &title);
         if let Some(answer) = action.check {
             let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
-            self.record_attempt(session.lesson, session.spec.id, correct);
+            self.record_attempt(session.lesson, session.spec.id, session.seed, correct);
         }
         if action.check_state {
             let answer = Answer::State(self.lesson().state_query());
@@ -376,7 +421,7 @@ impl LousaApp {
             let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
             // Reaching the goal counts once, and not after the solution was shown.
             if correct && !was_right && !session.solution_shown {
-                self.record_attempt(session.lesson, session.spec.id, true);
+                self.record_attempt(session.lesson, session.spec.id, session.seed, true);
             }
         }
         if action.show_solution {
@@ -941,6 +986,60 @@ impl LousaApp {
             });
     }
 
+    /// The usual screen: the views (and the explanation) beside the matrix panel, or all of
+    /// it stacked on a narrow screen.
+    fn lesson_layout(&mut self, ui: &mut egui::Ui, frame: &eframe::Frame, narrow: bool) {
+        let ctx = ui.ctx().clone();
+        let lang = self.lang;
+        let report = self.lesson().report(self.lang);
+        let scene = Arc::new(self.scene());
+        let views = self.lesson().views(self.lang);
+        let mut events = Vec::new();
+        egui::CentralPanel::default().show(ui, |ui| {
+            if narrow {
+                let output = egui::ScrollArea::vertical()
+                    .id_salt("stacked")
+                    .scroll_source(scroll_source(&ctx))
+                    .show(ui, |ui| {
+                        self.notices(ui, &report);
+                        events = self.views(ui, &scene, &views);
+                        self.matrix_panel(ui, &report, &views);
+                        self.explanation(ui);
+                    });
+                more_below_hint(ui, lang, &output);
+            } else {
+                let total = ui.available_width();
+                let left = (total * 0.57).floor();
+                ui.horizontal_top(|ui| {
+                    ui.vertical(|ui| {
+                        ui.set_width(left);
+                        let output = egui::ScrollArea::vertical()
+                            .id_salt("views_column")
+                            .scroll_source(scroll_source(&ctx))
+                            .show(ui, |ui| {
+                                self.notices(ui, &report);
+                                events = self.views(ui, &scene, &views);
+                                self.explanation(ui);
+                            });
+                        more_below_hint(ui, lang, &output);
+                    });
+                    ui.separator();
+                    ui.vertical(|ui| {
+                        // Both ways: wide tables (the vertex tracker) scroll instead of being cut.
+                        let output = egui::ScrollArea::both()
+                            .id_salt("matrix_column")
+                            .scroll_source(scroll_source(&ctx))
+                            .show(ui, |ui| {
+                                self.matrix_panel(ui, &report, &views);
+                            });
+                        more_below_hint(ui, lang, &output);
+                    });
+                });
+            }
+        });
+        self.apply_view_events(&views, &scene, events, &ctx, frame);
+    }
+
     /// A chain card's buttons: a step or play; that chain becomes the one the keys step.
     fn apply_chain_action(&mut self, chain: &str, action: crate::ui::chain::ChainAction) {
         if action.step.is_some() || action.toggle_play {
@@ -1175,6 +1274,12 @@ impl eframe::App for LousaApp {
         if self.lesson_mut().tick(dt) {
             ctx.request_repaint();
         }
+        if self.embedding.is_some() {
+            self.embed_ui(ui, frame);
+            self.poll_png(&ctx, frame);
+            self.sync_link();
+            return;
+        }
         if self.presenter.is_some() {
             self.presenter_ui(ui, frame);
             self.poll_png(&ctx, frame);
@@ -1209,53 +1314,7 @@ impl eframe::App for LousaApp {
                 .show(ui, |ui| self.lesson_list(ui));
         }
 
-        let report = self.lesson().report(self.lang);
-        let scene = Arc::new(self.scene());
-        let views = self.lesson().views(self.lang);
-        let mut events = Vec::new();
-        egui::CentralPanel::default().show(ui, |ui| {
-            if narrow {
-                let output = egui::ScrollArea::vertical()
-                    .id_salt("stacked")
-                    .scroll_source(scroll_source(&ctx))
-                    .show(ui, |ui| {
-                        self.notices(ui, &report);
-                        events = self.views(ui, &scene, &views);
-                        self.matrix_panel(ui, &report, &views);
-                        self.explanation(ui);
-                    });
-                more_below_hint(ui, lang, &output);
-            } else {
-                let total = ui.available_width();
-                let left = (total * 0.57).floor();
-                ui.horizontal_top(|ui| {
-                    ui.vertical(|ui| {
-                        ui.set_width(left);
-                        let output = egui::ScrollArea::vertical()
-                            .id_salt("views_column")
-                            .scroll_source(scroll_source(&ctx))
-                            .show(ui, |ui| {
-                                self.notices(ui, &report);
-                                events = self.views(ui, &scene, &views);
-                                self.explanation(ui);
-                            });
-                        more_below_hint(ui, lang, &output);
-                    });
-                    ui.separator();
-                    ui.vertical(|ui| {
-                        // Both ways: wide tables (the vertex tracker) scroll instead of being cut.
-                        let output = egui::ScrollArea::both()
-                            .id_salt("matrix_column")
-                            .scroll_source(scroll_source(&ctx))
-                            .show(ui, |ui| {
-                                self.matrix_panel(ui, &report, &views);
-                            });
-                        more_below_hint(ui, lang, &output);
-                    });
-                });
-            }
-        });
-        self.apply_view_events(&views, &scene, events, &ctx, frame);
+        self.lesson_layout(ui, frame, narrow);
         self.poll_png(&ctx, frame);
         self.sync_link();
     }

@@ -30,6 +30,13 @@ pub trait LinkBridge {
     /// Keeps a preference on the device.
     fn remember(&mut self, _key: &str, _value: &str) {}
 
+    /// The origin of the page the app is embedded in, allowed to drive it (`None`: the app's
+    /// own origin).
+    fn set_host(&mut self, _origin: Option<&str>) {}
+
+    /// An exercise was checked: an embedding page is told (for its own records).
+    fn exercise_checked(&mut self, _lesson: &str, _exercise: &str, _seed: u32, _correct: bool) {}
+
     /// Enters or leaves full screen; `false` where the platform cannot (the shell then asks
     /// the window).
     fn set_fullscreen(&mut self, _on: bool) -> bool {

@@ -141,32 +141,142 @@ impl WebHandle {
     }
 }
 
-/// The address bar: `history.replaceState` on every change, `hashchange` for edits.
+/// The address bar: `history.replaceState` on every change, `hashchange` for edits; and,
+/// inside an iframe, the host page's messages (see [`host_message`]).
 struct WebLinkBridge {
     external: Rc<RefCell<Option<String>>>,
+    /// The origin allowed to drive the app (`host=`), the app's own when `None`.
+    host: Rc<RefCell<Option<String>>>,
+    /// The link last written, for `lousa:get`.
+    last_link: Rc<RefCell<String>>,
     // Kept alive for as long as the app runs.
     _listener: Option<Closure<dyn FnMut()>>,
+    _messages: Option<Closure<dyn FnMut(web_sys::MessageEvent)>>,
 }
+
+/// The longest link a host page may send.
+const LONGEST_HOST_LINK: usize = 10_000;
 
 impl WebLinkBridge {
     fn install(ctx: egui::Context) -> Self {
         let external = Rc::new(RefCell::new(None));
         let sink = Rc::clone(&external);
+        let repaint = ctx.clone();
         let listener = Closure::<dyn FnMut()>::new(move || {
             let hash = web_sys::window()
                 .and_then(|w| w.location().hash().ok())
                 .unwrap_or_default();
             *sink.borrow_mut() = Some(hash);
-            ctx.request_repaint();
+            repaint.request_repaint();
         });
         let installed = web_sys::window().is_some_and(|w| {
             w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref())
                 .is_ok()
         });
+        let host = Rc::new(RefCell::new(None));
+        let last_link = Rc::new(RefCell::new(String::new()));
+        let messages = {
+            let (sink, host, last_link) = (
+                Rc::clone(&external),
+                Rc::clone(&host),
+                Rc::clone(&last_link),
+            );
+            Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |event: web_sys::MessageEvent| {
+                if host_message(&event, host.borrow().as_ref(), &last_link.borrow(), &sink) {
+                    ctx.request_repaint();
+                }
+            })
+        };
+        let listening = web_sys::window().is_some_and(|w| {
+            w.add_event_listener_with_callback("message", messages.as_ref().unchecked_ref())
+                .is_ok()
+        });
         Self {
             external,
+            host,
+            last_link,
             _listener: installed.then_some(listener),
+            _messages: listening.then_some(messages),
         }
+    }
+
+    /// The origin a message must come from, and messages to the host go to.
+    fn allowed_origin(&self) -> Option<String> {
+        allowed_origin(self.host.borrow().as_ref())
+    }
+
+    /// Posts `message` to the page that embeds the app, if any, at the allowed origin only.
+    fn tell_host(&self, message: &JsValue) {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        let Ok(Some(parent)) = window.parent() else {
+            return;
+        };
+        if js_sys::Object::is(&parent, &window) {
+            return;
+        }
+        if let Some(origin) = self.allowed_origin() {
+            let _ = parent.post_message(message, &origin);
+        }
+    }
+}
+
+fn allowed_origin(host: Option<&String>) -> Option<String> {
+    host.cloned()
+        .or_else(|| web_sys::window().and_then(|w| w.location().origin().ok()))
+}
+
+/// A plain object from string and value pairs.
+fn message(fields: &[(&str, JsValue)]) -> JsValue {
+    let object = js_sys::Object::new();
+    for (key, value) in fields {
+        let _ = js_sys::Reflect::set(&object, &JsValue::from_str(key), value);
+    }
+    object.into()
+}
+
+/// A host page's message: `{type: "lousa:set", link}` opens a link, `{type: "lousa:get"}`
+/// is answered with `{type: "lousa:state", link}`. Anything else, and anything from an origin
+/// other than the allowed one, is ignored. Returns whether the app has something to do.
+fn host_message(
+    event: &web_sys::MessageEvent,
+    host: Option<&String>,
+    last_link: &str,
+    sink: &RefCell<Option<String>>,
+) -> bool {
+    if allowed_origin(host).as_deref() != Some(event.origin().as_str()) {
+        return false;
+    }
+    let data = event.data();
+    if !data.is_object() {
+        return false;
+    }
+    let field = |name: &str| js_sys::Reflect::get(&data, &JsValue::from_str(name)).ok();
+    match field("type").and_then(|t| t.as_string()).as_deref() {
+        Some("lousa:set") => {
+            let Some(link) = field("link").and_then(|l| l.as_string()) else {
+                return false;
+            };
+            if link.len() > LONGEST_HOST_LINK {
+                return false;
+            }
+            *sink.borrow_mut() = Some(link);
+            true
+        }
+        Some("lousa:get") => {
+            let reply = message(&[
+                ("type", JsValue::from_str("lousa:state")),
+                ("link", JsValue::from_str(last_link)),
+            ]);
+            // A cross-origin window fails `instanceof Window` here: no checked cast.
+            if let Some(source) = event.source() {
+                let source: web_sys::Window = source.unchecked_into();
+                let _ = source.post_message(&reply, &event.origin());
+            }
+            false
+        }
+        _ => false,
     }
 }
 
@@ -178,6 +288,25 @@ impl LinkBridge for WebLinkBridge {
         if let Ok(history) = window.history() {
             let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(hash));
         }
+        hash.clone_into(&mut self.last_link.borrow_mut());
+        self.tell_host(&message(&[
+            ("type", JsValue::from_str("lousa:state")),
+            ("link", JsValue::from_str(hash)),
+        ]));
+    }
+
+    fn set_host(&mut self, origin: Option<&str>) {
+        *self.host.borrow_mut() = origin.map(str::to_owned);
+    }
+
+    fn exercise_checked(&mut self, lesson: &str, exercise: &str, seed: u32, correct: bool) {
+        self.tell_host(&message(&[
+            ("type", JsValue::from_str("lousa:exercise")),
+            ("lesson", JsValue::from_str(lesson)),
+            ("id", JsValue::from_str(exercise)),
+            ("seed", JsValue::from_f64(f64::from(seed))),
+            ("correct", JsValue::from_bool(correct)),
+        ]));
     }
 
     fn take_external(&mut self) -> Option<String> {

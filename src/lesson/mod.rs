@@ -139,6 +139,51 @@ pub const EXERCISE_SEED_KEY: &str = "seed";
 pub const PRESENT_KEY: &str = "present";
 pub const PRESENT_VIEW_KEY: &str = "view";
 
+/// The link keys of embed mode (`embed=1`, `panel=1`, `host=<origin>`; `view` as above).
+pub const EMBED_KEY: &str = "embed";
+pub const EMBED_PANEL_KEY: &str = "panel";
+pub const EMBED_HOST_KEY: &str = "host";
+
+/// What a link asks of embed mode (the app inside a course page's iframe).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Embedding {
+    /// The one view shown.
+    pub view: Option<String>,
+    /// A compact panel (controls and the chain) under the view.
+    pub panel: bool,
+    /// The origin of the host page allowed to talk to the app (`https://course.example`);
+    /// the app's own origin when none is named.
+    pub host: Option<String>,
+}
+
+/// Whether `text` is an origin: `http://` or `https://`, a host, maybe a port, no path.
+pub fn is_origin(text: &str) -> bool {
+    let rest = text
+        .strip_prefix("https://")
+        .or_else(|| text.strip_prefix("http://"));
+    rest.is_some_and(|r| {
+        !r.is_empty()
+            && r.len() <= 253
+            && r.chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | ':' | '[' | ']'))
+    })
+}
+
+fn flag(value: Option<&str>, key: &str, warnings: &mut Vec<Warning>) -> bool {
+    match value {
+        Some("1" | "true" | "yes") => true,
+        None | Some("0" | "false" | "no" | "") => false,
+        Some(other) => {
+            warnings.push(Warning::Malformed {
+                key: key.to_owned(),
+                value: other.to_owned(),
+                expected: crate::url_state::Expected::OneOf(vec!["1", "0"]),
+            });
+            false
+        }
+    }
+}
+
 /// What a link asks of presenter mode.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Presenting {
@@ -150,6 +195,8 @@ pub struct Presenting {
 pub struct Opened {
     /// Presenter mode, when the link asks for it.
     pub presenting: Option<Presenting>,
+    /// Embed mode, when the link asks for it.
+    pub embedding: Option<Embedding>,
     /// The exercise the link asks for, with its seed.
     pub exercise: Option<(crate::exercise::Spec, u32)>,
     /// The lesson's index in the list.
@@ -175,20 +222,31 @@ pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> O
     let (exercise, query) = take_exercise(&query);
     let (present, query) = take_key(&query, PRESENT_KEY);
     let (present_view, query) = take_key(&query, PRESENT_VIEW_KEY);
+    let (embed, query) = take_key(&query, EMBED_KEY);
+    let (panel, query) = take_key(&query, EMBED_PANEL_KEY);
+    let (host, query) = take_key(&query, EMBED_HOST_KEY);
     link.query = query;
     let mut warnings: Vec<Warning> = language_warning.into_iter().collect();
-    let presenting = match present.as_deref() {
-        Some("1" | "true" | "yes") => Some(Presenting { view: present_view }),
-        None | Some("0" | "false" | "no" | "") => None,
-        Some(other) => {
-            warnings.push(Warning::Malformed {
-                key: PRESENT_KEY.to_owned(),
-                value: other.to_owned(),
-                expected: crate::url_state::Expected::OneOf(vec!["1", "0"]),
-            });
-            None
+    let embedding = flag(embed.as_deref(), EMBED_KEY, &mut warnings).then(|| {
+        let host = host.filter(|h| {
+            let ok = is_origin(h);
+            if !ok {
+                warnings.push(Warning::Malformed {
+                    key: EMBED_HOST_KEY.to_owned(),
+                    value: h.clone(),
+                    expected: crate::url_state::Expected::OneOf(vec!["https://…"]),
+                });
+            }
+            ok
+        });
+        Embedding {
+            view: present_view.clone(),
+            panel: flag(panel.as_deref(), EMBED_PANEL_KEY, &mut warnings),
+            host,
         }
-    };
+    });
+    let presenting = flag(present.as_deref(), PRESENT_KEY, &mut warnings)
+        .then_some(Presenting { view: present_view });
     let index = if link.lesson.is_empty() {
         0
     } else {
@@ -229,6 +287,7 @@ pub fn open_link_with_language(lessons: &mut [Box<dyn Lesson>], hash: &str) -> O
     });
     Opened {
         presenting,
+        embedding,
         exercise,
         index,
         language,
@@ -297,6 +356,22 @@ pub fn link_presenting(link: &str, view: Option<&str>) -> String {
         Some(view) => format!("{link}{separator}{PRESENT_KEY}=1&{PRESENT_VIEW_KEY}={view}"),
         None => format!("{link}{separator}{PRESENT_KEY}=1"),
     }
+}
+
+/// `link` with embed mode's keys at the end.
+pub fn link_embedded(link: &str, embedding: &Embedding) -> String {
+    let mut keys = vec![format!("{EMBED_KEY}=1")];
+    if let Some(view) = &embedding.view {
+        keys.push(format!("{PRESENT_VIEW_KEY}={view}"));
+    }
+    if embedding.panel {
+        keys.push(format!("{EMBED_PANEL_KEY}=1"));
+    }
+    if let Some(host) = &embedding.host {
+        keys.push(format!("{EMBED_HOST_KEY}={host}"));
+    }
+    let separator = if link.contains('?') { "&" } else { "?" };
+    format!("{link}{separator}{}", keys.join("&"))
 }
 
 /// Takes `lang=…` out of a link's query: the language (a code that is not one is a
@@ -422,6 +497,33 @@ mod tests {
             "#shadow?light=1,4,1&present=1&view=world"
         );
         assert_eq!(link_presenting("#shadow", None), "#shadow?present=1");
+    }
+
+    #[test]
+    fn embed_mode_travels_in_the_link_and_a_bad_host_is_reported() {
+        let mut lessons = crate::lessons::registry();
+        let opened = open_link_with_language(
+            &mut lessons,
+            "#shadow?embed=1&view=world&panel=1&host=https://course.example:8443&light=1,4,1",
+        );
+        let embedding = opened.embedding.expect("embedded");
+        assert_eq!(embedding.view.as_deref(), Some("world"));
+        assert!(embedding.panel);
+        assert_eq!(
+            embedding.host.as_deref(),
+            Some("https://course.example:8443")
+        );
+        assert!(opened.warnings.is_empty(), "{:?}", opened.warnings);
+        assert_eq!(
+            link_embedded("#shadow?light=1,4,1", &embedding),
+            "#shadow?light=1,4,1&embed=1&view=world&panel=1&host=https://course.example:8443"
+        );
+        let opened =
+            open_link_with_language(&mut lessons, "#shadow?embed=1&host=javascript:alert(1)");
+        assert_eq!(opened.embedding.and_then(|e| e.host), None);
+        assert_eq!(opened.warnings.len(), 1);
+        assert!(!is_origin("https://a.example/path"));
+        assert!(is_origin("http://127.0.0.1:8080"));
     }
 
     #[test]

@@ -648,6 +648,67 @@ await test("after one visit the lesson opens offline, and a new build replaces t
   fs.rmSync(copy, { recursive: true, force: true });
 });
 
+await test("embedded in a course page: the host drives the views with postMessage and hears their state and exercises; other origins are ignored", async () => {
+  const hostServer = await startServer();
+  const hostOrigin = `http://127.0.0.1:${hostServer.address().port}`;
+  const otherServer = await startServer();
+  const otherOrigin = `http://127.0.0.1:${otherServer.address().port}`;
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  // Plain pages: the host is on another origin by design (newPage would flag its requests).
+  const p = await ctx.newPage();
+  const appFrame = (page, id) => page.frames().find((f) => f.url().startsWith(baseUrl) && f.url().includes(`#${id}`));
+  const frameHash = async (page, id) => decodeURIComponent(await appFrame(page, id).evaluate(() => location.hash));
+  await p.goto(`${hostOrigin}/web/embed.html?app=${encodeURIComponent(baseUrl + "/")}`);
+  await p.waitForFunction(() => window.lousaMessages.filter((m) => m.type === "lousa:state").length >= 2, null, { timeout: 60_000 });
+  for (const id of ["shadow", "perspective"]) {
+    const frame = appFrame(p, id);
+    await frame.waitForFunction(() => window.lousaHandle && window.lousaHandle.picturesDrawn() >= 1, null, { timeout: 60_000 });
+    const views = await frame.evaluate(() => document.querySelectorAll('#lousa-a11y [role="img"]').length);
+    assert(views === 1, `${id}: ${views} views in embed mode`);
+  }
+  // The host sets a state.
+  await p.click("#light_low");
+  await p.waitForFunction(() => window.lousaMessages.some((m) => m.from === "shadow" && m.type === "lousa:state" && decodeURIComponent(m.link).includes("light=3,1.8,0.5")), null, { timeout: 20_000 });
+  const shadowHash = await frameHash(p, "shadow");
+  assert(shadowHash.includes("light=3,1.8,0.5") && shadowHash.includes("embed=1"), `the frame's link: ${shadowHash}`);
+  // The host asks for it.
+  const before = await p.evaluate(() => window.lousaMessages.length);
+  await p.click("#shadow_state");
+  await p.waitForFunction((n) => window.lousaMessages.length > n, before, { timeout: 10_000 });
+  // Messages of another shape do nothing.
+  await p.evaluate((origin) => {
+    const w = document.getElementById("shadow").contentWindow;
+    w.postMessage("lousa:set", origin);
+    w.postMessage({ type: "lousa:set" }, origin);
+    w.postMessage({ type: "lousa:reload", link: "#robot" }, origin);
+  }, baseUrl);
+  await p.waitForTimeout(1000);
+  assert((await frameHash(p, "shadow")).startsWith("#shadow?"), "a malformed message changed the frame");
+  // An exercise checked inside a frame is reported to the host.
+  await p.evaluate(({ app, host }) => {
+    document.getElementById("perspective").src = `${app}/#perspective?ex=image_point&seed=12&embed=1&host=${encodeURIComponent(host)}`;
+  }, { app: baseUrl, host: hostOrigin });
+  await p.waitForFunction(() => window.lousaMessages.some((m) => m.from === "perspective" && m.type === "lousa:state" && decodeURIComponent(m.link).includes("ex=image_point")), null, { timeout: 60_000 });
+  await appFrame(p, "perspective").evaluate(() => window.lousaHandle.answerExercise("[0, 0, 0]"));
+  await p.waitForFunction(() => window.lousaMessages.some((m) => m.type === "lousa:exercise"), null, { timeout: 10_000 });
+  const exercise = await p.evaluate(() => window.lousaMessages.find((m) => m.type === "lousa:exercise"));
+  assert(exercise.lesson === "perspective" && exercise.id === "image_point" && exercise.seed === 12 && exercise.correct === false, JSON.stringify(exercise));
+  // A page on another origin, embedding frames that name the first host, is not obeyed.
+  const other = await ctx.newPage();
+  await other.goto(`${otherOrigin}/web/embed.html?app=${encodeURIComponent(baseUrl + "/")}&host=${encodeURIComponent(hostOrigin)}`);
+  const foreign = () => appFrame(other, "shadow");
+  await other.waitForFunction(() => [...document.querySelectorAll("iframe")].length === 2, null, { timeout: 10_000 });
+  for (let i = 0; i < 120 && !(foreign() && (await foreign().evaluate(() => window.lousaHandle?.picturesDrawn() ?? 0)) >= 1); i++) await other.waitForTimeout(250);
+  await other.click("#light_low");
+  await other.waitForTimeout(1500);
+  const untouched = await frameHash(other, "shadow");
+  assert(untouched.includes("light=1.5,5,1") && !untouched.includes("light=3,1.8"), `another origin drove the frame: ${untouched}`);
+  assert((await other.evaluate(() => window.lousaMessages.length)) === 0, "the frame talked to another origin");
+  await ctx.close();
+  hostServer.close();
+  otherServer.close();
+});
+
 await test("a panic shows a readable message instead of a frozen canvas", async () => {
   const crashing = await context.newPage();
   await openLesson(crashing, DEFAULT_LINK);

@@ -247,18 +247,34 @@ fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<String> 
 fn fingerprint(dist: &Path) -> Result<PathBuf> {
     let wasm_bytes = std::fs::read(dist.join("lousa_bg.wasm")).map_err(|e| e.to_string())?;
     let wasm_name = hashed_name("lousa_bg.wasm", &content_hash(&wasm_bytes));
-    std::fs::rename(dist.join("lousa_bg.wasm"), dist.join(&wasm_name)).map_err(|e| e.to_string())?;
+    std::fs::rename(dist.join("lousa_bg.wasm"), dist.join(&wasm_name))
+        .map_err(|e| e.to_string())?;
     let js = read_text(&dist.join("lousa.js"))?;
     let js = replace_once(&js, "lousa_bg.wasm", &wasm_name, "lousa.js")?;
     let js_name = rewrite_hashed(&dist.join("lousa.js"), &js)?;
     let boot = read_text(&dist.join("web/boot.js"))?;
-    let boot = replace_once(&boot, "\"../lousa.js\"", &format!("\"../{js_name}\""), "boot.js")?;
+    let boot = replace_once(
+        &boot,
+        "\"../lousa.js\"",
+        &format!("\"../{js_name}\""),
+        "boot.js",
+    )?;
     let boot_name = rewrite_hashed(&dist.join("web/boot.js"), &boot)?;
     let css = read_text(&dist.join("web/lousa.css"))?;
     let css_name = rewrite_hashed(&dist.join("web/lousa.css"), &css)?;
     let page = read_text(&dist.join("index.html"))?;
-    let page = replace_once(&page, "web/boot.js", &format!("web/{boot_name}"), "index.html")?;
-    let page = replace_once(&page, "web/lousa.css", &format!("web/{css_name}"), "index.html")?;
+    let page = replace_once(
+        &page,
+        "web/boot.js",
+        &format!("web/{boot_name}"),
+        "index.html",
+    )?;
+    let page = replace_once(
+        &page,
+        "web/lousa.css",
+        &format!("web/{css_name}"),
+        "index.html",
+    )?;
     write(&dist.join("index.html"), page.as_bytes())?;
     // The manifest and the worker live at the root: the worker's scope is its folder.
     std::fs::rename(
@@ -298,7 +314,9 @@ fn is_hashed(name: &str) -> bool {
     let parts: Vec<&str> = name.split('.').collect();
     parts.len() >= 3
         && parts[parts.len() - 2].len() == 12
-        && parts[parts.len() - 2].chars().all(|c| c.is_ascii_hexdigit())
+        && parts[parts.len() - 2]
+            .chars()
+            .all(|c| c.is_ascii_hexdigit())
 }
 
 /// Every file of `dir` (recursively).
@@ -384,7 +402,10 @@ fn header(name: &str, value: &str) -> Option<tiny_http::Header> {
 /// What the server sends for a request: the file in the compressed form the browser accepts
 /// (brotli, then gzip), its type, and how long it may be cached (for ever for files named by
 /// their content, revalidated every time for the page, the worker and the rest).
-fn respond(dist: &Path, request: &tiny_http::Request) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
+fn respond(
+    dist: &Path,
+    request: &tiny_http::Request,
+) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
     let url = request
         .url()
         .split(['?', '#'])
@@ -414,7 +435,9 @@ fn respond(dist: &Path, request: &tiny_http::Request) -> tiny_http::Response<std
         .unwrap_or_default();
     let encodings = [("br", ".br"), ("gzip", ".gz")];
     let chosen = encodings.iter().find(|(name, suffix)| {
-        accepts.split(',').any(|a| a.trim().split(';').next() == Some(name))
+        accepts
+            .split(',')
+            .any(|a| a.trim().split(';').next() == Some(name))
             && Path::new(&format!("{}{suffix}", path.display())).is_file()
     });
     let (bytes, encoding) = match chosen {
@@ -645,9 +668,54 @@ fn measure() -> Result {
         );
     }
     install_deps()?;
+    // Served as `cargo xtask serve` serves it: the bytes a student downloads.
+    let server = tiny_http::Server::http(("127.0.0.1", 0)).map_err(|e| e.to_string())?;
+    let port = server
+        .server_addr()
+        .to_ip()
+        .map(|a| a.port())
+        .ok_or("no port")?;
+    let dist = root().join("dist");
+    std::thread::spawn(move || {
+        for request in server.incoming_requests() {
+            let response = respond(&dist, &request);
+            let _ = request.respond(response);
+        }
+    });
+    let mut wire = Command::new("node");
+    wire.args([
+        "tests/browser/wire.mjs",
+        &format!("http://127.0.0.1:{port}/"),
+    ])
+    .current_dir(root());
+    run(wire, "bytes on the wire (cold and warm load)")?;
     let mut browser = Command::new("node");
     browser
         .args(["tests/browser/run.mjs", "dist", "--measure"])
         .current_dir(root());
-    run(browser, "time to first frame in headless Chromium")
+    run(browser, "time to first frame in headless Chromium")?;
+    floor_comparison()
+}
+
+/// The budget: this build against the bare eframe + wgpu app in ../shared/floor (its
+/// scripts measure both side by side), where that folder exists.
+fn floor_comparison() -> Result {
+    let floor = root().join("../shared/floor");
+    if !floor.join("measure-size.sh").is_file() {
+        println!("(no ../shared/floor here: the comparison with the bare eframe app is skipped)");
+        return Ok(());
+    }
+    let dist = root().join("dist");
+    for script in ["measure-size.sh", "first-frame.sh"] {
+        let mut command = Command::new("bash");
+        // A target folder of its own: the floor is another workspace, and sharing ours
+        // would only make the two wait for each other's lock.
+        command
+            .arg(floor.join(script))
+            .arg(&dist)
+            .current_dir(&floor)
+            .env("CARGO_TARGET_DIR", target_dir().join("floor"));
+        run(command, &format!("{script} (Lousa against the bare app)"))?;
+    }
+    Ok(())
 }
