@@ -21,6 +21,12 @@ pub enum Command {
         link: Option<String>,
     },
     Lessons,
+    /// Generated links through every lesson (see [`crate::fuzz`]).
+    Fuzz {
+        inputs: u64,
+        seed: u64,
+        corpus: Option<String>,
+    },
     Matrices {
         lesson: String,
         state: String,
@@ -87,6 +93,9 @@ usage:
   lousa exercise <lesson> <id> --seed N [--lang pt|en] [--answer JSON]
                                           the problem of a seed and its answer as JSON, or
                                           the verdict on an answer (the app's own checker)
+  lousa fuzz [--inputs N] [--fuzz-seed S] [--corpus FILE.jsonl]
+                                          N generated links through every lesson: no panic,
+                                          states re-read unchanged, nothing non-finite
   lousa sheet <lesson> --seeds 1..30 --out sheet.tex|sheet.md [--lang pt|en]
                                           a printable problem sheet with an answer key
   lousa bench particles [--state S] --json [--steps N]
@@ -111,6 +120,9 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
     let mut answer = None;
     let mut on_gpu = false;
     let mut steps = 20;
+    let mut inputs = 100_000;
+    let mut fuzz_seed = 1;
+    let mut corpus = None;
     let mut i = 0;
     while i < args.len() {
         let arg = args[i].as_str();
@@ -131,13 +143,7 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             "--out" => out = Some(value()?),
             "--view" => view = Some(value()?),
             "--link" => link = Some(value()?),
-            "--frames" => {
-                frames = value()?
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|n| (1..=10_000).contains(n))
-                    .ok_or("--frames needs a number from 1 to 10000")?;
-            }
+            "--frames" => frames = whole_number(&value()?, 1..=10_000, arg)?,
             "--json" => json = true,
             "--seed" => {
                 seed = Some(
@@ -151,6 +157,9 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
             "--seeds" => seeds = Some(parse_seeds(&value()?)?),
             "--answer" => answer = Some(value()?),
             "--gpu" => on_gpu = true,
+            "--inputs" => inputs = whole_number(&value()?, 1..=100_000_000, arg)?,
+            "--fuzz-seed" => fuzz_seed = whole_number(&value()?, 0..=u64::MAX, arg)?,
+            "--corpus" => corpus = Some(value()?),
             "--steps" => {
                 steps = value()?
                     .parse::<u32>()
@@ -164,7 +173,13 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
         }
         i += 1;
     }
+    let fuzz = FuzzOptions {
+        inputs,
+        seed: fuzz_seed,
+        corpus,
+    };
     let options = Options {
+        fuzz,
         state: state.trim_start_matches('?').to_owned(),
         lang,
         size,
@@ -182,8 +197,38 @@ pub fn parse(args: &[String]) -> Result<Command, String> {
     command(&positional, options)
 }
 
+/// A whole number within `range`, or why not (naming the option).
+fn whole_number<T>(
+    text: &str,
+    range: std::ops::RangeInclusive<T>,
+    option: &str,
+) -> Result<T, String>
+where
+    T: std::str::FromStr + PartialOrd + std::fmt::Display,
+{
+    text.trim()
+        .parse::<T>()
+        .ok()
+        .filter(|n| range.contains(n))
+        .ok_or_else(|| {
+            format!(
+                "{option} needs a number from {} to {}",
+                range.start(),
+                range.end()
+            )
+        })
+}
+
+/// The options of `lousa fuzz`.
+struct FuzzOptions {
+    inputs: u64,
+    seed: u64,
+    corpus: Option<String>,
+}
+
 /// The options given, whatever the command.
 struct Options {
+    fuzz: FuzzOptions,
     state: String,
     lang: Language,
     size: Option<[u32; 2]>,
@@ -202,6 +247,7 @@ struct Options {
 /// The command the positional arguments name, with its options.
 fn command(positional: &[String], options: Options) -> Result<Command, String> {
     let Options {
+        fuzz,
         state,
         lang,
         size,
@@ -217,6 +263,11 @@ fn command(positional: &[String], options: Options) -> Result<Command, String> {
         steps,
     } = options;
     match positional {
+        [cmd] if cmd == "fuzz" => Ok(Command::Fuzz {
+            inputs: fuzz.inputs,
+            seed: fuzz.seed,
+            corpus: fuzz.corpus,
+        }),
         [] => Ok(Command::App { link }),
         [cmd] if cmd == "lessons" => Ok(Command::Lessons),
         [cmd, lesson] if cmd == "matrices" => Ok(Command::Matrices {
@@ -676,12 +727,54 @@ fn print_out(text: &str) -> Result<(), String> {
     }
 }
 
+/// `lousa fuzz`: the summary as JSON; the inputs that found something new are added to
+/// `corpus` (JSON lines); an error when any input failed.
+#[cfg(not(target_arch = "wasm32"))]
+fn fuzz(inputs: u64, seed: u64, corpus: Option<&str>) -> Result<(), String> {
+    // Panics are caught and reported with their input; their default message would only
+    // repeat them.
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let summary = crate::fuzz::run(inputs, seed, 400);
+    std::panic::set_hook(hook);
+    if let Some(path) = corpus {
+        let old = std::fs::read_to_string(path).unwrap_or_default();
+        let mut lines: Vec<String> = old.lines().map(str::to_owned).collect();
+        for input in &summary.interesting {
+            let line = serde_json::to_string(input).map_err(|e| e.to_string())?;
+            if !lines.contains(&line) {
+                lines.push(line);
+            }
+        }
+        std::fs::write(path, lines.join("\n") + "\n").map_err(|e| format!("{path}: {e}"))?;
+    }
+    let json = serde_json::json!({
+        "inputs": summary.inputs,
+        "seed": seed,
+        "seconds": summary.seconds,
+        "inputs_per_second": summary.inputs as f64 / summary.seconds.max(1e-9),
+        "failures": summary.failures.iter().map(|(input, why)| serde_json::json!({"input": input, "why": why})).collect::<Vec<_>>(),
+        "kept": summary.interesting.len(),
+    });
+    print_out(&(serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"))?;
+    if summary.failures.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("{} inputs failed", summary.failures.len()))
+    }
+}
+
 /// Runs a command; returns the process exit code.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run(command: Command) -> i32 {
     let result = match command {
         Command::Help => print_out(&format!("{USAGE}\n")),
         Command::Lessons => print_out(&lessons_text(Language::Pt)),
+        Command::Fuzz {
+            inputs,
+            seed,
+            corpus,
+        } => fuzz(inputs, seed, corpus.as_deref()),
         Command::Matrices {
             lesson,
             state,

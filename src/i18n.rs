@@ -58,8 +58,37 @@ pub struct Catalog {
     en: BTreeMap<String, String>,
 }
 
+/// Separators of the packed catalogs `build.rs` writes (unit, record).
+const PACKED_UNIT: char = '\u{1f}';
+const PACKED_RECORD: char = '\u{1e}';
+
 impl Catalog {
-    /// Parses a catalog. Errors are returned (tests check every bundled file parses).
+    /// Reads a catalog as `build.rs` packs it from `lessons/*.toml`: records of language,
+    /// key and text (the TOML is checked at build time, so the app needs no TOML parser).
+    pub fn from_packed(source: &str) -> Result<Self, String> {
+        let mut catalog = Self::default();
+        for record in source.split(PACKED_RECORD).filter(|r| !r.is_empty()) {
+            let mut parts = record.splitn(3, PACKED_UNIT);
+            let (Some(lang), Some(key), Some(text)) = (parts.next(), parts.next(), parts.next())
+            else {
+                return Err(format!("a broken record: {record:?}"));
+            };
+            let table = match lang {
+                "pt" => &mut catalog.pt,
+                "en" => &mut catalog.en,
+                other => return Err(format!("unexpected language {other}")),
+            };
+            table.insert(key.to_owned(), text.to_owned());
+        }
+        if catalog.pt.is_empty() || catalog.en.is_empty() {
+            return Err("missing [pt] or [en] table".to_owned());
+        }
+        Ok(catalog)
+    }
+
+    /// Parses a catalog in TOML, as written in `lessons/` (for tests; the app reads the
+    /// packed form).
+    #[cfg(test)]
     pub fn parse(source: &str) -> Result<Self, String> {
         let mut tables: BTreeMap<String, BTreeMap<String, String>> =
             toml::from_str(source).map_err(|e| e.to_string())?;
@@ -71,9 +100,10 @@ impl Catalog {
         Ok(Self { pt, en })
     }
 
-    /// Parses a bundled catalog; a broken file yields an empty catalog (keys shown as-is).
+    /// Reads a bundled (packed) catalog; a broken one yields an empty catalog (keys shown
+    /// as-is).
     pub fn bundled(source: &str) -> Self {
-        Self::parse(source).unwrap_or_else(|err| {
+        Self::from_packed(source).unwrap_or_else(|err| {
             log::error!("broken text catalog: {err}");
             Self::default()
         })
@@ -157,9 +187,10 @@ macro_rules! bundled_catalog {
         static CATALOG: std::sync::OnceLock<$crate::i18n::Catalog> = std::sync::OnceLock::new();
         CATALOG.get_or_init(|| {
             $crate::i18n::Catalog::bundled(include_str!(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/lessons/",
-                $file
+                env!("OUT_DIR"),
+                "/catalogs/",
+                $file,
+                ".cat"
             )))
         })
     }};
@@ -276,6 +307,18 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_packed_catalog_holds_what_the_toml_says() {
+        let toml = Catalog::parse(include_str!("../lessons/shell.toml")).expect("parses");
+        let packed = shell();
+        for lang in Language::ALL {
+            let a: Vec<_> = toml.texts(lang).collect();
+            let b: Vec<_> = packed.texts(lang).collect();
+            assert_eq!(a, b);
+        }
+        assert!(Catalog::from_packed("pt\u{1f}a").is_err());
+    }
 
     #[test]
     fn shell_catalog_parses_and_is_complete() {

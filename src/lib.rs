@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod exercise;
 pub mod export;
+pub mod fuzz;
 pub mod i18n;
 pub mod lesson;
 pub mod lessons;

@@ -6,7 +6,9 @@
 //!   (software GPU) and the web build — both compiled through clippy, so each build also
 //!   lints — and the headless-Chromium tests;
 //! - `lint`               clippy alone, native and wasm (what `test` checks, without tests);
-//! - `measure`            wasm size (raw, gzip, brotli) and time to the first drawn frame.
+//! - `measure`            wasm size (raw, gzip, brotli), bytes on the wire, time to the first
+//!   drawn frame, and the bare eframe app of ../shared/floor beside them;
+//! - `fuzz [--inputs N]`  N generated links through every lesson, then the monkey test.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -24,8 +26,9 @@ fn main() {
         Some("measure") => measure(),
         Some("install-deps") => install_deps(),
         Some("bench") => bench(),
+        Some("fuzz") => fuzz(count_arg(&args, "--inputs").unwrap_or(1_000_000)),
         _ => {
-            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | lint | measure | bench | install-deps>");
+            eprintln!("usage: cargo xtask <build-web [--dev] | serve [--port N] | test [--skip-browser] | lint | measure | bench | fuzz [--inputs N] | install-deps>");
             Err("no task given".to_owned())
         }
     };
@@ -33,6 +36,13 @@ fn main() {
         eprintln!("xtask: {message}");
         std::process::exit(1);
     }
+}
+
+fn count_arg(args: &[String], name: &str) -> Option<u64> {
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1))
+        .and_then(|n| n.parse().ok())
 }
 
 fn port_arg(args: &[String]) -> u16 {
@@ -577,6 +587,41 @@ fn lint() -> Result {
         "warnings",
     ]);
     run(clippy_web, "clippy (wasm)")
+}
+
+/// The links fuzzed (`lousa fuzz`, release build) with `inputs` generated inputs, the new
+/// interesting ones added to the corpus the normal tests replay; then the monkey test with
+/// 1 000 frames of random input per lesson.
+fn fuzz(inputs: u64) -> Result {
+    let mut build = cargo();
+    build.args(["build", "--release", "--bin", "lousa"]);
+    run(build, "building the native binary (release)")?;
+    let seed = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |d| d.as_secs());
+    let mut command = Command::new(target_dir().join("release/lousa"));
+    command.args([
+        "fuzz",
+        "--inputs",
+        &inputs.to_string(),
+        "--fuzz-seed",
+        &seed.to_string(),
+        "--corpus",
+        "tests/fuzz/corpus.jsonl",
+    ]);
+    command.current_dir(root());
+    run(command, &format!("{inputs} generated links (seed {seed})"))?;
+    let mut monkey = cargo();
+    monkey
+        .args(["test", "--release", "--test", "monkey"])
+        .env("LOUSA_MONKEY_FRAMES", "1000")
+        .env("LOUSA_MONKEY_SEED", seed.to_string())
+        .env("LOUSA_SOFTWARE_GPU", "1")
+        .env(
+            "XDG_RUNTIME_DIR",
+            std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".to_owned()),
+        );
+    run(monkey, "the monkey test, 1 000 frames per lesson")
 }
 
 /// Frame cost of the lessons' main views, natively (release build, any adapter; set
