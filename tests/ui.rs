@@ -37,13 +37,15 @@ fn every_registered_lesson_opens_and_draws_its_views() {
             harness.query_all_by_label(&title).count() >= 1,
             "title {title} not shown"
         );
-        // Rendering runs the paint callbacks: every view of the lesson draws a picture.
+        // Rendering runs the paint callbacks: every view in sight draws a picture (one
+        // scrolled below the fold is drawn when it shows).
         harness.render().expect("the app renders");
         let drawn = pictures_drawn() - before;
+        let seen = lousa::ui::labels::audit(&harness.ctx).views.len() as u64;
         let views = lesson.views(Language::Pt).len() as u64;
         assert!(
-            drawn >= views,
-            "{}: {drawn} pictures for {views} views",
+            seen >= 1 && drawn >= seen && seen <= views,
+            "{}: {drawn} pictures for {seen} views in sight (of {views})",
             lesson.id()
         );
         assert!(harness.state().link_warnings().is_empty());

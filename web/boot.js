@@ -104,11 +104,15 @@ async function main() {
     showProblem("noGpu");
     return;
   }
+  // Where the start-up time goes (performance marks, read by `cargo xtask measure`).
+  performance.mark("lousa-gpu-checked");
   await init();
+  performance.mark("lousa-wasm-ready");
   const handle = new WebHandle();
   window.lousaHandle = handle;
   try {
     await handle.start(canvas);
+    performance.mark("lousa-app-started");
   } catch (error) {
     showProblem("startFailed", error?.message ?? error);
     return;

@@ -327,6 +327,11 @@ impl SceneRenderer {
         let gpu_frame = frame_uniform(scene, frame, resources.target.size);
         queue.write_buffer(&resources.frame_uniform, 0, bytemuck::bytes_of(&gpu_frame));
         let (instances, draws) = mesh_draws(scene, frame);
+        let shadows = draws
+            .iter()
+            .any(|d| matches!(d.pass, MeshPass::Shadow { .. }));
+        self.pipelines
+            .prepare(device, shadows, !scene.particles.is_empty());
         self.forget_stale_custom_meshes(scene);
         for draw in &draws {
             self.ensure_mesh(device, draw.mesh, scene);
@@ -394,17 +399,24 @@ impl SceneRenderer {
             POINT_STRIDE,
             overlays.points_depth(),
         );
-        pass.set_pipeline(&overlay.particles);
-        match gpu_cloud {
-            Some(cloud) => cloud.draw(pass),
-            None => resources.particles.draw(pass),
+        if let Some(particles) = &self.pipelines.particles {
+            pass.set_pipeline(particles);
+            match gpu_cloud {
+                Some(cloud) => cloud.draw(pass),
+                None => resources.particles.draw(pass),
+            }
         }
         // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
-        if draws.iter().any(|d| darkens(d.pass)) {
+        if let Some(shadow) = self
+            .pipelines
+            .shadow
+            .as_ref()
+            .filter(|_| draws.iter().any(|d| darkens(d.pass)))
+        {
             draw_meshes(pass, &darkens);
-            pass.set_pipeline(&self.pipelines.shadow.darkening_resolve);
+            pass.set_pipeline(&shadow.darkening_resolve);
             pass.draw(0..3, 0..1);
         }
         draw_meshes(pass, &|p| {
@@ -446,7 +458,10 @@ impl SceneRenderer {
                 darkens,
             } = draw.pass
             {
-                pass.set_pipeline(self.pipelines.shadow.for_draw(darkens, only_on_receivers));
+                let Some(shadow) = &self.pipelines.shadow else {
+                    continue;
+                };
+                pass.set_pipeline(shadow.for_draw(darkens, only_on_receivers));
                 pass.set_stencil_reference(stencil_reference);
             }
             // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.

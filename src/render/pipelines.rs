@@ -258,15 +258,20 @@ pub(super) struct OverlayPipelines {
     pub line_on_top: wgpu::RenderPipeline,
     pub point_depth: wgpu::RenderPipeline,
     pub point_on_top: wgpu::RenderPipeline,
-    /// Particle clouds: opaque, depth tested, one quad per particle.
-    pub particles: wgpu::RenderPipeline,
 }
 
-/// Every pipeline the scene shader needs.
+/// Every pipeline the scene shader needs. The shadows' and the particles' are made the
+/// first time a scene has shadows or particles: in the browser each pipeline is a program
+/// to compile, and the first lesson's first picture need not wait for six it does not use.
 pub(super) struct Pipelines {
     pub mesh: MeshPipelines,
-    pub shadow: ShadowPipelines,
     pub overlay: OverlayPipelines,
+    /// Made on first use (see [`Pipelines::prepare`]).
+    pub shadow: Option<ShadowPipelines>,
+    /// Particle clouds: opaque, depth tested, one quad per particle. Made on first use.
+    pub particles: Option<wgpu::RenderPipeline>,
+    layout: wgpu::PipelineLayout,
+    shader: wgpu::ShaderModule,
 }
 
 impl Pipelines {
@@ -282,8 +287,26 @@ impl Pipelines {
         };
         Self {
             mesh: mesh_pipelines(&maker),
-            shadow: shadow_pipelines(&maker),
             overlay: overlay_pipelines(&maker),
+            shadow: None,
+            particles: None,
+            layout: layout.clone(),
+            shader: shader.clone(),
+        }
+    }
+
+    /// Makes the pipelines a scene with (or without) shadows and particles needs.
+    pub fn prepare(&mut self, device: &wgpu::Device, shadows: bool, particles: bool) {
+        let maker = Maker {
+            device,
+            layout: &self.layout,
+            shader: &self.shader,
+        };
+        if shadows && self.shadow.is_none() {
+            self.shadow = Some(shadow_pipelines(&maker));
+        }
+        if particles && self.particles.is_none() {
+            self.particles = Some(particle_pipeline(&maker));
         }
     }
 }
@@ -348,14 +371,17 @@ fn overlay_pipelines(maker: &Maker) -> OverlayPipelines {
             &POINT_BUFFERS,
             true,
         )),
-        particles: maker.make(Spec {
-            blend: None,
-            ..Spec::overlay(
-                "lousa particles",
-                ("vs_particle", "fs_particle"),
-                &super::particles::BUFFERS,
-                false,
-            )
-        }),
     }
+}
+
+fn particle_pipeline(maker: &Maker) -> wgpu::RenderPipeline {
+    maker.make(Spec {
+        blend: None,
+        ..Spec::overlay(
+            "lousa particles",
+            ("vs_particle", "fs_particle"),
+            &super::particles::BUFFERS,
+            false,
+        )
+    })
 }

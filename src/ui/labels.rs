@@ -108,7 +108,8 @@ fn overlap_area(a: Rect, b: Rect) -> f32 {
     }
 }
 
-/// The labels placed in each view this frame (for tests and the accessibility mirror).
+/// The labels placed in each view seen this frame (views scrolled out of sight are not
+/// drawn, so not recorded), for tests.
 #[derive(Clone, Debug, Default)]
 pub struct LabelAudit {
     pub pass: u64,

@@ -97,23 +97,30 @@ pub fn view_widget(
         rect,
         clip_from_world: view.camera.clip_from_world(aspect),
     };
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        ViewCallback {
-            key,
-            scene: Arc::clone(scene),
-            frame: ViewFrame::new(view, size_px),
+    // A view scrolled out of sight (below the fold) is not rendered: its picture is made
+    // when it shows. egui hands every paint callback to the renderer, seen or not.
+    let visible = rect.intersects(ui.clip_rect());
+    if visible {
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
             rect,
-        },
-    ));
+            ViewCallback {
+                key,
+                scene: Arc::clone(scene),
+                frame: ViewFrame::new(view, size_px),
+                rect,
+            },
+        ));
+    }
     let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
     let title = draw_title(ui, &painter, view, rect);
     let (button_rect, export) = export_button(ui, &painter, lang, key, rect);
     if let Some(scale) = export {
         events.push(ViewEvent::ExportPng(scale));
     }
-    let drawn = draw_labels(ui, &painter, view, scene, on_screen, &[title, button_rect]);
-    crate::ui::labels::record(ui.ctx(), view.id, rect, drawn);
+    if visible {
+        let drawn = draw_labels(ui, &painter, view, scene, on_screen, &[title, button_rect]);
+        crate::ui::labels::record(ui.ctx(), view.id, rect, drawn);
+    }
     let description = describe(lang, view, scene);
     ui.ctx().accesskit_node_builder(response.id, |node| {
         node.set_role(egui::accesskit::Role::Image);
