@@ -1257,6 +1257,26 @@ fn more_below_hint<R>(
 impl eframe::App for LousaApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        let pass = ctx.cumulative_pass_nr();
+        if pass < 3 {
+            crate::platform::mark(&format!("lousa-pass-{pass}-start"));
+        }
+        self.frame_ui(ui, frame);
+        if pass < 3 {
+            crate::platform::mark(&format!("lousa-pass-{pass}-end"));
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}
+
+impl LousaApp {
+    /// One frame of the whole interface.
+    fn frame_ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
         if let Some(link) = self.bridge.as_mut().and_then(|b| b.take_external()) {
             if link != self.written_link {
                 // The address bar now shows `link`; `sync_link` replaces it with the
@@ -1317,10 +1337,5 @@ impl eframe::App for LousaApp {
         self.lesson_layout(ui, frame, narrow);
         self.poll_png(&ctx, frame);
         self.sync_link();
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut *self)
     }
 }

@@ -44,6 +44,17 @@ pub trait LinkBridge {
     }
 }
 
+/// A named moment of the start-up for the browser's performance timeline (`performance.
+/// mark`; nothing natively): where the first frame's time goes.
+pub fn mark(name: &str) {
+    #[cfg(target_arch = "wasm32")]
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = performance.mark(name);
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = name;
+}
+
 /// The page's title in a language.
 pub fn page_title(lang: crate::i18n::Language) -> &'static str {
     crate::i18n::tr(lang, "page_title")

@@ -213,7 +213,12 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             uv_rect: visible_uv_rect(self.rect, screen.pixels_per_point, screen.size_in_pixels),
         };
         queue.write_buffer(&slot.uniform, 0, bytemuck::bytes_of(&uniform));
-        PICTURES_DRAWN.with(|n| n.set(n.get() + 1));
+        PICTURES_DRAWN.with(|n| {
+            if n.get() == 0 {
+                crate::platform::mark("lousa-first-picture-prepared");
+            }
+            n.set(n.get() + 1);
+        });
         vec![encoder.finish()]
     }
 

@@ -5,7 +5,7 @@
 //
 // Serves <dist dir> on 127.0.0.1 and writes <out dir>/<lesson>-<lang>-<width>x<height>.png.
 // LOUSA_SHOT_QUERY (e.g. "present=1") is added to every link; LOUSA_SHOT_SIZES="1280x720"
-// keeps only those sizes.
+// keeps only those sizes; LOUSA_SHOT_THEME=light opens the app in the light theme.
 
 import { chromium } from "playwright-core";
 import http from "node:http";
@@ -57,6 +57,9 @@ try {
       hasTouch: size.mobile,
       deviceScaleFactor: 1,
     });
+    if (process.env.LOUSA_SHOT_THEME) {
+      await context.addInitScript((theme) => localStorage.setItem("lousa.theme", theme), process.env.LOUSA_SHOT_THEME);
+    }
     for (const [lesson, lang] of lessons.flatMap((l) => [[l, "pt"], [l, "en"]])) {
       const page = await context.newPage();
       await page.goto(`${base}#${lesson}?lang=${lang}${extraQuery}`);

@@ -23,7 +23,18 @@ const server = http.createServer((req, res) => {
 });
 await new Promise((r) => server.listen(0, "127.0.0.1", r));
 const url = `http://127.0.0.1:${server.address().port}/`;
-const names = ["lousa-gpu-checked", "lousa-wasm-ready", "lousa-app-started", "first picture"];
+const names = [
+  "lousa-gpu-checked",
+  "lousa-wasm-ready",
+  "lousa-app-started",
+  "lousa-pass-0-start",
+  "lousa-pass-0-end",
+  "lousa-pass-1-start",
+  "lousa-pass-1-end",
+  "lousa-first-picture-prepared",
+  "lousa-pass-2-start",
+  "first picture",
+];
 const all = names.map(() => []);
 for (let i = 0; i < runs; i++) {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--disable-quic"] });
@@ -32,7 +43,7 @@ for (let i = 0; i < runs; i++) {
   await page.waitForFunction(() => window.lousaFirstFrameMs !== undefined, null, { timeout: 60_000 });
   const marks = await page.evaluate(() => Object.fromEntries(performance.getEntriesByType("mark").map((m) => [m.name, m.startTime])));
   const first = await page.evaluate(() => window.lousaFirstFrameMs);
-  [marks["lousa-gpu-checked"], marks["lousa-wasm-ready"], marks["lousa-app-started"], first].forEach((t, k) => all[k].push(t));
+  names.forEach((n, k) => all[k].push(n === "first picture" ? first : marks[n] ?? NaN));
   await browser.close();
 }
 server.close();
