@@ -108,6 +108,15 @@ const UNICODE: [&str; 8] = [
     "\u{0}", "\u{202e}", "é", "ß", "\u{FEFF}", "𝑥", "\u{300}", "€",
 ];
 
+/// Whether a text shows a non-finite number: a word that is `NaN` or `inf` (any case, as
+/// Rust prints them) or `Infinity` (as JavaScript does). The English word "infinity" and
+/// words that merely start so ("infinite", "infinito") are fine.
+pub fn shows_non_finite(text: &str) -> bool {
+    text.split(|c: char| !c.is_alphanumeric()).any(|word| {
+        word.eq_ignore_ascii_case("nan") || word.eq_ignore_ascii_case("inf") || word == "Infinity"
+    })
+}
+
 /// A lesson's own link keys (those its default state writes).
 pub fn keys_of(lesson: &dyn Lesson) -> Vec<String> {
     lesson
@@ -232,10 +241,7 @@ pub fn check(
             .map(|f| f.value.as_str())
             .chain(report.notices.iter().map(|n| n.text.as_str()));
         for text in texts {
-            let non_finite = text
-                .split(|c: char| !c.is_alphanumeric())
-                .any(|word| matches!(word, "NaN" | "nan" | "inf" | "Infinity"));
-            if non_finite {
+            if shows_non_finite(text) {
                 return Err(format!("a text shows a non-finite number: {text}"));
             }
         }

@@ -126,18 +126,12 @@ fn random_events(rng: &mut Rng, held: &mut Option<egui::Pos2>) -> Vec<egui::Even
     }
 }
 
-/// Whether a text shows a non-finite number (a word that is one).
-fn shows_non_finite(text: &str) -> bool {
-    text.split(|c: char| !c.is_alphanumeric())
-        .any(|word| matches!(word, "NaN" | "nan" | "inf" | "Infinity"))
-}
-
 fn check_tree(harness: &Harness<'_, LousaApp>, where_: &str) {
     for node in harness.query_all(By::new()) {
         let accesskit = node.accesskit_node();
         for text in [accesskit.label(), accesskit.value()].into_iter().flatten() {
             assert!(
-                !shows_non_finite(&text),
+                !lousa::fuzz::shows_non_finite(&text),
                 "{where_}: the tree shows '{text}'"
             );
         }

@@ -3,6 +3,7 @@
 //! infinite — numbers, texts, matrices, vertex stages, geometry and cameras.
 
 use glam::{Mat4, Vec3, Vec4};
+use lousa::fuzz::{keys_of, shows_non_finite};
 use lousa::i18n::Language;
 use lousa::lesson::Lesson;
 use lousa::lessons::registry;
@@ -45,22 +46,6 @@ fn value() -> impl Strategy<Value = String> {
     ]
 }
 
-/// The link keys a lesson writes for its default state.
-fn keys_of(lesson: &dyn Lesson) -> Vec<String> {
-    lesson
-        .state_query()
-        .split('&')
-        .filter_map(|kv| kv.split('=').next())
-        .filter(|k| !k.is_empty())
-        .map(str::to_owned)
-        .collect()
-}
-
-fn words_are_finite(text: &str) -> bool {
-    text.split(|c: char| !c.is_alphanumeric())
-        .all(|w| !w.eq_ignore_ascii_case("nan") && !w.eq_ignore_ascii_case("inf"))
-}
-
 fn mat_is_finite(m: &Mat4) -> bool {
     m.to_cols_array().iter().all(|v| v.is_finite())
 }
@@ -98,7 +83,7 @@ fn assert_all_finite(lesson: &dyn Lesson, link: &str) {
             )
             .chain(report.chains.iter().flat_map(|c| c.captions.clone()));
         for text in texts {
-            assert!(words_are_finite(&text), "{link}: {text}");
+            assert!(!shows_non_finite(&text), "{link}: {text}");
         }
         let scene = lesson.scene(lang);
         for mesh in &scene.meshes {
@@ -119,7 +104,7 @@ fn assert_all_finite(lesson: &dyn Lesson, link: &str) {
         }
         for label in &scene.labels {
             assert!(label.position.is_finite(), "{link}: label {}", label.text);
-            assert!(words_are_finite(&label.text), "{link}: {}", label.text);
+            assert!(!shows_non_finite(&label.text), "{link}: {}", label.text);
         }
         for handle in &scene.handles {
             assert!(handle.position.is_finite(), "{link}: handle {}", handle.id);

@@ -142,6 +142,21 @@ pub fn audit(ctx: &egui::Context) -> LabelAudit {
         .unwrap_or_default()
 }
 
+/// The colour a label is drawn in: its own, made readable on the chip behind it.
+pub fn readable_label_color(label: &crate::scene::Label, chip: egui::Color32) -> egui::Color32 {
+    let [r, g, b] = label.color.to_srgb_u8();
+    crate::ui::theme::readable_on(egui::Color32::from_rgb(r, g, b), chip, 4.5)
+}
+
+/// The colour a laid-out label was given.
+pub fn galley_color(galley: &egui::Galley) -> egui::Color32 {
+    galley
+        .job
+        .sections
+        .first()
+        .map_or(egui::Color32::WHITE, |s| s.format.color)
+}
+
 /// Draws a view's labels into an exported picture (`picture` is the view rendered at its
 /// full size), placed as on screen, `pixels_per_label_point` pixels per point of label text
 /// (2 for a 2× export). Text comes from egui's own font atlas, so it looks as on screen.
@@ -174,10 +189,7 @@ pub fn burn(
         let galleys: Vec<_> = labels
             .iter()
             .map(|(_, l)| {
-                let [r, g, b] = l.color.to_srgb_u8();
-                let color =
-                    crate::ui::theme::readable_on(egui::Color32::from_rgb(r, g, b), chip, 4.5);
-                fonts.layout_no_wrap(l.text.clone(), font.clone(), color)
+                fonts.layout_no_wrap(l.text.clone(), font.clone(), readable_label_color(l, chip))
             })
             .collect();
         (galleys, fonts.image())
@@ -193,11 +205,7 @@ pub fn burn(
         .collect();
     for spot in place(bounds.shrink(2.0), &wanted, &[]) {
         let galley = &galleys[spot.index];
-        let color = galley
-            .job
-            .sections
-            .first()
-            .map_or(egui::Color32::WHITE, |s| s.format.color);
+        let color = galley_color(galley);
         if spot.leader {
             stroke_line(picture, spot.anchor, spot.rect.clamp(spot.anchor), color);
         }

@@ -284,9 +284,7 @@ fn draw_labels(
     let galleys: Vec<_> = labels
         .iter()
         .map(|(_, label)| {
-            let [r, g, b] = label.color.to_srgb_u8();
-            let color =
-                crate::ui::theme::readable_on(egui::Color32::from_rgb(r, g, b), palette.chip, 4.5);
+            let color = crate::ui::labels::readable_label_color(label, palette.chip);
             painter.layout_no_wrap(label.text.clone(), font.clone(), color)
         })
         .collect();
@@ -307,9 +305,9 @@ fn draw_labels(
             let end = spot.rect.clamp(spot.anchor);
             painter.line_segment(
                 [spot.anchor, end],
-                egui::Stroke::new(1.0, galley_color(galley)),
+                egui::Stroke::new(1.0, crate::ui::labels::galley_color(galley)),
             );
-            painter.circle_filled(spot.anchor, 2.0, galley_color(galley));
+            painter.circle_filled(spot.anchor, 2.0, crate::ui::labels::galley_color(galley));
         }
         painter.rect_filled(spot.rect, 3.0, chip);
         painter.galley(
@@ -320,15 +318,6 @@ fn draw_labels(
         drawn.push((spot.rect, labels[spot.index].1.text.clone()));
     }
     drawn
-}
-
-/// The colour a laid-out label was given.
-fn galley_color(galley: &egui::Galley) -> egui::Color32 {
-    galley
-        .job
-        .sections
-        .first()
-        .map_or(egui::Color32::WHITE, |s| s.format.color)
 }
 
 /// What a view shows, in words, for a screen reader: its title and each labelled thing with

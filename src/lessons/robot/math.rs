@@ -103,6 +103,11 @@ pub enum Elbow {
 
 /// Two-link inverse kinematics: angles that put the end effector at `target`, or the closest
 /// reachable pose, with the elbow on the chosen side.
+/// An angle in degrees brought into [−180°, 180°).
+pub fn wrap_degrees(deg: f32) -> f32 {
+    (deg + 180.0).rem_euclid(360.0) - 180.0
+}
+
 pub fn inverse_kinematics(target: Vec3, current: Angles, elbow: Elbow) -> (Angles, Reach) {
     let r = Vec3::new(target.x, 0.0, target.z).length();
     // θ turns the arm's plane towards the target: x = r cos θ, z = −r sin θ (see the formula).
@@ -130,12 +135,11 @@ pub fn inverse_kinematics(target: Vec3, current: Angles, elbow: Elbow) -> (Angle
         Elbow::Down => -bend,
     };
     let a1 = r.atan2(h) - (l2 * a2.sin()).atan2(l1 + l2 * a2.cos());
-    let wrap = |deg: f32| (deg + 180.0).rem_euclid(360.0) - 180.0;
     (
         Angles {
-            theta_deg: wrap(theta),
-            phi_deg: wrap(-a1.to_degrees()),
-            psi_deg: wrap(-a2.to_degrees()),
+            theta_deg: wrap_degrees(theta),
+            phi_deg: wrap_degrees(-a1.to_degrees()),
+            psi_deg: wrap_degrees(-a2.to_degrees()),
         },
         reach,
     )

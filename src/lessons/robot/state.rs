@@ -3,7 +3,9 @@
 
 use glam::Vec3;
 
-use super::math::{end_effector, factors, inverse_kinematics, Angles, Elbow, Reach, BASE_HEIGHT};
+use super::math::{
+    end_effector, factors, inverse_kinematics, wrap_degrees, Angles, Elbow, Reach, BASE_HEIGHT,
+};
 use super::Robot;
 use crate::lesson::params::{Chain, Int, OrbitParams, Scalar};
 use crate::report::MatrixValue;
@@ -182,9 +184,8 @@ impl Robot {
     /// and reaches the target as well: the tip passing over the base's axis then does not
     /// spin the base round (a drag stays smooth).
     fn nearest_equivalent(&self, angles: Angles, target: Vec3) -> Angles {
-        let wrap = |deg: f32| (deg + 180.0).rem_euclid(360.0) - 180.0;
         let mirrored = Angles {
-            theta_deg: wrap(angles.theta_deg + 180.0),
+            theta_deg: wrap_degrees(angles.theta_deg + 180.0),
             phi_deg: -angles.phi_deg,
             psi_deg: -angles.psi_deg,
         };
@@ -193,7 +194,7 @@ impl Robot {
             phi_deg: PHI.settle(a.phi_deg),
             psi_deg: PSI.settle(a.psi_deg),
         };
-        let turn = |a: Angles| wrap(a.theta_deg - self.angles.theta_deg).abs();
+        let turn = |a: Angles| wrap_degrees(a.theta_deg - self.angles.theta_deg).abs();
         let miss = |a: Angles| (end_effector(settled(a), false) - target).length();
         if turn(mirrored) < turn(angles) && miss(mirrored) <= miss(angles) + TIP_TOLERANCE {
             mirrored
@@ -248,8 +249,7 @@ mod tests {
             let reach = 1.5 - 3.0 * i as f32 / 40.0;
             let target = Vec3::new(0.0, start.y - 1.0, 0.0) + along_arm * reach;
             robot.drag_handle(HANDLE_TIP, target);
-            let turn =
-                ((robot.angles.theta_deg - previous + 180.0).rem_euclid(360.0) - 180.0).abs();
+            let turn = wrap_degrees(robot.angles.theta_deg - previous).abs();
             assert!(
                 turn < 20.0,
                 "step {i}: θ jumped {turn}° to {}",
