@@ -19,16 +19,17 @@ const lessons = only.length
   ? only
   : ["perspective", "shadow", "ortho", "frustum", "oblique", "instances", "robot", "shading", "particles"];
 const extraQuery = process.env.LOUSA_SHOT_QUERY ? `&${process.env.LOUSA_SHOT_QUERY}` : "";
-const sizes = [
-  { width: 1440, height: 900, mobile: false },
-  { width: 1280, height: 720, mobile: false },
-  { width: 1920, height: 1080, mobile: false },
-  { width: 390, height: 844, mobile: true },
-].filter((s) =>
-  process.env.LOUSA_SHOT_SIZES
-    ? process.env.LOUSA_SHOT_SIZES.split(",").includes(`${s.width}x${s.height}`)
-    : s.width !== 1920,
-);
+// LOUSA_SHOT_SIZES=1280x720,390x844,… takes any sizes (under 600 px wide: a touch phone).
+const sizes = process.env.LOUSA_SHOT_SIZES
+  ? process.env.LOUSA_SHOT_SIZES.split(",").map((s) => {
+      const [width, height] = s.split("x").map(Number);
+      return { width, height, mobile: width < 600 };
+    })
+  : [
+      { width: 1440, height: 900, mobile: false },
+      { width: 1280, height: 720, mobile: false },
+      { width: 390, height: 844, mobile: true },
+    ];
 const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
 
 const server = http.createServer((req, res) => {

@@ -180,7 +180,8 @@ fn build_web_with(release: bool, lints: bool) -> Result<PathBuf> {
         .map_err(|e| e.to_string())?
         // Without this the generated `init()` has no default wasm URL.
         .omit_default_module_path(false)
-        .remove_name_section(release)
+        // LOUSA_KEEP_NAMES=1 keeps the function names, for a browser profile of the release build.
+        .remove_name_section(release && std::env::var_os("LOUSA_KEEP_NAMES").is_none())
         .remove_producers_section(true)
         .typescript(false)
         .generate(&dist)
@@ -283,6 +284,18 @@ fn fingerprint(dist: &Path) -> Result<PathBuf> {
         &page,
         "web/lousa.css",
         &format!("web/{css_name}"),
+        "index.html",
+    )?;
+    let page = replace_once(
+        &page,
+        "\"lousa.js\"",
+        &format!("\"{js_name}\""),
+        "index.html",
+    )?;
+    let page = replace_once(
+        &page,
+        "\"lousa_bg.wasm\"",
+        &format!("\"{wasm_name}\""),
         "index.html",
     )?;
     write(&dist.join("index.html"), page.as_bytes())?;
@@ -483,6 +496,12 @@ fn respond(
 
 /// Debian packages the tests need: a software Vulkan driver and a browser.
 fn install_deps() -> Result {
+    install_deps_and(&[])
+}
+
+/// [`install_deps`], and the Debian packages named in `extra` whose command is missing
+/// (the command and the package have the same name).
+fn install_deps_and(extra: &[&'static str]) -> Result {
     let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d").is_ok_and(|mut d| {
         d.any(|e| e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("lvp")))
     });
@@ -496,6 +515,7 @@ fn install_deps() -> Result {
     if !have("node") || !have("npm") {
         missing.extend(["nodejs", "npm"]);
     }
+    missing.extend(extra.iter().copied().filter(|tool| !have(tool)));
     if !missing.is_empty() {
         let sudo = if Command::new("id")
             .arg("-u")
@@ -712,7 +732,8 @@ fn measure() -> Result {
             brotli_best(data)?.len() as f64 / 1e6
         );
     }
-    install_deps()?;
+    // The floor's size script compresses with the `brotli` command.
+    install_deps_and(&["brotli"])?;
     // Served as `cargo xtask serve` serves it: the bytes a student downloads.
     let server = tiny_http::Server::http(("127.0.0.1", 0)).map_err(|e| e.to_string())?;
     let port = server
