@@ -52,6 +52,12 @@ impl egui::Plugin for Mirror {
         let Some(update) = output.platform_output.accesskit_update.as_ref() else {
             return;
         };
+        // Not in the first frame: the page's first picture does not wait for a DOM element
+        // per widget. The next frame (asked for here) mirrors the whole tree.
+        if ctx.cumulative_frame_nr() == 0 {
+            ctx.request_repaint();
+            return;
+        }
         let nodes: HashMap<NodeId, &Node> = update.nodes.iter().map(|(id, n)| (*id, n)).collect();
         let root = update
             .tree

@@ -144,10 +144,21 @@ impl LousaApp {
             reveal_chain: false,
         };
         app.look = app.remembered_look();
+        // Before the first pass: its fonts are then made once, with the look's text options.
+        crate::ui::theme::apply(&cc.egui_ctx, app.look);
+        app.applied_look = Some(app.look);
         let remembered = app.bridge.as_ref().and_then(|b| b.remembered_language());
         app.set_language(remembered.unwrap_or_default());
         if let Some(link) = link.filter(|l| !l.trim().trim_start_matches('#').is_empty()) {
             app.open(link);
+        }
+        if let Some(render_state) = &cc.wgpu_render_state {
+            let lesson = app.lesson();
+            RenderResources::warm_up(
+                render_state,
+                &lesson.scene(app.lang),
+                &lesson.views(app.lang),
+            );
         }
         // `written_link` stays empty, so the first frame writes the normalized link.
         app

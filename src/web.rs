@@ -9,6 +9,27 @@ use wasm_bindgen::prelude::*;
 use crate::app::LousaApp;
 use crate::platform::LinkBridge;
 
+/// Makes WebGL hand the GPU what has been recorded so far (the app's shader warm-up, see
+/// `render::warm_up`) now, without waiting for it: a browser may otherwise keep it until
+/// the first frame is shown, which then waits for all of it. Nothing happens on WebGPU.
+fn submit_now(canvas: &web_sys::HtmlCanvasElement) {
+    use web_sys::WebGl2RenderingContext as Gl;
+    // The context wgpu made: `getContext` returns it (or nothing on a WebGPU canvas).
+    let Some(gl) = canvas
+        .get_context("webgl2")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<Gl>().ok())
+    else {
+        return;
+    };
+    if let Some(sync) = gl.fence_sync(Gl::SYNC_GPU_COMMANDS_COMPLETE, 0) {
+        // A zero timeout: the flush bit submits, nothing waits.
+        let _ = gl.client_wait_sync_with_u32(&sync, Gl::SYNC_FLUSH_COMMANDS_BIT, 0);
+        gl.delete_sync(Some(&sync));
+    }
+}
+
 /// The handle the page holds.
 #[wasm_bindgen]
 pub struct WebHandle {
@@ -41,7 +62,7 @@ impl WebHandle {
         };
         self.runner
             .start(
-                canvas,
+                canvas.clone(),
                 options,
                 Box::new(move |cc| {
                     crate::a11y_web::Mirror::install(&cc.egui_ctx);
@@ -56,7 +77,9 @@ impl WebHandle {
                     ))
                 }),
             )
-            .await
+            .await?;
+        submit_now(&canvas);
+        Ok(())
     }
 
     /// Whether the app panicked (the page then shows the message instead of a frozen canvas).

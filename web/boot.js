@@ -52,7 +52,12 @@ document.getElementById("problem_reload").addEventListener("click", () => window
 
 async function hasGpu() {
   const probe = document.createElement("canvas");
-  if (probe.getContext("webgl2")) return true;
+  const gl = probe.getContext("webgl2");
+  if (gl) {
+    // Given back at once: a second live context costs the GPU process memory and time.
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return true;
+  }
   if (navigator.gpu) {
     try {
       if (await navigator.gpu.requestAdapter()) return true;
@@ -100,13 +105,16 @@ canvas.addEventListener("webglcontextrestored", async () => {
 });
 
 async function main() {
+  // The download and compilation of the wasm module start at once, beside the GPU check.
+  const wasm = init();
+  wasm.catch(() => {}); // awaited below, where a failure is shown
   if (!(await hasGpu())) {
     showProblem("noGpu");
     return;
   }
   // Where the start-up time goes (performance marks, read by `cargo xtask measure`).
   performance.mark("lousa-gpu-checked");
-  await init();
+  await wasm;
   performance.mark("lousa-wasm-ready");
   const handle = new WebHandle();
   window.lousaHandle = handle;
@@ -123,13 +131,17 @@ async function main() {
     if (handle.picturesDrawn() > 0) {
       window.lousaFirstFrameMs = performance.now();
       loading.classList.add("hidden");
+      keepOfflineCopy();
     } else if (!handle.hasPanicked()) {
       requestAnimationFrame(waitForFirstPicture);
     }
   };
   requestAnimationFrame(waitForFirstPicture);
   // A lesson without 3D views (or an app that reports "no GPU" itself) must not stay hidden.
-  setTimeout(() => loading.classList.add("hidden"), 8000);
+  setTimeout(() => {
+    loading.classList.add("hidden");
+    keepOfflineCopy();
+  }, 8000);
 
   const pollPanic = setInterval(() => {
     // The handle of the running app (a restored GPU context starts a new one).
@@ -146,6 +158,11 @@ main().catch((error) => showProblem("startFailed", error?.message ?? error));
 
 // Offline use and installation: the service worker (dist/sw.js, written by the build) keeps
 // this build's files. Not on a page opened from a file, nor where the browser has none.
-if ("serviceWorker" in navigator && location.protocol.startsWith("http")) {
+// Registered once the first picture is up: its installation downloads every file again,
+// which would otherwise compete with the start-up.
+let offlineCopyAsked = false;
+function keepOfflineCopy() {
+  if (offlineCopyAsked || !("serviceWorker" in navigator) || !location.protocol.startsWith("http")) return;
+  offlineCopyAsked = true;
   navigator.serviceWorker.register("sw.js").catch((error) => console.warn("no offline copy:", error));
 }

@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
 use egui_wgpu::wgpu;
+use wgpu::util::DeviceExt;
 
 use super::{SceneRenderer, ViewFrame, ViewResources};
 use crate::scene::Scene;
@@ -133,6 +134,92 @@ impl RenderResources {
             composite_layout,
             sampler,
         }
+    }
+
+    /// Starts the compilation of every pipeline the first frame of `views` draws with: a
+    /// tiny picture of `scene` through each, one of them composited as on screen, and egui's
+    /// own pipeline (see [`super::warm_up`]).
+    pub fn warm_up(
+        render_state: &egui_wgpu::RenderState,
+        scene: &Scene,
+        views: &[crate::scene::View],
+    ) {
+        {
+            let mut renderer = render_state.renderer.write();
+            if let Some(resources) = renderer.callback_resources.get_mut::<Self>() {
+                resources.warm_up_views(
+                    &render_state.device,
+                    &render_state.queue,
+                    render_state.target_format,
+                    scene,
+                    views,
+                );
+            }
+        }
+        super::warm_up::egui_pipeline(render_state);
+    }
+
+    /// Draws the views' warm-up pictures, composites the first into a throwaway target of
+    /// the screen's format, and submits both.
+    fn warm_up_views(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target_format: wgpu::TextureFormat,
+        scene: &Scene,
+        views: &[crate::scene::View],
+    ) {
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("lousa warm-up"),
+        });
+        let pictures = super::warm_up::record(
+            device,
+            queue,
+            &mut encoder,
+            &mut self.renderer,
+            scene,
+            views,
+        );
+        let Some(picture) = pictures.first() else {
+            return;
+        };
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lousa warm-up composite uniform"),
+            contents: bytemuck::bytes_of(&CompositeUniform {
+                uv_rect: [0.0, 0.0, 1.0, 1.0],
+            }),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let bind_group = composite_bind_group(
+            device,
+            &self.composite_layout,
+            &uniform,
+            picture,
+            &self.sampler,
+        );
+        let screen = super::warm_up::target(device, target_format);
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("lousa warm-up composite"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &screen,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.composite_pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        queue.submit([encoder.finish()]);
     }
 
     /// The picture last drawn for a view, with its size (for PNG export).

@@ -14,6 +14,7 @@ mod particles;
 mod pipelines;
 pub mod readback;
 pub mod target;
+pub mod warm_up;
 
 use std::collections::HashMap;
 
@@ -24,6 +25,7 @@ use wgpu::util::DeviceExt;
 
 use crate::scene::mesh::MeshData;
 use crate::scene::{Layers, MeshKind, Rgba, Scene, ShadowPaint, View, MAX_LIGHTS};
+use pipelines::Kind;
 pub use target::ViewTarget;
 
 /// Everything about one view that the GPU needs besides the scene.
@@ -267,11 +269,17 @@ impl SceneRenderer {
         });
 
         Self {
-            pipelines: pipelines::Pipelines::new(device, &layout, &shader),
+            pipelines: pipelines::Pipelines::new(&layout, &shader),
             frame_layout,
             meshes: HashMap::new(),
             gpu_particles: None,
         }
+    }
+
+    /// The pipelines made so far (each is made the first time a scene needs it), by name:
+    /// what a start-up compiles.
+    pub fn pipelines_made(&self) -> Vec<String> {
+        self.pipelines.made()
     }
 
     fn ensure_mesh(&mut self, device: &wgpu::Device, kind: MeshKind, scene: &Scene) {
@@ -327,11 +335,6 @@ impl SceneRenderer {
         let gpu_frame = frame_uniform(scene, frame, resources.target.size);
         queue.write_buffer(&resources.frame_uniform, 0, bytemuck::bytes_of(&gpu_frame));
         let (instances, draws) = mesh_draws(scene, frame);
-        let shadows = draws
-            .iter()
-            .any(|d| matches!(d.pass, MeshPass::Shadow { .. }));
-        self.pipelines
-            .prepare(device, shadows, !scene.particles.is_empty());
         self.forget_stale_custom_meshes(scene);
         for draw in &draws {
             self.ensure_mesh(device, draw.mesh, scene);
@@ -355,6 +358,9 @@ impl SceneRenderer {
         } else {
             None
         };
+        let particles_drawn = gpu_cloud.is_some() || resources.particles.is_loaded();
+        self.pipelines
+            .prepare(device, pipeline_kinds(&draws, &overlays, particles_drawn));
         let mut pass = begin_view_pass(encoder, resources, frame);
         pass.set_bind_group(0, &resources.frame_bind_group, &[]);
         self.record(&mut pass, resources, &draws, &overlays, gpu_cloud);
@@ -380,27 +386,49 @@ impl SceneRenderer {
         overlays: &OverlayRanges,
         gpu_cloud: Option<&particles::GpuParticles>,
     ) {
-        let meshes = &self.pipelines.mesh;
-        let overlay = &self.pipelines.overlay;
-        let draw_meshes = |pass: &mut wgpu::RenderPass<'_>, which: &dyn Fn(MeshPass) -> bool| {
-            self.draw_meshes(pass, resources, draws, which);
+        let use_pipeline =
+            |pass: &mut wgpu::RenderPass<'_>, kind: Kind| match self.pipelines.get(kind) {
+                Some(pipeline) => {
+                    pass.set_pipeline(pipeline);
+                    true
+                }
+                None => false,
+            };
+        let draw_meshes =
+            |pass: &mut wgpu::RenderPass<'_>, kind: Kind, which: &dyn Fn(MeshPass) -> bool| {
+                if draws.iter().any(|d| which(d.pass)) && use_pipeline(pass, kind) {
+                    self.draw_meshes(pass, resources, draws, which);
+                }
+            };
+        let draw_overlay = |pass: &mut wgpu::RenderPass<'_>,
+                            kind: Kind,
+                            buffer: &GrowingBuffer,
+                            stride: u64,
+                            range: std::ops::Range<u32>| {
+            if !range.is_empty() && use_pipeline(pass, kind) {
+                draw_quads(pass, buffer, stride, range);
+            }
         };
-        pass.set_pipeline(&meshes.opaque);
-        draw_meshes(pass, &|p| p == MeshPass::Opaque);
-        pass.set_pipeline(&meshes.receiver);
+        draw_meshes(pass, Kind::MeshOpaque, &|p| p == MeshPass::Opaque);
         pass.set_stencil_reference(0);
-        draw_meshes(pass, &|p| p == MeshPass::Receiver);
-        pass.set_pipeline(&overlay.line_depth);
-        draw_quads(pass, &resources.lines, LINE_STRIDE, overlays.lines_depth());
-        pass.set_pipeline(&overlay.point_depth);
-        draw_quads(
+        draw_meshes(pass, Kind::MeshReceiver, &|p| p == MeshPass::Receiver);
+        draw_overlay(
             pass,
+            Kind::Line { on_top: false },
+            &resources.lines,
+            LINE_STRIDE,
+            overlays.lines_depth(),
+        );
+        draw_overlay(
+            pass,
+            Kind::Point { on_top: false },
             &resources.points,
             POINT_STRIDE,
             overlays.points_depth(),
         );
-        if let Some(particles) = &self.pipelines.particles {
-            pass.set_pipeline(particles);
+        if (gpu_cloud.is_some() || resources.particles.is_loaded())
+            && use_pipeline(pass, Kind::Particles)
+        {
             match gpu_cloud {
                 Some(cloud) => cloud.draw(pass),
                 None => resources.particles.draw(pass),
@@ -409,26 +437,26 @@ impl SceneRenderer {
         // Each shadow draw picks its pipeline (paint, anywhere / on receivers) and stencil
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
-        if let Some(shadow) = self
-            .pipelines
-            .shadow
-            .as_ref()
-            .filter(|_| draws.iter().any(|d| darkens(d.pass)))
-        {
-            draw_meshes(pass, &darkens);
-            pass.set_pipeline(&shadow.darkening_resolve);
-            pass.draw(0..3, 0..1);
+        if draws.iter().any(|d| darkens(d.pass)) {
+            self.draw_meshes(pass, resources, draws, &darkens);
+            if use_pipeline(pass, Kind::DarkeningResolve) {
+                pass.draw(0..3, 0..1);
+            }
         }
-        draw_meshes(pass, &|p| {
+        self.draw_meshes(pass, resources, draws, &|p| {
             matches!(p, MeshPass::Shadow { darkens: false, .. })
         });
-        pass.set_pipeline(&meshes.translucent);
-        draw_meshes(pass, &|p| p == MeshPass::Translucent);
-        pass.set_pipeline(&overlay.line_on_top);
-        draw_quads(pass, &resources.lines, LINE_STRIDE, overlays.lines_on_top());
-        pass.set_pipeline(&overlay.point_on_top);
-        draw_quads(
+        draw_meshes(pass, Kind::MeshTranslucent, &|p| p == MeshPass::Translucent);
+        draw_overlay(
             pass,
+            Kind::Line { on_top: true },
+            &resources.lines,
+            LINE_STRIDE,
+            overlays.lines_on_top(),
+        );
+        draw_overlay(
+            pass,
+            Kind::Point { on_top: true },
             &resources.points,
             POINT_STRIDE,
             overlays.points_on_top(),
@@ -458,10 +486,13 @@ impl SceneRenderer {
                 darkens,
             } = draw.pass
             {
-                let Some(shadow) = &self.pipelines.shadow else {
+                let Some(pipeline) = self.pipelines.get(Kind::Shadow {
+                    darkens,
+                    only_on_receivers,
+                }) else {
                     continue;
                 };
-                pass.set_pipeline(shadow.for_draw(darkens, only_on_receivers));
+                pass.set_pipeline(pipeline);
                 pass.set_stencil_reference(stencil_reference);
             }
             // Offsetting the binding (not `first_instance`) keeps WebGL2 happy.
@@ -473,6 +504,47 @@ impl SceneRenderer {
             pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
         }
     }
+}
+
+/// The pipelines a view's draws use.
+fn pipeline_kinds(draws: &[MeshDraw], overlays: &OverlayRanges, particles: bool) -> Vec<Kind> {
+    let mut kinds: Vec<Kind> = draws
+        .iter()
+        .map(|d| match d.pass {
+            MeshPass::Opaque => Kind::MeshOpaque,
+            MeshPass::Receiver => Kind::MeshReceiver,
+            MeshPass::Translucent => Kind::MeshTranslucent,
+            MeshPass::Shadow {
+                darkens,
+                only_on_receivers,
+                ..
+            } => Kind::Shadow {
+                darkens,
+                only_on_receivers,
+            },
+        })
+        .collect();
+    if draws
+        .iter()
+        .any(|d| matches!(d.pass, MeshPass::Shadow { darkens: true, .. }))
+    {
+        kinds.push(Kind::DarkeningResolve);
+    }
+    for (kind, range) in [
+        (Kind::Line { on_top: false }, overlays.lines_depth()),
+        (Kind::Line { on_top: true }, overlays.lines_on_top()),
+        (Kind::Point { on_top: false }, overlays.points_depth()),
+        (Kind::Point { on_top: true }, overlays.points_on_top()),
+    ] {
+        if !range.is_empty() {
+            kinds.push(kind);
+        }
+    }
+    if particles {
+        kinds.push(Kind::Particles);
+    }
+    kinds.dedup();
+    kinds
 }
 
 const LINE_STRIDE: u64 = std::mem::size_of::<LineRaw>() as u64;

@@ -47,6 +47,11 @@ impl ParticleBuffers {
         self.count = u32::try_from(count).unwrap_or(u32::MAX);
     }
 
+    /// Whether there are particles to draw.
+    pub fn is_loaded(&self) -> bool {
+        self.count > 0
+    }
+
     /// One instanced draw of every particle (the particle pipeline must be set).
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         if self.count == 0 {

@@ -223,165 +223,127 @@ impl Maker<'_> {
     }
 }
 
-/// Meshes: opaque, opaque shadow receivers (they mark the stencil), translucent.
-pub(super) struct MeshPipelines {
-    pub opaque: wgpu::RenderPipeline,
-    pub receiver: wgpu::RenderPipeline,
-    pub translucent: wgpu::RenderPipeline,
+/// One pipeline of the scene shader: what it draws and how it blends, tests and marks.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub(super) enum Kind {
+    /// Opaque meshes.
+    MeshOpaque,
+    /// Opaque meshes that receive shadows: they mark their pixels in the stencil.
+    MeshReceiver,
+    /// Translucent meshes, blended, after everything opaque.
+    MeshTranslucent,
+    /// A planar shadow: tinted or darkening, anywhere or only on receivers.
+    Shadow {
+        darkens: bool,
+        only_on_receivers: bool,
+    },
+    /// Scales the colour by the alpha darkening shadows left, and resets the alpha.
+    DarkeningResolve,
+    /// Thick lines, depth tested or on top of everything.
+    Line { on_top: bool },
+    /// Round points, depth tested or on top of everything.
+    Point { on_top: bool },
+    /// Particle clouds: opaque, depth tested, one quad per particle.
+    Particles,
 }
 
-/// Planar shadows: tinted or darkening, anywhere or only on receivers, and the resolve that
-/// scales the colour by the alpha darkening shadows left (and resets the alpha).
-pub(super) struct ShadowPipelines {
-    pub tint_anywhere: wgpu::RenderPipeline,
-    pub tint_on_receivers: wgpu::RenderPipeline,
-    pub darken_anywhere: wgpu::RenderPipeline,
-    pub darken_on_receivers: wgpu::RenderPipeline,
-    pub darkening_resolve: wgpu::RenderPipeline,
-}
-
-impl ShadowPipelines {
-    /// The pipeline of one shadow draw.
-    pub fn for_draw(&self, darkens: bool, only_on_receivers: bool) -> &wgpu::RenderPipeline {
-        match (darkens, only_on_receivers) {
-            (false, true) => &self.tint_on_receivers,
-            (false, false) => &self.tint_anywhere,
-            (true, true) => &self.darken_on_receivers,
-            (true, false) => &self.darken_anywhere,
+impl Kind {
+    /// How the pipeline is made.
+    fn spec(self) -> Spec<'static> {
+        let tint = wgpu::BlendState::ALPHA_BLENDING;
+        let receivers_only = |only: bool| if only { 0xff } else { STENCIL_PASS_BITS };
+        let line = ("vs_line", "fs_line");
+        let point = ("vs_point", "fs_point");
+        match self {
+            Kind::MeshOpaque => Spec::mesh("lousa mesh opaque"),
+            Kind::MeshReceiver => Spec {
+                stencil: receiver_stencil(),
+                ..Spec::mesh("lousa mesh receiving shadows")
+            },
+            Kind::MeshTranslucent => Spec {
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                depth_write: false,
+                ..Spec::mesh("lousa mesh translucent")
+            },
+            Kind::Shadow {
+                darkens,
+                only_on_receivers,
+            } => Spec::shadow(
+                match (darkens, only_on_receivers) {
+                    (false, false) => "lousa planar shadow",
+                    (false, true) => "lousa planar shadow on receivers",
+                    (true, false) => "lousa planar shadow darkening",
+                    (true, true) => "lousa planar shadow darkening receivers",
+                },
+                if darkens { DARKEN_BLEND } else { tint },
+                receivers_only(only_on_receivers),
+            ),
+            Kind::DarkeningResolve => Spec {
+                vs: "vs_fullscreen",
+                fs: "fs_darkening_resolve",
+                buffers: &[],
+                blend: Some(RESOLVE_BLEND),
+                depth_write: false,
+                depth_compare: wgpu::CompareFunction::Always,
+                ..Spec::mesh("lousa darkening resolve")
+            },
+            Kind::Line { on_top } => Spec::overlay("lousa lines", line, &LINE_BUFFERS, on_top),
+            Kind::Point { on_top } => Spec::overlay("lousa points", point, &POINT_BUFFERS, on_top),
+            Kind::Particles => Spec {
+                blend: None,
+                ..Spec::overlay(
+                    "lousa particles",
+                    ("vs_particle", "fs_particle"),
+                    &super::particles::BUFFERS,
+                    false,
+                )
+            },
         }
     }
 }
 
-/// Thick lines and round points, depth tested or on top.
-pub(super) struct OverlayPipelines {
-    pub line_depth: wgpu::RenderPipeline,
-    pub line_on_top: wgpu::RenderPipeline,
-    pub point_depth: wgpu::RenderPipeline,
-    pub point_on_top: wgpu::RenderPipeline,
-}
-
-/// Every pipeline the scene shader needs. The shadows' and the particles' are made the
-/// first time a scene has shadows or particles: in the browser each pipeline is a program
-/// to compile, and the first lesson's first picture need not wait for six it does not use.
+/// The scene shader's pipelines, each made the first time a scene needs it: in the browser
+/// every pipeline is a program to compile (and, without a GPU, machine code to generate),
+/// and a lesson's first picture need not wait for the ones it does not use.
 pub(super) struct Pipelines {
-    pub mesh: MeshPipelines,
-    pub overlay: OverlayPipelines,
-    /// Made on first use (see [`Pipelines::prepare`]).
-    pub shadow: Option<ShadowPipelines>,
-    /// Particle clouds: opaque, depth tested, one quad per particle. Made on first use.
-    pub particles: Option<wgpu::RenderPipeline>,
+    made: std::collections::HashMap<Kind, wgpu::RenderPipeline>,
     layout: wgpu::PipelineLayout,
     shader: wgpu::ShaderModule,
 }
 
 impl Pipelines {
-    pub fn new(
-        device: &wgpu::Device,
-        layout: &wgpu::PipelineLayout,
-        shader: &wgpu::ShaderModule,
-    ) -> Self {
-        let maker = Maker {
-            device,
-            layout,
-            shader,
-        };
+    /// None made yet.
+    pub fn new(layout: &wgpu::PipelineLayout, shader: &wgpu::ShaderModule) -> Self {
         Self {
-            mesh: mesh_pipelines(&maker),
-            overlay: overlay_pipelines(&maker),
-            shadow: None,
-            particles: None,
+            made: std::collections::HashMap::new(),
             layout: layout.clone(),
             shader: shader.clone(),
         }
     }
 
-    /// Makes the pipelines a scene with (or without) shadows and particles needs.
-    pub fn prepare(&mut self, device: &wgpu::Device, shadows: bool, particles: bool) {
-        let maker = Maker {
-            device,
-            layout: &self.layout,
-            shader: &self.shader,
-        };
-        if shadows && self.shadow.is_none() {
-            self.shadow = Some(shadow_pipelines(&maker));
+    /// Makes those of `kinds` not made yet.
+    pub fn prepare(&mut self, device: &wgpu::Device, kinds: impl IntoIterator<Item = Kind>) {
+        for kind in kinds {
+            if !self.made.contains_key(&kind) {
+                let maker = Maker {
+                    device,
+                    layout: &self.layout,
+                    shader: &self.shader,
+                };
+                self.made.insert(kind, maker.make(kind.spec()));
+            }
         }
-        if particles && self.particles.is_none() {
-            self.particles = Some(particle_pipeline(&maker));
-        }
     }
-}
 
-fn mesh_pipelines(maker: &Maker) -> MeshPipelines {
-    MeshPipelines {
-        opaque: maker.make(Spec::mesh("lousa mesh opaque")),
-        receiver: maker.make(Spec {
-            stencil: receiver_stencil(),
-            ..Spec::mesh("lousa mesh receiving shadows")
-        }),
-        translucent: maker.make(Spec {
-            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-            depth_write: false,
-            ..Spec::mesh("lousa mesh translucent")
-        }),
+    /// The kinds made so far, sorted by name.
+    pub fn made(&self) -> Vec<String> {
+        let mut kinds: Vec<String> = self.made.keys().map(|k| format!("{k:?}")).collect();
+        kinds.sort();
+        kinds
     }
-}
 
-fn shadow_pipelines(maker: &Maker) -> ShadowPipelines {
-    let tint = wgpu::BlendState::ALPHA_BLENDING;
-    ShadowPipelines {
-        tint_anywhere: maker.make(Spec::shadow("lousa planar shadow", tint, STENCIL_PASS_BITS)),
-        tint_on_receivers: maker.make(Spec::shadow("lousa planar shadow on receivers", tint, 0xff)),
-        darken_anywhere: maker.make(Spec::shadow(
-            "lousa planar shadow darkening",
-            DARKEN_BLEND,
-            STENCIL_PASS_BITS,
-        )),
-        darken_on_receivers: maker.make(Spec::shadow(
-            "lousa planar shadow darkening receivers",
-            DARKEN_BLEND,
-            0xff,
-        )),
-        darkening_resolve: maker.make(Spec {
-            vs: "vs_fullscreen",
-            fs: "fs_darkening_resolve",
-            buffers: &[],
-            blend: Some(RESOLVE_BLEND),
-            depth_write: false,
-            depth_compare: wgpu::CompareFunction::Always,
-            ..Spec::mesh("lousa darkening resolve")
-        }),
+    /// The pipeline of `kind`, once [`Pipelines::prepare`] made it.
+    pub fn get(&self, kind: Kind) -> Option<&wgpu::RenderPipeline> {
+        self.made.get(&kind)
     }
-}
-
-fn overlay_pipelines(maker: &Maker) -> OverlayPipelines {
-    let line = ("vs_line", "fs_line");
-    let point = ("vs_point", "fs_point");
-    OverlayPipelines {
-        line_depth: maker.make(Spec::overlay("lousa lines", line, &LINE_BUFFERS, false)),
-        line_on_top: maker.make(Spec::overlay(
-            "lousa lines on top",
-            line,
-            &LINE_BUFFERS,
-            true,
-        )),
-        point_depth: maker.make(Spec::overlay("lousa points", point, &POINT_BUFFERS, false)),
-        point_on_top: maker.make(Spec::overlay(
-            "lousa points on top",
-            point,
-            &POINT_BUFFERS,
-            true,
-        )),
-    }
-}
-
-fn particle_pipeline(maker: &Maker) -> wgpu::RenderPipeline {
-    maker.make(Spec {
-        blend: None,
-        ..Spec::overlay(
-            "lousa particles",
-            ("vs_particle", "fs_particle"),
-            &super::particles::BUFFERS,
-            false,
-        )
-    })
 }

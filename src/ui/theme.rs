@@ -328,6 +328,9 @@ pub fn visuals(look: Look) -> Visuals {
         LookKind::Dark => Visuals::dark(),
         LookKind::Light | LookKind::Presenter => Visuals::light(),
     };
+    // Each glyph at one horizontal position instead of four: sharper text, and a quarter of
+    // the glyphs to rasterize when a page first shows (egui's own note: binning blurs).
+    v.text_options.subpixel_binning = false;
     v.override_text_color = None;
     v.weak_text_color = Some(p.secondary);
     v.hyperlink_color = p.link;

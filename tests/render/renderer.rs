@@ -343,3 +343,61 @@ fn shadows_marked_for_receivers_fall_only_on_receivers() {
     assert_pixel(&picture, at(0.5), floor, 1, "on the other surface");
     assert_pixel(&picture, at(2.8), floor, 1, "outside the shadow");
 }
+
+/// The start-up's warm-up (a tiny picture of the first lesson through each of its views)
+/// makes exactly the pipelines its real pictures use: a real-size picture of every view
+/// afterwards makes none, and none is made that the lesson does not draw with.
+#[test]
+fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
+    use lousa::render::{warm_up, SceneRenderer, ViewFrame, ViewResources};
+    let gpu = gpu();
+    let mut made = std::collections::HashMap::new();
+    for lesson in lousa::lessons::registry() {
+        let scene = lesson.scene(lousa::i18n::Language::Pt);
+        let views = lesson.views(lousa::i18n::Language::Pt);
+        let mut renderer = SceneRenderer::new(&gpu.device);
+        assert!(
+            renderer.pipelines_made().is_empty(),
+            "made before any picture"
+        );
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor::default());
+        let pictures = warm_up::record(
+            &gpu.device,
+            &gpu.queue,
+            &mut encoder,
+            &mut renderer,
+            &scene,
+            &views,
+        );
+        gpu.queue.submit([encoder.finish()]);
+        assert_eq!(pictures.len(), views.len());
+        let warmed = renderer.pipelines_made();
+        for view in &views {
+            let mut resources = ViewResources::new(&gpu.device, &renderer, SIZE);
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor::default());
+            let frame = ViewFrame::new(view, SIZE);
+            renderer.render(
+                &gpu.device,
+                &gpu.queue,
+                &mut encoder,
+                &mut resources,
+                &scene,
+                &frame,
+            );
+            gpu.queue.submit([encoder.finish()]);
+        }
+        assert_eq!(renderer.pipelines_made(), warmed, "{}", lesson.id());
+        made.insert(lesson.id(), warmed);
+    }
+    let has = |lesson: &str, kind: &str| made[lesson].iter().any(|k| k == kind);
+    // Perspective draws no shadow receivers, no darkening shadows and no particles.
+    for kind in ["MeshReceiver", "DarkeningResolve", "Particles"] {
+        assert!(!has("perspective", kind), "perspective made {kind}");
+    }
+    assert!(has("perspective", "MeshOpaque") && has("perspective", "MeshTranslucent"));
+    assert!(has("particles", "Particles"));
+}
