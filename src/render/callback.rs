@@ -197,24 +197,13 @@ impl RenderResources {
             picture,
             &self.sampler,
         );
-        let screen = super::warm_up::target(device, target_format);
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("lousa warm-up composite"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &screen,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = super::warm_up::throwaway_pass(
+                device,
+                &mut encoder,
+                target_format,
+                "lousa warm-up composite",
+            );
             pass.set_pipeline(&self.composite_pipeline);
             pass.set_bind_group(0, &bind_group, &[]);
             pass.draw(0..3, 0..1);

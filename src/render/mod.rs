@@ -426,9 +426,8 @@ impl SceneRenderer {
             POINT_STRIDE,
             overlays.points_depth(),
         );
-        if (gpu_cloud.is_some() || resources.particles.is_loaded())
-            && use_pipeline(pass, Kind::Particles)
-        {
+        // Made only for views that draw particles; `draw` skips an empty cloud.
+        if use_pipeline(pass, Kind::Particles) {
             match gpu_cloud {
                 Some(cloud) => cloud.draw(pass),
                 None => resources.particles.draw(pass),
@@ -543,7 +542,6 @@ fn pipeline_kinds(draws: &[MeshDraw], overlays: &OverlayRanges, particles: bool)
     if particles {
         kinds.push(Kind::Particles);
     }
-    kinds.dedup();
     kinds
 }
 

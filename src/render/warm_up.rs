@@ -38,9 +38,15 @@ pub fn record(
         .collect()
 }
 
-/// A throwaway `SIDE × SIDE` texture of `format` to draw into.
-pub fn target(device: &wgpu::Device, format: wgpu::TextureFormat) -> wgpu::TextureView {
-    device
+/// A render pass clearing a throwaway `SIDE × SIDE` texture of `format` (the screen's),
+/// to draw into as if it were the screen.
+pub fn throwaway_pass<'e>(
+    device: &wgpu::Device,
+    encoder: &'e mut wgpu::CommandEncoder,
+    format: wgpu::TextureFormat,
+    label: &str,
+) -> wgpu::RenderPass<'e> {
+    let view = device
         .create_texture(&wgpu::TextureDescriptor {
             label: Some("lousa warm-up target"),
             size: wgpu::Extent3d {
@@ -55,7 +61,23 @@ pub fn target(device: &wgpu::Device, format: wgpu::TextureFormat) -> wgpu::Textu
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         })
-        .create_view(&wgpu::TextureViewDescriptor::default())
+        .create_view(&wgpu::TextureViewDescriptor::default());
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 /// Draws a white square with egui's own pipeline into a throwaway target of the screen's
@@ -79,7 +101,6 @@ pub fn egui_pipeline(render_state: &egui_wgpu::RenderState) {
         size_in_pixels: [SIDE, SIDE],
         pixels_per_point: 1.0,
     };
-    let view = target(device, render_state.target_format);
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("lousa egui warm-up"),
     });
@@ -95,24 +116,13 @@ pub fn egui_pipeline(render_state: &egui_wgpu::RenderState) {
     );
     let mut commands = renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
     {
-        let mut pass = encoder
-            .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("lousa egui warm-up"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            })
-            .forget_lifetime();
+        let mut pass = throwaway_pass(
+            device,
+            &mut encoder,
+            render_state.target_format,
+            "lousa egui warm-up",
+        )
+        .forget_lifetime();
         renderer.render(&mut pass, &primitives, &screen);
     }
     commands.push(encoder.finish());
