@@ -25,7 +25,7 @@ use wgpu::util::DeviceExt;
 
 use crate::scene::mesh::MeshData;
 use crate::scene::{Layers, MeshKind, Rgba, Scene, ShadowPaint, View, MAX_LIGHTS};
-use pipelines::Kind;
+use pipelines::{Kind, Shading};
 pub use target::ViewTarget;
 
 /// Everything about one view that the GPU needs besides the scene.
@@ -227,6 +227,14 @@ const STENCIL_CLEAR: u32 = 0x80;
 const STENCIL_RECEIVER_BIT: u32 = 0x80;
 const STENCIL_PASS_BITS: u32 = 0x7f;
 
+/// What one view's pass draws: its resources, its mesh draws and the scene's shading.
+#[derive(Clone, Copy)]
+struct Drawing<'a> {
+    resources: &'a ViewResources,
+    draws: &'a [MeshDraw],
+    shading: Shading,
+}
+
 struct MeshDraw {
     mesh: MeshKind,
     pass: MeshPass,
@@ -359,11 +367,21 @@ impl SceneRenderer {
             None
         };
         let particles_drawn = gpu_cloud.is_some() || resources.particles.is_loaded();
-        self.pipelines
-            .prepare(device, pipeline_kinds(&draws, &overlays, particles_drawn));
+        // One shading for the whole scene (not per view): every view then shares its programs.
+        let shading = Shading::of(scene.meshes.iter().map(|m| m.material.shading));
+        self.pipelines.prepare(
+            device,
+            shading,
+            pipeline_kinds(&draws, &overlays, particles_drawn),
+        );
         let mut pass = begin_view_pass(encoder, resources, frame);
         pass.set_bind_group(0, &resources.frame_bind_group, &[]);
-        self.record(&mut pass, resources, &draws, &overlays, gpu_cloud);
+        let drawing = Drawing {
+            resources,
+            draws: &draws,
+            shading,
+        };
+        self.record(&mut pass, &drawing, &overlays, gpu_cloud);
     }
 
     /// Lesson-made meshes change with the state: forget the ones this scene no longer has
@@ -381,23 +399,27 @@ impl SceneRenderer {
     fn record(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
-        resources: &ViewResources,
-        draws: &[MeshDraw],
+        drawing: &Drawing,
         overlays: &OverlayRanges,
         gpu_cloud: Option<&particles::GpuParticles>,
     ) {
-        let use_pipeline =
-            |pass: &mut wgpu::RenderPass<'_>, kind: Kind| match self.pipelines.get(kind) {
-                Some(pipeline) => {
-                    pass.set_pipeline(pipeline);
-                    true
-                }
-                None => false,
-            };
+        let Drawing {
+            resources, draws, ..
+        } = *drawing;
+        let use_pipeline = |pass: &mut wgpu::RenderPass<'_>, kind: Kind| match self
+            .pipelines
+            .get(kind, drawing.shading)
+        {
+            Some(pipeline) => {
+                pass.set_pipeline(pipeline);
+                true
+            }
+            None => false,
+        };
         let draw_meshes =
             |pass: &mut wgpu::RenderPass<'_>, kind: Kind, which: &dyn Fn(MeshPass) -> bool| {
                 if draws.iter().any(|d| which(d.pass)) && use_pipeline(pass, kind) {
-                    self.draw_meshes(pass, resources, draws, which);
+                    self.draw_meshes(pass, drawing, which);
                 }
             };
         let draw_overlay = |pass: &mut wgpu::RenderPass<'_>,
@@ -437,12 +459,12 @@ impl SceneRenderer {
         // reference. Darkening ones leave their sum in the alpha, resolved before the rest.
         let darkens = |p: MeshPass| matches!(p, MeshPass::Shadow { darkens: true, .. });
         if draws.iter().any(|d| darkens(d.pass)) {
-            self.draw_meshes(pass, resources, draws, &darkens);
+            self.draw_meshes(pass, drawing, &darkens);
             if use_pipeline(pass, Kind::DarkeningResolve) {
                 pass.draw(0..3, 0..1);
             }
         }
-        self.draw_meshes(pass, resources, draws, &|p| {
+        self.draw_meshes(pass, drawing, &|p| {
             matches!(p, MeshPass::Shadow { darkens: false, .. })
         });
         draw_meshes(pass, Kind::MeshTranslucent, &|p| p == MeshPass::Translucent);
@@ -467,10 +489,14 @@ impl SceneRenderer {
     fn draw_meshes(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
-        resources: &ViewResources,
-        draws: &[MeshDraw],
+        drawing: &Drawing,
         which: &dyn Fn(MeshPass) -> bool,
     ) {
+        let Drawing {
+            resources,
+            draws,
+            shading,
+        } = *drawing;
         let Some(instance_buffer) = &resources.meshes.buffer else {
             return;
         };
@@ -485,10 +511,13 @@ impl SceneRenderer {
                 darkens,
             } = draw.pass
             {
-                let Some(pipeline) = self.pipelines.get(Kind::Shadow {
-                    darkens,
-                    only_on_receivers,
-                }) else {
+                let Some(pipeline) = self.pipelines.get(
+                    Kind::Shadow {
+                        darkens,
+                        only_on_receivers,
+                    },
+                    shading,
+                ) else {
                     continue;
                 };
                 pass.set_pipeline(pipeline);
@@ -751,7 +780,7 @@ fn upload_overlays(
                 .map(|l| LineRaw {
                     start: l.start.to_array(),
                     end: l.end.to_array(),
-                    color: l.color.linear_rgba(),
+                    color: l.color.srgb_rgba(),
                     style: [l.width_px, l.dash_px],
                 }),
         );
@@ -762,7 +791,7 @@ fn upload_overlays(
                 .filter(|p| visible(p.layers) && p.on_top == on_top)
                 .map(|p| PointRaw {
                     center: p.position.to_array(),
-                    color: p.color.linear_rgba(),
+                    color: p.color.srgb_rgba(),
                     size_px: p.size_px,
                 }),
         );

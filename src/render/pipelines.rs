@@ -121,6 +121,37 @@ struct Spec<'a> {
     bias: wgpu::DepthBiasState,
 }
 
+/// The lighting code a mesh pipeline's shader carries (the shader's override constants
+/// `FLAT`, `GOURAUD`, `PHONG`): the shading modes a scene's meshes use. Unlit needs no code;
+/// a mode left out costs no shader compile time, which a software rasterizer pays at start.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
+pub(super) struct Shading {
+    pub flat: bool,
+    pub gouraud: bool,
+    pub phong: bool,
+}
+
+impl Shading {
+    /// The code for every mode in `modes`.
+    pub fn of(modes: impl IntoIterator<Item = crate::scene::ShadingMode>) -> Self {
+        use crate::scene::ShadingMode;
+        modes.into_iter().fold(Self::default(), |s, mode| Self {
+            flat: s.flat || mode == ShadingMode::Flat,
+            gouraud: s.gouraud || mode == ShadingMode::Gouraud,
+            phong: s.phong || mode == ShadingMode::Phong,
+        })
+    }
+
+    fn constants(self) -> [(&'static str, f64); 3] {
+        let value = |on: bool| if on { 1.0 } else { 0.0 };
+        [
+            ("FLAT", value(self.flat)),
+            ("GOURAUD", value(self.gouraud)),
+            ("PHONG", value(self.phong)),
+        ]
+    }
+}
+
 impl<'a> Spec<'a> {
     /// A mesh pipeline with the defaults: no blending, depth written and `Less`.
     fn mesh(label: &'a str) -> Self {
@@ -180,7 +211,12 @@ struct Maker<'a> {
 }
 
 impl Maker<'_> {
-    fn make(&self, spec: Spec) -> wgpu::RenderPipeline {
+    fn make(&self, spec: Spec, shading: Shading) -> wgpu::RenderPipeline {
+        let constants = shading.constants();
+        let compilation_options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..Default::default()
+        };
         self.device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(spec.label),
@@ -188,7 +224,7 @@ impl Maker<'_> {
                 vertex: wgpu::VertexState {
                     module: self.shader,
                     entry_point: Some(spec.vs),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    compilation_options: compilation_options.clone(),
                     buffers: spec.buffers,
                 },
                 primitive: wgpu::PrimitiveState {
@@ -210,7 +246,7 @@ impl Maker<'_> {
                 fragment: Some(wgpu::FragmentState {
                     module: self.shader,
                     entry_point: Some(spec.fs),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    compilation_options: compilation_options.clone(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: gpu::PICTURE_FORMAT,
                         blend: spec.blend,
@@ -248,6 +284,15 @@ pub(super) enum Kind {
 }
 
 impl Kind {
+    /// Whether it draws lit meshes, whose lighting code [`Shading`] chooses. Shadows are
+    /// drawn with the mesh shader too, but always unlit: they carry no lighting code.
+    fn is_lit(self) -> bool {
+        matches!(
+            self,
+            Kind::MeshOpaque | Kind::MeshReceiver | Kind::MeshTranslucent
+        )
+    }
+
     /// How the pipeline is made.
     fn spec(self) -> Spec<'static> {
         let tint = wgpu::BlendState::ALPHA_BLENDING;
@@ -306,9 +351,18 @@ impl Kind {
 /// every pipeline is a program to compile (and, without a GPU, machine code to generate),
 /// and a lesson's first picture need not wait for the ones it does not use.
 pub(super) struct Pipelines {
-    made: std::collections::HashMap<Kind, wgpu::RenderPipeline>,
+    made: std::collections::HashMap<(Kind, Shading), wgpu::RenderPipeline>,
     layout: wgpu::PipelineLayout,
     shader: wgpu::ShaderModule,
+}
+
+/// The key of a pipeline: the shading only tells lit mesh pipelines apart.
+fn key(kind: Kind, shading: Shading) -> (Kind, Shading) {
+    if kind.is_lit() {
+        (kind, shading)
+    } else {
+        (kind, Shading::default())
+    }
 }
 
 impl Pipelines {
@@ -321,29 +375,84 @@ impl Pipelines {
         }
     }
 
-    /// Makes those of `kinds` not made yet.
-    pub fn prepare(&mut self, device: &wgpu::Device, kinds: impl IntoIterator<Item = Kind>) {
+    /// Makes those of `kinds` with `shading` not made yet.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        shading: Shading,
+        kinds: impl IntoIterator<Item = Kind>,
+    ) {
         for kind in kinds {
-            if !self.made.contains_key(&kind) {
+            let key = key(kind, shading);
+            if !self.made.contains_key(&key) {
                 let maker = Maker {
                     device,
                     layout: &self.layout,
                     shader: &self.shader,
                 };
-                self.made.insert(kind, maker.make(kind.spec()));
+                self.made.insert(key, maker.make(kind.spec(), key.1));
             }
         }
     }
 
-    /// The kinds made so far, sorted by name.
+    /// The pipelines made so far, sorted by name (a lit mesh pipeline's name ends in its
+    /// shading).
     pub fn made(&self) -> Vec<String> {
-        let mut kinds: Vec<String> = self.made.keys().map(|k| format!("{k:?}")).collect();
+        let mut kinds: Vec<String> = self
+            .made
+            .keys()
+            .map(|&(kind, shading)| {
+                if kind.is_lit() {
+                    format!("{kind:?} {shading:?}")
+                } else {
+                    format!("{kind:?}")
+                }
+            })
+            .collect();
         kinds.sort();
         kinds
     }
 
-    /// The pipeline of `kind`, once [`Pipelines::prepare`] made it.
-    pub fn get(&self, kind: Kind) -> Option<&wgpu::RenderPipeline> {
-        self.made.get(&kind)
+    /// The pipeline of `kind` with `shading`, once [`Pipelines::prepare`] made it.
+    pub fn get(&self, kind: Kind, shading: Shading) -> Option<&wgpu::RenderPipeline> {
+        self.made.get(&key(kind, shading))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::ShadingMode;
+
+    #[test]
+    fn a_scene_s_shading_carries_exactly_the_lighting_code_of_its_modes() {
+        assert_eq!(Shading::of([]), Shading::default());
+        assert_eq!(Shading::of([ShadingMode::Unlit]), Shading::default());
+        let phong = Shading::of([ShadingMode::Unlit, ShadingMode::Phong, ShadingMode::Phong]);
+        assert_eq!(
+            phong,
+            Shading {
+                flat: false,
+                gouraud: false,
+                phong: true
+            }
+        );
+        assert_eq!(
+            Shading::of([ShadingMode::Flat, ShadingMode::Gouraud]).constants(),
+            [("FLAT", 1.0), ("GOURAUD", 1.0), ("PHONG", 0.0)]
+        );
+    }
+
+    #[test]
+    fn shadows_and_overlays_ignore_the_scene_s_shading() {
+        let phong = Shading::of([ShadingMode::Phong]);
+        let shadow = Kind::Shadow {
+            darkens: true,
+            only_on_receivers: false,
+        };
+        assert_eq!(key(shadow, phong), (shadow, Shading::default()));
+        let line = Kind::Line { on_top: true };
+        assert_eq!(key(line, phong), (line, Shading::default()));
+        assert_eq!(key(Kind::MeshOpaque, phong), (Kind::MeshOpaque, phong));
     }
 }

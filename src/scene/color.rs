@@ -35,10 +35,10 @@ impl Rgba {
         )
     }
 
-    /// Linear RGB and alpha, as uploaded to the GPU.
-    pub fn linear_rgba(self) -> [f32; 4] {
-        let c = self.linear_rgb();
-        [c.x, c.y, c.z, self.a]
+    /// The sRGB components and alpha, each clamped to `0..=1`, as unlit lines and points
+    /// are uploaded to the GPU (written to the picture as they are).
+    pub fn srgb_rgba(self) -> [f32; 4] {
+        [self.r, self.g, self.b, self.a].map(|c| c.clamp(0.0, 1.0))
     }
 
     /// 8-bit sRGB, as it appears in a screenshot (alpha ignored).

@@ -393,11 +393,29 @@ fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
         assert_eq!(renderer.pipelines_made(), warmed, "{}", lesson.id());
         made.insert(lesson.id(), warmed);
     }
-    let has = |lesson: &str, kind: &str| made[lesson].iter().any(|k| k == kind);
+    let has = |lesson: &str, kind: &str| {
+        made[lesson]
+            .iter()
+            .any(|k| k == kind || k.starts_with(&format!("{kind} ")))
+    };
     // Perspective draws no shadow receivers, no darkening shadows and no particles.
     for kind in ["MeshReceiver", "DarkeningResolve", "Particles"] {
         assert!(!has("perspective", kind), "perspective made {kind}");
     }
     assert!(has("perspective", "MeshOpaque") && has("perspective", "MeshTranslucent"));
+    // Its meshes are lit per fragment or not at all: no flat or Gouraud code is compiled,
+    // and its (unlit) shadow carries no lighting code.
+    let phong_only = "Shading { flat: false, gouraud: false, phong: true }";
+    assert!(
+        made["perspective"]
+            .iter()
+            .filter(|k| k.starts_with("Mesh"))
+            .all(|k| k.ends_with(phong_only)),
+        "{:?}",
+        made["perspective"]
+    );
+    assert!(made["perspective"]
+        .iter()
+        .any(|k| k == "Shadow { darkens: false, only_on_receivers: false }"));
     assert!(has("particles", "Particles"));
 }

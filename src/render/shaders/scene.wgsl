@@ -1,7 +1,18 @@
 // Lousa scene shaders: meshes (unlit / flat / Gouraud / Phong), thick lines and round points.
-// Colours arrive in linear RGB; every fragment is written sRGB-encoded, because the targets
-// are non-sRGB (`Rgba8Unorm`), like egui's own.
+// Mesh colours arrive in linear RGB and are lit in linear RGB; every fragment is written
+// sRGB-encoded, because the targets are non-sRGB (`Rgba8Unorm`), like egui's own. Line and
+// point colours, never lit, arrive sRGB-encoded from the CPU.
 // Stays inside WebGL2: uniforms and vertex buffers only.
+
+// The lighting code a mesh pipeline carries, set per pipeline from the shading modes its scene
+// uses (`render::pipelines::Shading`). Code behind a false one is compiled away, which matters
+// on software rasterizers, where each shader's compile costs tens of milliseconds at start.
+override FLAT: bool = true;
+override GOURAUD: bool = true;
+override PHONG: bool = true;
+
+// A point's dark rim: 0.35 × its colour in linear RGB, ≈ 0.35^(1/2.4) on sRGB values.
+const RIM_DARKENING: f32 = 0.646;
 
 struct Light {
     // w = 1: point light at xyz; w = 0: directional light towards xyz.
@@ -80,6 +91,14 @@ fn phong(position: vec3<f32>, normal: vec3<f32>, ka: vec3<f32>, kd: vec3<f32>, k
     return color;
 }
 
+// The corner of a quad drawn as two triangles (0 1 2 / 2 1 3): vertex 0..6 -> (-1|1, -1|1).
+// Arithmetic rather than a switch: less code for a software rasterizer's shader compiler.
+fn quad_corner(vertex: u32) -> vec2<f32> {
+    let right = vertex == 1u || vertex == 4u || vertex == 5u;
+    let top = vertex == 2u || vertex == 3u || vertex == 5u;
+    return vec2<f32>(select(-1.0, 1.0, right), select(-1.0, 1.0, top));
+}
+
 // ---------------------------------------------------------------------------------------
 // Meshes
 
@@ -130,7 +149,7 @@ fn vs_mesh(in: MeshIn) -> MeshOut {
     out.specular = in.specular;
     out.grid = in.grid;
     out.gouraud = vec3<f32>(0.0);
-    if (in.diffuse.w > 1.5 && in.diffuse.w < 2.5) {
+    if (GOURAUD && in.diffuse.w > 1.5 && in.diffuse.w < 2.5) {
         let n = normalize(out.world_normal);
         out.gouraud = phong(out.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
     }
@@ -141,24 +160,27 @@ fn vs_mesh(in: MeshIn) -> MeshOut {
 fn fs_mesh(in: MeshOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let mode = in.diffuse.w;
     var color = in.diffuse.rgb;
-    if (mode > 0.5 && mode < 1.5) {
-        // Flat: the triangle's own normal, from screen-space derivatives, facing the eye.
-        var n = normalize(cross(dpdx(in.world_position), dpdy(in.world_position)));
-        var to_eye = frame.eye.xyz;
-        if (frame.eye.w > 0.5) {
-            to_eye = frame.eye.xyz - in.world_position;
-        }
-        if (dot(n, to_eye) < 0.0) {
-            n = -n;
-        }
-        color = phong(in.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
-    } else if (mode > 1.5 && mode < 2.5) {
+    let flat_mode = FLAT && mode > 0.5 && mode < 1.5;
+    let phong_mode = PHONG && mode > 2.5;
+    if (GOURAUD && mode > 1.5 && mode < 2.5) {
         color = in.gouraud;
-    } else if (mode > 2.5) {
+    } else if (flat_mode || phong_mode) {
         var n = normalize(in.world_normal);
         if (!front) {
             n = -n;
         }
+        if (flat_mode) {
+            // Flat: the triangle's own normal, from screen-space derivatives, facing the eye.
+            n = normalize(cross(dpdx(in.world_position), dpdy(in.world_position)));
+            var to_eye = frame.eye.xyz;
+            if (frame.eye.w > 0.5) {
+                to_eye = frame.eye.xyz - in.world_position;
+            }
+            if (dot(n, to_eye) < 0.0) {
+                n = -n;
+            }
+        }
+        // One call site: the shader compiler inlines it once, not once per mode.
         color = phong(in.world_position, n, in.ambient.rgb, in.diffuse.rgb, in.specular.rgb, in.specular.w);
     }
     if (in.grid.x > 0.0) {
@@ -221,15 +243,10 @@ fn vs_line(in: LineIn) -> LineOut {
         dir = delta / length_px;
     }
     let side = vec2<f32>(-dir.y, dir.x);
-    // Corners: 0 1 2 / 2 1 3 over (t, s) in {0,1} x {-1,1}.
-    var t = 0.0;
-    var s = -1.0;
-    switch (in.corner) {
-        case 1u, 4u: { t = 1.0; s = -1.0; }
-        case 2u, 3u: { t = 0.0; s = 1.0; }
-        case 5u: { t = 1.0; s = 1.0; }
-        default: { t = 0.0; s = -1.0; }
-    }
+    // (t, s) in {0, 1} x {-1, 1}: which end, which side.
+    let corner = quad_corner(in.corner);
+    let t = 0.5 * (corner.x + 1.0);
+    let s = corner.y;
     let half_width = 0.5 * max(in.style.x, 1.0);
     var base = a;
     if (t > 0.5) {
@@ -251,7 +268,8 @@ fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
             discard;
         }
     }
-    return vec4<f32>(srgb_from_linear(in.color.rgb), in.color.a);
+    // Line and point colours arrive sRGB-encoded already (flat colours, no lighting).
+    return in.color;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -277,13 +295,7 @@ fn vs_point(in: PointIn) -> PointOut {
     var out: PointOut;
     out.color = in.color;
     out.radius_px = 0.5 * in.size_px;
-    var corner = vec2<f32>(-1.0, -1.0);
-    switch (in.corner) {
-        case 1u, 4u: { corner = vec2<f32>(1.0, -1.0); }
-        case 2u, 3u: { corner = vec2<f32>(-1.0, 1.0); }
-        case 5u: { corner = vec2<f32>(1.0, 1.0); }
-        default: { corner = vec2<f32>(-1.0, -1.0); }
-    }
+    let corner = quad_corner(in.corner);
     let offset_px = corner * (out.radius_px + 1.0);
     out.offset_px = offset_px;
     if (c.w < 1e-4) {
@@ -303,9 +315,9 @@ fn fs_point(in: PointOut) -> @location(0) vec4<f32> {
     }
     var color = in.color.rgb;
     if (r > in.radius_px - 1.5) {
-        color = color * 0.35;
+        color = color * RIM_DARKENING;
     }
-    return vec4<f32>(srgb_from_linear(color), in.color.a);
+    return vec4<f32>(color, in.color.a);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -340,13 +352,7 @@ fn vs_particle(in: ParticleIn) -> ParticleOut {
     var out: ParticleOut;
     let speed = length(vec3<f32>(in.vx, in.vy, in.vz));
     out.color = speed_ramp(speed * frame.particle_style.y);
-    var corner = vec2<f32>(-1.0, -1.0);
-    switch (in.corner) {
-        case 1u, 4u: { corner = vec2<f32>(1.0, -1.0); }
-        case 2u, 3u: { corner = vec2<f32>(-1.0, 1.0); }
-        case 5u: { corner = vec2<f32>(1.0, 1.0); }
-        default: { corner = vec2<f32>(-1.0, -1.0); }
-    }
+    let corner = quad_corner(in.corner);
     out.offset = corner;
     let c = frame.clip_from_world * vec4<f32>(in.x, in.y, in.z, 1.0);
     if (c.w < 1e-4) {
