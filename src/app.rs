@@ -965,6 +965,19 @@ impl LousaApp {
             let current = report.chains.first().map_or(0, |c| c.step);
             vertex_table(ui, lang, &report.vertex, current);
         }
+        crate::ui::fold::unless_unseen_at_start(ui, |ui| {
+            self.facts_and_matrices(ui, report, views);
+        });
+    }
+
+    /// The matrix panel's second half: facts, every matrix, the cameras' matrices.
+    fn facts_and_matrices(
+        &self,
+        ui: &mut egui::Ui,
+        report: &crate::report::Report,
+        views: &[crate::scene::View],
+    ) {
+        let lang = self.lang;
         if !report.facts.is_empty() {
             ui.add_space(6.0);
             egui::Grid::new("facts")
@@ -1014,7 +1027,9 @@ impl LousaApp {
                     .show(ui, |ui| {
                         self.notices(ui, &report);
                         events = self.views(ui, &scene, &views);
-                        self.matrix_panel(ui, &report, &views);
+                        crate::ui::fold::unless_unseen_at_start(ui, |ui| {
+                            self.matrix_panel(ui, &report, &views);
+                        });
                         self.explanation(ui);
                     });
                 more_below_hint(ui, lang, &output);
@@ -1074,12 +1089,14 @@ impl LousaApp {
     }
 
     fn explanation(&self, ui: &mut egui::Ui) {
-        egui::CollapsingHeader::new(tr(self.lang, "explanation"))
-            .id_salt("explanation")
-            .default_open(true)
-            .show(ui, |ui| {
-                prose::show(ui, self.lesson().catalog().get(self.lang, "body"));
-            });
+        crate::ui::fold::unless_unseen_at_start(ui, |ui| {
+            egui::CollapsingHeader::new(tr(self.lang, "explanation"))
+                .id_salt("explanation")
+                .default_open(true)
+                .show(ui, |ui| {
+                    prose::show(ui, self.lesson().catalog().get(self.lang, "body"));
+                });
+        });
     }
 
     fn apply_view_events(

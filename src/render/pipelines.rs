@@ -284,12 +284,13 @@ pub(super) enum Kind {
 }
 
 impl Kind {
-    /// Whether it draws lit meshes, whose lighting code [`Shading`] chooses. Shadows are
-    /// drawn with the mesh shader too, but always unlit: they carry no lighting code.
+    /// Whether it uses the mesh shader, whose lighting code [`Shading`] chooses. Shadows are
+    /// unlit, but they take their scene's shading all the same: sharing the meshes' program
+    /// costs a software rasterizer less than compiling a second, smaller one.
     fn is_lit(self) -> bool {
         matches!(
             self,
-            Kind::MeshOpaque | Kind::MeshReceiver | Kind::MeshTranslucent
+            Kind::MeshOpaque | Kind::MeshReceiver | Kind::MeshTranslucent | Kind::Shadow { .. }
         )
     }
 
@@ -356,7 +357,7 @@ pub(super) struct Pipelines {
     shader: wgpu::ShaderModule,
 }
 
-/// The key of a pipeline: the shading only tells lit mesh pipelines apart.
+/// The key of a pipeline: the shading only tells mesh pipelines apart.
 fn key(kind: Kind, shading: Shading) -> (Kind, Shading) {
     if kind.is_lit() {
         (kind, shading)
@@ -395,7 +396,7 @@ impl Pipelines {
         }
     }
 
-    /// The pipelines made so far, sorted by name (a lit mesh pipeline's name ends in its
+    /// The pipelines made so far, sorted by name (a mesh pipeline's name ends in its
     /// shading).
     pub fn made(&self) -> Vec<String> {
         let mut kinds: Vec<String> = self
@@ -444,13 +445,13 @@ mod tests {
     }
 
     #[test]
-    fn shadows_and_overlays_ignore_the_scene_s_shading() {
+    fn only_mesh_and_shadow_pipelines_take_the_scene_s_shading() {
         let phong = Shading::of([ShadingMode::Phong]);
         let shadow = Kind::Shadow {
             darkens: true,
             only_on_receivers: false,
         };
-        assert_eq!(key(shadow, phong), (shadow, Shading::default()));
+        assert_eq!(key(shadow, phong), (shadow, phong));
         let line = Kind::Line { on_top: true };
         assert_eq!(key(line, phong), (line, Shading::default()));
         assert_eq!(key(Kind::MeshOpaque, phong), (Kind::MeshOpaque, phong));

@@ -2,6 +2,7 @@
 //! the 3D views. They read a [`crate::report::Report`] and never compute matrices themselves.
 
 pub mod chain;
+pub mod fold;
 pub mod glossary;
 pub mod labels;
 pub mod matrix_view;

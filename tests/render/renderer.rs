@@ -404,18 +404,19 @@ fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
     }
     assert!(has("perspective", "MeshOpaque") && has("perspective", "MeshTranslucent"));
     // Its meshes are lit per fragment or not at all: no flat or Gouraud code is compiled,
-    // and its (unlit) shadow carries no lighting code.
+    // and its shadow shares the meshes' shader.
     let phong_only = "Shading { flat: false, gouraud: false, phong: true }";
     assert!(
         made["perspective"]
             .iter()
-            .filter(|k| k.starts_with("Mesh"))
+            .filter(|k| k.starts_with("Mesh") || k.starts_with("Shadow"))
             .all(|k| k.ends_with(phong_only)),
         "{:?}",
         made["perspective"]
     );
-    assert!(made["perspective"]
-        .iter()
-        .any(|k| k == "Shadow { darkens: false, only_on_receivers: false }"));
+    assert!(has(
+        "perspective",
+        "Shadow { darkens: false, only_on_receivers: false }"
+    ));
     assert!(has("particles", "Particles"));
 }
