@@ -8,6 +8,7 @@ use bytemuck::{Pod, Zeroable};
 use egui_wgpu::wgpu;
 use wgpu::util::DeviceExt;
 
+use super::sources::Stage;
 use super::{SceneRenderer, ViewFrame, ViewResources};
 use crate::scene::Scene;
 
@@ -56,9 +57,12 @@ impl RenderResources {
     }
 
     fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("lousa composite shader"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("shaders/composite.wgsl").into()),
+        // One module per stage: see `sources` for why.
+        let [vertex_shader, fragment_shader] = [Stage::Vertex, Stage::Fragment].map(|stage| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("lousa composite shader"),
+                source: wgpu::ShaderSource::Wgsl(super::sources::composite(stage).into()),
+            })
         });
         let composite_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lousa composite layout"),
@@ -100,7 +104,7 @@ impl RenderResources {
             label: Some("lousa composite"),
             layout: Some(&layout),
             vertex: wgpu::VertexState {
-                module: &shader,
+                module: &vertex_shader,
                 entry_point: Some("vs_composite"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
                 buffers: &[],
@@ -109,7 +113,7 @@ impl RenderResources {
             depth_stencil: None,
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
-                module: &shader,
+                module: &fragment_shader,
                 entry_point: Some("fs_composite"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
                 targets: &[Some(wgpu::ColorTargetState {

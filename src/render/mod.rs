@@ -13,6 +13,7 @@ pub mod headless;
 mod particles;
 mod pipelines;
 pub mod readback;
+mod sources;
 pub mod target;
 pub mod warm_up;
 
@@ -196,13 +197,6 @@ pub fn clamp_size(device: &wgpu::Device, size: [u32; 2]) -> [u32; 2] {
     size.map(|s| s.clamp(1, largest.max(1)))
 }
 
-/// The scene shader: the lighting guards shared with the CPU reference, then the WGSL file.
-fn scene_shader_source() -> String {
-    crate::scene::lighting::wgsl()
-        + &crate::scene::particles::wgsl()
-        + include_str!("shaders/scene.wgsl")
-}
-
 /// Which pipeline a mesh draw uses.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum MeshPass {
@@ -253,10 +247,6 @@ pub struct SceneRenderer {
 
 impl SceneRenderer {
     pub fn new(device: &wgpu::Device) -> Self {
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("lousa scene shader"),
-            source: wgpu::ShaderSource::Wgsl(scene_shader_source().into()),
-        });
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("lousa frame layout"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -277,7 +267,7 @@ impl SceneRenderer {
         });
 
         Self {
-            pipelines: pipelines::Pipelines::new(&layout, &shader),
+            pipelines: pipelines::Pipelines::new(&layout),
             frame_layout,
             meshes: HashMap::new(),
             gpu_particles: None,
@@ -901,37 +891,5 @@ fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> MeshI
         diffuse: material.diffuse.extend(material.shading.code()).to_array(),
         specular: material.specular.extend(material.shininess).to_array(),
         grid: [material.grid_spacing.max(0.0), 0.45, 0.0, 0.0],
-    }
-}
-
-#[cfg(test)]
-mod shader_source_tests {
-    use super::*;
-
-    #[test]
-    fn the_shader_uses_the_shared_lighting_guards() {
-        let source = scene_shader_source();
-        assert!(source.starts_with(&crate::scene::lighting::wgsl()));
-        let file = include_str!("shaders/scene.wgsl");
-        // The lighting function, from its signature to its closing brace.
-        let start = file.find("fn phong(").expect("phong() in the shader");
-        let length = file[start..].find("\n}\n").expect("the end of phong()");
-        let phong = &file[start..start + length];
-        for name in [
-            "MIN_DISTANCE",
-            "MIN_ATTENUATION",
-            "MIN_COSINE",
-            "MIN_SHININESS",
-        ] {
-            assert!(
-                source.contains(&format!("const {name}")),
-                "{name} not declared"
-            );
-            assert!(phong.contains(name), "{name} not used by phong()");
-        }
-        assert!(!phong.contains("1e-"), "a literal guard is back in phong()");
-        assert!(phong.contains("i < MAX_LIGHTS"));
-        assert!(file.contains("array<Light, MAX_LIGHTS>"));
-        assert!(!file.contains("array<Light, 4>"));
     }
 }

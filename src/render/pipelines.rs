@@ -1,8 +1,11 @@
 //! The scene shader's render pipelines, grouped by what they draw: meshes, planar shadows,
 //! and the line and point overlays.
 
+use std::collections::HashMap;
+
 use egui_wgpu::wgpu;
 
+use super::sources::{self, Program, Stage};
 use super::{
     gpu, LineRaw, MeshInstanceRaw, PointRaw, VertexRaw, STENCIL_PASS_BITS, STENCIL_RECEIVER_BIT,
 };
@@ -111,8 +114,7 @@ fn receiver_stencil() -> wgpu::StencilState {
 /// What distinguishes one pipeline from another.
 struct Spec<'a> {
     label: &'a str,
-    vs: &'a str,
-    fs: &'a str,
+    program: Program,
     buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
     blend: Option<wgpu::BlendState>,
     depth_write: bool,
@@ -121,9 +123,9 @@ struct Spec<'a> {
     bias: wgpu::DepthBiasState,
 }
 
-/// The lighting code a mesh pipeline's shader carries (the shader's override constants
-/// `FLAT`, `GOURAUD`, `PHONG`): the shading modes a scene's meshes use. Unlit needs no code;
-/// a mode left out costs no shader compile time, which a software rasterizer pays at start.
+/// The lighting code a mesh pipeline's shaders carry (the constants `FLAT`, `GOURAUD`, `PHONG`
+/// in front of their source): the shading modes a scene's meshes use. Unlit needs no code; a
+/// mode left out costs no shader compile time, which a software rasterizer pays at start.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
 pub(super) struct Shading {
     pub flat: bool,
@@ -142,13 +144,12 @@ impl Shading {
         })
     }
 
-    fn constants(self) -> [(&'static str, f64); 3] {
-        let value = |on: bool| if on { 1.0 } else { 0.0 };
-        [
-            ("FLAT", value(self.flat)),
-            ("GOURAUD", value(self.gouraud)),
-            ("PHONG", value(self.phong)),
-        ]
+    /// Its WGSL declarations.
+    pub fn wgsl(self) -> String {
+        format!(
+            "const FLAT: bool = {};\nconst GOURAUD: bool = {};\nconst PHONG: bool = {};\n",
+            self.flat, self.gouraud, self.phong
+        )
     }
 }
 
@@ -157,8 +158,7 @@ impl<'a> Spec<'a> {
     fn mesh(label: &'a str) -> Self {
         Self {
             label,
-            vs: "vs_mesh",
-            fs: "fs_mesh",
+            program: Program::Mesh,
             buffers: &MESH_BUFFERS,
             blend: None,
             depth_write: true,
@@ -183,13 +183,12 @@ impl<'a> Spec<'a> {
     /// A line or point pipeline, depth tested or drawn on top of everything.
     fn overlay(
         label: &'a str,
-        shader: (&'a str, &'a str),
+        program: Program,
         buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
         on_top: bool,
     ) -> Self {
         Self {
-            vs: shader.0,
-            fs: shader.1,
+            program,
             buffers,
             blend: Some(wgpu::BlendState::ALPHA_BLENDING),
             depth_write: !on_top,
@@ -203,28 +202,24 @@ impl<'a> Spec<'a> {
     }
 }
 
-/// Builds pipelines from one shader and layout.
+/// Builds pipelines from one layout and a program's two shader modules.
 struct Maker<'a> {
     device: &'a wgpu::Device,
     layout: &'a wgpu::PipelineLayout,
-    shader: &'a wgpu::ShaderModule,
+    vertex: &'a wgpu::ShaderModule,
+    fragment: &'a wgpu::ShaderModule,
 }
 
 impl Maker<'_> {
-    fn make(&self, spec: Spec, shading: Shading) -> wgpu::RenderPipeline {
-        let constants = shading.constants();
-        let compilation_options = wgpu::PipelineCompilationOptions {
-            constants: &constants,
-            ..Default::default()
-        };
+    fn make(&self, spec: Spec) -> wgpu::RenderPipeline {
         self.device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(spec.label),
                 layout: Some(self.layout),
                 vertex: wgpu::VertexState {
-                    module: self.shader,
-                    entry_point: Some(spec.vs),
-                    compilation_options: compilation_options.clone(),
+                    module: self.vertex,
+                    entry_point: Some(spec.program.entry_point(Stage::Vertex)),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
                     buffers: spec.buffers,
                 },
                 primitive: wgpu::PrimitiveState {
@@ -244,9 +239,9 @@ impl Maker<'_> {
                     ..Default::default()
                 },
                 fragment: Some(wgpu::FragmentState {
-                    module: self.shader,
-                    entry_point: Some(spec.fs),
-                    compilation_options: compilation_options.clone(),
+                    module: self.fragment,
+                    entry_point: Some(spec.program.entry_point(Stage::Fragment)),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: gpu::PICTURE_FORMAT,
                         blend: spec.blend,
@@ -298,8 +293,6 @@ impl Kind {
     fn spec(self) -> Spec<'static> {
         let tint = wgpu::BlendState::ALPHA_BLENDING;
         let receivers_only = |only: bool| if only { 0xff } else { STENCIL_PASS_BITS };
-        let line = ("vs_line", "fs_line");
-        let point = ("vs_point", "fs_point");
         match self {
             Kind::MeshOpaque => Spec::mesh("lousa mesh opaque"),
             Kind::MeshReceiver => Spec {
@@ -325,21 +318,24 @@ impl Kind {
                 receivers_only(only_on_receivers),
             ),
             Kind::DarkeningResolve => Spec {
-                vs: "vs_fullscreen",
-                fs: "fs_darkening_resolve",
+                program: Program::Darkening,
                 buffers: &[],
                 blend: Some(RESOLVE_BLEND),
                 depth_write: false,
                 depth_compare: wgpu::CompareFunction::Always,
                 ..Spec::mesh("lousa darkening resolve")
             },
-            Kind::Line { on_top } => Spec::overlay("lousa lines", line, &LINE_BUFFERS, on_top),
-            Kind::Point { on_top } => Spec::overlay("lousa points", point, &POINT_BUFFERS, on_top),
+            Kind::Line { on_top } => {
+                Spec::overlay("lousa lines", Program::Line, &LINE_BUFFERS, on_top)
+            }
+            Kind::Point { on_top } => {
+                Spec::overlay("lousa points", Program::Point, &POINT_BUFFERS, on_top)
+            }
             Kind::Particles => Spec {
                 blend: None,
                 ..Spec::overlay(
                     "lousa particles",
-                    ("vs_particle", "fs_particle"),
+                    Program::Particle,
                     &super::particles::BUFFERS,
                     false,
                 )
@@ -352,9 +348,10 @@ impl Kind {
 /// every pipeline is a program to compile (and, without a GPU, machine code to generate),
 /// and a lesson's first picture need not wait for the ones it does not use.
 pub(super) struct Pipelines {
-    made: std::collections::HashMap<(Kind, Shading), wgpu::RenderPipeline>,
+    made: HashMap<(Kind, Shading), wgpu::RenderPipeline>,
+    /// Each stage's module, made the first time a pipeline needs it.
+    modules: HashMap<(Program, Stage, Shading), wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
-    shader: wgpu::ShaderModule,
 }
 
 /// The key of a pipeline: the shading only tells mesh pipelines apart.
@@ -368,11 +365,11 @@ fn key(kind: Kind, shading: Shading) -> (Kind, Shading) {
 
 impl Pipelines {
     /// None made yet.
-    pub fn new(layout: &wgpu::PipelineLayout, shader: &wgpu::ShaderModule) -> Self {
+    pub fn new(layout: &wgpu::PipelineLayout) -> Self {
         Self {
-            made: std::collections::HashMap::new(),
+            made: HashMap::new(),
+            modules: HashMap::new(),
             layout: layout.clone(),
-            shader: shader.clone(),
         }
     }
 
@@ -385,15 +382,42 @@ impl Pipelines {
     ) {
         for kind in kinds {
             let key = key(kind, shading);
-            if !self.made.contains_key(&key) {
-                let maker = Maker {
-                    device,
-                    layout: &self.layout,
-                    shader: &self.shader,
-                };
-                self.made.insert(key, maker.make(kind.spec(), key.1));
+            if self.made.contains_key(&key) {
+                continue;
             }
+            let spec = kind.spec();
+            let [vertex, fragment] = [Stage::Vertex, Stage::Fragment]
+                .map(|stage| self.module(device, spec.program, stage, key.1));
+            let maker = Maker {
+                device,
+                layout: &self.layout,
+                vertex: &vertex,
+                fragment: &fragment,
+            };
+            self.made.insert(key, maker.make(spec));
         }
+    }
+
+    /// The module of `program`'s `stage` with the part of `shading` it depends on.
+    fn module(
+        &mut self,
+        device: &wgpu::Device,
+        program: Program,
+        stage: Stage,
+        shading: Shading,
+    ) -> wgpu::ShaderModule {
+        let shading = program.shading_of(stage, shading);
+        self.modules
+            .entry((program, stage, shading))
+            .or_insert_with(|| {
+                device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(program.entry_point(stage)),
+                    source: wgpu::ShaderSource::Wgsl(
+                        sources::source(program, stage, shading).into(),
+                    ),
+                })
+            })
+            .clone()
     }
 
     /// The pipelines made so far, sorted by name (a mesh pipeline's name ends in its
@@ -439,8 +463,8 @@ mod tests {
             }
         );
         assert_eq!(
-            Shading::of([ShadingMode::Flat, ShadingMode::Gouraud]).constants(),
-            [("FLAT", 1.0), ("GOURAUD", 1.0), ("PHONG", 0.0)]
+            Shading::of([ShadingMode::Flat, ShadingMode::Gouraud]).wgsl(),
+            "const FLAT: bool = true;\nconst GOURAUD: bool = true;\nconst PHONG: bool = false;\n"
         );
     }
 

@@ -15,6 +15,8 @@ struct Out {
     @location(0) uv: vec2<f32>,
 }
 
+//// vertex
+
 @vertex
 fn vs_composite(@builtin(vertex_index) index: u32) -> Out {
     // One triangle covering the viewport.
@@ -26,6 +28,8 @@ fn vs_composite(@builtin(vertex_index) index: u32) -> Out {
     out.uv = mix(composite.uv_rect.xy, composite.uv_rect.zw, t);
     return out;
 }
+
+//// fragment
 
 @fragment
 fn fs_composite(in: Out) -> @location(0) vec4<f32> {

@@ -1,0 +1,267 @@
+//! The WGSL of the scene's shader modules: one module per program and stage, each with exactly
+//! one entry point and no override constants.
+//!
+//! That shape is what keeps a browser's start cheap. For each pipeline stage, wgpu's WebGL2
+//! backend turns a module into GLSL; a module with several entry points, or with overrides,
+//! is first cloned, cut down to the stage and validated again, and on this courseware's first
+//! frame that repeated work was the largest part of the wasm the browser compiled twice (once
+//! quickly, then optimised because it ran so much). A module of one entry point is written
+//! out as it is.
+//!
+//! Each program's file (`shaders/<program>.wgsl`) has a shared part, then `//// vertex` and
+//! `//// fragment` sections; a module is the shared constants, the frame uniform, the helpers
+//! its stage calls, the shared part and that stage's section.
+
+use super::pipelines::Shading;
+
+/// What a pipeline draws, as far as its shaders go.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub(super) enum Program {
+    /// Meshes and their planar shadows.
+    Mesh,
+    Line,
+    Point,
+    Particle,
+    /// The darkening shadows' resolve over the whole view.
+    Darkening,
+}
+
+/// A pipeline stage with a shader.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub(super) enum Stage {
+    Vertex,
+    Fragment,
+}
+
+const FRAME: &str = include_str!("shaders/frame.wgsl");
+const COLOR: &str = include_str!("shaders/color.wgsl");
+const LIGHTING: &str = include_str!("shaders/lighting.wgsl");
+const QUAD: &str = include_str!("shaders/quad.wgsl");
+const COMPOSITE: &str = include_str!("shaders/composite.wgsl");
+
+const VERTEX_MARK: &str = "//// vertex\n";
+const FRAGMENT_MARK: &str = "//// fragment\n";
+
+impl Program {
+    /// Every program.
+    #[cfg(test)]
+    pub const ALL: [Program; 5] = [
+        Program::Mesh,
+        Program::Line,
+        Program::Point,
+        Program::Particle,
+        Program::Darkening,
+    ];
+
+    fn file(self) -> &'static str {
+        match self {
+            Program::Mesh => include_str!("shaders/mesh.wgsl"),
+            Program::Line => include_str!("shaders/line.wgsl"),
+            Program::Point => include_str!("shaders/point.wgsl"),
+            Program::Particle => include_str!("shaders/particle.wgsl"),
+            Program::Darkening => include_str!("shaders/darkening.wgsl"),
+        }
+    }
+
+    /// The name of the entry point of its `stage`.
+    pub fn entry_point(self, stage: Stage) -> &'static str {
+        match (self, stage) {
+            (Program::Mesh, Stage::Vertex) => "vs_mesh",
+            (Program::Mesh, Stage::Fragment) => "fs_mesh",
+            (Program::Line, Stage::Vertex) => "vs_line",
+            (Program::Line, Stage::Fragment) => "fs_line",
+            (Program::Point, Stage::Vertex) => "vs_point",
+            (Program::Point, Stage::Fragment) => "fs_point",
+            (Program::Particle, Stage::Vertex) => "vs_particle",
+            (Program::Particle, Stage::Fragment) => "fs_particle",
+            (Program::Darkening, Stage::Vertex) => "vs_fullscreen",
+            (Program::Darkening, Stage::Fragment) => "fs_darkening_resolve",
+        }
+    }
+
+    /// The helper files its `stage` calls into.
+    fn helpers(self, stage: Stage) -> &'static [&'static str] {
+        match (self, stage) {
+            // Gouraud lights the vertices.
+            (Program::Mesh, Stage::Vertex) => &[LIGHTING],
+            (Program::Mesh, Stage::Fragment) => &[COLOR, LIGHTING],
+            (Program::Line | Program::Point | Program::Particle, Stage::Vertex) => &[QUAD],
+            (Program::Particle, Stage::Fragment) => &[COLOR],
+            _ => &[],
+        }
+    }
+
+    /// The part of `shading` its `stage` depends on: the lighting code only concerns meshes,
+    /// and their vertex stage only Gouraud.
+    pub fn shading_of(self, stage: Stage, shading: Shading) -> Shading {
+        match (self, stage) {
+            (Program::Mesh, Stage::Fragment) => shading,
+            (Program::Mesh, Stage::Vertex) => Shading {
+                gouraud: shading.gouraud,
+                ..Shading::default()
+            },
+            _ => Shading::default(),
+        }
+    }
+}
+
+/// The WGSL of `program`'s `stage` module with the lighting code of `shading` (for meshes).
+pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String {
+    let mut source = crate::scene::lighting::wgsl();
+    if program == Program::Particle {
+        source += &crate::scene::particles::wgsl();
+    }
+    if program == Program::Mesh {
+        source += &shading.wgsl();
+    }
+    source += FRAME;
+    for helper in program.helpers(stage) {
+        source += helper;
+    }
+    let (shared, vertex, fragment) = sections(program.file());
+    source += shared;
+    source += match stage {
+        Stage::Vertex => vertex,
+        Stage::Fragment => fragment,
+    };
+    source
+}
+
+/// The composite's module for `stage` (see `callback`): its file's shared part and that
+/// stage's section, with nothing of the scene's in front.
+pub(super) fn composite(stage: Stage) -> String {
+    let (shared, vertex, fragment) = sections(COMPOSITE);
+    shared.to_owned()
+        + match stage {
+            Stage::Vertex => vertex,
+            Stage::Fragment => fragment,
+        }
+}
+
+/// A program file's shared part and its vertex and fragment sections (empty where a mark is
+/// missing; the tests check that none is).
+fn sections(file: &str) -> (&str, &str, &str) {
+    let (shared, stages) = file.split_once(VERTEX_MARK).unwrap_or((file, ""));
+    let (vertex, fragment) = stages.split_once(FRAGMENT_MARK).unwrap_or((stages, ""));
+    (shared, vertex, fragment)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn every_shading() -> impl Iterator<Item = Shading> {
+        (0..8).map(|bits| Shading {
+            flat: bits & 1 != 0,
+            gouraud: bits & 2 != 0,
+            phong: bits & 4 != 0,
+        })
+    }
+
+    #[test]
+    fn every_module_has_its_stage_s_entry_point_and_no_other() {
+        for program in Program::ALL {
+            for stage in [Stage::Vertex, Stage::Fragment] {
+                let source = source(program, stage, Shading::default());
+                let (mine, other) = match stage {
+                    Stage::Vertex => ("@vertex", "@fragment"),
+                    Stage::Fragment => ("@fragment", "@vertex"),
+                };
+                assert_eq!(source.matches(mine).count(), 1, "{program:?} {stage:?}");
+                assert!(!source.contains(other), "{program:?} {stage:?}");
+                assert!(!source.contains("override "), "{program:?} {stage:?}");
+                let entry = format!("fn {}(", program.entry_point(stage));
+                assert!(source.contains(&entry), "{program:?} {stage:?}");
+                assert!(
+                    !source.contains("////"),
+                    "a mark left in {program:?} {stage:?}"
+                );
+            }
+        }
+    }
+
+    fn parse_and_validate(source: &str) -> Result<(), String> {
+        use egui_wgpu::wgpu::naga;
+        let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .map(|_| ())
+        .map_err(|e| format!("{e:?}"))
+    }
+
+    #[test]
+    fn the_composite_s_modules_have_one_entry_point_each() {
+        for (stage, mine, other) in [
+            (Stage::Vertex, "@vertex", "@fragment"),
+            (Stage::Fragment, "@fragment", "@vertex"),
+        ] {
+            let source = composite(stage);
+            assert_eq!(source.matches(mine).count(), 1);
+            assert!(!source.contains(other) && !source.contains("////"));
+            assert_eq!(parse_and_validate(&source), Ok(()), "{stage:?}");
+        }
+    }
+
+    #[test]
+    fn every_module_parses_and_validates() {
+        for program in Program::ALL {
+            for stage in [Stage::Vertex, Stage::Fragment] {
+                for shading in every_shading() {
+                    let source = source(program, stage, shading);
+                    let validated = parse_and_validate(&source);
+                    assert_eq!(validated, Ok(()), "{program:?} {stage:?} {shading:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn only_mesh_modules_depend_on_the_shading() {
+        let gouraud = Shading {
+            gouraud: true,
+            phong: true,
+            flat: false,
+        };
+        assert_eq!(Program::Mesh.shading_of(Stage::Fragment, gouraud), gouraud);
+        assert_eq!(
+            Program::Mesh.shading_of(Stage::Vertex, gouraud),
+            Shading {
+                gouraud: true,
+                ..Shading::default()
+            }
+        );
+        assert_eq!(
+            Program::Line.shading_of(Stage::Fragment, gouraud),
+            Shading::default()
+        );
+    }
+
+    #[test]
+    fn the_phong_model_uses_the_shared_lighting_guards() {
+        let source = source(Program::Mesh, Stage::Fragment, Shading::default());
+        assert!(source.starts_with(&crate::scene::lighting::wgsl()));
+        // The lighting function, from its signature to its closing brace.
+        let start = LIGHTING.find("fn phong(").expect("phong() in the shader");
+        let length = LIGHTING[start..].find("\n}\n").expect("the end of phong()");
+        let phong = &LIGHTING[start..start + length];
+        for name in [
+            "MIN_DISTANCE",
+            "MIN_ATTENUATION",
+            "MIN_COSINE",
+            "MIN_SHININESS",
+        ] {
+            assert!(
+                source.contains(&format!("const {name}")),
+                "{name} not declared"
+            );
+            assert!(phong.contains(name), "{name} not used by phong()");
+        }
+        assert!(!phong.contains("1e-"), "a literal guard is back in phong()");
+        assert!(phong.contains("i < MAX_LIGHTS"));
+        assert!(FRAME.contains("array<Light, MAX_LIGHTS>"));
+        assert!(!FRAME.contains("array<Light, 4>"));
+    }
+}
