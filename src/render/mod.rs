@@ -357,8 +357,7 @@ impl SceneRenderer {
             None
         };
         let particles_drawn = gpu_cloud.is_some() || resources.particles.is_loaded();
-        // One shading for the whole scene (not per view): every view then shares its programs.
-        let shading = Shading::of(scene.meshes.iter().map(|m| m.material.shading));
+        let shading = scene_shading(scene);
         self.pipelines.prepare(
             device,
             shading,
@@ -372,6 +371,18 @@ impl SceneRenderer {
             shading,
         };
         self.record(&mut pass, &drawing, &overlays, gpu_cloud);
+    }
+
+    /// Whether drawing `scene` through `frame` would make a pipeline not made yet (a view
+    /// with particles always would: whether it draws them is known only once uploaded).
+    pub fn would_make_pipelines(&self, scene: &Scene, frame: &ViewFrame) -> bool {
+        let (_, draws) = mesh_draws(scene, frame);
+        let (_, _, ranges) = overlays(scene, frame);
+        let particles = visible_particles(scene, frame).is_some();
+        let shading = scene_shading(scene);
+        pipeline_kinds(&draws, &ranges, particles)
+            .into_iter()
+            .any(|kind| self.pipelines.get(kind, shading).is_none())
     }
 
     /// Lesson-made meshes change with the state: forget the ones this scene no longer has
@@ -522,6 +533,11 @@ impl SceneRenderer {
             pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
         }
     }
+}
+
+/// One shading for the whole scene (not per view): every view then shares its programs.
+fn scene_shading(scene: &Scene) -> Shading {
+    Shading::of(scene.meshes.iter().map(|m| m.material.shading))
 }
 
 /// The pipelines a view's draws use.
@@ -752,6 +768,24 @@ fn upload_overlays(
     scene: &Scene,
     frame: &ViewFrame,
 ) -> OverlayRanges {
+    let (lines, points, ranges) = overlays(scene, frame);
+    resources.lines.upload(
+        device,
+        queue,
+        "lousa line instances",
+        bytemuck::cast_slice(&lines),
+    );
+    resources.points.upload(
+        device,
+        queue,
+        "lousa point instances",
+        bytemuck::cast_slice(&points),
+    );
+    ranges
+}
+
+/// The visible lines and points, depth-tested ones first, "on top" ones last.
+fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, Vec<PointRaw>, OverlayRanges) {
     let visible = |layers: Layers| layers & frame.layers != 0;
     let mut lines: Vec<LineRaw> = Vec::new();
     let mut points: Vec<PointRaw> = Vec::new();
@@ -792,19 +826,7 @@ fn upload_overlays(
     }
     ranges.lines = lines.len() as u32;
     ranges.points = points.len() as u32;
-    resources.lines.upload(
-        device,
-        queue,
-        "lousa line instances",
-        bytemuck::cast_slice(&lines),
-    );
-    resources.points.upload(
-        device,
-        queue,
-        "lousa point instances",
-        bytemuck::cast_slice(&points),
-    );
-    ranges
+    (lines, points, ranges)
 }
 
 /// The view's pass: clears to the background (given sRGB-encoded, as the picture stores

@@ -15,9 +15,10 @@ use crate::scene::{Scene, View};
 /// The warm-up pictures' side in pixels: big enough that every draw covers a pixel.
 const SIDE: u32 = 8;
 
-/// Records a tiny picture of `scene` through each of `views` into `encoder` (the caller
-/// submits it): the renderer makes, and the GPU compiles, exactly the pipelines these views
-/// draw with. Returns the pictures (to composite one, and to keep them alive until then).
+/// Records a tiny picture of `scene` through the first of `views` and through each other one
+/// that draws with a pipeline the ones before did not, into `encoder` (the caller submits
+/// it): the renderer makes, and the GPU compiles, exactly the pipelines these views draw
+/// with. Returns the pictures (to composite one, and to keep them alive until then).
 pub fn record(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -27,15 +28,17 @@ pub fn record(
     views: &[View],
 ) -> Vec<ViewResources> {
     let size = [SIDE, SIDE];
-    views
-        .iter()
-        .map(|view| {
-            let mut resources = ViewResources::new(device, renderer, size);
-            let frame = ViewFrame::new(view, size);
-            renderer.render(device, queue, encoder, &mut resources, scene, &frame);
-            resources
-        })
-        .collect()
+    let mut pictures = Vec::new();
+    for view in views {
+        let frame = ViewFrame::new(view, size);
+        if !pictures.is_empty() && !renderer.would_make_pipelines(scene, &frame) {
+            continue;
+        }
+        let mut resources = ViewResources::new(device, renderer, size);
+        renderer.render(device, queue, encoder, &mut resources, scene, &frame);
+        pictures.push(resources);
+    }
+    pictures
 }
 
 /// A render pass clearing a throwaway `SIDE × SIDE` texture of `format` (the screen's),

@@ -344,14 +344,15 @@ fn shadows_marked_for_receivers_fall_only_on_receivers() {
     assert_pixel(&picture, at(2.8), floor, 1, "outside the shadow");
 }
 
-/// The start-up's warm-up (a tiny picture of the first lesson through each of its views)
-/// makes exactly the pipelines its real pictures use: a real-size picture of every view
+/// The start-up's warm-up (a tiny picture of the first lesson through each of its views that
+/// needs a pipeline the ones before did not) makes exactly the pipelines its real pictures use: a real-size picture of every view
 /// afterwards makes none, and none is made that the lesson does not draw with.
 #[test]
 fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
     use lousa::render::{warm_up, SceneRenderer, ViewFrame, ViewResources};
     let gpu = gpu();
     let mut made = std::collections::HashMap::new();
+    let mut pictured = std::collections::HashMap::new();
     for lesson in lousa::lessons::registry() {
         let scene = lesson.scene(lousa::i18n::Language::Pt);
         let views = lesson.views(lousa::i18n::Language::Pt);
@@ -372,7 +373,8 @@ fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
             &views,
         );
         gpu.queue.submit([encoder.finish()]);
-        assert_eq!(pictures.len(), views.len());
+        assert!(!pictures.is_empty() && pictures.len() <= views.len());
+        pictured.insert(lesson.id(), (pictures.len(), views.len()));
         let warmed = renderer.pipelines_made();
         for view in &views {
             let mut resources = ViewResources::new(&gpu.device, &renderer, SIZE);
@@ -419,4 +421,10 @@ fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
         "Shadow { darkens: false, only_on_receivers: false }"
     ));
     assert!(has("particles", "Particles"));
+    // A view that draws with no pipeline the views before it did is not warmed up.
+    let (warmed, views) = pictured["perspective"];
+    assert!(
+        warmed < views,
+        "perspective warmed up {warmed} of {views} views"
+    );
 }
