@@ -76,7 +76,8 @@ pub struct LousaApp {
     show_lesson_menu: bool,
     show_glossary: bool,
     show_progress: bool,
-    gpu_available: bool,
+    /// The views' pictures (`None` without a GPU).
+    pictures: Option<crate::render::callback::Pictures>,
     /// The open exercise.
     exercise: Option<Session>,
     progress: Progress,
@@ -104,7 +105,7 @@ impl LousaApp {
         crate::ui::install_fonts(&cc.egui_ctx);
         // Ctrl + / Ctrl − scale the text (the shell's own, remembered), not egui's zoom.
         cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = false);
-        let gpu_available = match &cc.wgpu_render_state {
+        let pictures = match &cc.wgpu_render_state {
             Some(render_state) => {
                 RenderResources::install(render_state);
                 // A software adapter (lavapipe) computes, but slower than the CPU step.
@@ -113,9 +114,9 @@ impl LousaApp {
                 crate::scene::particles::set_gpu_compute_available(
                     hardware && crate::render::compute::supported(&render_state.device),
                 );
-                true
+                Some(crate::render::callback::Pictures::new(render_state))
             }
-            None => false,
+            None => None,
         };
         let mut app = Self {
             lessons: registry(),
@@ -132,7 +133,7 @@ impl LousaApp {
             show_lesson_menu: false,
             show_glossary: false,
             show_progress: false,
-            gpu_available,
+            pictures,
             exercise: None,
             progress: Progress::default(),
             progress_store: Box::new(MemoryStore::default()),
@@ -870,7 +871,7 @@ impl LousaApp {
         views: &[crate::scene::View],
     ) -> Vec<(usize, ViewEvent)> {
         let mut events = Vec::new();
-        if !self.gpu_available {
+        if self.pictures.is_none() {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.label(RichText::new(tr(self.lang, "no_gpu")).color(palette::of(ui).warning));
             });
@@ -885,7 +886,15 @@ impl LousaApp {
             let view = &views[index];
             let key = egui::Id::unique(("view", lesson_id, view.id));
             sizes.insert(view.id, size);
-            for event in view_widget(ui, self.lang, key, view, scene, size) {
+            for event in view_widget(
+                ui,
+                self.lang,
+                key,
+                view,
+                scene,
+                size,
+                self.pictures.as_ref(),
+            ) {
                 events.push((index, event));
             }
         };

@@ -68,12 +68,18 @@ impl LousaApp {
             );
             ui.horizontal_top(|ui| {
                 match views.get(view_index) {
-                    Some(view) if self.gpu_available => {
+                    Some(view) if self.pictures.is_some() => {
                         let key = egui::Id::unique(("view", self.lesson().id(), view.id));
                         self.view_sizes.insert(view.id, view_size);
-                        for event in
-                            crate::ui::viewport::view_widget(ui, lang, key, view, &scene, view_size)
-                        {
+                        for event in crate::ui::viewport::view_widget(
+                            ui,
+                            lang,
+                            key,
+                            view,
+                            &scene,
+                            view_size,
+                            self.pictures.as_ref(),
+                        ) {
                             events.push((view_index, event));
                         }
                     }

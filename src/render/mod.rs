@@ -2,7 +2,7 @@
 //!
 //! Lessons never reach this module: they hand over data, and this module turns it into
 //! draw calls. Pictures are rendered into a [`ViewTarget`] (multisampled colour and
-//! depth/stencil, resolved into a texture) which the egui [`callback`] composites and the
+//! depth/stencil, resolved into a texture) which egui shows as an image (see [`callback`]) and the
 //! [`readback`] module copies out for PNG export and tests.
 
 pub mod callback;

@@ -37,7 +37,6 @@ const FRAME: &str = include_str!("shaders/frame.wgsl");
 const COLOR: &str = include_str!("shaders/color.wgsl");
 const LIGHTING: &str = include_str!("shaders/lighting.wgsl");
 const QUAD: &str = include_str!("shaders/quad.wgsl");
-const COMPOSITE: &str = include_str!("shaders/composite.wgsl");
 
 const VERTEX_MARK: &str = "//// vertex\n";
 const FRAGMENT_MARK: &str = "//// fragment\n";
@@ -127,17 +126,6 @@ pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String
     source
 }
 
-/// The composite's module for `stage` (see `callback`): its file's shared part and that
-/// stage's section, with nothing of the scene's in front.
-pub(super) fn composite(stage: Stage) -> String {
-    let (shared, vertex, fragment) = sections(COMPOSITE);
-    shared.to_owned()
-        + match stage {
-            Stage::Vertex => vertex,
-            Stage::Fragment => fragment,
-        }
-}
-
 /// A program file's shared part and its vertex and fragment sections (empty where a mark is
 /// missing; the tests check that none is).
 fn sections(file: &str) -> (&str, &str, &str) {
@@ -190,19 +178,6 @@ mod tests {
         .validate(&module)
         .map(|_| ())
         .map_err(|e| format!("{e:?}"))
-    }
-
-    #[test]
-    fn the_composite_s_modules_have_one_entry_point_each() {
-        for (stage, mine, other) in [
-            (Stage::Vertex, "@vertex", "@fragment"),
-            (Stage::Fragment, "@fragment", "@vertex"),
-        ] {
-            let source = composite(stage);
-            assert_eq!(source.matches(mine).count(), 1);
-            assert!(!source.contains(other) && !source.contains("////"));
-            assert_eq!(parse_and_validate(&source), Ok(()), "{stage:?}");
-        }
     }
 
     #[test]

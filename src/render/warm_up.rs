@@ -18,7 +18,7 @@ const SIDE: u32 = 8;
 /// Records a tiny picture of `scene` through the first of `views` and through each other one
 /// that draws with a pipeline the ones before did not, into `encoder` (the caller submits
 /// it): the renderer makes, and the GPU compiles, exactly the pipelines these views draw
-/// with. Returns the pictures (to composite one, and to keep them alive until then).
+/// with. Returns the pictures (to keep them alive until the work is submitted).
 pub fn record(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -43,7 +43,7 @@ pub fn record(
 
 /// A render pass clearing a throwaway `SIDE × SIDE` texture of `format` (the screen's),
 /// to draw into as if it were the screen.
-pub fn throwaway_pass<'e>(
+fn throwaway_pass<'e>(
     device: &wgpu::Device,
     encoder: &'e mut wgpu::CommandEncoder,
     format: wgpu::TextureFormat,

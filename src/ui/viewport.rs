@@ -8,7 +8,7 @@ use egui::{Pos2, Rect, Sense, Vec2};
 use glam::{Vec2 as GVec2, Vec3};
 
 use crate::i18n::{tr, Language};
-use crate::render::callback::ViewCallback;
+use crate::render::callback::{Pictures, ViewCallback};
 use crate::render::ViewFrame;
 use crate::scene::camera::{intersect_plane, ndc_from_world, pointer_ray};
 use crate::scene::{Camera, OrbitCamera, Scene, View};
@@ -58,7 +58,7 @@ fn ndc_of(rect: Rect, pos: Pos2) -> GVec2 {
 }
 
 /// Draws a view of `size` points and handles its input. `key` identifies the view's GPU
-/// picture (stable across frames).
+/// picture (stable across frames); without `pictures` (no GPU) the picture is left out.
 pub fn view_widget(
     ui: &mut egui::Ui,
     lang: Language,
@@ -66,6 +66,7 @@ pub fn view_widget(
     view: &View,
     scene: &Arc<Scene>,
     size: Vec2,
+    pictures: Option<&Pictures>,
 ) -> Vec<ViewEvent> {
     let mut events = Vec::new();
     // On a touch screen one finger scrolls the page over a view until a tap takes the view
@@ -100,18 +101,30 @@ pub fn view_widget(
     // A view scrolled out of sight (below the fold) is not rendered: its picture is made
     // when it shows. egui hands every paint callback to the renderer, seen or not.
     let visible = rect.intersects(ui.clip_rect());
-    if visible {
-        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+    let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
+    if let Some(texture) = visible
+        .then(|| pictures.and_then(|p| p.texture(key, size_px)))
+        .flatten()
+    {
+        // The callback draws the picture before egui's pass; egui shows it like any image,
+        // on whole pixels so that each screen pixel is one texel.
+        painter.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             ViewCallback {
                 key,
                 scene: Arc::clone(scene),
                 frame: ViewFrame::new(view, size_px),
-                rect,
             },
         ));
+        let min = (rect.min.to_vec2() * ppp).round() / ppp;
+        let size = egui::vec2(size_px[0] as f32, size_px[1] as f32) / ppp;
+        painter.image(
+            texture,
+            Rect::from_min_size(min.to_pos2(), size),
+            Rect::from_min_max(Pos2::ZERO, egui::pos2(1.0, 1.0)),
+            egui::Color32::WHITE,
+        );
     }
-    let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
     let title = draw_title(ui, &painter, view, rect);
     let (button_rect, export) = export_button(ui, &painter, lang, key, rect);
     if let Some(scale) = export {
