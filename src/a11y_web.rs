@@ -22,14 +22,17 @@ type Pending = Arc<Mutex<Vec<ActionRequest>>>;
 /// The plugin: takes the tree out of each frame's output and puts requests into the input.
 pub struct Mirror {
     pending: Pending,
+    /// Whether egui's accessibility tree is on: from the second frame (see `output_hook`).
+    tree_on: bool,
 }
 
 impl Mirror {
-    /// Installs the mirror on `ctx` (and turns on egui's accessibility tree).
+    /// Installs the mirror on `ctx`; it turns on egui's accessibility tree after the first
+    /// frame.
     pub fn install(ctx: &egui::Context) {
-        ctx.enable_accesskit();
         ctx.add_plugin(Self {
             pending: Arc::default(),
+            tree_on: false,
         });
     }
 }
@@ -49,15 +52,18 @@ impl egui::Plugin for Mirror {
     }
 
     fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
-        let Some(update) = output.platform_output.accesskit_update.as_ref() else {
-            return;
-        };
-        // Not in the first frame: the page's first picture does not wait for a DOM element
-        // per widget. The next frame (asked for here) mirrors the whole tree.
-        if ctx.cumulative_frame_nr() == 0 {
+        // Not in the first frame: the page's first picture waits neither for egui to build
+        // the tree nor for a DOM element per widget. The next frame (asked for here) has the
+        // tree, and mirrors all of it.
+        if !self.tree_on {
+            ctx.enable_accesskit();
+            self.tree_on = true;
             ctx.request_repaint();
             return;
         }
+        let Some(update) = output.platform_output.accesskit_update.as_ref() else {
+            return;
+        };
         let nodes: HashMap<NodeId, &Node> = update.nodes.iter().map(|(id, n)| (*id, n)).collect();
         let root = update
             .tree

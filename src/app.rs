@@ -1236,7 +1236,14 @@ impl LousaApp {
         }
     }
 
-    fn sync_link(&mut self) {
+    /// Writes the state's link into the address bar when it changed, from the second frame
+    /// on: a browser takes a while to replace the address, and the first frame is the one
+    /// a student waits for.
+    fn sync_link(&mut self, ctx: &egui::Context) {
+        if ctx.cumulative_frame_nr() == 0 {
+            ctx.request_repaint();
+            return;
+        }
         let link = self.current_link();
         if link != self.written_link {
             if let Some(bridge) = &mut self.bridge {
@@ -1334,13 +1341,13 @@ impl LousaApp {
         if self.embedding.is_some() {
             self.embed_ui(ui, frame);
             self.poll_png(&ctx, frame);
-            self.sync_link();
+            self.sync_link(&ctx);
             return;
         }
         if self.presenter.is_some() {
             self.presenter_ui(ui, frame);
             self.poll_png(&ctx, frame);
-            self.sync_link();
+            self.sync_link(&ctx);
             return;
         }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
@@ -1373,6 +1380,6 @@ impl LousaApp {
 
         self.lesson_layout(ui, frame, narrow);
         self.poll_png(&ctx, frame);
-        self.sync_link();
+        self.sync_link(&ctx);
     }
 }
