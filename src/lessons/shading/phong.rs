@@ -1,4 +1,4 @@
-//! The CPU reference of the shader's lighting (`render/shaders/scene.wgsl`, `phong()`), term
+//! The CPU reference of the shader's lighting (`render/shaders/lighting.wgsl`, `phong()`), term
 //! by term. Same formula, same constants, same conventions: the tests compare rendered pixels
 //! with it.
 //!
