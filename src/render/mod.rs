@@ -89,19 +89,13 @@ struct MeshInstanceRaw {
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
+/// A line, or a round point (a line of length zero with a radius).
 struct LineRaw {
     start: [f32; 3],
     end: [f32; 3],
     color: [f32; 4],
-    style: [f32; 2],
-}
-
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct PointRaw {
-    center: [f32; 3],
-    color: [f32; 4],
-    size_px: f32,
+    /// Width in pixels, dash length in pixels, a point's radius in pixels (0: a line).
+    style: [f32; 3],
 }
 
 #[repr(C)]
@@ -150,7 +144,6 @@ pub struct ViewResources {
     frame_bind_group: wgpu::BindGroup,
     meshes: GrowingBuffer,
     lines: GrowingBuffer,
-    points: GrowingBuffer,
     particles: particles::ParticleBuffers,
 }
 
@@ -176,7 +169,6 @@ impl ViewResources {
             frame_bind_group,
             meshes: GrowingBuffer::default(),
             lines: GrowingBuffer::default(),
-            points: GrowingBuffer::default(),
             particles: particles::ParticleBuffers::default(),
         }
     }
@@ -377,7 +369,7 @@ impl SceneRenderer {
     /// with particles always would: whether it draws them is known only once uploaded).
     pub fn would_make_pipelines(&self, scene: &Scene, frame: &ViewFrame) -> bool {
         let (_, draws) = mesh_draws(scene, frame);
-        let (_, _, ranges) = overlays(scene, frame);
+        let (_, ranges) = overlays(scene, frame);
         let particles = visible_particles(scene, frame).is_some();
         let shading = scene_shading(scene);
         pipeline_kinds(&draws, &ranges, particles)
@@ -440,14 +432,7 @@ impl SceneRenderer {
             Kind::Line { on_top: false },
             &resources.lines,
             LINE_STRIDE,
-            overlays.lines_depth(),
-        );
-        draw_overlay(
-            pass,
-            Kind::Point { on_top: false },
-            &resources.points,
-            POINT_STRIDE,
-            overlays.points_depth(),
+            overlays.depth_tested(),
         );
         // Made only for views that draw particles; `draw` skips an empty cloud.
         if use_pipeline(pass, Kind::Particles) {
@@ -474,14 +459,7 @@ impl SceneRenderer {
             Kind::Line { on_top: true },
             &resources.lines,
             LINE_STRIDE,
-            overlays.lines_on_top(),
-        );
-        draw_overlay(
-            pass,
-            Kind::Point { on_top: true },
-            &resources.points,
-            POINT_STRIDE,
-            overlays.points_on_top(),
+            overlays.on_top(),
         );
     }
 
@@ -565,10 +543,8 @@ fn pipeline_kinds(draws: &[MeshDraw], overlays: &OverlayRanges, particles: bool)
         kinds.push(Kind::DarkeningResolve);
     }
     for (kind, range) in [
-        (Kind::Line { on_top: false }, overlays.lines_depth()),
-        (Kind::Line { on_top: true }, overlays.lines_on_top()),
-        (Kind::Point { on_top: false }, overlays.points_depth()),
-        (Kind::Point { on_top: true }, overlays.points_on_top()),
+        (Kind::Line { on_top: false }, overlays.depth_tested()),
+        (Kind::Line { on_top: true }, overlays.on_top()),
     ] {
         if !range.is_empty() {
             kinds.push(kind);
@@ -581,7 +557,6 @@ fn pipeline_kinds(draws: &[MeshDraw], overlays: &OverlayRanges, particles: bool)
 }
 
 const LINE_STRIDE: u64 = std::mem::size_of::<LineRaw>() as u64;
-const POINT_STRIDE: u64 = std::mem::size_of::<PointRaw>() as u64;
 
 /// The frame uniform: the uploaded camera, the eye, the viewport and the lights.
 fn frame_uniform(scene: &Scene, frame: &ViewFrame, [w, h]: [u32; 2]) -> GpuFrame {
@@ -739,24 +714,16 @@ impl MeshDraws {
 
 /// How many lines and points are depth tested (the first ones) and how many in all.
 struct OverlayRanges {
-    lines_depth: u32,
-    lines: u32,
-    points_depth: u32,
-    points: u32,
+    depth_tested: u32,
+    all: u32,
 }
 
 impl OverlayRanges {
-    fn lines_depth(&self) -> std::ops::Range<u32> {
-        0..self.lines_depth
+    fn depth_tested(&self) -> std::ops::Range<u32> {
+        0..self.depth_tested
     }
-    fn lines_on_top(&self) -> std::ops::Range<u32> {
-        self.lines_depth..self.lines
-    }
-    fn points_depth(&self) -> std::ops::Range<u32> {
-        0..self.points_depth
-    }
-    fn points_on_top(&self) -> std::ops::Range<u32> {
-        self.points_depth..self.points
+    fn on_top(&self) -> std::ops::Range<u32> {
+        self.depth_tested..self.all
     }
 }
 
@@ -768,35 +735,24 @@ fn upload_overlays(
     scene: &Scene,
     frame: &ViewFrame,
 ) -> OverlayRanges {
-    let (lines, points, ranges) = overlays(scene, frame);
+    let (lines, ranges) = overlays(scene, frame);
     resources.lines.upload(
         device,
         queue,
-        "lousa line instances",
+        "lousa line and point instances",
         bytemuck::cast_slice(&lines),
-    );
-    resources.points.upload(
-        device,
-        queue,
-        "lousa point instances",
-        bytemuck::cast_slice(&points),
     );
     ranges
 }
 
-/// The visible lines and points, depth-tested ones first, "on top" ones last.
-fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, Vec<PointRaw>, OverlayRanges) {
+/// The visible lines and points, in one list drawn with one program: the depth-tested ones
+/// first (lines, then points, as they are drawn), the "on top" ones last.
+fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, OverlayRanges) {
     let visible = |layers: Layers| layers & frame.layers != 0;
-    let mut lines: Vec<LineRaw> = Vec::new();
-    let mut points: Vec<PointRaw> = Vec::new();
-    let mut ranges = OverlayRanges {
-        lines_depth: 0,
-        lines: 0,
-        points_depth: 0,
-        points: 0,
-    };
+    let mut marks: Vec<LineRaw> = Vec::new();
+    let mut depth_tested = 0;
     for on_top in [false, true] {
-        lines.extend(
+        marks.extend(
             scene
                 .lines
                 .iter()
@@ -805,28 +761,34 @@ fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, Vec<PointRaw>, O
                     start: l.start.to_array(),
                     end: l.end.to_array(),
                     color: l.color.srgb_rgba(),
-                    style: [l.width_px, l.dash_px],
+                    style: [l.width_px, l.dash_px, 0.0],
                 }),
         );
-        points.extend(
+        marks.extend(
             scene
                 .points
                 .iter()
                 .filter(|p| visible(p.layers) && p.on_top == on_top)
-                .map(|p| PointRaw {
-                    center: p.position.to_array(),
-                    color: p.color.srgb_rgba(),
-                    size_px: p.size_px,
+                .map(|p| {
+                    // The quad: the point's size and a pixel of margin on each side.
+                    let radius = (0.5 * p.size_px).max(0.5);
+                    LineRaw {
+                        start: p.position.to_array(),
+                        end: p.position.to_array(),
+                        color: p.color.srgb_rgba(),
+                        style: [2.0 * radius + 2.0, 0.0, radius],
+                    }
                 }),
         );
         if !on_top {
-            ranges.lines_depth = lines.len() as u32;
-            ranges.points_depth = points.len() as u32;
+            depth_tested = marks.len() as u32;
         }
     }
-    ranges.lines = lines.len() as u32;
-    ranges.points = points.len() as u32;
-    (lines, points, ranges)
+    let ranges = OverlayRanges {
+        depth_tested,
+        all: marks.len() as u32,
+    };
+    (marks, ranges)
 }
 
 /// The view's pass: clears to the background (given sRGB-encoded, as the picture stores

@@ -6,9 +6,7 @@ use std::collections::HashMap;
 use egui_wgpu::wgpu;
 
 use super::sources::{self, Program, Stage};
-use super::{
-    gpu, LineRaw, MeshInstanceRaw, PointRaw, VertexRaw, STENCIL_PASS_BITS, STENCIL_RECEIVER_BIT,
-};
+use super::{gpu, LineRaw, MeshInstanceRaw, VertexRaw, STENCIL_PASS_BITS, STENCIL_RECEIVER_BIT};
 
 const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
@@ -19,9 +17,7 @@ const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_
     12 => Float32x4
 ];
 const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
-const POINT_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32];
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x3];
 
 const MESH_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 2] = [
     Some(wgpu::VertexBufferLayout {
@@ -40,12 +36,6 @@ const LINE_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 1] =
         array_stride: std::mem::size_of::<LineRaw>() as u64,
         step_mode: wgpu::VertexStepMode::Instance,
         attributes: &LINE_ATTRIBUTES,
-    })];
-const POINT_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 1] =
-    [Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<PointRaw>() as u64,
-        step_mode: wgpu::VertexStepMode::Instance,
-        attributes: &POINT_ATTRIBUTES,
     })];
 
 /// Pulls shadows towards the eye so they never fight with their floor.
@@ -273,7 +263,6 @@ pub(super) enum Kind {
     /// Thick lines, depth tested or on top of everything.
     Line { on_top: bool },
     /// Round points, depth tested or on top of everything.
-    Point { on_top: bool },
     /// Particle clouds: opaque, depth tested, one quad per particle.
     Particles,
 }
@@ -325,12 +314,12 @@ impl Kind {
                 depth_compare: wgpu::CompareFunction::Always,
                 ..Spec::mesh("lousa darkening resolve")
             },
-            Kind::Line { on_top } => {
-                Spec::overlay("lousa lines", Program::Line, &LINE_BUFFERS, on_top)
-            }
-            Kind::Point { on_top } => {
-                Spec::overlay("lousa points", Program::Point, &POINT_BUFFERS, on_top)
-            }
+            Kind::Line { on_top } => Spec::overlay(
+                "lousa lines and points",
+                Program::Line,
+                &LINE_BUFFERS,
+                on_top,
+            ),
             Kind::Particles => Spec {
                 blend: None,
                 ..Spec::overlay(

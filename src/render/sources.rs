@@ -19,8 +19,8 @@ use super::pipelines::Shading;
 pub(super) enum Program {
     /// Meshes and their planar shadows.
     Mesh,
+    /// Lines and round points.
     Line,
-    Point,
     Particle,
     /// The darkening shadows' resolve over the whole view.
     Darkening,
@@ -44,10 +44,9 @@ const FRAGMENT_MARK: &str = "//// fragment\n";
 impl Program {
     /// Every program.
     #[cfg(test)]
-    pub const ALL: [Program; 5] = [
+    pub const ALL: [Program; 4] = [
         Program::Mesh,
         Program::Line,
-        Program::Point,
         Program::Particle,
         Program::Darkening,
     ];
@@ -56,7 +55,6 @@ impl Program {
         match self {
             Program::Mesh => include_str!("shaders/mesh.wgsl"),
             Program::Line => include_str!("shaders/line.wgsl"),
-            Program::Point => include_str!("shaders/point.wgsl"),
             Program::Particle => include_str!("shaders/particle.wgsl"),
             Program::Darkening => include_str!("shaders/darkening.wgsl"),
         }
@@ -69,8 +67,6 @@ impl Program {
             (Program::Mesh, Stage::Fragment) => "fs_mesh",
             (Program::Line, Stage::Vertex) => "vs_line",
             (Program::Line, Stage::Fragment) => "fs_line",
-            (Program::Point, Stage::Vertex) => "vs_point",
-            (Program::Point, Stage::Fragment) => "fs_point",
             (Program::Particle, Stage::Vertex) => "vs_particle",
             (Program::Particle, Stage::Fragment) => "fs_particle",
             (Program::Darkening, Stage::Vertex) => "vs_fullscreen",
@@ -84,7 +80,7 @@ impl Program {
             // Gouraud lights the vertices.
             (Program::Mesh, Stage::Vertex) => &[LIGHTING],
             (Program::Mesh, Stage::Fragment) => &[COLOR, LIGHTING],
-            (Program::Line | Program::Point | Program::Particle, Stage::Vertex) => &[QUAD],
+            (Program::Line | Program::Particle, Stage::Vertex) => &[QUAD],
             (Program::Particle, Stage::Fragment) => &[COLOR],
             _ => &[],
         }

@@ -1,20 +1,28 @@
-// Thick lines: one instanced quad per segment, extruded in screen space. Their colours, never
-// lit, arrive sRGB-encoded from the CPU.
+// Thick lines and round points (markers with a dark rim): one instanced quad each, extruded
+// in screen space. A point is a segment of length zero whose quad is its size plus a pixel on
+// each side. Their colours, never lit, arrive sRGB-encoded from the CPU. One program for both:
+// a browser without a GPU compiles each program at start.
+
+// A point's dark rim: 0.35 × its colour in linear RGB, ≈ 0.35^(1/2.4) on sRGB values.
+const RIM_DARKENING: f32 = 0.646;
 
 struct LineIn {
     @builtin(vertex_index) corner: u32,
     @location(0) start: vec3<f32>,
     @location(1) end: vec3<f32>,
     @location(2) color: vec4<f32>,
-    // width px, dash px
-    @location(3) style: vec2<f32>,
+    // width px, dash px, point radius px (0: a line)
+    @location(3) style: vec3<f32>,
 }
 
 struct LineOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) color: vec4<f32>,
     @location(1) along_px: f32,
-    @location(2) dash_px: f32,
+    @location(2) @interpolate(flat) dash_px: f32,
+    // A point's: the offset from its centre in pixels, and its radius (0 for a line).
+    @location(3) offset_px: vec2<f32>,
+    @location(4) @interpolate(flat) radius_px: f32,
 }
 
 //// vertex
@@ -26,11 +34,13 @@ fn vs_line(in: LineIn) -> LineOut {
     var out: LineOut;
     out.color = in.color;
     out.dash_px = in.style.y;
+    out.radius_px = in.style.z;
     let eps = 1e-4;
     if (a.w < eps && b.w < eps) {
         // Entirely behind the eye: a degenerate triangle outside the clip volume.
         out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
         out.along_px = 0.0;
+        out.offset_px = vec2<f32>(0.0);
         return out;
     }
     // Clip against w = eps so that the screen-space direction is meaningful.
@@ -59,11 +69,12 @@ fn vs_line(in: LineIn) -> LineOut {
     if (t > 0.5) {
         base = b;
     }
-    // Extend the ends by half a width so that joints look closed.
+    // Extend the ends by half a width so that joints look closed (and a point is a square).
     let offset_px = side * s * half_width + dir * (t * 2.0 - 1.0) * half_width;
     let offset_ndc = offset_px / half_size;
     out.clip = base + vec4<f32>(offset_ndc * base.w, 0.0, 0.0);
     out.along_px = t * length_px;
+    out.offset_px = offset_px;
     return out;
 }
 
@@ -71,12 +82,21 @@ fn vs_line(in: LineIn) -> LineOut {
 
 @fragment
 fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
-    if (in.dash_px > 0.5) {
+    var color = in.color.rgb;
+    if (in.radius_px > 0.0) {
+        // A point: a disc with a dark rim.
+        let r = length(in.offset_px);
+        if (r > in.radius_px) {
+            discard;
+        }
+        if (r > in.radius_px - 1.5) {
+            color = color * RIM_DARKENING;
+        }
+    } else if (in.dash_px > 0.5) {
         let phase = fract(in.along_px / (2.0 * in.dash_px));
         if (phase > 0.5) {
             discard;
         }
     }
-    // Line and point colours arrive sRGB-encoded already (flat colours, no lighting).
-    return in.color;
+    return vec4<f32>(color, in.color.a);
 }
