@@ -36,6 +36,7 @@ pub(super) enum Stage {
 const FRAME: &str = include_str!("shaders/frame.wgsl");
 const COLOR: &str = include_str!("shaders/color.wgsl");
 const LIGHTING: &str = include_str!("shaders/lighting.wgsl");
+const UNLIT: &str = include_str!("shaders/unlit.wgsl");
 const QUAD: &str = include_str!("shaders/quad.wgsl");
 
 const VERTEX_MARK: &str = "//// vertex\n";
@@ -74,12 +75,16 @@ impl Program {
         }
     }
 
-    /// The helper files its `stage` calls into.
-    fn helpers(self, stage: Stage) -> &'static [&'static str] {
+    /// The helper files its `stage` calls into, with `shading` (already [`Self::shading_of`]
+    /// the stage): the lighting model only where the shading lights something.
+    fn helpers(self, stage: Stage, shading: Shading) -> &'static [&'static str] {
+        let lit = shading.flat || shading.gouraud || shading.phong;
         match (self, stage) {
             // Gouraud lights the vertices.
-            (Program::Mesh, Stage::Vertex) => &[LIGHTING],
-            (Program::Mesh, Stage::Fragment) => &[COLOR, LIGHTING],
+            (Program::Mesh, Stage::Vertex) if lit => &[LIGHTING],
+            (Program::Mesh, Stage::Vertex) => &[UNLIT],
+            (Program::Mesh, Stage::Fragment) if lit => &[COLOR, LIGHTING],
+            (Program::Mesh, Stage::Fragment) => &[COLOR, UNLIT],
             (Program::Line | Program::Particle, Stage::Vertex) => &[QUAD],
             (Program::Particle, Stage::Fragment) => &[COLOR],
             _ => &[],
@@ -110,7 +115,7 @@ pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String
         source += &shading.wgsl();
     }
     source += FRAME;
-    for helper in program.helpers(stage) {
+    for helper in program.helpers(stage, program.shading_of(stage, shading)) {
         source += helper;
     }
     let (shared, vertex, fragment) = sections(program.file());
@@ -187,6 +192,24 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_stage_that_lights_nothing_carries_no_lighting_model() {
+        let phong = Shading {
+            phong: true,
+            ..Shading::default()
+        };
+        let model = "let count = i32(frame.ambient.w);";
+        assert!(!source(Program::Mesh, Stage::Vertex, phong).contains(model));
+        assert!(source(Program::Mesh, Stage::Fragment, phong).contains(model));
+        let gouraud = Shading {
+            gouraud: true,
+            ..Shading::default()
+        };
+        assert!(source(Program::Mesh, Stage::Vertex, gouraud).contains(model));
+        assert!(!source(Program::Mesh, Stage::Fragment, Shading::default()).contains(model));
+        assert!(!source(Program::Mesh, Stage::Fragment, phong).contains("struct MeshIn"));
     }
 
     #[test]

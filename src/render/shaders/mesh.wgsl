@@ -3,6 +3,19 @@
 // code a pipeline carries: code behind a false one is compiled away, which matters on software
 // rasterizers, where each shader's compile costs tens of milliseconds at start.
 
+struct MeshOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world_position: vec3<f32>,
+    @location(1) world_normal: vec3<f32>,
+    @location(2) gouraud: vec3<f32>,
+    @location(3) @interpolate(flat) ambient: vec4<f32>,
+    @location(4) @interpolate(flat) diffuse: vec4<f32>,
+    @location(5) @interpolate(flat) specular: vec4<f32>,
+    @location(6) @interpolate(flat) grid: vec4<f32>,
+}
+
+//// vertex
+
 struct MeshIn {
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
@@ -22,19 +35,6 @@ struct MeshIn {
     // grid spacing (0 = none), darkening of the grid lines
     @location(12) grid: vec4<f32>,
 }
-
-struct MeshOut {
-    @builtin(position) clip: vec4<f32>,
-    @location(0) world_position: vec3<f32>,
-    @location(1) world_normal: vec3<f32>,
-    @location(2) gouraud: vec3<f32>,
-    @location(3) @interpolate(flat) ambient: vec4<f32>,
-    @location(4) @interpolate(flat) diffuse: vec4<f32>,
-    @location(5) @interpolate(flat) specular: vec4<f32>,
-    @location(6) @interpolate(flat) grid: vec4<f32>,
-}
-
-//// vertex
 
 @vertex
 fn vs_mesh(in: MeshIn) -> MeshOut {
