@@ -22,17 +22,14 @@ type Pending = Arc<Mutex<Vec<ActionRequest>>>;
 /// The plugin: takes the tree out of each frame's output and puts requests into the input.
 pub struct Mirror {
     pending: Pending,
-    /// Whether egui's accessibility tree is on: from the second frame (see `output_hook`).
-    tree_on: bool,
 }
 
 impl Mirror {
-    /// Installs the mirror on `ctx`; it turns on egui's accessibility tree after the first
-    /// frame.
+    /// Installs the mirror on `ctx`; it turns on egui's accessibility tree from the second
+    /// frame on.
     pub fn install(ctx: &egui::Context) {
         ctx.add_plugin(Self {
             pending: Arc::default(),
-            tree_on: false,
         });
     }
 }
@@ -42,7 +39,12 @@ impl egui::Plugin for Mirror {
         "lousa accessibility mirror"
     }
 
-    fn input_hook(&mut self, _ctx: &egui::Context, input: &mut egui::RawInput) {
+    fn input_hook(&mut self, ctx: &egui::Context, input: &mut egui::RawInput) {
+        // The tree is built from the second frame on: not in any pass of the first (the
+        // page's first picture), which the first frame's `output_hook` skips.
+        if ctx.cumulative_frame_nr() > 0 {
+            ctx.enable_accesskit();
+        }
         let Ok(mut pending) = self.pending.lock() else {
             return;
         };
@@ -52,12 +54,11 @@ impl egui::Plugin for Mirror {
     }
 
     fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
-        // Not in the first frame: the page's first picture waits neither for egui to build
-        // the tree nor for a DOM element per widget. The next frame (asked for here) has the
-        // tree, and mirrors all of it.
-        if !self.tree_on {
-            ctx.enable_accesskit();
-            self.tree_on = true;
+        // Not in the first frame (in none of its passes: a discarded sizing pass and the one
+        // that paints): the page's first picture waits neither for egui to build the tree nor
+        // for a DOM element per widget. The next frame (asked for here) has the tree, and
+        // mirrors all of it.
+        if ctx.cumulative_frame_nr() == 0 {
             ctx.request_repaint();
             return;
         }

@@ -5,28 +5,22 @@
 //! a scroll area cannot be seen in that frame, so it waits one frame; the space it takes
 //! meanwhile keeps the scroll area scrollable (and its "more below" hint shown).
 
-/// egui's first passes: the first may be discarded (a grid's sizing pass) and the second
-/// then paints the first frame.
-const FIRST_FRAME_PASSES: u64 = 2;
-
 /// Runs `add` unless this is the first frame and `ui`'s cursor is below what its clip rect
-/// shows; then it reserves a screenful of space instead and asks for the next frame.
-/// Returns whether `add` ran.
-pub fn unless_unseen_at_start(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui)) -> bool {
+/// shows; then it reserves a screenful of space instead and asks for the next frame. "The
+/// first frame" is all of its passes: one may be discarded (a grid's sizing pass), and the
+/// next one then paints it.
+pub fn unless_unseen_at_start(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui)) {
     if is_unseen_at_start(ui) {
         ui.allocate_space(egui::vec2(
             ui.available_width(),
             ui.clip_rect().height().max(1.0),
         ));
         ui.ctx().request_repaint();
-        false
     } else {
         add(ui);
-        true
     }
 }
 
 fn is_unseen_at_start(ui: &egui::Ui) -> bool {
-    ui.ctx().cumulative_pass_nr() < FIRST_FRAME_PASSES
-        && ui.cursor().top() >= ui.clip_rect().bottom()
+    ui.ctx().cumulative_frame_nr() == 0 && ui.cursor().top() >= ui.clip_rect().bottom()
 }
