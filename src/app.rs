@@ -878,31 +878,15 @@ impl LousaApp {
             return events;
         }
         let width = ui.available_width().max(120.0);
-        let lesson_id = self.lesson().id();
-        let mut show = |ui: &mut egui::Ui,
-                        index: usize,
-                        size: egui::Vec2,
-                        sizes: &mut HashMap<&'static str, egui::Vec2>| {
-            let view = &views[index];
-            let key = egui::Id::unique(("view", lesson_id, view.id));
-            sizes.insert(view.id, size);
-            for event in view_widget(
-                ui,
-                self.lang,
-                key,
-                view,
-                scene,
-                size,
-                self.pictures.as_ref(),
-            ) {
-                events.push((index, event));
-            }
+        let mut show = |app: &mut Self, ui: &mut egui::Ui, index: usize, size: egui::Vec2| {
+            let shown = app.view_at(ui, &views[index], scene, size);
+            events.extend(shown.into_iter().map(|event| (index, event)));
         };
         if views.is_empty() {
             return events;
         }
         let main_height = (width * 0.62).clamp(200.0, 560.0);
-        show(ui, 0, egui::vec2(width, main_height), &mut self.view_sizes);
+        show(self, ui, 0, egui::vec2(width, main_height));
         let rest = views.len() - 1;
         if rest > 0 {
             let per_row = if width > 900.0 {
@@ -919,12 +903,34 @@ impl LousaApp {
             for row in (1..views.len()).collect::<Vec<_>>().chunks(per_row) {
                 ui.horizontal(|ui| {
                     for &i in row {
-                        show(ui, i, size, &mut self.view_sizes);
+                        show(self, ui, i, size);
                     }
                 });
             }
         }
         events
+    }
+
+    /// One of the lesson's views at `size`: its picture (keyed by lesson and view, stable
+    /// across frames) and its input; the size is remembered for the camera's aspect.
+    fn view_at(
+        &mut self,
+        ui: &mut egui::Ui,
+        view: &crate::scene::View,
+        scene: &Arc<crate::scene::Scene>,
+        size: egui::Vec2,
+    ) -> Vec<ViewEvent> {
+        let key = egui::Id::unique(("view", self.lesson().id(), view.id));
+        self.view_sizes.insert(view.id, size);
+        view_widget(
+            ui,
+            self.lang,
+            key,
+            view,
+            scene,
+            size,
+            self.pictures.as_ref(),
+        )
     }
 
     fn matrix_panel(

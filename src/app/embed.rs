@@ -52,17 +52,7 @@ impl LousaApp {
             let size = egui::vec2(available.x.max(120.0), view_height.max(120.0));
             match views.get(view_index) {
                 Some(view) if self.pictures.is_some() => {
-                    let key = egui::Id::unique(("view", self.lesson().id(), view.id));
-                    self.view_sizes.insert(view.id, size);
-                    for event in crate::ui::viewport::view_widget(
-                        ui,
-                        lang,
-                        key,
-                        view,
-                        &scene,
-                        size,
-                        self.pictures.as_ref(),
-                    ) {
+                    for event in self.view_at(ui, view, &scene, size) {
                         events.push((view_index, event));
                     }
                 }

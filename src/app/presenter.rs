@@ -69,17 +69,7 @@ impl LousaApp {
             ui.horizontal_top(|ui| {
                 match views.get(view_index) {
                     Some(view) if self.pictures.is_some() => {
-                        let key = egui::Id::unique(("view", self.lesson().id(), view.id));
-                        self.view_sizes.insert(view.id, view_size);
-                        for event in crate::ui::viewport::view_widget(
-                            ui,
-                            lang,
-                            key,
-                            view,
-                            &scene,
-                            view_size,
-                            self.pictures.as_ref(),
-                        ) {
+                        for event in self.view_at(ui, view, &scene, view_size) {
                             events.push((view_index, event));
                         }
                     }

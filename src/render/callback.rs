@@ -91,6 +91,15 @@ impl RenderResources {
             .get(&view)
             .map(|slot| (&slot.resources.target.resolved, slot.resources.target.size))
     }
+
+    /// The view's slot, made at `size` if new.
+    fn slot(&mut self, device: &wgpu::Device, key: egui::Id, size: [u32; 2]) -> &mut ViewSlot {
+        let renderer = &self.renderer;
+        self.views.entry(key).or_insert_with(|| ViewSlot {
+            resources: ViewResources::new(device, renderer, size),
+            texture: None,
+        })
+    }
 }
 
 /// The views' pictures as egui textures: a view shows its picture with egui's own image
@@ -144,17 +153,6 @@ impl Pictures {
             .get_mut(&key)?;
         slot.texture = Some((id, slot.resources.target.size));
         Some(id)
-    }
-}
-
-impl RenderResources {
-    /// The view's slot, made at `size` if new.
-    fn slot(&mut self, device: &wgpu::Device, key: egui::Id, size: [u32; 2]) -> &mut ViewSlot {
-        let renderer = &self.renderer;
-        self.views.entry(key).or_insert_with(|| ViewSlot {
-            resources: ViewResources::new(device, renderer, size),
-            texture: None,
-        })
     }
 }
 

@@ -87,9 +87,9 @@ struct MeshInstanceRaw {
     grid: [f32; 4],
 }
 
+/// A line, or a round point (a line of length zero with a radius).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
-/// A line, or a round point (a line of length zero with a radius).
 struct LineRaw {
     start: [f32; 3],
     end: [f32; 3],
@@ -415,25 +415,17 @@ impl SceneRenderer {
                     self.draw_meshes(pass, drawing, which);
                 }
             };
-        let draw_overlay = |pass: &mut wgpu::RenderPass<'_>,
-                            kind: Kind,
-                            buffer: &GrowingBuffer,
-                            stride: u64,
-                            range: std::ops::Range<u32>| {
-            if !range.is_empty() && use_pipeline(pass, kind) {
-                draw_quads(pass, buffer, stride, range);
-            }
-        };
+        // Lines and points, one buffer and one program.
+        let draw_overlay =
+            |pass: &mut wgpu::RenderPass<'_>, kind: Kind, range: std::ops::Range<u32>| {
+                if !range.is_empty() && use_pipeline(pass, kind) {
+                    draw_quads(pass, &resources.lines, LINE_STRIDE, range);
+                }
+            };
         draw_meshes(pass, Kind::MeshOpaque, &|p| p == MeshPass::Opaque);
         pass.set_stencil_reference(0);
         draw_meshes(pass, Kind::MeshReceiver, &|p| p == MeshPass::Receiver);
-        draw_overlay(
-            pass,
-            Kind::Line { on_top: false },
-            &resources.lines,
-            LINE_STRIDE,
-            overlays.depth_tested(),
-        );
+        draw_overlay(pass, Kind::Line { on_top: false }, overlays.depth_tested());
         // Made only for views that draw particles; `draw` skips an empty cloud.
         if use_pipeline(pass, Kind::Particles) {
             match gpu_cloud {
@@ -454,13 +446,7 @@ impl SceneRenderer {
             matches!(p, MeshPass::Shadow { darkens: false, .. })
         });
         draw_meshes(pass, Kind::MeshTranslucent, &|p| p == MeshPass::Translucent);
-        draw_overlay(
-            pass,
-            Kind::Line { on_top: true },
-            &resources.lines,
-            LINE_STRIDE,
-            overlays.on_top(),
-        );
+        draw_overlay(pass, Kind::Line { on_top: true }, overlays.on_top());
     }
 
     /// The mesh draws of one kind of pass; shadow draws set their own pipeline and stencil

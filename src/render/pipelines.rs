@@ -260,22 +260,18 @@ pub(super) enum Kind {
     },
     /// Scales the colour by the alpha darkening shadows left, and resets the alpha.
     DarkeningResolve,
-    /// Thick lines, depth tested or on top of everything.
+    /// Thick lines and round points, depth tested or on top of everything.
     Line { on_top: bool },
-    /// Round points, depth tested or on top of everything.
     /// Particle clouds: opaque, depth tested, one quad per particle.
     Particles,
 }
 
 impl Kind {
-    /// Whether it uses the mesh shader, whose lighting code [`Shading`] chooses. Shadows are
-    /// unlit, but they take their scene's shading all the same: sharing the meshes' program
-    /// costs a software rasterizer less than compiling a second, smaller one.
+    /// Whether it uses the mesh program, whose lighting code [`Shading`] chooses. Shadows are
+    /// unlit, but they use it all the same: sharing the meshes' program costs a software
+    /// rasterizer less than compiling a second, smaller one.
     fn is_lit(self) -> bool {
-        matches!(
-            self,
-            Kind::MeshOpaque | Kind::MeshReceiver | Kind::MeshTranslucent | Kind::Shadow { .. }
-        )
+        self.spec().program == Program::Mesh
     }
 
     /// How the pipeline is made.

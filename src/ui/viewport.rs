@@ -102,9 +102,9 @@ pub fn view_widget(
     // when it shows. egui hands every paint callback to the renderer, seen or not.
     let visible = rect.intersects(ui.clip_rect());
     let painter = ui.painter().with_clip_rect(rect.intersect(ui.clip_rect()));
-    if let Some(texture) = visible
-        .then(|| pictures.and_then(|p| p.texture(key, size_px)))
-        .flatten()
+    if let Some(texture) = pictures
+        .filter(|_| visible)
+        .and_then(|p| p.texture(key, size_px))
     {
         // The callback draws the picture before egui's pass; egui shows it like any image,
         // on whole pixels so that each screen pixel is one texel.
