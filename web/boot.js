@@ -105,16 +105,9 @@ canvas.addEventListener("webglcontextrestored", async () => {
 });
 
 async function main() {
-  // The download and compilation of the wasm module start at once, beside the GPU check.
-  const wasm = init();
-  wasm.catch(() => {}); // awaited below, where a failure is shown
-  if (!(await hasGpu())) {
-    showProblem("noGpu");
-    return;
-  }
+  // The page's head has started the download; the module compiles as it arrives.
+  await init({ module_or_path: window.lousaWasm });
   // Where the start-up time goes (performance marks, read by `cargo xtask measure`).
-  performance.mark("lousa-gpu-checked");
-  await wasm;
   performance.mark("lousa-wasm-ready");
   const handle = new WebHandle();
   window.lousaHandle = handle;
@@ -122,7 +115,9 @@ async function main() {
     await handle.start(canvas);
     performance.mark("lousa-app-started");
   } catch (error) {
-    showProblem("startFailed", error?.message ?? error);
+    // Only now is the browser asked whether it has a GPU at all: a probe before the start
+    // would make a second WebGL2 context on every visit, on the way to the first picture.
+    showProblem((await hasGpu()) ? "startFailed" : "noGpu", error?.message ?? error);
     return;
   }
 

@@ -1,5 +1,5 @@
 // Where Lousa's start-up time goes in headless Chromium: the page's performance marks
-// (GPU check, wasm compiled, app started, first 3D picture), median of a few fresh loads.
+// (wasm compiled, app started, first 3D picture), median of a few fresh loads.
 //
 //   node tests/browser/startup.mjs <dist dir> [runs]
 
@@ -24,7 +24,6 @@ const server = http.createServer((req, res) => {
 await new Promise((r) => server.listen(0, "127.0.0.1", r));
 const url = `http://127.0.0.1:${server.address().port}/`;
 const names = [
-  "lousa-gpu-checked",
   "lousa-wasm-ready",
   "lousa-app-started",
   "lousa-pass-0-start",
