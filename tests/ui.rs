@@ -369,6 +369,27 @@ fn labels_stay_inside_their_view_and_do_not_overlap() {
 }
 
 #[test]
+fn the_vertex_tracker_fits_a_narrow_window() {
+    // A browser in half of a 1920-pixel screen: the lesson's panel is narrow, and the
+    // divided coordinates (the column the tracker is for) must not run off its edge.
+    for width in [960.0, 1000.0, 1280.0] {
+        let mut harness = Harness::builder()
+            .with_size(egui::vec2(width, 600.0))
+            .wgpu_setup(lousa::render::gpu::software_wgpu_setup())
+            .build_eframe(|cc| LousaApp::new(cc, Some("#perspective"), None));
+        harness.run();
+        for text in ["(1.00, 0.50, -4.00, 1.00)", "(0.50, 0.25, -2.00)"] {
+            let node = harness.get_by_label(text);
+            assert!(
+                node.rect().max.x <= width,
+                "at {width} px '{text}' ends at {}",
+                node.rect().max.x
+            );
+        }
+    }
+}
+
+#[test]
 fn presenter_mode_keys_theme_and_text_scale() {
     let mut harness = harness("#perspective?present=1");
     assert!(harness.state().presenter().is_some());
