@@ -1294,6 +1294,26 @@ fn more_below_hint<R>(
     let rect = output.inner_rect;
     let font = egui::TextStyle::Small.resolve(ui.style());
     let painter = ui.painter_at(rect);
+    // The last lines fade into the panel, so that the chip reads as "more below" rather than
+    // as something laid over the text.
+    const FADE: f32 = 32.0;
+    let fade = egui::Rect::from_min_max(
+        egui::pos2(rect.left(), rect.bottom() - FADE),
+        rect.right_bottom(),
+    );
+    let mut mesh = egui::Mesh::default();
+    let background = ui.visuals().panel_fill;
+    for (corner, color) in [
+        (fade.left_top(), egui::Color32::TRANSPARENT),
+        (fade.right_top(), egui::Color32::TRANSPARENT),
+        (fade.left_bottom(), background),
+        (fade.right_bottom(), background),
+    ] {
+        mesh.colored_vertex(corner, color);
+    }
+    mesh.add_triangle(0, 1, 2);
+    mesh.add_triangle(2, 1, 3);
+    painter.add(mesh);
     let galley = painter.layout_no_wrap(tr(lang, "more_below").to_owned(), font, palette.chip_text);
     let at = egui::pos2(
         rect.center().x - galley.size().x / 2.0,

@@ -109,7 +109,7 @@ fn side_by_side_width(ui: &egui::Ui, lang: Language, rows: &[Row<'_>]) -> f32 {
             .layout_no_wrap(
                 text.to_owned(),
                 style.resolve(ui.style()),
-                egui::Color32::WHITE,
+                egui::Color32::PLACEHOLDER,
             )
             .size()
             .x
