@@ -57,15 +57,7 @@ pub fn vertex_table(ui: &mut egui::Ui, lang: Language, stages: &[VertexStage], c
             ui.label(RichText::new(tr(lang, "stage")).strong());
             let homogeneous = RichText::new(tr(lang, "homogeneous")).strong();
             let after = RichText::new(tr(lang, "after_division")).strong();
-            if stacked {
-                ui.vertical(|ui| {
-                    ui.label(homogeneous);
-                    ui.label(after);
-                });
-            } else {
-                ui.label(homogeneous);
-                ui.label(after);
-            }
+            pair(ui, stacked, homogeneous, after);
             ui.end_row();
             for (i, row) in rows.iter().enumerate() {
                 let mut label = RichText::new(row.label).monospace();
@@ -88,18 +80,24 @@ pub fn vertex_table(ui: &mut egui::Ui, lang: Language, stages: &[VertexStage], c
                     Divided::Note(note) => RichText::new(*note).color(palette.warning),
                     Divided::Missing => RichText::new("—").weak(),
                 };
-                if stacked {
-                    ui.vertical(|ui| {
-                        ui.label(homogeneous);
-                        ui.label(divided);
-                    });
-                } else {
-                    ui.label(homogeneous);
-                    ui.label(divided);
-                }
+                pair(ui, stacked, homogeneous, divided);
                 ui.end_row();
             }
         });
+}
+
+/// The homogeneous and the divided column of a row: two cells, or one under the other in
+/// one cell when `stacked`.
+fn pair(ui: &mut egui::Ui, stacked: bool, homogeneous: RichText, divided: RichText) {
+    if stacked {
+        ui.vertical(|ui| {
+            ui.label(homogeneous);
+            ui.label(divided);
+        });
+    } else {
+        ui.label(homogeneous);
+        ui.label(divided);
+    }
 }
 
 /// The width the three columns take side by side: the widest text of each, and the gaps.
