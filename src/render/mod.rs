@@ -501,7 +501,10 @@ impl SceneRenderer {
 
 /// One shading for the whole scene (not per view): every view then shares its programs.
 fn scene_shading(scene: &Scene) -> Shading {
-    Shading::of(scene.meshes.iter().map(|m| m.material.shading))
+    Shading::of(
+        scene.meshes.iter().map(|m| m.material.shading),
+        &scene.lights,
+    )
 }
 
 /// The pipelines a view's draws use.
@@ -547,7 +550,6 @@ const LINE_STRIDE: u64 = std::mem::size_of::<LineRaw>() as u64;
 /// The frame uniform: the uploaded camera, the eye, the viewport and the lights.
 fn frame_uniform(scene: &Scene, frame: &ViewFrame, [w, h]: [u32; 2]) -> GpuFrame {
     let mut lights = [GpuLight::zeroed(); MAX_LIGHTS];
-    let light_count = scene.lights.len().min(MAX_LIGHTS);
     for (gpu, light) in lights.iter_mut().zip(&scene.lights) {
         *gpu = GpuLight {
             position: light.position.to_array(),
@@ -565,7 +567,8 @@ fn frame_uniform(scene: &Scene, frame: &ViewFrame, [w, h]: [u32; 2]) -> GpuFrame
         clip_from_world: frame.gpu_clip_from_world.to_cols_array_2d(),
         eye: frame.eye_in_world.to_array(),
         viewport: [w as f32, h as f32, 1.0 / w as f32, 1.0 / h as f32],
-        ambient: scene.ambient.extend(light_count as f32).to_array(),
+        // The light count is written into the shader (`pipelines::LightSet`), not sent.
+        ambient: scene.ambient.extend(0.0).to_array(),
         particle_style: visible_particles(scene, frame).map_or([0.0; 4], |p| {
             let inverse_full_speed = if p.full_speed > 0.0 {
                 1.0 / p.full_speed

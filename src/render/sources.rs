@@ -12,7 +12,7 @@
 //! `//// fragment` sections; a module is the shared constants, the frame uniform, the helpers
 //! its stage calls, the shared part and that stage's section.
 
-use super::pipelines::Shading;
+use super::pipelines::{LightSet, Shading};
 
 /// What a pipeline draws, as far as its shaders go.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -78,12 +78,11 @@ impl Program {
     /// The helper files its `stage` calls into, with `shading` (already [`Self::shading_of`]
     /// the stage): the lighting model only where the shading lights something.
     fn helpers(self, stage: Stage, shading: Shading) -> &'static [&'static str] {
-        let lit = shading.flat || shading.gouraud || shading.phong;
         match (self, stage) {
-            // Gouraud lights the vertices.
-            (Program::Mesh, Stage::Vertex) if lit => &[LIGHTING],
+            // Gouraud lights the vertices; flat and Phong the fragments.
+            (Program::Mesh, Stage::Vertex) if shading.gouraud => &[LIGHTING],
             (Program::Mesh, Stage::Vertex) => &[UNLIT],
-            (Program::Mesh, Stage::Fragment) if lit => &[COLOR, LIGHTING],
+            (Program::Mesh, Stage::Fragment) if shading.flat || shading.phong => &[COLOR, LIGHTING],
             (Program::Mesh, Stage::Fragment) => &[COLOR, UNLIT],
             (Program::Line | Program::Particle, Stage::Vertex) => &[QUAD],
             (Program::Particle, Stage::Fragment) => &[COLOR],
@@ -95,9 +94,19 @@ impl Program {
     /// and their vertex stage only Gouraud.
     pub fn shading_of(self, stage: Stage, shading: Shading) -> Shading {
         match (self, stage) {
+            // Gouraud's light is the vertex stage's.
+            (Program::Mesh, Stage::Fragment) if !(shading.flat || shading.phong) => Shading {
+                lights: LightSet::default(),
+                ..shading
+            },
             (Program::Mesh, Stage::Fragment) => shading,
             (Program::Mesh, Stage::Vertex) => Shading {
                 gouraud: shading.gouraud,
+                lights: if shading.gouraud {
+                    shading.lights
+                } else {
+                    LightSet::default()
+                },
                 ..Shading::default()
             },
             _ => Shading::default(),
@@ -115,8 +124,13 @@ pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String
         source += &shading.wgsl();
     }
     source += FRAME;
-    for helper in program.helpers(stage, program.shading_of(stage, shading)) {
-        source += helper;
+    let shading = program.shading_of(stage, shading);
+    for helper in program.helpers(stage, shading) {
+        if *helper == LIGHTING {
+            source += &kept_parts(LIGHTING, |part| shading.lights.keeps(part));
+        } else {
+            source += helper;
+        }
     }
     let (shared, vertex, fragment) = sections(program.file());
     source += shared;
@@ -125,6 +139,28 @@ pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String
         Stage::Fragment => fragment,
     };
     source
+}
+
+/// `file` without the parts between `//// if NAME` and `//// end NAME` that `keep` refuses,
+/// and without the marks.
+fn kept_parts(file: &str, keep: impl Fn(&str) -> bool) -> String {
+    let mut kept = String::with_capacity(file.len());
+    let mut skipping: Option<&str> = None;
+    for line in file.split_inclusive('\n') {
+        let mark = line.trim();
+        if let Some(name) = mark.strip_prefix("//// if ") {
+            if skipping.is_none() && !keep(name) {
+                skipping = Some(name);
+            }
+        } else if let Some(name) = mark.strip_prefix("//// end ") {
+            if skipping == Some(name) {
+                skipping = None;
+            }
+        } else if skipping.is_none() {
+            kept += line;
+        }
+    }
+    kept
 }
 
 /// A program file's shared part and its vertex and fragment sections (empty where a mark is
@@ -139,12 +175,33 @@ fn sections(file: &str) -> (&str, &str, &str) {
 mod tests {
     use super::*;
 
-    fn every_shading() -> impl Iterator<Item = Shading> {
-        (0..8).map(|bits| Shading {
-            flat: bits & 1 != 0,
-            gouraud: bits & 2 != 0,
-            phong: bits & 4 != 0,
+    fn every_light_set() -> impl Iterator<Item = LightSet> {
+        (0..=crate::scene::MAX_LIGHTS as u8).flat_map(|count| {
+            (0..4).map(move |bits| LightSet {
+                count,
+                positional: bits & 1 != 0,
+                spot: bits & 2 != 0,
+            })
         })
+    }
+
+    fn every_shading() -> impl Iterator<Item = Shading> {
+        (0..8).flat_map(|bits| {
+            every_light_set().map(move |lights| Shading {
+                flat: bits & 1 != 0,
+                gouraud: bits & 2 != 0,
+                phong: bits & 4 != 0,
+                lights,
+            })
+        })
+    }
+
+    fn one_light(positional: bool, spot: bool) -> LightSet {
+        LightSet {
+            count: 1,
+            positional,
+            spot,
+        }
     }
 
     #[test]
@@ -198,34 +255,145 @@ mod tests {
     fn a_stage_that_lights_nothing_carries_no_lighting_model() {
         let phong = Shading {
             phong: true,
+            lights: one_light(false, false),
             ..Shading::default()
         };
-        let model = "let count = i32(frame.ambient.w);";
+        let model = "fn light_term(";
         assert!(!source(Program::Mesh, Stage::Vertex, phong).contains(model));
         assert!(source(Program::Mesh, Stage::Fragment, phong).contains(model));
         let gouraud = Shading {
             gouraud: true,
+            lights: one_light(false, false),
             ..Shading::default()
         };
         assert!(source(Program::Mesh, Stage::Vertex, gouraud).contains(model));
+        assert!(!source(Program::Mesh, Stage::Fragment, gouraud).contains(model));
         assert!(!source(Program::Mesh, Stage::Fragment, Shading::default()).contains(model));
         assert!(!source(Program::Mesh, Stage::Fragment, phong).contains("struct MeshIn"));
     }
 
     #[test]
+    fn the_lighting_code_is_written_for_the_scene_s_lights() {
+        let lit = |lights| {
+            source(
+                Program::Mesh,
+                Stage::Fragment,
+                Shading {
+                    phong: true,
+                    lights,
+                    ..Shading::default()
+                },
+            )
+        };
+        let attenuation = "let a = light.attenuation;";
+        let cone = "let cos_angle =";
+        let the_loop = "for (var i = 0; i < LIGHT_COUNT;";
+        let the_first = "light_term(frame.lights[0],";
+        // One directional light: straight-line code, no attenuation, no cone.
+        let directional = lit(one_light(false, false));
+        assert!(directional.contains(the_first));
+        for absent in [attenuation, cone, the_loop] {
+            assert!(!directional.contains(absent), "{absent}");
+        }
+        assert!(directional.contains("const LIGHT_COUNT: i32 = 1;"));
+        let spot = lit(one_light(true, true));
+        assert!(spot.contains(attenuation) && spot.contains(cone));
+        let several = lit(LightSet {
+            count: 3,
+            positional: true,
+            spot: false,
+        });
+        assert!(several.contains(the_loop) && several.contains(attenuation));
+        assert!(!several.contains(the_first) && !several.contains(cone));
+        assert!(several.contains("const LIGHT_COUNT: i32 = 3;"));
+        // No light: the ambient term alone.
+        let dark = lit(LightSet::default());
+        assert!(!dark.contains(the_first) && !dark.contains(the_loop));
+    }
+
+    #[test]
+    fn a_scene_s_light_set_names_every_kind_of_light_it_has() {
+        use crate::scene::{Light, Spot};
+        use glam::Vec3;
+        let sun = Light::directional(Vec3::Y, Vec3::ONE);
+        let bulb = Light::point(Vec3::Y, Vec3::ONE);
+        let mut spot = Light::point(Vec3::Y, Vec3::ONE);
+        spot.spot = Some(Spot {
+            direction: -Vec3::Y,
+            cos_cutoff: 0.9,
+            exponent: 2.0,
+        });
+        assert_eq!(LightSet::of(&[]), LightSet::default());
+        assert_eq!(LightSet::of(&[sun]), one_light(false, false));
+        assert_eq!(
+            LightSet::of(&[sun, bulb]),
+            LightSet {
+                count: 2,
+                positional: true,
+                spot: false
+            }
+        );
+        assert_eq!(LightSet::of(&[spot]), one_light(true, true));
+        // Lights past the uniform's room are not drawn, and do not count.
+        let many = vec![sun; crate::scene::MAX_LIGHTS + 2];
+        let mut with_spot_beyond = many;
+        with_spot_beyond.push(spot);
+        assert_eq!(
+            LightSet::of(&with_spot_beyond),
+            LightSet {
+                count: crate::scene::MAX_LIGHTS as u8,
+                positional: false,
+                spot: false
+            }
+        );
+    }
+
+    #[test]
+    fn parts_are_kept_or_left_out_with_their_marks() {
+        let file = "a\n//// if X\nx\n//// end X\n  //// if Y\ny\n  //// end Y\nb\n";
+        assert_eq!(kept_parts(file, |_| true), "a\nx\ny\nb\n");
+        assert_eq!(kept_parts(file, |name| name == "Y"), "a\ny\nb\n");
+        assert_eq!(kept_parts(file, |_| false), "a\nb\n");
+    }
+
+    #[test]
     fn only_mesh_modules_depend_on_the_shading() {
+        let lights = one_light(true, false);
         let gouraud = Shading {
             gouraud: true,
             phong: true,
             flat: false,
+            lights,
         };
         assert_eq!(Program::Mesh.shading_of(Stage::Fragment, gouraud), gouraud);
         assert_eq!(
             Program::Mesh.shading_of(Stage::Vertex, gouraud),
             Shading {
                 gouraud: true,
+                lights,
                 ..Shading::default()
             }
+        );
+        // A Gouraud-only fragment stage lights nothing: no light set tells it apart.
+        let gouraud_only = Shading {
+            phong: false,
+            ..gouraud
+        };
+        assert_eq!(
+            Program::Mesh
+                .shading_of(Stage::Fragment, gouraud_only)
+                .lights,
+            LightSet::default()
+        );
+        assert_eq!(
+            Program::Mesh.shading_of(
+                Stage::Vertex,
+                Shading {
+                    gouraud: false,
+                    ..gouraud
+                }
+            ),
+            Shading::default()
         );
         assert_eq!(
             Program::Line.shading_of(Stage::Fragment, gouraud),
@@ -237,10 +405,6 @@ mod tests {
     fn the_phong_model_uses_the_shared_lighting_guards() {
         let source = source(Program::Mesh, Stage::Fragment, Shading::default());
         assert!(source.starts_with(&crate::scene::lighting::wgsl()));
-        // The lighting function, from its signature to its closing brace.
-        let start = LIGHTING.find("fn phong(").expect("phong() in the shader");
-        let length = LIGHTING[start..].find("\n}\n").expect("the end of phong()");
-        let phong = &LIGHTING[start..start + length];
         for name in [
             "MIN_DISTANCE",
             "MIN_ATTENUATION",
@@ -251,10 +415,15 @@ mod tests {
                 source.contains(&format!("const {name}")),
                 "{name} not declared"
             );
-            assert!(phong.contains(name), "{name} not used by phong()");
+            assert!(
+                LIGHTING.contains(name),
+                "{name} not used by the lighting model"
+            );
         }
-        assert!(!phong.contains("1e-"), "a literal guard is back in phong()");
-        assert!(phong.contains("i < MAX_LIGHTS"));
+        assert!(
+            !LIGHTING.contains("1e-"),
+            "a literal guard is back in the lighting model"
+        );
         assert!(FRAME.contains("array<Light, MAX_LIGHTS>"));
         assert!(!FRAME.contains("array<Light, 4>"));
     }

@@ -21,7 +21,7 @@ struct Frame {
     eye: vec4<f32>,
     // Target size in pixels: width, height, 1/width, 1/height.
     viewport: vec4<f32>,
-    // Ambient light rgb; number of lights in w.
+    // Ambient light rgb (w unused: each shader is written for its number of lights).
     ambient: vec4<f32>,
     // Particles: diameter in pixels, 1 / full speed (x, y).
     particle_style: vec4<f32>,
