@@ -279,6 +279,30 @@ fn depth_lines_points_and_translucency() {
         LAYER_ALL,
     );
     scene.point(Vec3::new(-1.5, -1.5, 0.0), Rgba::WHITE, 20.0, LAYER_ALL);
+    // Behind the near cube (z = 0.5 … 1.5): a depth-tested line is hidden by it, lines and
+    // points "on top" are drawn over it and over the translucent plane.
+    let yellow = Rgba::rgb(1.0, 1.0, 0.0);
+    let cyan = Rgba::rgb(0.0, 1.0, 1.0);
+    let magenta = Rgba::rgb(1.0, 0.0, 1.0);
+    scene.line(
+        Vec3::new(-0.3, 0.25, 0.0),
+        Vec3::new(0.3, 0.25, 0.0),
+        yellow,
+        6.0,
+        LAYER_ALL,
+    );
+    scene
+        .line(
+            Vec3::new(-0.3, -0.25, 0.0),
+            Vec3::new(0.3, -0.25, 0.0),
+            cyan,
+            6.0,
+            LAYER_ALL,
+        )
+        .on_top = true;
+    scene
+        .point(Vec3::new(1.5, -1.5, 0.0), magenta, 12.0, LAYER_ALL)
+        .on_top = true;
     let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0))
         * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
     scene.mesh(
@@ -295,7 +319,35 @@ fn depth_lines_points_and_translucency() {
     assert_pixel(&picture, at(-1.5, -1.5), [255, 255, 255], 1, "point marker");
     assert_pixel(
         &picture,
+        at(0.0, 0.25),
+        [255, 0, 0],
+        1,
+        "depth-tested line hidden",
+    );
+    assert_pixel(
+        &picture,
+        at(0.0, -0.25),
+        [0, 255, 255],
+        1,
+        "line on top of the cube",
+    );
+    assert_pixel(
+        &picture,
         at(1.5, -1.5),
+        [255, 0, 255],
+        1,
+        "point on top of the plane",
+    );
+    assert_pixel(
+        &picture,
+        at(1.5, -1.1),
+        [128, 128, 128],
+        2,
+        "the plane beside it",
+    );
+    assert_pixel(
+        &picture,
+        at(1.2, -1.8),
         [128, 128, 128],
         2,
         "half-transparent white over black",
