@@ -7,6 +7,7 @@
 
 pub mod callback;
 pub mod compute;
+mod glsl;
 pub mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
@@ -369,11 +370,8 @@ impl SceneRenderer {
     /// Whether drawing `scene` through `frame` would make a pipeline not made yet (a view
     /// with particles always would: whether it draws them is known only once uploaded).
     pub fn would_make_pipelines(&self, scene: &Scene, frame: &ViewFrame) -> bool {
-        let (_, draws) = mesh_draws(scene, frame);
-        let (_, ranges) = overlays(scene, frame);
-        let particles = visible_particles(scene, frame).is_some();
-        let shading = scene_shading(scene);
-        pipeline_kinds(&draws, &ranges, particles)
+        let (shading, kinds) = pipelines_of(scene, frame);
+        kinds
             .into_iter()
             .any(|kind| self.pipelines.get(kind, shading).is_none())
     }
@@ -497,6 +495,18 @@ impl SceneRenderer {
             pass.draw_indexed(0..mesh.index_count, 0, 0..draw.instance_count);
         }
     }
+}
+
+/// The shading and the pipelines drawing `scene` through `frame` would use (with particles
+/// wherever the view has a cloud).
+fn pipelines_of(scene: &Scene, frame: &ViewFrame) -> (Shading, Vec<Kind>) {
+    let (_, draws) = mesh_draws(scene, frame);
+    let (_, ranges) = overlays(scene, frame);
+    let particles = visible_particles(scene, frame).is_some();
+    (
+        scene_shading(scene),
+        pipeline_kinds(&draws, &ranges, particles),
+    )
 }
 
 /// One shading for the whole scene (not per view): every view then shares its programs.

@@ -326,7 +326,12 @@ impl Kind {
     /// unlit, but they use it all the same: sharing the meshes' program costs a software
     /// rasterizer less than compiling a second, smaller one.
     fn is_lit(self) -> bool {
-        self.spec().program == Program::Mesh
+        self.program() == Program::Mesh
+    }
+
+    /// The program it draws with.
+    pub fn program(self) -> Program {
+        self.spec().program
     }
 
     /// How the pipeline is made.
@@ -383,8 +388,8 @@ impl Kind {
 /// and a lesson's first picture need not wait for the ones it does not use.
 pub(super) struct Pipelines {
     made: HashMap<(Kind, Shading), wgpu::RenderPipeline>,
-    /// Each stage's module, made the first time a pipeline needs it.
-    modules: HashMap<(Program, Stage, Shading), wgpu::ShaderModule>,
+    /// Each stage's module (from written GLSL or not), made the first time a pipeline needs it.
+    modules: HashMap<(Program, Stage, Shading, bool), wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
 }
 
@@ -420,8 +425,11 @@ impl Pipelines {
                 continue;
             }
             let spec = kind.spec();
-            let [vertex, fragment] = [Stage::Vertex, Stage::Fragment]
-                .map(|stage| self.module(device, spec.program, stage, key.1));
+            let written = super::glsl::written_program(device, spec.program, key.1);
+            let [vertex, fragment] =
+                [(0, Stage::Vertex), (1, Stage::Fragment)].map(|(i, stage)| {
+                    self.module(device, spec.program, stage, key.1, written.map(|w| w[i]))
+                });
             let maker = Maker {
                 device,
                 layout: &self.layout,
@@ -432,24 +440,27 @@ impl Pipelines {
         }
     }
 
-    /// The module of `program`'s `stage` with the part of `shading` it depends on.
+    /// The module of `program`'s `stage` with the part of `shading` it depends on: from its
+    /// written GLSL `glsl` where given, else from WGSL.
     fn module(
         &mut self,
         device: &wgpu::Device,
         program: Program,
         stage: Stage,
         shading: Shading,
+        glsl: Option<&'static str>,
     ) -> wgpu::ShaderModule {
         let shading = program.shading_of(stage, shading);
         self.modules
-            .entry((program, stage, shading))
-            .or_insert_with(|| {
-                device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            .entry((program, stage, shading, glsl.is_some()))
+            .or_insert_with(|| match glsl {
+                Some(source) => super::glsl::module(device, program, stage, source),
+                None => device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(program.entry_point(stage)),
                     source: wgpu::ShaderSource::Wgsl(
                         sources::source(program, stage, shading).into(),
                     ),
-                })
+                }),
             })
             .clone()
     }

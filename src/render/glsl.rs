@@ -1,0 +1,292 @@
+//! The WebGL2 GLSL of the shader modules every lesson's first picture needs, written ahead of
+//! time by naga and handed to the browser as it is.
+//!
+//! On WebGL2, wgpu turns each WGSL module into GLSL at run time: naga parses, validates and
+//! writes it, in the page's main thread, on the way to the first frame (and the first calls of
+//! that code run before the browser has optimised it). Here the GLSL of the modules a lesson
+//! draws its first picture with is kept in `glsl/`, and those modules are made with wgpu's
+//! GLSL passthrough instead: the browser compiles the text directly. Every other module (a
+//! light or a shading mode the student switches on later) still goes through naga.
+//!
+//! A test writes each file again with naga, with the options wgpu's WebGL2 backend uses, and
+//! fails when a file differs (`LOUSA_WRITE_GLSL=1 cargo test --lib render::glsl` rewrites
+//! them), or when a lesson's first picture needs a module that has no file.
+
+use egui_wgpu::wgpu;
+
+use super::pipelines::Shading;
+use super::sources::{Program, Stage};
+
+/// The written modules, by [`name`].
+const WRITTEN: &[(&str, &str)] = &[
+    ("vs_mesh-unlit", include_str!("glsl/vs_mesh-unlit.glsl")),
+    (
+        "fs_mesh-phong-1light",
+        include_str!("glsl/fs_mesh-phong-1light.glsl"),
+    ),
+    (
+        "fs_mesh-phong-1light-positional",
+        include_str!("glsl/fs_mesh-phong-1light-positional.glsl"),
+    ),
+    ("vs_line", include_str!("glsl/vs_line.glsl")),
+    ("fs_line", include_str!("glsl/fs_line.glsl")),
+    ("vs_particle", include_str!("glsl/vs_particle.glsl")),
+    ("fs_particle", include_str!("glsl/fs_particle.glsl")),
+    ("vs_fullscreen", include_str!("glsl/vs_fullscreen.glsl")),
+    (
+        "fs_darkening_resolve",
+        include_str!("glsl/fs_darkening_resolve.glsl"),
+    ),
+];
+
+/// The name of `program`'s `stage` module with `shading` (already cut down to the part the
+/// stage depends on): its entry point, and for meshes the shading modes and lights.
+pub(super) fn name(program: Program, stage: Stage, shading: Shading) -> String {
+    let mut name = program.entry_point(stage).to_owned();
+    if program == Program::Mesh {
+        let modes = [
+            (shading.flat, "flat"),
+            (shading.gouraud, "gouraud"),
+            (shading.phong, "phong"),
+        ];
+        let mut lit = false;
+        for (_, mode) in modes.iter().filter(|(on, _)| *on) {
+            name += "-";
+            name += mode;
+            lit = true;
+        }
+        if !lit {
+            name += "-unlit";
+        }
+        let lights = shading.lights;
+        if lights.count > 0 {
+            name += "-";
+            name += &lights.count.to_string();
+            name += if lights.count > 1 { "lights" } else { "light" };
+        }
+        if lights.positional {
+            name += "-positional";
+        }
+        if lights.spot {
+            name += "-spot";
+        }
+    }
+    name
+}
+
+/// The written GLSL of a module, if it is one of those.
+fn written(name: &str) -> Option<&'static str> {
+    WRITTEN
+        .iter()
+        .find(|(written, _)| *written == name)
+        .map(|(_, source)| *source)
+}
+
+/// The written GLSL of `program`'s two stages with `shading`, where the device takes GLSL as
+/// it is (WebGL2) and both stages are written; `None` otherwise, and the pipeline is made
+/// from WGSL. Both or neither: wgpu cannot match a GLSL stage's outputs with a WGSL stage's
+/// inputs.
+pub(super) fn written_program(
+    device: &wgpu::Device,
+    program: Program,
+    shading: Shading,
+) -> Option<[&'static str; 2]> {
+    if !cfg!(target_arch = "wasm32")
+        || !device
+            .features()
+            .contains(wgpu::Features::PASSTHROUGH_SHADERS)
+    {
+        // Natively, the GL backend speaks desktop GLSL, and the others no GLSL at all.
+        return None;
+    }
+    let stage = |stage| written(&name(program, stage, program.shading_of(stage, shading)));
+    Some([stage(Stage::Vertex)?, stage(Stage::Fragment)?])
+}
+
+/// The module of `program`'s `stage` made from its written GLSL `source` (from
+/// [`written_program`]).
+pub(super) fn module(
+    device: &wgpu::Device,
+    program: Program,
+    stage: Stage,
+    source: &'static str,
+) -> wgpu::ShaderModule {
+    let entry_point = wgpu::PassthroughShaderEntryPoint {
+        name: program.entry_point(stage).into(),
+        workgroup_size: (0, 0, 0),
+    };
+    // SAFETY: the text is what naga writes for WebGL2 from this module's validated WGSL,
+    // with wgpu's own options for the scene's pipeline layout (one uniform block, at slot 0
+    // as every block is by default); a test keeps the files equal to naga's output.
+    unsafe {
+        device.create_shader_module_passthrough(wgpu::ShaderModuleDescriptorPassthrough {
+            label: Some(program.entry_point(stage)),
+            entry_points: std::borrow::Cow::Owned(vec![entry_point]),
+            glsl: Some(source.into()),
+            ..Default::default()
+        })
+    }
+}
+
+/// The features to ask a device for so that [`module`] can be used: the passthrough, where
+/// the adapter is WebGL2's.
+pub(super) fn features(adapter: &wgpu::Adapter) -> wgpu::Features {
+    if cfg!(target_arch = "wasm32") && adapter.get_info().backend == wgpu::Backend::Gl {
+        adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS
+    } else {
+        wgpu::Features::empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::ViewFrame;
+    use egui_wgpu::wgpu::naga;
+    use std::collections::BTreeSet;
+
+    /// What wgpu's WebGL2 backend writes for the module (its options: GLSL ES 3.00 for
+    /// WebGL, clip space adjusted, point size forced, the scene layout's uniform at slot 0).
+    fn naga_glsl(program: Program, stage: Stage, shading: Shading) -> String {
+        use naga::back::glsl;
+        let wgsl = super::super::sources::source(program, stage, shading);
+        let module = naga::front::wgsl::parse_str(&wgsl).unwrap_or_else(|e| panic!("{e}"));
+        let info = naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{e:?}"));
+        let options = glsl::Options {
+            version: glsl::Version::Embedded {
+                version: 300,
+                is_webgl: true,
+            },
+            writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE
+                | glsl::WriterFlags::FORCE_POINT_SIZE,
+            binding_map: [(
+                naga::ResourceBinding {
+                    group: 0,
+                    binding: 0,
+                },
+                0,
+            )]
+            .into_iter()
+            .collect(),
+            zero_initialize_workgroup_memory: true,
+        };
+        let pipeline_options = glsl::PipelineOptions {
+            shader_stage: match stage {
+                Stage::Vertex => naga::ShaderStage::Vertex,
+                Stage::Fragment => naga::ShaderStage::Fragment,
+            },
+            entry_point: program.entry_point(stage).to_owned(),
+            multiview: None,
+        };
+        let mut out = String::new();
+        glsl::Writer::new(
+            &mut out,
+            &module,
+            &info,
+            &options,
+            &pipeline_options,
+            // wgpu's for GLSL ES: every check unchecked (naga's default).
+            naga::proc::BoundsCheckPolicies::default(),
+        )
+        .and_then(|mut writer| writer.write())
+        .unwrap_or_else(|e| panic!("{program:?} {stage:?}: {e}"));
+        out
+    }
+
+    /// Every module the first picture of each lesson (its default state, every view) draws
+    /// with, as (name, program, stage, shading).
+    fn first_pictures_modules() -> Vec<(String, Program, Stage, Shading)> {
+        let mut modules = Vec::new();
+        let mut seen = BTreeSet::new();
+        for lesson in crate::lessons::registry() {
+            for lang in [crate::i18n::Language::Pt, crate::i18n::Language::En] {
+                let scene = lesson.scene(lang);
+                for view in lesson.views(lang) {
+                    let frame = ViewFrame::new(&view, [64, 64]);
+                    let (shading, kinds) = super::super::pipelines_of(&scene, &frame);
+                    for kind in kinds {
+                        let program = kind.program();
+                        for stage in [Stage::Vertex, Stage::Fragment] {
+                            let shading = program.shading_of(stage, shading);
+                            let name = name(program, stage, shading);
+                            if seen.insert(name.clone()) {
+                                modules.push((name, program, stage, shading));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        modules
+    }
+
+    #[test]
+    fn every_first_picture_s_module_is_written_as_naga_writes_it() {
+        let rewrite = std::env::var_os("LOUSA_WRITE_GLSL").is_some();
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/render/glsl");
+        let needed = first_pictures_modules();
+        for (name, program, stage, shading) in &needed {
+            let glsl = naga_glsl(*program, *stage, *shading);
+            if rewrite {
+                std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
+                std::fs::write(dir.join(format!("{name}.glsl")), &glsl)
+                    .unwrap_or_else(|e| panic!("{e}"));
+                continue;
+            }
+            let written = written(name)
+                .unwrap_or_else(|| panic!("{name} is drawn in a first picture but not in WRITTEN"));
+            assert!(
+                written == glsl,
+                "src/render/glsl/{name}.glsl is not what naga writes now \
+                 (LOUSA_WRITE_GLSL=1 cargo test --lib render::glsl rewrites it)"
+            );
+        }
+        let needed: BTreeSet<&str> = needed.iter().map(|(name, ..)| name.as_str()).collect();
+        let kept: BTreeSet<&str> = WRITTEN.iter().map(|(name, _)| *name).collect();
+        assert_eq!(
+            kept, needed,
+            "WRITTEN holds exactly the first pictures' modules"
+        );
+    }
+
+    #[test]
+    fn a_module_s_name_says_its_shading_and_lights() {
+        use super::super::pipelines::LightSet;
+        let phong = Shading {
+            phong: true,
+            lights: LightSet {
+                count: 1,
+                positional: false,
+                spot: false,
+            },
+            ..Shading::default()
+        };
+        assert_eq!(
+            name(Program::Mesh, Stage::Fragment, phong),
+            "fs_mesh-phong-1light"
+        );
+        let many = Shading {
+            flat: true,
+            lights: LightSet {
+                count: 3,
+                positional: true,
+                spot: true,
+            },
+            ..phong
+        };
+        assert_eq!(
+            name(Program::Mesh, Stage::Fragment, many),
+            "fs_mesh-flat-phong-3lights-positional-spot"
+        );
+        assert_eq!(
+            name(Program::Mesh, Stage::Vertex, Shading::default()),
+            "vs_mesh-unlit"
+        );
+        assert_eq!(name(Program::Line, Stage::Vertex, phong), "vs_line");
+    }
+}

@@ -1,0 +1,32 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+
+struct Light {
+    vec4 position;
+    vec4 color;
+    vec4 attenuation;
+    vec4 spot;
+};
+struct Frame {
+    mat4x4 clip_from_world;
+    vec4 eye;
+    vec4 viewport;
+    vec4 ambient;
+    vec4 particle_style;
+    Light lights[4];
+};
+const float MIN_DISTANCE = 1e-6;
+const float MIN_ATTENUATION = 1e-6;
+const float MIN_COSINE = 1e-6;
+const float MIN_SHININESS = 0.001;
+const int MAX_LIGHTS = 4;
+
+layout(location = 0) out vec4 _fs2p_location0;
+
+void main() {
+    _fs2p_location0 = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+}
+
