@@ -859,7 +859,7 @@ impl LousaApp {
             };
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.set_width(ui.available_width());
-                ui.label(RichText::new(&notice.text).color(color));
+                crate::ui::prose::line(ui, &notice.text, color);
             });
         }
     }

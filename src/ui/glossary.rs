@@ -44,8 +44,10 @@ pub fn show(ui: &mut egui::Ui, lang: Language) {
                             Language::Pt => (pt, en),
                             Language::En => (en, pt),
                         };
-                        ui.label(a);
-                        ui.label(b);
+                        // Terms may name a formula: `(M⁻¹)^T`.
+                        let color = ui.visuals().text_color();
+                        super::prose::line(ui, a, color);
+                        super::prose::line(ui, b, color);
                         ui.end_row();
                     }
                 });

@@ -33,3 +33,42 @@ pub fn install_fonts(ctx: &egui::Context) {
     }
     ctx.set_fonts(fonts);
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::i18n::{Catalog, Language};
+
+    /// Every character of every text the app shows (the shell's, the glossary's and each
+    /// lesson's, in both languages) is drawn by the bundled fonts, so none shows as a box.
+    #[test]
+    fn every_catalog_text_is_in_the_bundled_fonts() {
+        let ctx = egui::Context::default();
+        super::install_fonts(&ctx);
+        // The fonts are made at the start of the first pass.
+        ctx.run_ui(egui::RawInput::default(), |_| {})
+            .textures_delta
+            .clear();
+        let mut catalogs: Vec<(&str, &Catalog)> = vec![
+            ("shell", crate::i18n::shell()),
+            ("glossary", super::glossary::catalog()),
+        ];
+        let lessons = crate::lessons::registry();
+        for lesson in &lessons {
+            catalogs.push((lesson.id(), lesson.catalog()));
+        }
+        let font = egui::FontId::proportional(12.0);
+        let mut missing = Vec::new();
+        for (name, catalog) in catalogs {
+            for lang in [Language::Pt, Language::En] {
+                for (key, text) in catalog.texts(lang) {
+                    for c in text.chars().filter(|c| !c.is_whitespace()) {
+                        if !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                            missing.push(format!("{name}.{key} ({}): {c:?}", lang.code()));
+                        }
+                    }
+                }
+            }
+        }
+        assert!(missing.is_empty(), "no glyph for: {missing:#?}");
+    }
+}

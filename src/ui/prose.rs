@@ -186,11 +186,17 @@ pub fn spans(text: &str) -> Vec<Span> {
 }
 
 fn rich_line(ui: &mut egui::Ui, text: &str) -> egui::Response {
+    let color = ui.visuals().text_color();
+    line(ui, text, color)
+}
+
+/// One line of text in `color` with its formulas typeset (`(M⁻¹)^T`, `k_s`, `*word*`), as
+/// the lesson text sets them: for notices and terms that name a formula.
+pub fn line(ui: &mut egui::Ui, text: &str, color: egui::Color32) -> egui::Response {
     let mut job = egui::text::LayoutJob::default();
     let style = ui.style();
     let body = egui::TextStyle::Body.resolve(style);
     let small = egui::FontId::new(body.size * 0.72, body.family.clone());
-    let color = ui.visuals().text_color();
     for span in spans(text) {
         let (font_id, valign) = match span.position {
             Position::Normal => (body.clone(), egui::Align::Center),
