@@ -95,9 +95,8 @@ struct LineRaw {
     start: [f32; 3],
     end: [f32; 3],
     color: [f32; 4],
-    /// Width in pixels, dash length in pixels, a point's radius in pixels (0: a line), and
-    /// 1 for one drawn on top of everything (0: depth tested).
-    style: [f32; 4],
+    /// Width in pixels, dash length in pixels, a point's radius in pixels (0: a line).
+    style: [f32; 3],
 }
 
 #[repr(C)]
@@ -414,16 +413,17 @@ impl SceneRenderer {
                     self.draw_meshes(pass, drawing, which);
                 }
             };
-        // Lines and points, one buffer and one pipeline.
-        let draw_overlay = |pass: &mut wgpu::RenderPass<'_>, range: std::ops::Range<u32>| {
-            if !range.is_empty() && use_pipeline(pass, Kind::Line) {
-                draw_quads(pass, &resources.lines, LINE_STRIDE, range);
-            }
-        };
+        // Lines and points, one buffer and one program.
+        let draw_overlay =
+            |pass: &mut wgpu::RenderPass<'_>, kind: Kind, range: std::ops::Range<u32>| {
+                if !range.is_empty() && use_pipeline(pass, kind) {
+                    draw_quads(pass, &resources.lines, LINE_STRIDE, range);
+                }
+            };
         draw_meshes(pass, Kind::MeshOpaque, &|p| p == MeshPass::Opaque);
         pass.set_stencil_reference(0);
         draw_meshes(pass, Kind::MeshReceiver, &|p| p == MeshPass::Receiver);
-        draw_overlay(pass, overlays.depth_tested());
+        draw_overlay(pass, Kind::Line { on_top: false }, overlays.depth_tested());
         // Made only for views that draw particles; `draw` skips an empty cloud.
         if use_pipeline(pass, Kind::Particles) {
             match gpu_cloud {
@@ -444,7 +444,7 @@ impl SceneRenderer {
             matches!(p, MeshPass::Shadow { darkens: false, .. })
         });
         draw_meshes(pass, Kind::MeshTranslucent, &|p| p == MeshPass::Translucent);
-        draw_overlay(pass, overlays.on_top());
+        draw_overlay(pass, Kind::Line { on_top: true }, overlays.on_top());
     }
 
     /// The mesh draws of one kind of pass; shadow draws set their own pipeline and stencil
@@ -541,8 +541,13 @@ fn pipeline_kinds(draws: &[MeshDraw], overlays: &OverlayRanges, particles: bool)
     {
         kinds.push(Kind::DarkeningResolve);
     }
-    if overlays.all > 0 {
-        kinds.push(Kind::Line);
+    for (kind, range) in [
+        (Kind::Line { on_top: false }, overlays.depth_tested()),
+        (Kind::Line { on_top: true }, overlays.on_top()),
+    ] {
+        if !range.is_empty() {
+            kinds.push(kind);
+        }
     }
     if particles {
         kinds.push(Kind::Particles);
@@ -755,7 +760,7 @@ fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, OverlayRanges) {
                     start: l.start.to_array(),
                     end: l.end.to_array(),
                     color: l.color.srgb_rgba(),
-                    style: [l.width_px, l.dash_px, 0.0, f32::from(u8::from(on_top))],
+                    style: [l.width_px, l.dash_px, 0.0],
                 }),
         );
         marks.extend(
@@ -770,7 +775,7 @@ fn overlays(scene: &Scene, frame: &ViewFrame) -> (Vec<LineRaw>, OverlayRanges) {
                         start: p.position.to_array(),
                         end: p.position.to_array(),
                         color: p.color.srgb_rgba(),
-                        style: [2.0 * radius + 2.0, 0.0, radius, f32::from(u8::from(on_top))],
+                        style: [2.0 * radius + 2.0, 0.0, radius],
                     }
                 }),
         );

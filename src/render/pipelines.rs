@@ -17,7 +17,7 @@ const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_
     12 => Float32x4
 ];
 const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4];
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x3];
 
 const MESH_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 2] = [
     Some(wgpu::VertexBufferLayout {
@@ -226,21 +226,23 @@ impl<'a> Spec<'a> {
         }
     }
 
-    /// A line or point pipeline: blended and depth tested. Those "on top" of everything use
-    /// it too: their vertex stage puts them at the near plane, where `LessEqual` passes over
-    /// anything drawn before (on a software rasterizer every pipeline state costs code
-    /// generated at start).
+    /// A line or point pipeline, depth tested or drawn on top of everything.
     fn overlay(
         label: &'a str,
         program: Program,
         buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+        on_top: bool,
     ) -> Self {
         Self {
             program,
             buffers,
             blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-            depth_write: true,
-            depth_compare: wgpu::CompareFunction::LessEqual,
+            depth_write: !on_top,
+            depth_compare: if on_top {
+                wgpu::CompareFunction::Always
+            } else {
+                wgpu::CompareFunction::LessEqual
+            },
             ..Self::mesh(label)
         }
     }
@@ -314,9 +316,8 @@ pub(super) enum Kind {
     },
     /// Scales the colour by the alpha darkening shadows left, and resets the alpha.
     DarkeningResolve,
-    /// Thick lines and round points, depth tested or (at the near plane) on top of
-    /// everything.
-    Line,
+    /// Thick lines and round points, depth tested or on top of everything.
+    Line { on_top: bool },
     /// Particle clouds: opaque, depth tested, one quad per particle.
     Particles,
 }
@@ -370,13 +371,19 @@ impl Kind {
                 depth_compare: wgpu::CompareFunction::Always,
                 ..Spec::mesh("lousa darkening resolve")
             },
-            Kind::Line => Spec::overlay("lousa lines and points", Program::Line, &LINE_BUFFERS),
+            Kind::Line { on_top } => Spec::overlay(
+                "lousa lines and points",
+                Program::Line,
+                &LINE_BUFFERS,
+                on_top,
+            ),
             Kind::Particles => Spec {
                 blend: None,
                 ..Spec::overlay(
                     "lousa particles",
                     Program::Particle,
                     &super::particles::BUFFERS,
+                    false,
                 )
             },
         }
@@ -531,7 +538,7 @@ mod tests {
             only_on_receivers: false,
         };
         assert_eq!(key(shadow, phong), (shadow, phong));
-        let line = Kind::Line;
+        let line = Kind::Line { on_top: true };
         assert_eq!(key(line, phong), (line, Shading::default()));
         assert_eq!(key(Kind::MeshOpaque, phong), (Kind::MeshOpaque, phong));
     }

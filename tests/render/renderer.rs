@@ -303,6 +303,11 @@ fn depth_lines_points_and_translucency() {
     scene
         .point(Vec3::new(1.5, -1.5, 0.0), magenta, 12.0, LAYER_ALL)
         .on_top = true;
+    // "On top" does not take a point out of the view volume: one beyond the far plane (the
+    // eye is at z = 10, 50 deep) is clipped like anything else there.
+    scene
+        .point(Vec3::new(-0.8, 0.8, -45.0), magenta, 12.0, LAYER_ALL)
+        .on_top = true;
     let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0))
         * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
     scene.mesh(
@@ -344,6 +349,13 @@ fn depth_lines_points_and_translucency() {
         [128, 128, 128],
         2,
         "the plane beside it",
+    );
+    assert_pixel(
+        &picture,
+        at(-0.8, 0.8),
+        [0, 0, 255],
+        1,
+        "a point on top beyond far",
     );
     assert_pixel(
         &picture,

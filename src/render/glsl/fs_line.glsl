@@ -22,7 +22,7 @@ struct LineIn {
     vec3 start;
     vec3 end;
     vec4 color;
-    vec4 style;
+    vec3 style;
 };
 struct LineOut {
     vec4 clip;

@@ -22,7 +22,7 @@ struct LineIn {
     vec3 start;
     vec3 end;
     vec4 color;
-    vec4 style;
+    vec3 style;
 };
 struct LineOut {
     vec4 clip;
@@ -44,7 +44,7 @@ layout(std140) uniform Frame_block_0Vertex { Frame _group_0_binding_0_vs; };
 layout(location = 0) in vec3 _p2vs_location0;
 layout(location = 1) in vec3 _p2vs_location1;
 layout(location = 2) in vec4 _p2vs_location2;
-layout(location = 3) in vec4 _p2vs_location3;
+layout(location = 3) in vec3 _p2vs_location3;
 smooth out vec4 _vs2fs_location0;
 smooth out float _vs2fs_location1;
 flat out float _vs2fs_location2;
@@ -171,18 +171,15 @@ void main() {
     vec4 _e146 = base;
     float _e148 = base.w;
     out_.clip = (_e146 + vec4((offset_ndc * _e148), 0.0, 0.0));
-    if ((in_.style.w > 0.5)) {
-        out_.clip.z = 0.0;
-    }
     out_.along_px = (t * length_px);
     out_.offset_px = offset_px;
-    LineOut _e164 = out_;
-    gl_Position = _e164.clip;
-    _vs2fs_location0 = _e164.color;
-    _vs2fs_location1 = _e164.along_px;
-    _vs2fs_location2 = _e164.dash_px;
-    _vs2fs_location3 = _e164.offset_px;
-    _vs2fs_location4 = _e164.radius_px;
+    LineOut _e157 = out_;
+    gl_Position = _e157.clip;
+    _vs2fs_location0 = _e157.color;
+    _vs2fs_location1 = _e157.along_px;
+    _vs2fs_location2 = _e157.dash_px;
+    _vs2fs_location3 = _e157.offset_px;
+    _vs2fs_location4 = _e157.radius_px;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
     gl_PointSize = 1.0;
     return;

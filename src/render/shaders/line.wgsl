@@ -11,8 +11,8 @@ struct LineIn {
     @location(0) start: vec3<f32>,
     @location(1) end: vec3<f32>,
     @location(2) color: vec4<f32>,
-    // width px, dash px, point radius px (0: a line), 1 on top of everything (0: depth tested)
-    @location(3) style: vec4<f32>,
+    // width px, dash px, point radius px (0: a line)
+    @location(3) style: vec3<f32>,
 }
 
 struct LineOut {
@@ -73,10 +73,6 @@ fn vs_line(in: LineIn) -> LineOut {
     let offset_px = side * s * half_width + dir * (t * 2.0 - 1.0) * half_width;
     let offset_ndc = offset_px / half_size;
     out.clip = base + vec4<f32>(offset_ndc * base.w, 0.0, 0.0);
-    if (in.style.w > 0.5) {
-        // On top: at the near plane, which the depth test (less or equal) lets over anything.
-        out.clip.z = 0.0;
-    }
     out.along_px = t * length_px;
     out.offset_px = offset_px;
     return out;
