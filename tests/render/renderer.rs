@@ -250,10 +250,8 @@ fn a_planar_shadow_is_darkened_once_also_at_a_low_angle() {
     );
 }
 
-#[test]
-fn depth_lines_points_and_translucency() {
-    let mut gpu = gpu();
-    let view = front_view(2.0);
+/// Two cubes (the far one drawn first), a thick line, a point and a half-transparent plane.
+fn cubes_a_line_a_point_and_a_plane() -> Scene {
     let red = Rgba::rgb(1.0, 0.0, 0.0);
     let blue = Rgba::rgb(0.0, 0.0, 1.0);
     let green = Rgba::rgb(0.0, 1.0, 0.0);
@@ -279,26 +277,52 @@ fn depth_lines_points_and_translucency() {
         LAYER_ALL,
     );
     scene.point(Vec3::new(-1.5, -1.5, 0.0), Rgba::WHITE, 20.0, LAYER_ALL);
-    // Behind the near cube (z = 0.5 … 1.5): a depth-tested line is hidden by it, lines and
-    // points "on top" are drawn over it and over the translucent plane.
-    let yellow = Rgba::rgb(1.0, 1.0, 0.0);
-    let cyan = Rgba::rgb(0.0, 1.0, 1.0);
-    let magenta = Rgba::rgb(1.0, 0.0, 1.0);
-    scene.line(
-        Vec3::new(-0.3, 0.25, 0.0),
-        Vec3::new(0.3, 0.25, 0.0),
-        yellow,
-        6.0,
+    let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0))
+        * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
+    scene.mesh(
+        MeshKind::Plane,
+        translucent,
+        Material::unlit(Rgba::WHITE.with_alpha(0.5)),
         LAYER_ALL,
     );
     scene
-        .line(
-            Vec3::new(-0.3, -0.25, 0.0),
-            Vec3::new(0.3, -0.25, 0.0),
-            cyan,
-            6.0,
-            LAYER_ALL,
-        )
+}
+
+#[test]
+fn depth_lines_points_and_translucency() {
+    let mut gpu = gpu();
+    let view = front_view(2.0);
+    let picture = gpu
+        .render(&cubes_a_line_a_point_and_a_plane(), &view, SIZE)
+        .expect("renders");
+    let at = |x: f32, y: f32| pixel_of(&view, SIZE, Vec3::new(x, y, 0.0));
+    assert_pixel(&picture, at(0.0, 0.0), [255, 0, 0], 1, "near cube in front");
+    assert_pixel(&picture, at(0.8, 0.0), [0, 0, 255], 1, "far cube around it");
+    assert_pixel(&picture, at(2.5, 1.5), [0, 255, 0], 1, "thick line");
+    assert_pixel(&picture, at(-1.5, -1.5), [255, 255, 255], 1, "point marker");
+    assert_pixel(
+        &picture,
+        at(1.5, -1.5),
+        [128, 128, 128],
+        2,
+        "half-transparent white over black",
+    );
+}
+
+#[test]
+fn lines_and_points_on_top_are_drawn_over_everything_in_the_volume() {
+    let mut gpu = gpu();
+    let view = front_view(2.0);
+    let mut scene = cubes_a_line_a_point_and_a_plane();
+    // Behind the near cube (z = 0.5 … 1.5): a depth-tested line is hidden by it, lines and
+    // points "on top" are drawn over it and over the translucent plane.
+    let cyan = Rgba::rgb(0.0, 1.0, 1.0);
+    let magenta = Rgba::rgb(1.0, 0.0, 1.0);
+    let (left, right) = (Vec3::new(-0.3, 0.25, 0.0), Vec3::new(0.3, 0.25, 0.0));
+    scene.line(left, right, Rgba::rgb(1.0, 1.0, 0.0), 6.0, LAYER_ALL);
+    let below = Vec3::new(0.0, -0.5, 0.0);
+    scene
+        .line(left + below, right + below, cyan, 6.0, LAYER_ALL)
         .on_top = true;
     scene
         .point(Vec3::new(1.5, -1.5, 0.0), magenta, 12.0, LAYER_ALL)
@@ -308,20 +332,8 @@ fn depth_lines_points_and_translucency() {
     scene
         .point(Vec3::new(-0.8, 0.8, -45.0), magenta, 12.0, LAYER_ALL)
         .on_top = true;
-    let translucent = Mat4::from_translation(Vec3::new(1.5, -1.5, 2.0))
-        * Mat4::from_rotation_x(std::f32::consts::FRAC_PI_2);
-    scene.mesh(
-        MeshKind::Plane,
-        translucent,
-        Material::unlit(Rgba::WHITE.with_alpha(0.5)),
-        LAYER_ALL,
-    );
     let picture = gpu.render(&scene, &view, SIZE).expect("renders");
     let at = |x: f32, y: f32| pixel_of(&view, SIZE, Vec3::new(x, y, 0.0));
-    assert_pixel(&picture, at(0.0, 0.0), [255, 0, 0], 1, "near cube in front");
-    assert_pixel(&picture, at(0.8, 0.0), [0, 0, 255], 1, "far cube around it");
-    assert_pixel(&picture, at(2.5, 1.5), [0, 255, 0], 1, "thick line");
-    assert_pixel(&picture, at(-1.5, -1.5), [255, 255, 255], 1, "point marker");
     assert_pixel(
         &picture,
         at(0.0, 0.25),
@@ -356,13 +368,6 @@ fn depth_lines_points_and_translucency() {
         [0, 0, 255],
         1,
         "a point on top beyond far",
-    );
-    assert_pixel(
-        &picture,
-        at(1.2, -1.8),
-        [128, 128, 128],
-        2,
-        "half-transparent white over black",
     );
 }
 
