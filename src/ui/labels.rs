@@ -32,7 +32,8 @@ pub struct Placed {
 /// not in the picture either); one too big for the view is left out as well. Where no spot
 /// is free, the label goes where it overlaps least.
 pub fn place(bounds: Rect, labels: &[Wanted], avoid: &[Rect]) -> Vec<Placed> {
-    let mut taken: Vec<Rect> = avoid.to_vec();
+    // A gap around what is avoided, so that a label does not touch a title's chip either.
+    let mut taken: Vec<Rect> = avoid.iter().map(|r| r.expand(GAP)).collect();
     let mut placed = Vec::new();
     for (index, label) in labels.iter().enumerate() {
         let fits = label.size.x <= bounds.width() && label.size.y <= bounds.height();
@@ -66,6 +67,30 @@ pub fn place(bounds: Rect, labels: &[Wanted], avoid: &[Rect]) -> Vec<Placed> {
         }
     }
     placed
+}
+
+/// The markers of `scene`'s points seen through `layers`, as rectangles for [`place`] to keep
+/// labels off: `screen_of` takes a point to the picture, `units_per_pixel` a marker's size
+/// in pixels to the picture's units.
+pub fn point_marks(
+    scene: &crate::scene::Scene,
+    layers: crate::scene::Layers,
+    screen_of: impl Fn(glam::Vec3) -> Option<Pos2>,
+    units_per_pixel: f32,
+) -> Vec<Rect> {
+    scene
+        .points
+        .iter()
+        .filter(|p| p.layers & layers != 0)
+        .filter_map(|p| {
+            let side = p.size_px * units_per_pixel;
+            Some(Rect::from_center_size(
+                screen_of(p.position)?,
+                Vec2::splat(side),
+            ))
+        })
+        .filter(Rect::is_finite)
+        .collect()
 }
 
 /// Spots around `anchor` at `distance`: right-above (the usual one), right-below, left-above,
@@ -203,7 +228,13 @@ pub fn burn(
             size: g.size() * ppp + Vec2::splat(2.0 * pad),
         })
         .collect();
-    for spot in place(bounds.shrink(2.0), &wanted, &[]) {
+    let marks = point_marks(
+        scene,
+        view.layers,
+        |p| crate::ui::viewport::screen_of(clip_from_world, bounds, p),
+        1.0,
+    );
+    for spot in place(bounds.shrink(2.0), &wanted, &marks) {
         let galley = &galleys[spot.index];
         let color = galley_color(galley);
         if spot.leader {
@@ -357,5 +388,33 @@ mod tests {
         }];
         let placed = place(bounds(), &labels, &[title]);
         assert!(!placed[0].rect.intersects(title));
+        // Nor touch it: a label just right of the title keeps a gap.
+        let beside = [Wanted {
+            anchor: Pos2::new(118.0, 20.0),
+            size: Vec2::new(30.0, 14.0),
+        }];
+        let placed = place(bounds(), &beside, &[title]);
+        assert!(placed[0].rect.distance_to_pos(title.right_center()) >= GAP - 0.01);
+        assert!(!placed[0].rect.intersects(title.expand(GAP - 0.01)));
+    }
+
+    #[test]
+    fn labels_keep_off_the_points_they_name() {
+        use crate::scene::{Rgba, Scene, LAYER_ALL};
+        let mut scene = Scene::default();
+        scene.point(glam::Vec3::ZERO, Rgba::WHITE, 12.0, LAYER_ALL);
+        let at = Pos2::new(100.0, 60.0);
+        let marks = point_marks(&scene, LAYER_ALL, |_| Some(at), 1.0);
+        assert_eq!(marks, vec![Rect::from_center_size(at, Vec2::splat(12.0))]);
+        // A label a little right of its point would sit on the marker's edge: it moves off.
+        let label = [Wanted {
+            anchor: at + Vec2::new(2.0, 0.0),
+            size: Vec2::new(60.0, 14.0),
+        }];
+        let placed = place(bounds(), &label, &marks);
+        assert!(!placed[0].rect.intersects(marks[0]));
+        // Points seen through other layers, or off the picture, are not in the way.
+        assert!(point_marks(&scene, 0, |_| Some(at), 1.0).is_empty());
+        assert!(point_marks(&scene, LAYER_ALL, |_| None, 1.0).is_empty());
     }
 }

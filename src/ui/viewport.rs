@@ -309,7 +309,16 @@ fn draw_labels(
             size: galley.size() + Vec2::splat(4.0),
         })
         .collect();
-    let placed = crate::ui::labels::place(on_screen.rect.shrink(2.0), &wanted, avoid);
+    // The points' markers are in the way too (their size is in the picture's pixels).
+    let ppp = ui.ctx().pixels_per_point().max(0.1);
+    let mut avoid = avoid.to_vec();
+    avoid.extend(crate::ui::labels::point_marks(
+        scene,
+        view.layers,
+        |p| on_screen.screen_of(p),
+        1.0 / ppp,
+    ));
+    let placed = crate::ui::labels::place(on_screen.rect.shrink(2.0), &wanted, &avoid);
     let chip = palette.chip.gamma_multiply(0.82);
     let mut drawn = Vec::with_capacity(placed.len());
     for spot in placed {
