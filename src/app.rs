@@ -623,14 +623,17 @@ impl LousaApp {
             let now = ctx.input(|i| i.time);
             if now >= self.next_play_time {
                 let report = self.lesson().report(self.lang);
-                if let Some(chain) = self.keyed_chain(&report) {
-                    let next = if chain.step >= chain.step_count() {
-                        0
-                    } else {
-                        chain.step + 1
-                    };
-                    self.lesson_mut().set_step(&chain.id, next);
-                }
+                let Some(chain) = self.keyed_chain(&report) else {
+                    // Nothing to play (no chain): stop, and ask for no more frames.
+                    self.playing = false;
+                    return;
+                };
+                let next = if chain.step >= chain.step_count() {
+                    0
+                } else {
+                    chain.step + 1
+                };
+                self.lesson_mut().set_step(&chain.id, next);
                 self.next_play_time = now + PLAY_INTERVAL_S;
             }
             ctx.request_repaint_after(std::time::Duration::from_secs_f64(

@@ -913,3 +913,21 @@ fn a_placing_exercise_marks_its_goal_in_the_views_where_the_solution_puts_it() {
         );
     }
 }
+
+#[test]
+fn the_space_key_in_a_lesson_with_nothing_to_play_starts_nothing() {
+    // The shading lesson has no chain and no animation: pressing space must not start a
+    // "play" that asks for frames forever.
+    let mut shading = harness("#shading?present=1");
+    assert!(
+        !shading.ctx.has_requested_repaint(),
+        "repaints before any key"
+    );
+    shading.key_press(egui::Key::Space);
+    shading.run();
+    shading.step();
+    assert!(
+        !shading.ctx.has_requested_repaint(),
+        "space kept the shading lesson asking for frames"
+    );
+}

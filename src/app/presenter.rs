@@ -39,11 +39,13 @@ impl LousaApp {
         });
         egui::Panel::bottom("presenter_legend").show(ui, |ui| {
             let presets = self.lesson().presets(lang);
-            let mut legend = if report.chains.is_empty() {
-                tr(lang, "present_keys_no_chain").to_owned()
-            } else {
-                tr(lang, "present_keys").to_owned()
+            let key = match (report.chains.is_empty(), self.lesson().has_own_animation()) {
+                (false, _) => "present_keys",
+                (true, true) => "present_keys_no_chain",
+                // Nothing for the space key to play.
+                (true, false) => "present_keys_still",
             };
+            let mut legend = tr(lang, key).to_owned();
             if !presets.is_empty() {
                 legend.push_str(&crate::i18n::shell().fill(
                     lang,

@@ -81,6 +81,12 @@ pub trait Lesson {
         false
     }
 
+    /// Whether [`Lesson::toggle_play`] has an animation to start (what the space key does in
+    /// a lesson without a chain).
+    fn has_own_animation(&self) -> bool {
+        false
+    }
+
     /// A handle (see [`crate::scene::Handle`]) was dragged to a new world position.
     fn drag_handle(&mut self, _handle: u32, _point_in_world: Vec3) {}
 

@@ -167,6 +167,10 @@ impl Lesson for Particles {
         true
     }
 
+    fn has_own_animation(&self) -> bool {
+        true
+    }
+
     fn tick(&mut self, dt: f32) -> bool {
         self.run.advance(&self.config, self.track, self.axis, dt)
     }
