@@ -34,6 +34,16 @@ mod tests {
     use crate::i18n::{looks_like_a_key, Language};
     use crate::lesson::Lesson;
 
+    /// A lesson that says it has its own animation is one whose `toggle_play` starts one
+    /// (the presenter's legend offers the space key on the first's word).
+    #[test]
+    fn a_lesson_s_own_animation_is_what_toggle_play_starts() {
+        for mut lesson in registry() {
+            let has = lesson.has_own_animation();
+            assert_eq!(lesson.toggle_play(), has, "{}", lesson.id());
+        }
+    }
+
     /// Every text a lesson shows in its current state: notices, chains, facts, matrix names,
     /// view titles and the labels drawn in the views.
     fn shown_texts(lesson: &dyn Lesson, lang: Language) -> Vec<String> {

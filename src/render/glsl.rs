@@ -91,12 +91,12 @@ pub(super) fn written_program(
     program: Program,
     shading: Shading,
 ) -> Option<[&'static str; 2]> {
-    if !cfg!(target_arch = "wasm32")
-        || !device
-            .features()
-            .contains(wgpu::Features::PASSTHROUGH_SHADERS)
+    // Only a WebGL2 device has the passthrough: [`features`] asks for it nowhere else (every
+    // device is requested through `gpu::device_descriptor`).
+    if !device
+        .features()
+        .contains(wgpu::Features::PASSTHROUGH_SHADERS)
     {
-        // Natively, the GL backend speaks desktop GLSL, and the others no GLSL at all.
         return None;
     }
     let stage = |stage| written(&name(program, stage, program.shading_of(stage, shading)));
@@ -129,7 +129,7 @@ pub(super) fn module(
 }
 
 /// The features to ask a device for so that [`module`] can be used: the passthrough, where
-/// the adapter is WebGL2's.
+/// the adapter is WebGL2's (natively, the GL backend speaks desktop GLSL, the others none).
 pub(super) fn features(adapter: &wgpu::Adapter) -> wgpu::Features {
     if cfg!(target_arch = "wasm32") && adapter.get_info().backend == wgpu::Backend::Gl {
         adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS
@@ -150,13 +150,8 @@ mod tests {
     fn naga_glsl(program: Program, stage: Stage, shading: Shading) -> String {
         use naga::back::glsl;
         let wgsl = super::super::sources::source(program, stage, shading);
-        let module = naga::front::wgsl::parse_str(&wgsl).unwrap_or_else(|e| panic!("{e}"));
-        let info = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{e:?}"));
+        let (module, info) = super::super::sources::tests::validated(&wgsl)
+            .unwrap_or_else(|e| panic!("{program:?} {stage:?}: {e}"));
         let options = glsl::Options {
             version: glsl::Version::Embedded {
                 version: 300,

@@ -172,8 +172,9 @@ fn sections(file: &str) -> (&str, &str, &str) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
+    use egui_wgpu::wgpu::naga;
 
     fn every_light_set() -> impl Iterator<Item = LightSet> {
         (0..=crate::scene::MAX_LIGHTS as u8).flat_map(|count| {
@@ -226,16 +227,18 @@ mod tests {
         }
     }
 
-    fn parse_and_validate(source: &str) -> Result<(), String> {
-        use egui_wgpu::wgpu::naga;
+    /// `source` parsed and validated by naga (as wgpu does), or the error.
+    pub(in crate::render) fn validated(
+        source: &str,
+    ) -> Result<(naga::Module, naga::valid::ModuleInfo), String> {
         let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
-        naga::valid::Validator::new(
+        let info = naga::valid::Validator::new(
             naga::valid::ValidationFlags::all(),
             naga::valid::Capabilities::empty(),
         )
         .validate(&module)
-        .map(|_| ())
-        .map_err(|e| format!("{e:?}"))
+        .map_err(|e| format!("{e:?}"))?;
+        Ok((module, info))
     }
 
     #[test]
@@ -244,7 +247,7 @@ mod tests {
             for stage in [Stage::Vertex, Stage::Fragment] {
                 for shading in every_shading() {
                     let source = source(program, stage, shading);
-                    let validated = parse_and_validate(&source);
+                    let validated = validated(&source).map(|_| ());
                     assert_eq!(validated, Ok(()), "{program:?} {stage:?} {shading:?}");
                 }
             }
