@@ -356,7 +356,7 @@ impl LousaApp {
 
     /// What "Copy link" copies: the whole address where the platform has one (a link pasted
     /// in an e-mail then opens the app), the hash otherwise.
-    pub fn link_to_copy(&self) -> String {
+    pub fn link_to_copy(&mut self) -> String {
         let hash = self.current_link();
         match &self.bridge {
             Some(bridge) => bridge.full_link(&hash),
@@ -374,12 +374,9 @@ impl LousaApp {
     }
 
     /// The link of the current state (with the open exercise, and presenter mode).
-    pub fn current_link(&self) -> String {
-        let link = link_with_exercise(
-            self.lesson(),
-            self.lang,
-            self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
-        );
+    pub fn current_link(&mut self) -> String {
+        let exercise = self.exercise.as_ref().map(|e| (e.spec.id, e.seed));
+        let link = link_with_exercise(self.lessons[self.current].as_mut(), self.lang, exercise);
         let link = match &self.presenter {
             Some(p) => link_presenting(&link, p.view.as_deref()),
             None => link,
@@ -391,12 +388,9 @@ impl LousaApp {
     }
 
     /// The link of the current state outside embed mode (what "open in Lousa" opens).
-    pub fn standalone_link(&self) -> String {
-        let link = link_with_exercise(
-            self.lesson(),
-            self.lang,
-            self.exercise.as_ref().map(|e| (e.spec.id, e.seed)),
-        );
+    pub fn standalone_link(&mut self) -> String {
+        let exercise = self.exercise.as_ref().map(|e| (e.spec.id, e.seed));
+        let link = link_with_exercise(self.lessons[self.current].as_mut(), self.lang, exercise);
         match &self.bridge {
             Some(bridge) => bridge.full_link(&link),
             None => link,
@@ -428,7 +422,7 @@ impl LousaApp {
             self.record_attempt(session.lesson, session.spec.id, session.seed, correct);
         }
         if action.check_state {
-            let answer = Answer::State(self.lesson().state_query());
+            let answer = Answer::State(self.lesson_mut().state_query());
             let was_right = session.verdict.as_ref().is_some_and(|v| v.correct);
             let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
             // Reaching the goal counts once, and not after the solution was shown.
@@ -573,7 +567,7 @@ impl LousaApp {
         &self.link_warnings
     }
 
-    fn lesson_mut(&mut self) -> &mut dyn Lesson {
+    pub fn lesson_mut(&mut self) -> &mut dyn Lesson {
         self.lessons[self.current].as_mut()
     }
 

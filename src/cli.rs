@@ -7,6 +7,7 @@
 //! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
 
 use crate::i18n::{tr, warning_text, Language};
+use crate::lesson::State;
 use crate::lesson::{open_link, Lesson};
 use crate::lessons::registry;
 use crate::math::rows_of;
@@ -584,7 +585,7 @@ pub fn matrices_json(
     lang: Language,
     size: [u32; 2],
 ) -> Result<serde_json::Value, String> {
-    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
+    let (mut lesson, warnings) = lesson_in_state(lesson_id, state)?;
     let report = lesson.report(lang);
     let warnings: Vec<String> = warnings.iter().map(|w| warning_text(lang, w)).collect();
     let mut json = report.to_json(lesson.id(), &lesson.state_query(), &warnings);

@@ -117,14 +117,11 @@ pub fn shows_non_finite(text: &str) -> bool {
     })
 }
 
-/// A lesson's own link keys (those its default state writes).
-pub fn keys_of(lesson: &dyn Lesson) -> Vec<String> {
-    lesson
-        .state_query()
-        .split('&')
-        .filter_map(|kv| kv.split('=').next())
-        .filter(|k| !k.is_empty())
-        .map(str::to_owned)
+/// A lesson's own link keys (every key its parameter list may write).
+pub fn keys_of(lesson: &mut dyn Lesson) -> Vec<String> {
+    crate::lesson::fields::keys(lesson)
+        .into_iter()
+        .map(|k| k.key)
         .collect()
 }
 
@@ -213,7 +210,7 @@ pub fn check(
         let _ = crate::url_state::Link::parse(input);
         let opened = open_link_with_language(lessons, input);
         let lesson = lessons
-            .get(opened.index)
+            .get_mut(opened.index)
             .ok_or("the link opened no lesson")?;
         let written = lesson.state_query();
         let again = fresh.get_mut(opened.index).ok_or("no fresh lesson")?;
@@ -304,8 +301,8 @@ pub fn run(count: u64, seed: u64, keep_at_most: usize) -> Summary {
     let mut lessons = crate::lessons::registry();
     let mut fresh = crate::lessons::registry();
     let keys: Vec<(String, Vec<String>)> = lessons
-        .iter()
-        .map(|l| (l.id().to_owned(), keys_of(l.as_ref())))
+        .iter_mut()
+        .map(|l| (l.id().to_owned(), keys_of(l.as_mut())))
         .collect();
     let mut rng = Rng::new(seed);
     let mut seen = HashSet::new();
@@ -339,10 +336,10 @@ mod tests {
 
     #[test]
     fn the_generator_is_reproducible_and_varied() {
-        let lessons = crate::lessons::registry();
+        let mut lessons = crate::lessons::registry();
         let keys: Vec<(String, Vec<String>)> = lessons
-            .iter()
-            .map(|l| (l.id().to_owned(), keys_of(l.as_ref())))
+            .iter_mut()
+            .map(|l| (l.id().to_owned(), keys_of(l.as_mut())))
             .collect();
         let a: Vec<String> = {
             let mut rng = Rng::new(7);

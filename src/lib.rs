@@ -6,9 +6,11 @@
 #[cfg(target_arch = "wasm32")]
 pub mod a11y_web;
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod exercise;
 pub mod export;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod fuzz;
 pub mod i18n;
 pub mod lesson;

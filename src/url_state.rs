@@ -194,10 +194,50 @@ impl StateReader {
         self.pairs.iter().any(|(k, _)| k == key)
     }
 
-    fn take(&mut self, key: &str) -> Option<String> {
+    /// Records that the lesson asked for `key` (an unknown key may have meant it), without
+    /// using it.
+    pub fn ask(&mut self, key: &str) {
         if !self.asked.iter().any(|k| k == key) {
             self.asked.push(key.to_owned());
         }
+    }
+
+    /// The value of `key`, without using it.
+    pub fn peek(&self, key: &str) -> Option<&str> {
+        self.pairs
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// How many warnings there are so far.
+    pub fn warning_count(&self) -> usize {
+        self.warnings.len()
+    }
+
+    /// Whether a warning about `key` came after the first `since` warnings.
+    pub fn warned_about(&self, key: &str, since: usize) -> bool {
+        self.warnings.iter().skip(since).any(|w| match w {
+            Warning::Malformed { key: k, .. } | Warning::OutOfRange { key: k, .. } => k == key,
+            _ => false,
+        })
+    }
+
+    /// Which of `names` the value of `key` is (any case); a value that is none of them is
+    /// reported, and like an absent key gives `None`.
+    pub fn name(&mut self, key: &str, names: &[&'static str]) -> Option<usize> {
+        let text = self.take(key)?;
+        let found = names
+            .iter()
+            .position(|name| name.eq_ignore_ascii_case(text.trim()));
+        if found.is_none() {
+            self.malformed(key, text, Expected::OneOf(names.to_vec()));
+        }
+        found
+    }
+
+    fn take(&mut self, key: &str) -> Option<String> {
+        self.ask(key);
         let index = self.pairs.iter().position(|(k, _)| k == key)?;
         self.used[index] = true;
         Some(self.pairs[index].1.clone())

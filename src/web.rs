@@ -108,7 +108,7 @@ impl WebHandle {
     /// `lousa bench particles --json`), for `cargo xtask bench`.
     #[wasm_bindgen(js_name = benchParticles)]
     pub fn bench_particles(&self, state: &str, steps: u32) -> String {
-        use crate::lesson::Lesson;
+        use crate::lesson::State;
         let mut lesson = crate::lessons::particles::Particles::default();
         let _ = lesson.load_state(state);
         let timing = crate::lessons::particles::bench::time_steps(lesson.config(), steps);
@@ -149,7 +149,7 @@ impl WebHandle {
     pub fn link_to_copy(&self) -> Option<String> {
         self.runner
             .app_mut::<LousaApp>()
-            .map(|app| app.link_to_copy())
+            .map(|mut app| app.link_to_copy())
     }
 
     /// Stops the app.

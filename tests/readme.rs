@@ -3,7 +3,7 @@
 
 use std::collections::BTreeSet;
 
-use lousa::lesson::Lesson;
+use lousa::lesson::prelude::*;
 use lousa::lessons::registry;
 
 /// One documented key: a plain name, a numbered family (`i1` … `i8`) or a per-item key
@@ -79,21 +79,12 @@ fn documented_keys(readme: &str, lesson: &str) -> Vec<Documented> {
     keys
 }
 
-/// The keys a lesson writes in its default state and in each of its notable states.
+/// Every key a lesson's parameter list may write (each group, each place of each list).
 fn written_keys(lesson: &mut dyn Lesson) -> BTreeSet<String> {
-    let states: Vec<&str> = std::iter::once("")
-        .chain(lesson.notable_states().iter().copied())
-        .collect();
-    let mut keys = BTreeSet::new();
-    for state in states {
-        lesson.load_state(state);
-        for pair in lesson.state_query().split('&') {
-            if let Some((key, _)) = pair.split_once('=') {
-                keys.insert(key.to_owned());
-            }
-        }
-    }
-    keys
+    lousa::lesson::fields::keys(lesson)
+        .into_iter()
+        .map(|k| k.key)
+        .collect()
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use glam::{Mat4, Vec3, Vec4};
 use lousa::fuzz::{keys_of, shows_non_finite};
 use lousa::i18n::Language;
-use lousa::lesson::Lesson;
+use lousa::lesson::prelude::*;
 use lousa::lessons::registry;
 use lousa::render::ViewFrame;
 use proptest::prelude::*;
@@ -134,7 +134,7 @@ proptest! {
     ) {
         let mut lessons = registry();
         let lesson = which.get_mut(&mut lessons);
-        let keys = keys_of(lesson.as_ref());
+        let keys = keys_of(lesson.as_mut());
         let link: String = picks
             .iter()
             .map(|(key, value)| format!("{}={value}", key.get(&keys)))

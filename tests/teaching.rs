@@ -1,7 +1,7 @@
 //! What is taught must be exactly right: texts a student reads, checked against the facts.
 
 use lousa::i18n::{tr, Language};
-use lousa::lesson::Lesson;
+use lousa::lesson::prelude::*;
 use lousa::lessons::registry;
 
 fn lesson(id: &str) -> Box<dyn Lesson> {

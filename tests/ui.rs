@@ -19,8 +19,8 @@ fn harness(link: &str) -> Harness<'static, LousaApp> {
     harness
 }
 
-fn query(app: &LousaApp) -> String {
-    app.lesson().state_query()
+fn query(app: &mut LousaApp) -> String {
+    app.lesson_mut().state_query()
 }
 
 #[test]
@@ -58,23 +58,23 @@ fn stepping_the_chain_with_buttons_and_keys() {
     harness.get_by_label("◀ Voltar").click();
     harness.run();
     assert!(
-        query(harness.state()).contains("step=1"),
+        query(harness.state_mut()).contains("step=1"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     harness.get_by_label("⇤ Início").click();
     harness.run();
-    assert!(query(harness.state()).contains("step=0"));
+    assert!(query(harness.state_mut()).contains("step=0"));
     harness.get_by_label("Avançar ▶").click();
     harness.run();
-    assert!(query(harness.state()).contains("step=1"));
+    assert!(query(harness.state_mut()).contains("step=1"));
     harness.key_press(egui::Key::ArrowRight);
     harness.run();
-    assert!(query(harness.state()).contains("step=2"));
+    assert!(query(harness.state_mut()).contains("step=2"));
     harness.key_press(egui::Key::ArrowLeft);
     harness.key_press(egui::Key::ArrowLeft);
     harness.run();
-    assert!(query(harness.state()).contains("step=0"));
+    assert!(query(harness.state_mut()).contains("step=0"));
     // The caption follows the step.
     assert!(harness
         .query_by_label_contains("o ponto original")
@@ -88,7 +88,7 @@ fn changing_d_updates_the_matrix_and_the_link() {
         .get_by_role_and_label(egui::accesskit::Role::Slider, "d (plano z = d)")
         .set_value_accesskit(-4.0);
     harness.run();
-    let link = harness.state().current_link();
+    let link = harness.state_mut().current_link();
     assert!(link.contains("d=-4&"), "{link}");
     // M's last row now holds 1/d = -0.25.
     assert!(harness.query_all_by_label_contains("-0.25").count() >= 1);
@@ -125,7 +125,7 @@ fn bad_links_show_notices_and_use_defaults() {
     );
     assert!(harness.query_by_label_contains("banana").is_some());
     assert!(harness.query_by_label_contains("zz").is_some());
-    assert!(query(harness.state()).starts_with("d=-2&p=1,0.5,-4&step=2"));
+    assert!(query(harness.state_mut()).starts_with("d=-2&p=1,0.5,-4&step=2"));
     harness.get_by_label("× fechar").click();
     harness.run();
     assert!(harness.state().link_warnings().is_empty());
@@ -393,22 +393,22 @@ fn the_vertex_tracker_fits_a_narrow_window() {
 fn presenter_mode_keys_theme_and_text_scale() {
     let mut harness = harness("#perspective?present=1");
     assert!(harness.state().presenter().is_some());
-    assert!(harness.state().current_link().contains("present=1"));
+    assert!(harness.state_mut().current_link().contains("present=1"));
     // The digits pick the presets: 3 is "p at the eye's plane" (z = 0).
     harness.key_press(egui::Key::Num3);
     harness.run();
     assert!(
-        query(harness.state()).contains("p=1.5,1,0"),
+        query(harness.state_mut()).contains("p=1.5,1,0"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     // ← / → step the chain shown.
     harness.key_press(egui::Key::ArrowLeft);
     harness.run();
     assert!(
-        query(harness.state()).contains("step=1"),
+        query(harness.state_mut()).contains("step=1"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     // Text twice the size.
     let body = harness.ctx.style_of(harness.ctx.theme()).text_styles[&egui::TextStyle::Body].size;
@@ -416,7 +416,7 @@ fn presenter_mode_keys_theme_and_text_scale() {
     harness.key_press(egui::Key::Escape);
     harness.run();
     assert!(harness.state().presenter().is_none());
-    assert!(!harness.state().current_link().contains("present"));
+    assert!(!harness.state_mut().current_link().contains("present"));
     harness.key_press(egui::Key::P);
     harness.run();
     assert!(harness.state().presenter().is_some());
@@ -447,17 +447,17 @@ fn shadow_lesson_presets_samples_and_the_light_on_the_floor() {
         .set_value_accesskit(1.0);
     harness.run();
     assert!(
-        query(harness.state()).contains("n=1&"),
+        query(harness.state_mut()).contains("n=1&"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     harness.get_by_label("◀ Voltar").click();
     harness.run();
-    assert!(query(harness.state()).contains("step=2"));
+    assert!(query(harness.state_mut()).contains("step=2"));
     // The light on the floor: M is undefined, and the notice says why.
     harness.get_by_label("no chão (y_l = 0)").click();
     harness.run();
-    assert!(query(harness.state()).starts_with("light=2,0,1&"));
+    assert!(query(harness.state_mut()).starts_with("light=2,0,1&"));
     assert!(
         harness.query_all_by_label_contains("indefinida").count() >= 2,
         "M and S undefined"
@@ -473,19 +473,19 @@ fn shadow_lesson_presets_samples_and_the_light_on_the_floor() {
 #[test]
 fn shading_lesson_adds_a_directional_light_in_two_clicks() {
     let mut harness = harness("#shading");
-    assert!(!query(harness.state()).contains("l2="));
+    assert!(!query(harness.state_mut()).contains("l2="));
     harness.get_by_label("Adicionar luz ▾").click();
     harness.run();
     harness.get_by_label("direcional").click();
     harness.run();
-    let link = query(harness.state());
+    let link = query(harness.state_mut());
     assert!(
         link.contains("l2=dir&") && link.contains("l2on=1"),
         "{link}"
     );
     harness.get_by_label("Gouraud").click();
     harness.run();
-    assert!(query(harness.state()).contains("mode=gouraud"));
+    assert!(query(harness.state_mut()).contains("mode=gouraud"));
     // Switch every light off: the notice explains that only ambient light is left.
     for index in 0..2 {
         harness
@@ -507,31 +507,36 @@ fn shading_lesson_adds_a_directional_light_in_two_clicks() {
 #[test]
 fn instance_table_rows_are_added_removed_and_selected() {
     let mut harness = harness("#instances");
-    let rows = |h: &Harness<'static, LousaApp>| {
-        query(h.state())
+    let rows = |h: &mut Harness<'static, LousaApp>| {
+        query(h.state_mut())
             .split('&')
             .filter(|kv| kv.starts_with('i'))
             .count()
     };
-    let before = rows(&harness);
+    let before = rows(&mut harness);
     // The panel is taller than the window: act through AccessKit, not by pointer position.
     harness.get_by_label("Acrescentar linha").click_accesskit();
     harness.run();
-    assert_eq!(rows(&harness), before + 1, "{}", query(harness.state()));
-    assert!(query(harness.state()).contains(&format!("sel={}", before + 1)));
+    assert_eq!(
+        rows(&mut harness),
+        before + 1,
+        "{}",
+        query(harness.state_mut())
+    );
+    assert!(query(harness.state_mut()).contains(&format!("sel={}", before + 1)));
     harness
         .get_all_by_label("×")
         .last()
         .expect("a remove button")
         .click_accesskit();
     harness.run();
-    assert_eq!(rows(&harness), before);
+    assert_eq!(rows(&mut harness), before);
     harness.get_by_label("#3").click_accesskit();
     harness.run();
     assert!(
-        query(harness.state()).contains("sel=3"),
+        query(harness.state_mut()).contains("sel=3"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     // The selected row's M = T·R·S is in the panel.
     assert!(harness.query_by_label_contains("Instância #3").is_some());
@@ -543,7 +548,7 @@ fn instance_table_rows_are_added_removed_and_selected() {
         .expect("a translation drag value")
         .set_value_accesskit(2.5);
     harness.run();
-    let link = query(harness.state());
+    let link = query(harness.state_mut());
     let row1: Vec<&str> = link
         .split('&')
         .find_map(|kv| kv.strip_prefix("i1="))
@@ -560,9 +565,9 @@ fn robot_tree_nodes_select_parts_and_the_traversal_steps() {
     harness.get_by_label("braço inferior").click();
     harness.run();
     assert!(
-        query(harness.state()).contains("sel=lower"),
+        query(harness.state_mut()).contains("sel=lower"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     assert!(
         harness
@@ -577,13 +582,13 @@ fn robot_tree_nodes_select_parts_and_the_traversal_steps() {
         .click();
     harness.run();
     assert!(
-        query(harness.state()).contains("trav=9"),
+        query(harness.state_mut()).contains("trav=9"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     harness.get_by_label("cilindro").click();
     harness.run();
-    assert!(query(harness.state()).contains("shape=cyl"));
+    assert!(query(harness.state_mut()).contains("shape=cyl"));
     harness.render().expect("draws with cylinders");
 }
 
@@ -614,9 +619,9 @@ fn ortho_lesson_shows_the_slide_errata_beside_the_correct_matrix() {
         .set_value_accesskit(-2.0);
     harness.run();
     assert!(
-        query(harness.state()).contains("r=-2&"),
+        query(harness.state_mut()).contains("r=-2&"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     assert!(harness.query_by_label_contains("left = right").is_some());
     harness.render().expect("draws the last valid volume");
@@ -629,9 +634,9 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
     harness.get_by_label("Um passo").click();
     harness.run();
     assert!(
-        query(harness.state()).contains("steps=1&"),
+        query(harness.state_mut()).contains("steps=1&"),
         "{}",
-        query(harness.state())
+        query(harness.state_mut())
     );
     // The step's matrix A is shown for the spring (a linear field), with its eigenvalues.
     assert!(harness
@@ -642,7 +647,7 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
     // grows; the link, which can no longer reproduce them, starts from the emission.
     harness.get_by_label("Euler explícito").click();
     harness.run();
-    let state = query(harness.state());
+    let state = query(harness.state_mut());
     assert!(
         state.contains("int=euler") && state.contains("steps=0&"),
         "{state}"
@@ -662,7 +667,7 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
     }
     harness.get_by_label("Pausar").click();
     harness.run();
-    assert!(!query(harness.state()).contains("steps=0&"));
+    assert!(!query(harness.state_mut()).contains("steps=0&"));
     // The comparison shows one view per integrator.
     harness
         .get_by_label("comparar os quatro integradores")
@@ -676,7 +681,7 @@ fn particles_step_play_compare_and_presets_through_the_ui() {
     // A preset replaces the field: the orbit has an attractor and no spring.
     harness.get_by_label("órbita").click();
     harness.run();
-    let state = query(harness.state());
+    let state = query(harness.state_mut());
     assert!(
         state.contains("att=1") && state.contains("spring=0"),
         "{state}"

@@ -1,21 +1,31 @@
 //! The lesson interface and the one list of lessons.
 //!
-//! A lesson owns its state (serialisable to the link), its pure math, its controls and its
-//! text; it describes what to draw as data ([`Scene`], [`View`]) and never touches wgpu.
-//! The list of lessons is [`crate::lessons::registry`].
+//! A lesson owns its state (its parameters, listed once: [`State`]), its pure math, its
+//! controls and its text; it describes what to draw as data ([`Scene`], [`View`]) and never
+//! touches wgpu. The interface is five small traits, one per file of a lesson's folder:
+//! [`Lesson`] (`mod.rs`), [`State`] (`state.rs`), [`Explain`] (`report.rs`), [`Picture`]
+//! (`scene.rs`) and [`Controls`] (`ui.rs`). The list of lessons is
+//! [`crate::lessons::registry`].
 
+pub mod fields;
 pub mod params;
+
+/// The five traits of a lesson, for code that uses every side of one (`use
+/// crate::lesson::prelude::*`).
+pub mod prelude {
+    pub use super::{Controls, Explain, Lesson, Picture, State};
+}
 
 use glam::Vec3;
 
+pub use self::fields::State;
 use crate::i18n::{Catalog, Language, Text};
-use crate::lesson::params::{Chain, OrbitParams};
 use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
+use crate::scene::{Scene, View};
 use crate::url_state::Warning;
 
 /// One lesson of the course.
-pub trait Lesson {
+pub trait Lesson: State + Explain + Picture + Controls {
     /// Stable id used in links (`#<id>?...`) and on the command line.
     fn id(&self) -> &'static str;
 
@@ -35,13 +45,6 @@ pub trait Lesson {
         self.catalog().get(lang, "title").to_owned()
     }
 
-    /// Resets to the defaults, then applies a link's query. Unusable values are reported and
-    /// keep their defaults; the rest still applies.
-    fn load_state(&mut self, query: &str) -> Vec<Warning>;
-
-    /// The full state as a normalized link query (every key, fixed order).
-    fn state_query(&self) -> String;
-
     /// Link queries of states worth checking — every degenerate input and preset. Tests open
     /// each: all texts exist in both languages, nothing is non-finite, the link reads back.
     fn notable_states(&self) -> &'static [&'static str] {
@@ -52,16 +55,26 @@ pub trait Lesson {
     fn exercises(&self) -> &'static [crate::exercise::Spec] {
         &[]
     }
+}
 
+/// What a lesson shows beside its views (`report.rs`).
+pub trait Explain {
     /// Matrices, chains, the tracked vertex, facts and notices for the current state.
     fn report(&self, lang: Language) -> Report;
+}
 
+/// What a lesson draws (`scene.rs`).
+pub trait Picture {
     /// What to draw.
     fn scene(&self, lang: Language) -> Scene;
 
     /// Where to look from: the first view is the main one (exported, rendered by default).
     fn views(&self, lang: Language) -> Vec<View>;
+}
 
+/// How the student changes a lesson besides its links (`ui.rs`): controls, presets,
+/// handles in the views, the lesson's own animation.
+pub trait Controls {
     /// The parameter controls (sliders, toggles).
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language);
 
@@ -71,7 +84,7 @@ pub trait Lesson {
         Vec::new()
     }
 
-    /// Applies preset `index` of [`Lesson::presets`], as its button does (an index out of
+    /// Applies preset `index` of [`Controls::presets`], as its button does (an index out of
     /// range does nothing).
     fn apply_preset(&mut self, _index: usize) {}
 
@@ -81,8 +94,8 @@ pub trait Lesson {
         false
     }
 
-    /// Whether [`Lesson::toggle_play`] has an animation to start (what the space key does in
-    /// a lesson without a chain).
+    /// Whether [`Controls::toggle_play`] has an animation to start (what the space key does
+    /// in a lesson without a chain).
     fn has_own_animation(&self) -> bool {
         false
     }
@@ -97,35 +110,10 @@ pub trait Lesson {
     /// (e.g. to pick a point on a surface).
     fn click(&mut self, _view: &str, _ray_origin: Vec3, _ray_direction: Vec3) {}
 
-    /// The orbit camera of `view` with its limits, where the student may turn that view.
-    fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        None
-    }
-
-    /// An orbit view was turned or zoomed: kept within its limits (see [`Lesson::orbit_mut`]).
-    fn set_orbit(&mut self, view: &str, camera: OrbitCamera) {
-        if let Some((params, slot)) = self.orbit_mut(view) {
-            *slot = params.settle(camera);
-        }
-    }
-
     /// Time passed (seconds); returns whether the lesson is animating (then the app keeps
     /// repainting; otherwise nothing repaints while nothing moves).
     fn tick(&mut self, _dt: f32) -> bool {
         false
-    }
-
-    /// The step of the chain `chain` with its description, where the lesson has that chain.
-    fn chain_mut(&mut self, _chain: &str) -> Option<(Chain, &mut usize)> {
-        None
-    }
-
-    /// A chain was stepped (0 = nothing applied): kept within the chain (see
-    /// [`Lesson::chain_mut`]).
-    fn set_step(&mut self, chain: &str, step: usize) {
-        if let Some((params, slot)) = self.chain_mut(chain) {
-            *slot = params.settle(step);
-        }
     }
 }
 
@@ -413,7 +401,7 @@ fn take_language(query: &str) -> (Option<Language>, String, Option<Warning>) {
 
 /// The link of a lesson's state in a language: [`link_of`], with `lang=en` at the end when
 /// the language is not the default one.
-pub fn link_in(lesson: &dyn Lesson, lang: Language) -> String {
+pub fn link_in(lesson: &mut dyn Lesson, lang: Language) -> String {
     let link = link_of(lesson);
     if lang == Language::default() {
         link
@@ -425,7 +413,7 @@ pub fn link_in(lesson: &dyn Lesson, lang: Language) -> String {
 
 /// [`link_in`] with an open exercise's `ex=<id>&seed=<n>` at the end.
 pub fn link_with_exercise(
-    lesson: &dyn Lesson,
+    lesson: &mut dyn Lesson,
     lang: Language,
     exercise: Option<(&str, u32)>,
 ) -> String {
@@ -440,7 +428,7 @@ pub fn link_with_exercise(
 }
 
 /// The link of a lesson's current state.
-pub fn link_of(lesson: &dyn Lesson) -> String {
+pub fn link_of(lesson: &mut dyn Lesson) -> String {
     crate::url_state::Link {
         lesson: lesson.id().to_owned(),
         query: lesson.state_query(),
@@ -538,13 +526,13 @@ mod tests {
         let opened = open_link_with_language(&mut lessons, "#shadow?n=4&lang=en");
         assert_eq!(opened.language, Some(Language::En));
         assert!(opened.warnings.is_empty(), "{:?}", opened.warnings);
-        let shadow = &lessons[opened.index];
-        let link = link_in(shadow.as_ref(), Language::En);
+        let shadow = &mut lessons[opened.index];
+        let link = link_in(shadow.as_mut(), Language::En);
         assert!(
             link.starts_with("#shadow?") && link.ends_with("&lang=en"),
             "{link}"
         );
-        assert!(!link_in(shadow.as_ref(), Language::Pt).contains("lang="));
+        assert!(!link_in(shadow.as_mut(), Language::Pt).contains("lang="));
         let reopened = open_link_with_language(&mut lessons, &link);
         assert_eq!(reopened.language, Some(Language::En));
         assert!(reopened.warnings.is_empty());

@@ -1,9 +1,12 @@
 //! Parameters with a link key, limits, a step, a unit and a default — one description
-//! shared by the link reader/writer and the on-screen control, so they never disagree.
+//! shared by the link reader/writer, the settling and the on-screen control, so they never
+//! disagree. A lesson hands each description with its value to a [`Fields`] visitor
+//! (`State::fields`); `visit` is that one call for every kind of parameter.
 
 use glam::Vec3;
 
 use crate::i18n::{tr, Language, Text};
+use crate::lesson::fields::{Fields, Group, TextValue};
 use crate::report::ChainEntry;
 use crate::scene::OrbitCamera;
 
@@ -49,8 +52,9 @@ impl Scalar {
         }
     }
 
-    pub fn read(&self, reader: &mut StateReader) -> f32 {
-        self.read_or(reader, self.default)
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut f32) {
+        f.scalar(self, value);
     }
 
     /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
@@ -58,12 +62,18 @@ impl Scalar {
         writer.scalar(self.key, self.settle(value));
     }
 
-    /// Like [`Scalar::read`], falling back to `fallback` instead of the default.
+    /// The value in the link, falling back to `fallback` (the current value) when the key
+    /// is absent or unusable; a value between steps is rounded and said to be.
     pub fn read_or(&self, reader: &mut StateReader, fallback: f32) -> f32 {
-        let read = reader.scalar(self.key, self.min..=self.max, fallback);
+        self.read_at(reader, self.key, fallback)
+    }
+
+    /// [`Scalar::read_or`] under `key` (the parameter's key inside an item: `l2cut`).
+    pub fn read_at(&self, reader: &mut StateReader, key: &str, fallback: f32) -> f32 {
+        let read = reader.scalar(key, self.min..=self.max, fallback);
         let used = self.settle(read);
         if read != fallback {
-            note_rounding(reader, self.key, &[read], &[used], self.step);
+            note_rounding(reader, key, &[read], &[used], self.step);
         }
         used
     }
@@ -117,8 +127,9 @@ pub struct Vector3 {
 }
 
 impl Vector3 {
-    pub fn read(&self, reader: &mut StateReader) -> Vec3 {
-        self.read_or(reader, self.default)
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut Vec3) {
+        f.vector(self, value);
     }
 
     /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
@@ -126,18 +137,17 @@ impl Vector3 {
         writer.vec3(self.key, self.settle(value));
     }
 
-    /// Like [`Vector3::read`], falling back to `fallback` instead of the default.
+    /// The value in the link, falling back to `fallback` (see [`Scalar::read_or`]).
     pub fn read_or(&self, reader: &mut StateReader, fallback: Vec3) -> Vec3 {
-        let read = reader.vec3(self.key, self.min..=self.max, fallback);
+        self.read_at(reader, self.key, fallback)
+    }
+
+    /// [`Vector3::read_or`] under `key` (the parameter's key inside an item: `l2p`).
+    pub fn read_at(&self, reader: &mut StateReader, key: &str, fallback: Vec3) -> Vec3 {
+        let read = reader.vec3(key, self.min..=self.max, fallback);
         let used = self.settle(read);
         if read != fallback {
-            note_rounding(
-                reader,
-                self.key,
-                &read.to_array(),
-                &used.to_array(),
-                self.step,
-            );
+            note_rounding(reader, key, &read.to_array(), &used.to_array(), self.step);
         }
         used
     }
@@ -202,14 +212,21 @@ pub struct Int {
 }
 
 impl Int {
-    pub fn read(&self, reader: &mut StateReader) -> usize {
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut usize) {
+        f.int(self, value);
+    }
+
+    /// The value in the link, falling back to `fallback` (the current value).
+    pub fn read_or(&self, reader: &mut StateReader, fallback: usize) -> usize {
+        self.read_at(reader, self.key, fallback)
+    }
+
+    /// [`Int::read_or`] under `key`.
+    pub fn read_at(&self, reader: &mut StateReader, key: &str, fallback: usize) -> usize {
         let as_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
-        let read = reader.int(
-            self.key,
-            as_i32(self.min)..=as_i32(self.max),
-            as_i32(self.default),
-        );
-        self.settle(usize::try_from(read).unwrap_or(self.default))
+        let read = reader.int(key, as_i32(self.min)..=as_i32(self.max), as_i32(fallback));
+        self.settle(usize::try_from(read).unwrap_or(fallback))
     }
 
     pub fn write(&self, writer: &mut StateWriter, value: usize) {
@@ -237,6 +254,132 @@ impl Int {
     }
 }
 
+/// A number that an animation moves by less than its step (the car's wheel angle): settled
+/// within its limits but not rounded; the link still rounds it.
+#[derive(Clone, Copy, Debug)]
+pub struct Animated(pub Scalar);
+
+impl Animated {
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut f32) {
+        f.animated(&self.0, value);
+    }
+}
+
+/// A switch, written `1` or `0` in links (`true`/`false`, `on`/`off`, `yes`/`no` are read).
+#[derive(Clone, Copy, Debug)]
+pub struct Flag {
+    pub key: &'static str,
+    pub default: bool,
+}
+
+impl Flag {
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut bool) {
+        f.flag(self, value);
+    }
+
+    /// A checkbox; returns whether the value changed.
+    pub fn checkbox(&self, ui: &mut egui::Ui, label: &str, value: &mut bool) -> bool {
+        ui.checkbox(value, label).changed()
+    }
+}
+
+/// One of a fixed set of named values (`mode=phong`, `int=rk4`).
+#[derive(Clone, Copy, Debug)]
+pub struct Choice<T: 'static> {
+    pub key: &'static str,
+    /// Each value with its name in links, in the order the controls offer them.
+    pub options: &'static [(&'static str, T)],
+    pub default: T,
+}
+
+impl<T: Copy + PartialEq> Choice<T> {
+    /// Hands the value to a visitor (see [`Fields`]); a value with no name is not written.
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut T) {
+        let names: Vec<&'static str> = self.options.iter().map(|(name, _)| *name).collect();
+        let mut index = self.index_of(*value);
+        f.choice(self.key, &names, &mut index);
+        if let Some((_, chosen)) = index.and_then(|i| self.options.get(i)) {
+            *value = *chosen;
+        }
+    }
+
+    /// Where `value` is among the options.
+    pub fn index_of(&self, value: T) -> Option<usize> {
+        self.options.iter().position(|(_, v)| *v == value)
+    }
+
+    /// The link name of `value`, if it has one.
+    pub fn name_of(&self, value: T) -> Option<&'static str> {
+        self.options
+            .iter()
+            .find(|(_, v)| *v == value)
+            .map(|(name, _)| *name)
+    }
+}
+
+/// A value with a shape of its own, written as one text (`pick=sphere,25,30`, a row of the
+/// instance table): the value parses, formats and settles itself ([`TextValue`]).
+#[derive(Clone, Copy, Debug)]
+pub struct TextParam {
+    pub key: &'static str,
+}
+
+impl TextParam {
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut dyn TextValue) {
+        f.text(self, value);
+    }
+}
+
+/// A numbered list of items (`l1` … `l4`, `i1` … `i8`): item k's keys start with `key` and
+/// k; its own key (the item's head, key `""` inside it) says whether item k is there. No
+/// head in a link keeps the default list; `<key>1=<empty>` writes an empty one.
+#[derive(Clone, Copy, Debug)]
+pub struct List {
+    pub key: &'static str,
+    pub max: usize,
+    /// The head's value of an empty list (`none`).
+    pub empty: &'static str,
+    /// The head's values that make an item (for a key whose item is missing: `l3p` needs
+    /// `l3=point`); empty where the head is a [`TextParam`].
+    pub kinds: &'static [&'static str],
+}
+
+impl List {
+    /// Hands the items to a visitor (see [`Fields`]): `fields` lists one item's parameters,
+    /// `new` makes a default one.
+    pub fn visit<T>(
+        &self,
+        f: &mut dyn Fields,
+        items: &mut Vec<T>,
+        new: fn() -> T,
+        fields: fn(&mut T, &mut dyn Fields),
+    ) {
+        f.list(
+            self,
+            &mut crate::lesson::fields::ListOf { items, new, fields },
+        );
+    }
+}
+
+/// Parameters that are in the link only while `on` (a term of the field that is switched
+/// on): the switch, then the value kept while off, which the link still reads.
+pub fn optional<T>(
+    f: &mut dyn Fields,
+    switch: &Flag,
+    value: &mut Option<T>,
+    off: T,
+    inner: impl Fn(&mut dyn Fields, &mut T),
+) {
+    let mut on = value.is_some();
+    switch.visit(f, &mut on);
+    let mut kept = value.take().unwrap_or(off);
+    f.group(&Group::read_always(on), &mut |f| inner(f, &mut kept));
+    *value = on.then_some(kept);
+}
+
 /// A chain's step: how many of its factors are applied (0 = none; `steps` = all, including
 /// the division where the chain has one). `id` names the chain for the stepper, `key` is the
 /// link key, and the catalog has one caption per step, `step_0` … `step_<steps>`.
@@ -249,12 +392,9 @@ pub struct Chain {
 }
 
 impl Chain {
-    pub fn read(&self, reader: &mut StateReader) -> usize {
-        self.as_int().read(reader)
-    }
-
-    pub fn write(&self, writer: &mut StateWriter, step: usize) {
-        self.as_int().write(writer, step);
+    /// Hands the step to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, step: &mut usize) {
+        f.chain(self, step);
     }
 
     /// At most `steps`.
@@ -289,7 +429,8 @@ impl Chain {
         }
     }
 
-    fn as_int(&self) -> Int {
+    /// The step as a whole-number parameter (how links read and write it).
+    pub fn as_int(&self) -> Int {
         Int {
             key: self.key,
             min: 0,
@@ -326,12 +467,15 @@ pub struct Corner {
 }
 
 impl Corner {
-    pub fn read(&self, reader: &mut StateReader) -> u8 {
-        reader.choice(self.key, &CORNERS, self.default) % 8
-    }
-
-    pub fn write(&self, writer: &mut StateWriter, corner: u8) {
-        writer.choice(self.key, corner_name(corner));
+    /// Hands the corner to a visitor (see [`Fields`]); a corner past the eighth wraps.
+    pub fn visit(&self, f: &mut dyn Fields, corner: &mut u8) {
+        *corner %= 8;
+        Choice {
+            key: self.key,
+            options: &CORNERS,
+            default: self.default,
+        }
+        .visit(f, corner);
     }
 }
 
@@ -371,9 +515,35 @@ pub struct OrbitParams {
     pub pitch_deg: f32,
     pub distance: f32,
     pub min_distance: f32,
+    /// The views the student turns with this camera (none listed: every view).
+    pub views: &'static [&'static str],
 }
 
 impl OrbitParams {
+    /// Hands the camera to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, camera: &mut OrbitCamera) {
+        f.orbit(self, camera);
+    }
+
+    /// Whether turning `view` turns this camera.
+    pub fn turns_with(&self, view: &str) -> bool {
+        self.views.is_empty() || self.views.contains(&view)
+    }
+
+    /// The yaw, pitch and distance as the link keys them, with the camera's values (the
+    /// camera is made again from them, looking at the target).
+    pub fn visit_parts(&self, f: &mut dyn Fields, camera: &mut OrbitCamera) {
+        self.yaw().visit(f, &mut camera.yaw_deg);
+        self.pitch().visit(f, &mut camera.pitch_deg);
+        self.dist().visit(f, &mut camera.distance);
+        *camera = OrbitCamera::new(
+            self.target,
+            camera.yaw_deg,
+            camera.pitch_deg,
+            camera.distance,
+        );
+    }
+
     fn yaw(&self) -> Scalar {
         Scalar {
             key: "yaw",
@@ -411,21 +581,6 @@ impl OrbitParams {
     /// The camera in its default pose.
     pub fn default_camera(&self) -> OrbitCamera {
         OrbitCamera::new(self.target, self.yaw_deg, self.pitch_deg, self.distance)
-    }
-
-    pub fn read(&self, reader: &mut StateReader) -> OrbitCamera {
-        OrbitCamera::new(
-            self.target,
-            self.yaw().read(reader),
-            self.pitch().read(reader),
-            self.dist().read(reader),
-        )
-    }
-
-    pub fn write(&self, writer: &mut StateWriter, camera: &OrbitCamera) {
-        self.yaw().write(writer, camera.yaw_deg);
-        self.pitch().write(writer, camera.pitch_deg);
-        self.dist().write(writer, camera.distance);
     }
 
     /// Within the limits and rounded, looking at the lesson's target.
@@ -500,13 +655,13 @@ mod tests {
         assert_eq!(D.settle(-1.23456), -1.23);
         assert_eq!(D.settle(f32::NAN), -2.0);
         let mut r = StateReader::new("d=2.71828");
-        assert_eq!(D.read(&mut r), 2.72);
+        assert_eq!(D.read_or(&mut r, D.default), 2.72);
     }
 
     #[test]
     fn a_value_between_steps_is_rounded_and_said_to_be() {
         let mut r = StateReader::new("d=-2.345");
-        assert_eq!(D.read(&mut r), -2.35);
+        assert_eq!(D.read_or(&mut r, D.default), -2.35);
         assert_eq!(
             r.finish(),
             vec![crate::url_state::Warning::Rounded {
@@ -519,7 +674,7 @@ mod tests {
         // On a step (however written), or absent: nothing to say.
         for link in ["d=-2.35", "d=-2.350", "d=3", ""] {
             let mut r = StateReader::new(link);
-            D.read(&mut r);
+            D.read_or(&mut r, D.default);
             assert!(r.finish().is_empty(), "{link}");
         }
         const P: Vector3 = Vector3 {
@@ -532,7 +687,7 @@ mod tests {
             unit: "",
         };
         let mut r = StateReader::new("p=1,0.25,-3");
-        assert_eq!(P.read(&mut r), Vec3::new(1.0, 0.3, -3.0));
+        assert_eq!(P.read_or(&mut r, P.default), Vec3::new(1.0, 0.3, -3.0));
         assert!(matches!(
             r.finish().as_slice(),
             [crate::url_state::Warning::Rounded { used, .. }] if used == "1,0.3,-3"

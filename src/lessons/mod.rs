@@ -32,7 +32,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
 mod tests {
     use super::registry;
     use crate::i18n::{looks_like_a_key, Language};
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     /// A lesson that says it has its own animation is one whose `toggle_play` starts one
     /// (the presenter's legend offers the space key on the first's word).

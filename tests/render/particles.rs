@@ -2,7 +2,7 @@
 //! shader's ramp equals the CPU's), and the tracked one in the followed colour.
 
 use lousa::i18n::Language;
-use lousa::lesson::Lesson;
+use lousa::lesson::prelude::*;
 use lousa::lessons::particles::Particles;
 use lousa::scene::color::srgb_from_linear;
 use lousa::scene::particles::speed_color;

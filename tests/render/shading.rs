@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 use lousa::i18n::Language;
-use lousa::lesson::Lesson;
+use lousa::lesson::prelude::*;
 use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
 use lousa::scene::camera::ndc_from_world;

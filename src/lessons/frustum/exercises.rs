@@ -10,6 +10,7 @@ use super::PerspectiveNormalization;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
+use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {
@@ -358,7 +359,7 @@ fn chain(seed: u32, t: Text) -> Problem {
 /// (undefined in the planes mode, or where the lesson says there is no frustum).
 fn perspective_planes(state: &str) -> Option<Vec<f64>> {
     let mut lesson = PerspectiveNormalization::default();
-    lesson.read_link(state);
+    lesson.load_state(state);
     if lesson.mode != Mode::FieldOfView {
         return None;
     }
@@ -369,8 +370,8 @@ fn perspective_planes(state: &str) -> Option<Vec<f64>> {
 /// A state as the lesson writes it back (so that a slip is recognised in the live state).
 fn canonical(state: &str) -> String {
     let mut lesson = PerspectiveNormalization::default();
-    lesson.read_link(state);
-    lesson.write_link()
+    lesson.load_state(state);
+    lesson.state_query()
 }
 
 /// Set fovy and aspect so that gluPerspective gives a drawn symmetric frustum.

@@ -19,12 +19,9 @@ use self::math::Frustum;
 use self::state::{
     Mode, ASPECT, BOTTOM, CAMERA, CHAIN, FAR, FOVY, LEFT, MORPH, NEAR, RIGHT, TOP, TRACK,
 };
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Chain, OrbitParams};
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("frustum.toml")
@@ -79,14 +76,6 @@ impl Lesson for PerspectiveNormalization {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "l=1&r=1",
@@ -106,38 +95,6 @@ impl Lesson for PerspectiveNormalization {
             "m=0.5",
             "track=c1",
         ]
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn presets(&self, lang: Language) -> Vec<String> {
-        self.preset_names(lang)
-    }
-
-    fn apply_preset(&mut self, index: usize) {
-        self.use_preset(index);
-    }
-
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
-        (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
     }
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {

@@ -5,7 +5,9 @@
 use super::math::{clip_tests, depth_ndc, frustum_matrix, gl_frustum, Degenerate, Frustum};
 use super::state::{factor_values, Mode, CHAIN};
 use super::PerspectiveNormalization;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec4};
 use crate::report::{vertex_stages, Fact, MatrixEntry, Notice, Report};
 
@@ -16,8 +18,9 @@ const FACTOR_IDS: [&str; 3] = ["S", "T", "N"];
 /// plane: the lesson says so.
 const DEPTH_PRECISION_RATIO: f32 = 0.01;
 
-impl PerspectiveNormalization {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for PerspectiveNormalization {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let undefined = t.get("undefined_frustum");
         let frustum = self.frustum();
         let factors = match frustum {
@@ -145,7 +148,7 @@ fn degenerate_key(d: Degenerate) -> &'static str {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_product_shown_is_glfrustum_and_every_degenerate_frustum_explains_itself() {

@@ -7,7 +7,9 @@ use glam::{Mat4, Vec3};
 
 use super::math::{frustum_matrix, Frustum};
 use super::PerspectiveNormalization;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
@@ -67,8 +69,9 @@ fn through(m: Mat4, p: Vec3) -> Vec3 {
     }
 }
 
-impl PerspectiveNormalization {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for PerspectiveNormalization {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let frustum = self.picture_frustum();
         let transform = self.scene_transform(&frustum);
         let mut scene = Scene::default();
@@ -80,7 +83,8 @@ impl PerspectiveNormalization {
     }
 
     /// The morphing world, the window through exactly P, and the side view.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let frustum = self.picture_frustum();
         let p = frustum_matrix(&frustum).unwrap_or(Mat4::IDENTITY);
         vec![
@@ -104,7 +108,9 @@ impl PerspectiveNormalization {
             ),
         ]
     }
+}
 
+impl PerspectiveNormalization {
     /// The frustum's edges where the morph has taken them, and (once S is applied) the
     /// canonical cube where they end up.
     fn add_frustum_and_cube(&self, scene: &mut Scene, t: Text, f: &Frustum, transform: Mat4) {
@@ -186,7 +192,7 @@ fn side_camera(f: &Frustum) -> Camera {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_window_projects_with_the_p_shown_and_the_morph_ends_on_the_cube() {

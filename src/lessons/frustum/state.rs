@@ -5,10 +5,11 @@ use glam::{Mat4, Vec3};
 use super::math::{factors, from_perspective, Degenerate, Frustum};
 use super::scene::objects;
 use super::PerspectiveNormalization;
-use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
+use crate::lesson::fields::Group;
+use crate::lesson::fields::{Fields, State};
+use crate::lesson::params::{Chain, Choice, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::morph;
 use crate::report::{partial_product, MatrixValue};
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 /// glFrustum's planes; the default frustum is asymmetric (left ≠ −right).
 pub(super) const LEFT: Scalar = Scalar::hundredths("l", -10.0, 10.0, -1.2);
@@ -48,6 +49,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 12.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 
 /// How the frustum is given: by its six planes (glFrustum) or by a field of view
@@ -58,81 +60,60 @@ pub enum Mode {
     FieldOfView,
 }
 
-pub(super) const MODE_OPTIONS: [(&str, Mode); 2] = [
-    ("frustum", Mode::Planes),
-    ("perspective", Mode::FieldOfView),
-];
+/// How the frustum is given, `mode=frustum|perspective`.
+pub(super) const MODE: Choice<Mode> = Choice {
+    key: "mode",
+    options: &[
+        ("frustum", Mode::Planes),
+        ("perspective", Mode::FieldOfView),
+    ],
+    default: Mode::Planes,
+};
 
-impl PerspectiveNormalization {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+impl State for PerspectiveNormalization {
+    /// The planes or the field of view, whichever gives the frustum, then near and far.
+    fn fields(&mut self, f: &mut dyn Fields) {
+        MODE.visit(f, &mut self.mode);
+        let planes = self.mode == Mode::Planes;
+        f.group(
+            &Group::only_while(planes, MODE.key, &["frustum"]),
+            &mut |f| {
+                LEFT.visit(f, &mut self.planes.left);
+                RIGHT.visit(f, &mut self.planes.right);
+                BOTTOM.visit(f, &mut self.planes.bottom);
+                TOP.visit(f, &mut self.planes.top);
+            },
+        );
+        f.group(
+            &Group::only_while(!planes, MODE.key, &["perspective"]),
+            &mut |f| {
+                FOVY.visit(f, &mut self.fovy_deg);
+                ASPECT.visit(f, &mut self.aspect);
+            },
+        );
+        NEAR.visit(f, &mut self.planes.near);
+        FAR.visit(f, &mut self.planes.far);
+        CHAIN.visit(f, &mut self.step);
+        MORPH.visit(f, &mut self.morph);
+        TRACK.visit(f, &mut self.tracked);
+        CAMERA.visit(f, &mut self.camera);
+    }
+
+    fn reset(&mut self) {
         *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.mode = r.choice("mode", &MODE_OPTIONS, Mode::Planes);
-        if self.mode == Mode::Planes {
-            self.planes.left = LEFT.read(&mut r);
-            self.planes.right = RIGHT.read(&mut r);
-            self.planes.bottom = BOTTOM.read(&mut r);
-            self.planes.top = TOP.read(&mut r);
-        } else {
-            self.fovy_deg = FOVY.read(&mut r);
-            self.aspect = ASPECT.read(&mut r);
-        }
-        self.planes.near = NEAR.read(&mut r);
-        self.planes.far = FAR.read(&mut r);
-        self.step = CHAIN.read(&mut r);
-        self.morph = MORPH.read(&mut r);
-        self.tracked = TRACK.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
     }
 
-    /// The whole state as a link query, every key in a fixed order: the planes or the field
-    /// of view, whichever gives the frustum.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        w.option("mode", &MODE_OPTIONS, &self.mode);
-        if self.mode == Mode::Planes {
-            LEFT.write(&mut w, self.planes.left);
-            RIGHT.write(&mut w, self.planes.right);
-            BOTTOM.write(&mut w, self.planes.bottom);
-            TOP.write(&mut w, self.planes.top);
-        } else {
-            FOVY.write(&mut w, self.fovy_deg);
-            ASPECT.write(&mut w, self.aspect);
-        }
-        NEAR.write(&mut w, self.planes.near);
-        FAR.write(&mut w, self.planes.far);
-        CHAIN.write(&mut w, self.step);
-        MORPH.write(&mut w, self.morph);
-        TRACK.write(&mut w, self.tracked);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
-    }
-
-    /// Every parameter within its limits and on its step; with a field of view, the planes
-    /// follow from it; remembers the last frustum that exists.
-    pub(super) fn settle(&mut self) {
-        self.planes = Frustum {
-            left: LEFT.settle(self.planes.left),
-            right: RIGHT.settle(self.planes.right),
-            bottom: BOTTOM.settle(self.planes.bottom),
-            top: TOP.settle(self.planes.top),
-            near: NEAR.settle(self.planes.near),
-            far: FAR.settle(self.planes.far),
-        };
-        self.fovy_deg = FOVY.settle(self.fovy_deg);
-        self.aspect = ASPECT.settle(self.aspect);
-        self.step = CHAIN.settle(self.step);
-        self.morph = MORPH.settle(self.morph);
-        self.tracked %= 8;
-        self.camera = CAMERA.settle(self.camera);
+    /// Every parameter within its limits and on its step; remembers the last frustum that
+    /// exists.
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         if let Ok(frustum) = self.frustum() {
             self.last_valid = frustum;
         }
     }
+}
 
+impl PerspectiveNormalization {
     /// The frustum the state describes, or why there is none.
     pub(super) fn frustum(&self) -> Result<Frustum, Degenerate> {
         match self.mode {
@@ -181,7 +162,6 @@ pub(super) fn factor_values(frustum: &Frustum, undefined: &str) -> [MatrixValue;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

@@ -4,12 +4,11 @@
 use egui::{Color32, Pos2, Sense, Stroke, Vec2};
 
 use super::math::depth_ndc;
-use super::state::{
-    Mode, ASPECT, BOTTOM, CAMERA, FAR, FOVY, LEFT, MODE_OPTIONS, MORPH, NEAR, RIGHT, TOP,
-};
+use super::state::{Mode, ASPECT, BOTTOM, CAMERA, FAR, FOVY, LEFT, MODE, MORPH, NEAR, RIGHT, TOP};
 use super::PerspectiveNormalization;
 use crate::i18n::{Language, Text};
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 
 /// Presets: (catalog key, link query).
 const PRESETS: [(&str, &str); 3] = [
@@ -27,30 +26,12 @@ const PRESETS: [(&str, &str); 3] = [
     ),
 ];
 
-impl PerspectiveNormalization {
-    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
-        let t = self.text(lang);
-        PRESETS
-            .iter()
-            .map(|(key, _)| t.get(key).to_owned())
-            .collect()
-    }
-
-    /// A preset's planes, keeping the camera.
-    pub(super) fn use_preset(&mut self, index: usize) {
-        if let Some((_, link)) = PRESETS.get(index) {
-            let camera = self.camera;
-            self.read_link(link);
-            self.camera = camera;
-            self.settle();
-        }
-    }
-
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for PerspectiveNormalization {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("param_mode"));
-            for (name, mode) in MODE_OPTIONS {
+            for &(name, mode) in MODE.options {
                 ui.radio_value(&mut self.mode, mode, t.get(&format!("mode_{name}")));
             }
         });
@@ -71,7 +52,7 @@ impl PerspectiveNormalization {
             ui.label(t.get("presets"));
             for (index, (key, _)) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(key)).clicked() {
-                    self.use_preset(index);
+                    self.apply_preset(index);
                 }
             }
         });
@@ -79,6 +60,26 @@ impl PerspectiveNormalization {
         self.depth_plot(ui, t);
     }
 
+    fn presets(&self, lang: Language) -> Vec<String> {
+        let t = self.text(lang);
+        PRESETS
+            .iter()
+            .map(|(key, _)| t.get(key).to_owned())
+            .collect()
+    }
+
+    /// A preset's planes, keeping the camera.
+    fn apply_preset(&mut self, index: usize) {
+        if let Some((_, link)) = PRESETS.get(index) {
+            let camera = self.camera;
+            self.load_state(link);
+            self.camera = camera;
+            self.settle();
+        }
+    }
+}
+
+impl PerspectiveNormalization {
     /// z_ndc against z_eye from near to far: most of [−1, 1] is spent close to the near
     /// plane, and the followed corner's depth is marked.
     fn depth_plot(&self, ui: &mut egui::Ui, t: Text) {

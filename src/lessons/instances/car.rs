@@ -4,7 +4,7 @@
 use glam::{Mat4, Vec3};
 
 use super::math::{rolled_distance, scale, translation};
-use super::state::{Model, Part};
+use super::state::Model;
 use super::Instances;
 use crate::scene::hierarchy::Node;
 use crate::scene::{MeshKind, Rgba};
@@ -19,7 +19,7 @@ const WHEELS: [(&str, f32, f32); 4] = [
     ("wheel_rr", -1.05, -0.95),
 ];
 /// How far the car may roll before it wraps round (the floor is 20 units wide).
-const ROAD_HALF: f32 = 9.0;
+pub(super) const ROAD_HALF: f32 = 9.0;
 
 const CHASSIS_COLOR: Rgba = Rgba::rgb(0.85, 0.3, 0.25);
 const WHEEL_COLOR: Rgba = Rgba::rgb(0.2, 0.2, 0.22);
@@ -147,31 +147,13 @@ impl Instances {
             Model::Flat => self.chassis_offset = x - self.car_x(),
         }
     }
-
-    /// Time passed while the car drives: the wheels turn by speed · dt, and past the end of
-    /// the road the car starts again from the other side. Returns whether it is driving.
-    pub(super) fn roll(&mut self, dt: f32) -> bool {
-        if self.part != Part::Car || !self.playing {
-            return false;
-        }
-        let dt = dt.clamp(0.0, 0.1);
-        self.wheel_angle_deg += self.speed_deg_s * dt;
-        if self.car_x().abs() > ROAD_HALF {
-            let circumference_deg = 360.0;
-            let span = 2.0 * ROAD_HALF;
-            let turns = span / rolled_distance(self.wheel_radius, circumference_deg);
-            self.wheel_angle_deg -= self.car_x().signum() * turns * circumference_deg;
-        }
-        self.settle();
-        true
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::state::HANDLE_CHASSIS;
     use super::*;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_car_rolls_without_slipping_and_the_tree_carries_the_wheels() {

@@ -9,6 +9,7 @@ use super::Instances;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
+use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {
@@ -369,7 +370,7 @@ fn chain(seed: u32, t: Text) -> Problem {
 /// Where the car is in a state (x of its root node), by the lesson's rolling.
 fn car_position(state: &str) -> Option<Vec<f64>> {
     let mut lesson = Instances::default();
-    lesson.read_link(state);
+    lesson.load_state(state);
     let x = lesson.car_x();
     x.is_finite().then(|| vec![f64::from(x)])
 }
@@ -377,8 +378,8 @@ fn car_position(state: &str) -> Option<Vec<f64>> {
 /// A state as the lesson writes it back (so that a slip is recognised in the live state).
 fn canonical(state: &str) -> String {
     let mut lesson = Instances::default();
-    lesson.read_link(state);
-    lesson.write_link()
+    lesson.load_state(state);
+    lesson.state_query()
 }
 
 /// Turn the wheels so that the car rolls to a drawn place.

@@ -17,18 +17,13 @@ mod scene;
 mod state;
 mod ui;
 
-use glam::Vec3;
-
 pub use self::car::CarPart;
 use self::math::Instance;
 use self::state::{default_rows, ANGLE, CAMERA, OFFSET, RADIUS, SPEED, START};
 pub use self::state::{Model, Part};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::OrbitParams;
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("instances.toml")
@@ -55,7 +50,7 @@ impl Default for Instances {
             part: Part::Table,
             rows: default_rows(),
             selected: 0,
-            wheel_angle_deg: ANGLE.default,
+            wheel_angle_deg: ANGLE.0.default,
             speed_deg_s: SPEED.default,
             playing: false,
             wheel_radius: RADIUS.default,
@@ -76,14 +71,6 @@ impl Lesson for Instances {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "i1=none",
@@ -95,38 +82,6 @@ impl Lesson for Instances {
             "part=car&play=1&speed=-720&r=1",
             "part=car&angle=36000&r=0.2",
         ]
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        self.drag(handle, point_in_world);
-    }
-
-    fn pick_handle(&mut self, handle: u32) {
-        self.pick(handle);
-    }
-
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn tick(&mut self, dt: f32) -> bool {
-        self.roll(dt)
     }
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {

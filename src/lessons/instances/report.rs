@@ -6,18 +6,23 @@ use super::car::node_key;
 use super::math::{decompose, rotation, scale, translation, Instance};
 use super::state::{Model, Part};
 use super::Instances;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report};
 
-impl Instances {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Instances {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         match self.part {
             Part::Table => self.table_report(t),
             Part::Car => self.car_report(t),
         }
     }
+}
 
+impl Instances {
     /// The selected row's matrices and their decomposition, then every other row's M, in
     /// table order.
     fn table_report(&self, t: Text) -> Report {
@@ -135,7 +140,7 @@ fn decomposed_facts(t: Text, row: &Instance) -> Vec<Fact> {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn every_rows_instance_matrix_is_in_the_panel() {

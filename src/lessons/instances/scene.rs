@@ -7,7 +7,9 @@ use glam::{Mat4, Vec3};
 use super::math::{rotation, Instance, Symbol};
 use super::state::{row_handle, Part, HANDLE_CHASSIS};
 use super::Instances;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::numfmt::num;
 use crate::scene::palette::{BACKGROUND, FLOOR, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
@@ -46,8 +48,9 @@ fn mesh_of(symbol: Symbol) -> (MeshKind, Mat4) {
     }
 }
 
-impl Instances {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Instances {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let mut scene = Scene {
             lights: vec![Light::directional(
                 Vec3::new(0.4, 1.0, 0.6),
@@ -72,7 +75,8 @@ impl Instances {
     }
 
     /// The world view to turn, and a side view (looking down −z) on the table or the car.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let side_target = match self.part {
             Part::Table => Vec3::new(0.0, 1.0, 0.0),
             Part::Car => Vec3::new(self.car_x(), 1.0, 0.0),
@@ -100,7 +104,9 @@ impl Instances {
             },
         ]
     }
+}
 
+impl Instances {
     /// The car's parts, and the handle on the chassis to drag it.
     fn add_car(&self, scene: &mut Scene, t: Text) {
         for part in self.car_parts() {

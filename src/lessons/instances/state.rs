@@ -5,8 +5,11 @@ use glam::Vec3;
 
 use super::math::{Instance, Symbol, SYMBOLS};
 use super::Instances;
-use crate::lesson::params::{Int, OrbitParams, Scalar, Vector3, XYZ};
-use crate::url_state::{format_number, Expected, StateReader, StateWriter, Warning};
+use crate::lesson::fields::{Fields, State, TextValue};
+use crate::lesson::params::{
+    Animated, Choice, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3, XYZ,
+};
+use crate::url_state::{format_number, Expected};
 
 /// At most this many rows in the table (`i1` … `i8`).
 pub(super) const MAX_ROWS: usize = 8;
@@ -44,15 +47,15 @@ const SEL: Int = Int {
     max: MAX_ROWS,
     default: 1,
 };
-/// The car's wheel angle θ.
-pub(super) const ANGLE: Scalar = Scalar {
+/// The car's wheel angle θ (moved by less than a step while the car drives).
+pub(super) const ANGLE: Animated = Animated(Scalar {
     key: "angle",
     min: -36000.0,
     max: 36000.0,
     default: 0.0,
     step: 0.1,
     unit: "°",
-};
+});
 pub(super) const SPEED: Scalar = Scalar {
     key: "speed",
     min: -720.0,
@@ -95,6 +98,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 25.0,
     distance: 13.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 
 pub(super) const HANDLE_CHASSIS: u32 = 1;
@@ -117,11 +121,33 @@ pub enum Model {
     Flat,
 }
 
-const PARTS: [(&str, Part); 2] = [("table", Part::Table), ("car", Part::Car)];
-const MODELS: [(&str, Model); 2] = [("tree", Model::Tree), ("flat", Model::Flat)];
-
-/// `i1=none`: the link of an emptied table (no `i…` key at all means the default table).
-const NO_ROW: &str = "none";
+/// Which half of the lesson is shown.
+pub(super) const PART: Choice<Part> = Choice {
+    key: "part",
+    options: &[("table", Part::Table), ("car", Part::Car)],
+    default: Part::Table,
+};
+/// How the car is described.
+pub(super) const MODEL: Choice<Model> = Choice {
+    key: "model",
+    options: &[("tree", Model::Tree), ("flat", Model::Flat)],
+    default: Model::Tree,
+};
+/// The car drives.
+pub(super) const PLAY: Flag = Flag {
+    key: "play",
+    default: false,
+};
+/// The table's rows, `i1` … `i8`; `i1=none` is an emptied table (no `i…` key at all means
+/// the default table).
+const ROWS: List = List {
+    key: "i",
+    max: MAX_ROWS,
+    empty: "none",
+    kinds: &[],
+};
+/// A row: `symbol,s_x,s_y,s_z,θ_x,θ_y,θ_z,d_x,d_y,d_z` under the row's own key.
+const ROW: TextParam = TextParam { key: "" };
 
 /// One row of the table.
 pub(super) fn row(symbol: Symbol, s: [f32; 3], r: [f32; 3], t: [f32; 3]) -> Instance {
@@ -175,168 +201,111 @@ pub(super) fn row_handle(index: usize) -> u32 {
 }
 
 /// Which row `handle` is, if it is a row's.
-fn row_of_handle(handle: u32) -> Option<usize> {
+pub(super) fn row_of_handle(handle: u32) -> Option<usize> {
     handle
         .checked_sub(HANDLE_ROW)
         .map(|i| i as usize)
         .filter(|i| *i < MAX_ROWS)
 }
 
-impl Instances {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.part = r.choice("part", &PARTS, Part::Table);
-        // No row key: the default table; any row key: exactly the rows the link lists.
-        if (1..=MAX_ROWS).any(|i| r.has(&format!("i{i}"))) {
-            self.rows = (1..=MAX_ROWS).filter_map(|i| read_row(&mut r, i)).collect();
-        }
-        self.selected = SEL.read(&mut r).saturating_sub(1);
-        self.wheel_angle_deg = ANGLE.read(&mut r);
-        self.speed_deg_s = SPEED.read(&mut r);
-        self.playing = r.boolean("play", false);
-        self.wheel_radius = RADIUS.read(&mut r);
-        self.model = r.choice("model", &MODELS, Model::Tree);
-        self.start_x = START.read(&mut r);
-        self.chassis_offset = OFFSET.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
+impl State for Instances {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        PART.visit(f, &mut self.part);
+        ROWS.visit(f, &mut self.rows, Instance::default_row, |row, f| {
+            ROW.visit(f, row);
+        });
+        // The link counts rows from 1.
+        let mut selected = self.selected + 1;
+        SEL.visit(f, &mut selected);
+        self.selected = selected.saturating_sub(1);
+        ANGLE.visit(f, &mut self.wheel_angle_deg);
+        SPEED.visit(f, &mut self.speed_deg_s);
+        PLAY.visit(f, &mut self.playing);
+        RADIUS.visit(f, &mut self.wheel_radius);
+        MODEL.visit(f, &mut self.model);
+        START.visit(f, &mut self.start_x);
+        OFFSET.visit(f, &mut self.chassis_offset);
+        CAMERA.visit(f, &mut self.camera);
     }
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        w.option("part", &PARTS, &self.part);
-        for (i, row) in self.rows.iter().enumerate() {
-            write_row(&mut w, i + 1, row);
-        }
-        if self.rows.is_empty() {
-            w.choice("i1", NO_ROW);
-        }
-        SEL.write(&mut w, self.selected + 1);
-        ANGLE.write(&mut w, self.wheel_angle_deg);
-        SPEED.write(&mut w, self.speed_deg_s);
-        w.boolean("play", self.playing);
-        RADIUS.write(&mut w, self.wheel_radius);
-        w.option("model", &MODELS, &self.model);
-        START.write(&mut w, self.start_x);
-        OFFSET.write(&mut w, self.chassis_offset);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// At most `MAX_ROWS` rows, each within its limits and on its steps; a selected row
-    /// that exists (row 1 when the table is empty); the car's values within their limits.
-    pub(super) fn settle(&mut self) {
-        self.rows.truncate(MAX_ROWS);
-        for row in &mut self.rows {
-            row.scale = SCALE.settle(row.scale);
-            row.rotation_deg = ROTATION.settle(row.rotation_deg);
-            row.translation = TRANSLATION.settle(row.translation);
-        }
+    /// that exists (row 1 when the table is empty); the car's values within their limits
+    /// (the wheel angle not rounded: a slow car turns its wheels by less than a step per
+    /// frame, and the link rounds when it is written).
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         self.selected = self.selected.min(self.rows.len().saturating_sub(1));
-        // Within the limits but not rounded to the slider's step: a slow car turns its
-        // wheels by less than a step per frame (the link rounds when it is written).
-        self.wheel_angle_deg = ANGLE.limit(self.wheel_angle_deg);
-        self.speed_deg_s = SPEED.settle(self.speed_deg_s);
-        self.wheel_radius = RADIUS.settle(self.wheel_radius);
-        self.start_x = START.settle(self.start_x);
-        self.chassis_offset = OFFSET.settle(self.chassis_offset);
-        self.camera = CAMERA.settle(self.camera);
-    }
-
-    /// A handle was dragged: the chassis moves the car (see `drag_chassis`), a
-    /// row's moves that instance and selects it.
-    pub(super) fn drag(&mut self, handle: u32, point_in_world: Vec3) {
-        if handle == HANDLE_CHASSIS {
-            self.drag_chassis(point_in_world.x);
-        } else if let Some(i) = row_of_handle(handle) {
-            if let Some(row) = self.rows.get_mut(i) {
-                row.translation = point_in_world;
-                self.selected = i;
-            }
-        }
-        self.settle();
-    }
-
-    /// A row's handle was clicked: that row is selected.
-    pub(super) fn pick(&mut self, handle: u32) {
-        if let Some(i) = row_of_handle(handle) {
-            self.selected = i;
-        }
-        self.settle();
     }
 }
 
-/// Row `i<index>`: `symbol,s_x,s_y,s_z,θ_x,θ_y,θ_z,d_x,d_y,d_z`, or nothing when it is absent,
-/// `none` or unusable (then said so).
-fn read_row(r: &mut StateReader, index: usize) -> Option<Instance> {
-    let key = format!("i{index}");
-    let text = r.raw(&key)?;
-    if text.trim().eq_ignore_ascii_case(NO_ROW) {
-        return None;
-    }
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    let symbol = parts
-        .first()
-        .and_then(|name| SYMBOLS.iter().find(|(n, _)| n.eq_ignore_ascii_case(name)))
-        .map(|(_, s)| *s);
-    let numbers: Option<Vec<f32>> = parts
-        .iter()
-        .skip(1)
-        .map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
-        .collect();
-    match (symbol, numbers) {
-        (Some(symbol), Some(n)) if n.len() == 9 => {
-            let v = |i: usize| Vec3::new(n[i], n[i + 1], n[i + 2]);
-            let (s, rot, t) = (v(0), v(3), v(6));
-            let inside =
-                |v: Vec3, p: &Vector3| v.min_element() >= p.min && v.max_element() <= p.max;
-            if inside(s, &SCALE) && inside(rot, &ROTATION) && inside(t, &TRANSLATION) {
-                Some(Instance {
-                    symbol,
-                    scale: s,
-                    rotation_deg: rot,
-                    translation: t,
-                })
-            } else {
-                r.reject(
-                    &key,
-                    text,
-                    Expected::OneOf(vec!["scale 0.05…10, angles −180…180, translation −10…10"]),
-                );
-                None
-            }
-        }
-        _ => {
-            r.reject(
-                &key,
-                text,
-                Expected::OneOf(vec!["<cube|cylinder|sphere|cone>,s,s,s,θ,θ,θ,d,d,d"]),
-            );
-            None
-        }
+impl Instances {}
+
+impl Instance {
+    /// A unit cube at the origin (a row before the link's text is read into it).
+    fn default_row() -> Self {
+        row(Symbol::Cube, [1.0; 3], [0.0; 3], [0.0; 3])
     }
 }
 
-fn write_row(w: &mut StateWriter, index: usize, row: &Instance) {
-    let numbers: Vec<String> = [row.scale, row.rotation_deg, row.translation]
-        .iter()
-        .flat_map(|v| [v.x, v.y, v.z])
-        .map(format_number)
-        .collect();
-    w.choice(
-        &format!("i{index}"),
-        &format!("{},{}", row.symbol.name(), numbers.join(",")),
-    );
+/// A row in a link: `symbol,s_x,s_y,s_z,θ_x,θ_y,θ_z,d_x,d_y,d_z`.
+impl TextValue for Instance {
+    fn parse(&mut self, text: &str) -> Result<(), Expected> {
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        let symbol = parts
+            .first()
+            .and_then(|name| SYMBOLS.iter().find(|(n, _)| n.eq_ignore_ascii_case(name)))
+            .map(|(_, s)| *s);
+        let numbers: Option<Vec<f32>> = parts
+            .iter()
+            .skip(1)
+            .map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
+            .collect();
+        let (Some(symbol), Some(n)) = (symbol, numbers.filter(|n| n.len() == 9)) else {
+            return Err(Expected::OneOf(vec![
+                "<cube|cylinder|sphere|cone>,s,s,s,θ,θ,θ,d,d,d",
+            ]));
+        };
+        let v = |i: usize| Vec3::new(n[i], n[i + 1], n[i + 2]);
+        let (s, rot, t) = (v(0), v(3), v(6));
+        let inside = |v: Vec3, p: &Vector3| v.min_element() >= p.min && v.max_element() <= p.max;
+        if !(inside(s, &SCALE) && inside(rot, &ROTATION) && inside(t, &TRANSLATION)) {
+            return Err(Expected::OneOf(vec![
+                "scale 0.05…10, angles −180…180, translation −10…10",
+            ]));
+        }
+        *self = Self {
+            symbol,
+            scale: s,
+            rotation_deg: rot,
+            translation: t,
+        };
+        Ok(())
+    }
+
+    fn format(&self) -> String {
+        let numbers: Vec<String> = [self.scale, self.rotation_deg, self.translation]
+            .iter()
+            .flat_map(|v| [v.x, v.y, v.z])
+            .map(format_number)
+            .collect();
+        format!("{},{}", self.symbol.name(), numbers.join(","))
+    }
+
+    fn settle(&mut self) {
+        self.scale = SCALE.settle(self.scale);
+        self.rotation_deg = ROTATION.settle(self.rotation_deg);
+        self.translation = TRANSLATION.settle(self.translation);
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

@@ -3,14 +3,19 @@
 //! the camera.
 
 use super::car::node_key;
+use super::car::ROAD_HALF;
+use super::math::rolled_distance;
 use super::math::{Symbol, SYMBOLS};
 use super::state::{
     row, Model, Part, ANGLE, CAMERA, MAX_ROWS, RADIUS, ROTATION, SCALE, SPEED, START, TRANSLATION,
 };
+use super::state::{row_of_handle, HANDLE_CHASSIS};
 use super::Instances;
 use crate::i18n::{Language, Text};
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 use crate::ui::tree::{tree_view, TreeNode};
+use glam::Vec3;
 
 /// What a row's buttons ask for.
 enum RowAction {
@@ -29,8 +34,8 @@ fn symbol_key(symbol: Symbol) -> &'static str {
     }
 }
 
-impl Instances {
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for Instances {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         ui.horizontal(|ui| {
             ui.selectable_value(&mut self.part, Part::Table, t.get("part_table"));
@@ -44,6 +49,48 @@ impl Instances {
         self.settle();
     }
 
+    /// A handle was dragged: the chassis moves the car (see `drag_chassis`), a
+    /// row's moves that instance and selects it.
+    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
+        if handle == HANDLE_CHASSIS {
+            self.drag_chassis(point_in_world.x);
+        } else if let Some(i) = row_of_handle(handle) {
+            if let Some(row) = self.rows.get_mut(i) {
+                row.translation = point_in_world;
+                self.selected = i;
+            }
+        }
+        self.settle();
+    }
+
+    /// A row's handle was clicked: that row is selected.
+    fn pick_handle(&mut self, handle: u32) {
+        if let Some(i) = row_of_handle(handle) {
+            self.selected = i;
+        }
+        self.settle();
+    }
+
+    /// Time passed while the car drives: the wheels turn by speed · dt, and past the end of
+    /// the road the car starts again from the other side. Returns whether it is driving.
+    fn tick(&mut self, dt: f32) -> bool {
+        if self.part != Part::Car || !self.playing {
+            return false;
+        }
+        let dt = dt.clamp(0.0, 0.1);
+        self.wheel_angle_deg += self.speed_deg_s * dt;
+        if self.car_x().abs() > ROAD_HALF {
+            let circumference_deg = 360.0;
+            let span = 2.0 * ROAD_HALF;
+            let turns = span / rolled_distance(self.wheel_radius, circumference_deg);
+            self.wheel_angle_deg -= self.car_x().signum() * turns * circumference_deg;
+        }
+        self.settle();
+        true
+    }
+}
+
+impl Instances {
     /// The table: one framed row each (the selected one tinted), then the button to add one.
     fn table_controls(&mut self, ui: &mut egui::Ui, t: Text) {
         ui.label(egui::RichText::new(t.get("table_title")).strong());
@@ -151,7 +198,9 @@ impl Instances {
             }
         });
         SPEED.slider(ui, t.get("param_speed"), &mut self.speed_deg_s);
-        ANGLE.slider(ui, t.get("param_angle"), &mut self.wheel_angle_deg);
+        ANGLE
+            .0
+            .slider(ui, t.get("param_angle"), &mut self.wheel_angle_deg);
         RADIUS.slider(ui, t.get("param_radius"), &mut self.wheel_radius);
         ui.add_space(6.0);
         match self.model {

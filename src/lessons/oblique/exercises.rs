@@ -10,6 +10,7 @@ use super::Oblique;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
+use crate::lesson::State;
 use crate::lessons::ortho::math::{m_orth, to_centre, to_cube};
 
 pub(super) const SPECS: &[Spec] = &[
@@ -243,7 +244,7 @@ fn image(seed: u32, t: Text) -> Problem {
 /// −z is drawn (undefined where the lesson's cotangent is).
 fn drawn_edge(state: &str) -> Option<Vec<f64>> {
     let mut lesson = Oblique::default();
-    lesson.read_link(state);
+    lesson.load_state(state);
     let d = projector_direction(lesson.theta_deg, lesson.phi_deg).ok()?;
     Some(vec![f64::from(d.x), f64::from(d.y)])
 }
@@ -251,8 +252,8 @@ fn drawn_edge(state: &str) -> Option<Vec<f64>> {
 /// A state as the lesson writes it back (so that a slip is recognised in the live state).
 fn canonical(state: &str) -> String {
     let mut lesson = Oblique::default();
-    lesson.read_link(state);
-    lesson.write_link()
+    lesson.load_state(state);
+    lesson.state_query()
 }
 
 /// The angle (degrees, on the slider's grid) whose cotangent is `c`: 90° − arctan c.

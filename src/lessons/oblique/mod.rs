@@ -16,12 +16,9 @@ mod state;
 mod ui;
 
 use self::state::{CAMERA, CHAIN, MORPH, PHI, THETA, TRACK};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Chain, OrbitParams};
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("oblique.toml")
@@ -63,14 +60,6 @@ impl Lesson for Oblique {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "theta=0",
@@ -83,30 +72,6 @@ impl Lesson for Oblique {
             "m=1",
             "track=c1",
         ]
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
-        (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
     }
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {

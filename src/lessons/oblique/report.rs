@@ -8,7 +8,9 @@ use super::math::{
 };
 use super::state::{CHAIN, VIEW_VOLUME};
 use super::Oblique;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::lessons::ortho::math::{m_orth, to_centre, to_cube};
 use crate::numfmt::{num, vec3};
 use crate::report::{
@@ -18,8 +20,9 @@ use crate::report::{
 /// The chain's factors, left to right as written.
 const FACTOR_IDS: [&str; 4] = ["M_orth", "S", "T", "H"];
 
-impl Oblique {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Oblique {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let h = shear(self.theta_deg, self.phi_deg).map_err(|d| undefined(t, d));
         let s = to_cube(&VIEW_VOLUME).map_err(|_| String::new());
         let factors = [Ok(m_orth()), s, Ok(to_centre(&VIEW_VOLUME)), h];
@@ -67,7 +70,9 @@ impl Oblique {
             notices,
         }
     }
+}
 
+impl Oblique {
     /// H_x, H, the chain's factors M_orth, S, T, route B (M_orth·H), route A (along the
     /// projectors) and the general P; `factors` are the chain's values, H last.
     fn matrices(&self, t: Text, factors: &[MatrixValue; 4]) -> Vec<MatrixEntry> {
@@ -132,7 +137,7 @@ mod tests {
     use super::super::state::{PHI, THETA};
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
     use crate::report::Severity;
 
     #[test]

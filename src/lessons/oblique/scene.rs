@@ -8,7 +8,9 @@ use glam::{Mat4, Vec3};
 use super::math::{project_along, projector_direction, shear};
 use super::state::VIEW_VOLUME;
 use super::Oblique;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::lessons::ortho::math::{m_orth, morph};
 use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, VOLUME};
@@ -60,8 +62,9 @@ struct Drawn {
     transform: Mat4,
 }
 
-impl Oblique {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Oblique {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let (theta, phi) = self.picture_angles();
         let h = shear(theta, phi).unwrap_or(Mat4::IDENTITY);
         let d = projector_direction(theta, phi).unwrap_or(Vec3::Z);
@@ -90,7 +93,8 @@ impl Oblique {
 
     /// The world, and the two image views: the window (the volume's front, z = 0) and a
     /// margin around it, seen orthographically.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let image = Camera::through(image_projection());
         vec![
             View::new(
@@ -104,7 +108,9 @@ impl Oblique {
             View::new("sheared", t.get("view_sheared"), image, LAYER_SHEARED),
         ]
     }
+}
 
+impl Oblique {
     /// The followed corner in the world, its image along the projectors and its sheared
     /// version.
     fn add_followed_vertex(&self, scene: &mut Scene, drawn: &Drawn) {

@@ -6,9 +6,9 @@ use glam::Vec3;
 use super::math::shear;
 use super::scene::objects;
 use super::Oblique;
+use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::Volume;
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 /// The shear angle θ of H(θ, φ) (x by z); 90° with φ = 90° is orthographic.
 pub(super) const THETA: Scalar = Scalar {
@@ -44,6 +44,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 12.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 /// `M_orth·S·T·H`: how many factors are applied, 0 … 4 (H first).
 pub(super) const CHAIN: Chain = Chain {
@@ -67,47 +68,31 @@ pub(super) const VIEW_VOLUME: Volume = Volume {
     far: 7.0,
 };
 
-impl Oblique {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.theta_deg = THETA.read(&mut r);
-        self.phi_deg = PHI.read(&mut r);
-        self.step = CHAIN.read(&mut r);
-        self.morph = MORPH.read(&mut r);
-        self.tracked = TRACK.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
+impl State for Oblique {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        THETA.visit(f, &mut self.theta_deg);
+        PHI.visit(f, &mut self.phi_deg);
+        CHAIN.visit(f, &mut self.step);
+        MORPH.visit(f, &mut self.morph);
+        TRACK.visit(f, &mut self.tracked);
+        CAMERA.visit(f, &mut self.camera);
     }
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        THETA.write(&mut w, self.theta_deg);
-        PHI.write(&mut w, self.phi_deg);
-        CHAIN.write(&mut w, self.step);
-        MORPH.write(&mut w, self.morph);
-        TRACK.write(&mut w, self.tracked);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// Every parameter within its limits and on its step; remembers the last angles with a
     /// defined shear.
-    pub(super) fn settle(&mut self) {
-        self.theta_deg = THETA.settle(self.theta_deg);
-        self.phi_deg = PHI.settle(self.phi_deg);
-        self.step = CHAIN.settle(self.step);
-        self.morph = MORPH.settle(self.morph);
-        self.tracked %= 8;
-        self.camera = CAMERA.settle(self.camera);
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         if shear(self.theta_deg, self.phi_deg).is_ok() {
             self.last_valid = (self.theta_deg, self.phi_deg);
         }
     }
+}
 
+impl Oblique {
     /// The angles the picture is drawn with (the last valid ones while cot is undefined).
     pub(super) fn picture_angles(&self) -> (f32, f32) {
         if shear(self.theta_deg, self.phi_deg).is_ok() {
@@ -130,7 +115,6 @@ impl Oblique {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

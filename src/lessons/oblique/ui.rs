@@ -4,10 +4,11 @@ use super::math::preset_angle_deg;
 use super::state::{CAMERA, MORPH, PHI, THETA};
 use super::Oblique;
 use crate::i18n::Language;
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 
-impl Oblique {
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for Oblique {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         THETA.slider(ui, "θ", &mut self.theta_deg);
         PHI.slider(ui, "φ", &mut self.phi_deg);

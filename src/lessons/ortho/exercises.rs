@@ -11,7 +11,7 @@ use super::Ortho;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 use crate::math::divide_by_w;
 use crate::url_state::StateWriter;
 
@@ -56,9 +56,9 @@ fn link(v: &Volume, step: usize, corner: Option<u8>) -> String {
     TOP.write(&mut w, v.top);
     NEAR.write(&mut w, v.near);
     FAR.write(&mut w, v.far);
-    CHAIN.write(&mut w, step);
+    CHAIN.as_int().write(&mut w, step);
     if let Some(corner) = corner {
-        TRACK.write(&mut w, corner);
+        w.choice(TRACK.key, crate::lesson::params::corner_name(corner));
     }
     w.finish()
 }
@@ -457,6 +457,7 @@ fn fit_corner(seed: u32, t: Text) -> Problem {
 mod tests {
     use super::*;
     use crate::i18n::Language;
+    use crate::lesson::prelude::*;
 
     fn text(lang: Language) -> Text {
         Text {

@@ -9,7 +9,9 @@ use super::math::{
 };
 use super::state::{factor_values, CHAIN};
 use super::Ortho;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec3, vec4};
 use crate::report::{
     partial_product, vertex_stages, Fact, MatrixEntry, MatrixValue, Notice, Report,
@@ -20,8 +22,9 @@ const FACTOR_IDS: [&str; 3] = ["M_orth", "S", "T"];
 /// The window size used for the window coordinates of the followed vertex.
 const WINDOW: (f32, f32) = (640.0, 480.0);
 
-impl Ortho {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Ortho {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let undefined = t.get("undefined_flat");
         let v = &self.volume;
         let factors = factor_values(v, undefined);
@@ -61,7 +64,9 @@ impl Ortho {
             notices,
         }
     }
+}
 
+impl Ortho {
     /// While the morph is between its ends, past or near the t at which it squashes the
     /// scene flat in z (the canonical volume is left-handed): say so.
     fn morph_flip_notice(&self, t: Text, v: &Volume) -> Option<Notice> {
@@ -189,7 +194,7 @@ fn normalization_matrices(t: Text, v: &Volume, undefined: &str) -> Vec<MatrixEnt
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
     use crate::report::Severity;
 
     #[test]

@@ -10,7 +10,9 @@ use glam::{Mat4, Vec3};
 
 use super::math::{normalization, Volume};
 use super::Ortho;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::scene::clip::{box_half_spaces, clip_mesh};
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
 use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
@@ -66,8 +68,9 @@ pub(super) fn objects() -> [Solid; 3] {
     ]
 }
 
-impl Ortho {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Ortho {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let volume = self.picture_volume();
         let transform = self.scene_transform(&volume);
         let mut scene = Scene {
@@ -86,7 +89,8 @@ impl Ortho {
     }
 
     /// The morphing world, the window through exactly P = S·T, and the top view.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let volume = self.picture_volume();
         let p = normalization(&volume).unwrap_or(Mat4::IDENTITY);
         vec![
@@ -106,7 +110,9 @@ impl Ortho {
             View::new("top", t.get("view_top"), top_camera(&volume), LAYER_MORPH),
         ]
     }
+}
 
+impl Ortho {
     /// The view volume, moving with the scene, and (from S on) the canonical cube where it
     /// ends up.
     fn add_volume_and_cube(&self, scene: &mut Scene, t: Text, volume: &Volume, transform: Mat4) {
@@ -207,7 +213,7 @@ fn top_camera(volume: &Volume) -> Camera {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_window_view_projects_with_the_p_the_panel_shows() {

@@ -6,9 +6,9 @@ use glam::{Mat4, Vec3};
 use super::math::{m_orth, morph, to_centre, to_cube, Volume};
 use super::scene::objects;
 use super::Ortho;
-use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
+use crate::lesson::fields::{Fields, State};
+use crate::lesson::params::{Chain, Corner, Flag, OrbitParams, Scalar};
 use crate::report::{partial_product, MatrixValue};
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 pub(super) const LEFT: Scalar = Scalar::hundredths("l", -10.0, 10.0, -2.0);
 pub(super) const RIGHT: Scalar = Scalar::hundredths("r", -10.0, 10.0, 2.0);
@@ -25,6 +25,11 @@ pub(super) const CHAIN: Chain = Chain {
     steps: 3,
     default: 2,
 };
+/// The morph moves back and forth by itself.
+pub(super) const ANIMATE: Flag = Flag {
+    key: "anim",
+    default: false,
+};
 /// The corner of cube B followed through the pipeline.
 pub(super) const TRACK: Corner = Corner {
     key: "track",
@@ -37,6 +42,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 22.0,
     distance: 11.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 
 /// The factors M_orth, S, T of a volume (S is `undefined` while the volume is flat).
@@ -48,78 +54,36 @@ pub(super) fn factor_values(volume: &Volume, undefined: &str) -> [MatrixValue; 3
     ]
 }
 
-impl Ortho {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.volume = Volume {
-            left: LEFT.read(&mut r),
-            right: RIGHT.read(&mut r),
-            bottom: BOTTOM.read(&mut r),
-            top: TOP.read(&mut r),
-            near: NEAR.read(&mut r),
-            far: FAR.read(&mut r),
-        };
-        self.step = CHAIN.read(&mut r);
-        self.morph = MORPH.read(&mut r);
-        self.animating = r.boolean("anim", false);
-        self.tracked = TRACK.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
+impl State for Ortho {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        LEFT.visit(f, &mut self.volume.left);
+        RIGHT.visit(f, &mut self.volume.right);
+        BOTTOM.visit(f, &mut self.volume.bottom);
+        TOP.visit(f, &mut self.volume.top);
+        NEAR.visit(f, &mut self.volume.near);
+        FAR.visit(f, &mut self.volume.far);
+        CHAIN.visit(f, &mut self.step);
+        MORPH.visit(f, &mut self.morph);
+        ANIMATE.visit(f, &mut self.animating);
+        TRACK.visit(f, &mut self.tracked);
+        CAMERA.visit(f, &mut self.camera);
     }
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        LEFT.write(&mut w, self.volume.left);
-        RIGHT.write(&mut w, self.volume.right);
-        BOTTOM.write(&mut w, self.volume.bottom);
-        TOP.write(&mut w, self.volume.top);
-        NEAR.write(&mut w, self.volume.near);
-        FAR.write(&mut w, self.volume.far);
-        CHAIN.write(&mut w, self.step);
-        MORPH.write(&mut w, self.morph);
-        w.boolean("anim", self.animating);
-        TRACK.write(&mut w, self.tracked);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// Every parameter within its limits and on its step; remembers the last volume that is
     /// not flat.
-    pub(super) fn settle(&mut self) {
-        self.volume = Volume {
-            left: LEFT.settle(self.volume.left),
-            right: RIGHT.settle(self.volume.right),
-            bottom: BOTTOM.settle(self.volume.bottom),
-            top: TOP.settle(self.volume.top),
-            near: NEAR.settle(self.volume.near),
-            far: FAR.settle(self.volume.far),
-        };
-        self.step = CHAIN.settle(self.step);
-        self.morph = MORPH.settle(self.morph);
-        self.tracked %= 8;
-        self.camera = CAMERA.settle(self.camera);
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         if self.volume.check().is_ok() {
             self.last_valid = self.volume;
         }
     }
+}
 
-    /// Moves the morph back and forth while animating; returns whether it is animating.
-    pub(super) fn animate(&mut self, dt: f32) -> bool {
-        if !self.animating {
-            return false;
-        }
-        self.morph += self.animation_direction * dt.clamp(0.0, 0.1) * 0.5;
-        if self.morph >= 1.0 || self.morph <= 0.0 {
-            self.animation_direction = -self.animation_direction;
-            self.morph = self.morph.clamp(0.0, 1.0);
-        }
-        true
-    }
-
+impl Ortho {
     /// The volume the picture is drawn with (the last valid one while it is flat).
     pub(super) fn picture_volume(&self) -> Volume {
         if self.volume.check().is_ok() {
@@ -149,7 +113,6 @@ impl Ortho {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

@@ -3,10 +3,11 @@
 use super::state::{BOTTOM, CAMERA, FAR, LEFT, MORPH, NEAR, RIGHT, TOP};
 use super::Ortho;
 use crate::i18n::Language;
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 
-impl Ortho {
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for Ortho {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         ui.label(egui::RichText::new("glOrtho(left, right, bottom, top, near, far)").monospace());
         LEFT.slider(ui, "left", &mut self.volume.left);
@@ -28,5 +29,18 @@ impl Ortho {
         });
         CAMERA.ui(ui, lang, &mut self.camera);
         self.settle();
+    }
+
+    /// Moves the morph back and forth while animating; returns whether it is animating.
+    fn tick(&mut self, dt: f32) -> bool {
+        if !self.animating {
+            return false;
+        }
+        self.morph += self.animation_direction * dt.clamp(0.0, 0.1) * 0.5;
+        if self.morph >= 1.0 || self.morph <= 0.0 {
+            self.animation_direction = -self.animation_direction;
+            self.morph = self.morph.clamp(0.0, 1.0);
+        }
+        true
     }
 }

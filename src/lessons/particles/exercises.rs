@@ -11,7 +11,7 @@ use super::Particles;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {

@@ -24,16 +24,12 @@ mod scene;
 pub mod state;
 mod ui;
 
-use glam::Vec3;
-
 use self::run::Run;
 use self::state::{Config, CAMERA};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::OrbitParams;
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::lesson::State;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("particles.toml")
@@ -48,6 +44,8 @@ pub struct Particles {
     axis: usize,
     camera: OrbitCamera,
     run: Run,
+    /// The `steps` of the link last read, taken once the run is emitted (see `loaded`).
+    link_steps: usize,
 }
 
 impl Default for Particles {
@@ -66,6 +64,7 @@ impl Particles {
             track: 0,
             axis: 0,
             camera: CAMERA.default_camera(),
+            link_steps: 0,
         }
     }
 
@@ -110,68 +109,11 @@ impl Lesson for Particles {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         presets::NOTABLE
     }
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {
         exercises::SPECS
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn presets(&self, lang: Language) -> Vec<String> {
-        self.preset_names(lang)
-    }
-
-    fn apply_preset(&mut self, index: usize) {
-        self.use_preset(index);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        self.drag(handle, point_in_world);
-    }
-
-    fn click(&mut self, _view: &str, ray_origin: Vec3, ray_direction: Vec3) {
-        self.pick(ray_origin, ray_direction);
-    }
-
-    fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        Some((CAMERA, &mut self.camera))
-    }
-
-    fn toggle_play(&mut self) -> bool {
-        self.run.playing = !self.run.playing;
-        true
-    }
-
-    fn has_own_animation(&self) -> bool {
-        true
-    }
-
-    fn tick(&mut self, dt: f32) -> bool {
-        self.run.advance(&self.config, self.track, self.axis, dt)
     }
 }

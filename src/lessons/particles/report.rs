@@ -9,7 +9,9 @@ use super::integrator::Integrator;
 use super::linear::{eigenvalues, spectral_radius, stability_limit, step_matrix, symbolic};
 use super::run::{Stop, COMPARE_COUNT, ENERGY_SAMPLE};
 use super::Particles;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report};
 
@@ -27,8 +29,9 @@ pub(super) fn integrator_key(integrator: Integrator) -> &'static str {
 /// browser (see the lesson's text and the benchmark).
 const SMOOTH_COUNT: usize = 200_000;
 
-impl Particles {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Particles {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let mut facts = self.run_facts(t);
         facts.extend(self.matrix_facts(t));
         Report {
@@ -39,7 +42,9 @@ impl Particles {
             notices: self.notices(t),
         }
     }
+}
 
+impl Particles {
     /// The spring constant and drag of the field when it is linear (k = 0 without a spring,
     /// c = 0 without drag), or the reason `A` is not defined.
     pub(super) fn linear_coefficients(&self, t: Text) -> Result<(f64, f64), String> {

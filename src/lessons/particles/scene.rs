@@ -12,7 +12,9 @@ use super::gpu_params::{params_bytes, ENTRY_POINT, STEP_WGSL, WORKGROUP_SIZE};
 use super::report::integrator_key;
 use super::run::Lane;
 use super::Particles;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::scene::particles::{GpuStep, ParticleDraw, ParticleStart};
 use crate::scene::{palette, Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
@@ -39,8 +41,9 @@ const ATTRACT: Rgba = Rgba::rgb(1.0, 0.55, 0.2);
 const REPEL: Rgba = Rgba::rgb(0.4, 0.75, 1.0);
 const FIELD_ARROW: Rgba = Rgba::rgb(0.55, 0.85, 0.55);
 
-impl Particles {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Particles {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let mut scene = Scene::default();
         let lanes = self.run.lanes.len();
         let layers = field_layers(lanes);
@@ -55,6 +58,27 @@ impl Particles {
         scene
     }
 
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
+        let camera = Camera::Orbit(self.camera);
+        if self.run.lanes.is_empty() {
+            return vec![View::new("world", t.get("view_world"), camera, LAYER_WORLD)];
+        }
+        const LANE_IDS: [&str; 4] = ["euler", "symplectic", "verlet", "rk4"];
+        let mut views = vec![View::new("world", t.get("view_world"), camera, LAYER_WORLD)];
+        for (i, lane) in self.run.lanes.iter().enumerate() {
+            views.push(View::new(
+                LANE_IDS[i.min(3)],
+                t.get(integrator_key(lane.integrator)),
+                camera,
+                lane_layer(i),
+            ));
+        }
+        views
+    }
+}
+
+impl Particles {
     /// The floor at y = 0: solid when the ground bounces, faint when particles pass it.
     fn add_ground(&self, scene: &mut Scene, layers: Layers) {
         let opacity = if self.config.ground.is_some() {
@@ -281,75 +305,6 @@ impl Particles {
             palette::FOLLOWED,
             LAYER_WORLD,
         );
-    }
-
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
-        let camera = Camera::Orbit(self.camera);
-        if self.run.lanes.is_empty() {
-            return vec![View::new("world", t.get("view_world"), camera, LAYER_WORLD)];
-        }
-        const LANE_IDS: [&str; 4] = ["euler", "symplectic", "verlet", "rk4"];
-        let mut views = vec![View::new("world", t.get("view_world"), camera, LAYER_WORLD)];
-        for (i, lane) in self.run.lanes.iter().enumerate() {
-            views.push(View::new(
-                LANE_IDS[i.min(3)],
-                t.get(integrator_key(lane.integrator)),
-                camera,
-                lane_layer(i),
-            ));
-        }
-        views
-    }
-
-    /// A picked ray: follows the particle nearest to it (within a small angle).
-    pub(super) fn pick(&mut self, origin: Vec3, direction: Vec3) {
-        let Some(direction) = direction.try_normalize() else {
-            return;
-        };
-        let cloud = &self.run.cloud;
-        let mut best: Option<(usize, f32)> = None;
-        for i in 0..cloud.len() {
-            let Some(position) = cloud.position(i) else {
-                continue;
-            };
-            let to = position - origin;
-            let along = to.dot(direction);
-            if along <= 0.0 {
-                continue;
-            }
-            let off = (to - direction * along).length() / along;
-            if off.is_finite() && off < 0.03 && best.is_none_or(|(_, b)| off < b) {
-                best = Some((i, off));
-            }
-        }
-        if let Some((index, _)) = best {
-            self.track = index;
-            self.run.phase = super::run::History::default();
-        }
-    }
-
-    /// A handle was dragged: the attractor, the anchor, the vortex's centre or the emitter
-    /// moves there (moving the emitter emits the particles again).
-    pub(super) fn drag(&mut self, handle: u32, point: Vec3) {
-        let before = self.config.clone();
-        match handle {
-            h if (HANDLE_ATTRACTOR..HANDLE_ATTRACTOR + 2).contains(&h) => {
-                self.config.attractor_positions[(h - HANDLE_ATTRACTOR) as usize] = point;
-            }
-            HANDLE_ANCHOR => {
-                if let Some((_, anchor)) = &mut self.config.spring {
-                    *anchor = point;
-                }
-            }
-            HANDLE_VORTEX => {
-                if let Some((center, _, _)) = &mut self.config.vortex {
-                    *center = point;
-                }
-            }
-            HANDLE_EMITTER => self.config.emitter_center = point,
-            _ => return,
-        }
-        self.apply(&before);
     }
 }
 

@@ -8,8 +8,8 @@ use super::emitter::{Emitter, EmitterShape};
 use super::field::{Attractor, Field, Ground, Spring, Vortex};
 use super::integrator::Integrator;
 use super::Particles;
-use crate::lesson::params::{Int, OrbitParams, Scalar, Vector3, XYZ};
-use crate::url_state::{StateReader, StateWriter, Warning};
+use crate::lesson::fields::{Fields, Group, State};
+use crate::lesson::params::{optional, Choice, Flag, Int, OrbitParams, Scalar, Vector3, XYZ};
 
 /// Particle count: 0 (said so) to a million, on a logarithmic slider.
 pub(super) const COUNT: Int = Int {
@@ -169,6 +169,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 22.0,
     distance: 16.0,
     min_distance: 1.0,
+    views: &[],
 };
 
 pub(super) const INTEGRATORS: [(&str, Integrator); 4] = [
@@ -177,13 +178,59 @@ pub(super) const INTEGRATORS: [(&str, Integrator); 4] = [
     ("verlet", Integrator::VelocityVerlet),
     ("rk4", Integrator::Rk4),
 ];
-const SHAPES: [(&str, EmitterShape); 3] = [
-    ("point", EmitterShape::Point),
-    ("box", EmitterShape::Box),
-    ("sphere", EmitterShape::Sphere),
-];
+/// The integrator.
+pub(super) const INTEGRATOR: Choice<Integrator> = Choice {
+    key: "int",
+    options: &INTEGRATORS,
+    default: Integrator::SemiImplicitEuler,
+};
+/// The first particles under all four integrators side by side.
+const COMPARE: Flag = Flag {
+    key: "compare",
+    default: false,
+};
+/// The terms' switches (their values stay in the link's reading while off).
+const GRAVITY_ON: Flag = Flag {
+    key: "gravity",
+    default: false,
+};
+const VORTEX_ON: Flag = Flag {
+    key: "vortex",
+    default: false,
+};
+const DRAG_ON: Flag = Flag {
+    key: "drag",
+    default: false,
+};
+const SPRING_ON: Flag = Flag {
+    key: "spring",
+    default: true,
+};
+const GROUND_ON: Flag = Flag {
+    key: "ground",
+    default: false,
+};
+/// The emitter's shape.
+const EMITTER: Choice<EmitterShape> = Choice {
+    key: "emit",
+    options: &[
+        ("point", EmitterShape::Point),
+        ("box", EmitterShape::Box),
+        ("sphere", EmitterShape::Sphere),
+    ],
+    default: EmitterShape::Sphere,
+};
+/// The field's arrows on the slice.
+const ARROWS: Flag = Flag {
+    key: "arrows",
+    default: true,
+};
 /// Which component the phase plot shows.
-const AXES: [(&str, usize); 3] = [("x", 0), ("y", 1), ("z", 2)];
+const AXIS: Choice<usize> = Choice {
+    key: "axis",
+    options: &[("x", 0), ("y", 1), ("z", 2)],
+    default: 0,
+};
 
 /// Everything the link holds about the field, the emitter and the integration (the run
 /// itself — the particles — is built from it).
@@ -297,185 +344,121 @@ impl Config {
     pub fn emission(&self) -> (usize, usize, Emitter) {
         (self.count, self.seed, self.emitter())
     }
+}
 
-    fn read(r: &mut StateReader) -> Self {
-        let d = Self::default();
-        let optional = |r: &mut StateReader, key: &str, on: bool| r.boolean(key, on);
-        let gravity_on = optional(r, "gravity", d.gravity.is_some());
-        let g = GRAVITY.read(r);
-        let attractors = ATTRACTORS.read(r);
-        let attractor_positions = ATTRACTOR_POSITIONS.map(|p| p.read(r));
-        let attractor_strengths = ATTRACTOR_STRENGTHS.map(|s| s.read(r));
-        let attractor_softenings = ATTRACTOR_SOFTENINGS.map(|s| s.read(r));
-        let vortex_on = optional(r, "vortex", d.vortex.is_some());
-        let vortex = (
-            VORTEX_CENTER.read(r),
-            VORTEX_AXIS.read(r),
-            VORTEX_STRENGTH.read(r),
-        );
-        let drag_on = optional(r, "drag", d.drag.is_some());
-        let drag = DRAG.read(r);
-        let spring_on = optional(r, "spring", d.spring.is_some());
-        let spring = (STIFFNESS.read(r), ANCHOR.read(r));
-        let ground_on = optional(r, "ground", d.ground.is_some());
-        let restitution = RESTITUTION.read(r);
-        Self {
-            count: COUNT.read(r),
-            seed: SEED.read(r),
-            dt: DT.read(r),
-            integrator: r.choice("int", &INTEGRATORS, d.integrator),
-            compare: r.boolean("compare", false),
-            gravity: gravity_on.then_some(g),
-            attractors,
-            attractor_positions,
-            attractor_strengths,
-            attractor_softenings,
-            vortex: vortex_on.then_some(vortex),
-            drag: drag_on.then_some(drag),
-            spring: spring_on.then_some(spring),
-            ground: ground_on.then_some(restitution),
-            emitter_shape: r.choice("emit", &SHAPES, d.emitter_shape),
-            emitter_center: EMIT_CENTER.read(r),
-            emitter_size: EMIT_SIZE.read(r),
-            emitter_direction: EMIT_DIRECTION.read(r),
-            emitter_speed: EMIT_SPEED.read(r),
-            emitter_spread: EMIT_SPREAD.read(r),
-            lifetime: LIFETIME.read(r),
-            arrows: r.boolean("arrows", true),
-            slice: SLICE.read(r),
-        }
-    }
-
+impl State for Config {
     /// Every key, in a fixed order; a term's values are written only while it is on.
-    fn write(&self, w: &mut StateWriter) {
-        COUNT.write(w, self.count);
-        SEED.write(w, self.seed);
-        DT.write(w, self.dt);
-        w.option("int", &INTEGRATORS, &self.integrator);
-        w.boolean("compare", self.compare);
-        w.boolean("gravity", self.gravity.is_some());
-        if let Some(g) = self.gravity {
-            GRAVITY.write(w, g);
+    fn fields(&mut self, f: &mut dyn Fields) {
+        COUNT.visit(f, &mut self.count);
+        SEED.visit(f, &mut self.seed);
+        DT.visit(f, &mut self.dt);
+        INTEGRATOR.visit(f, &mut self.integrator);
+        COMPARE.visit(f, &mut self.compare);
+        optional(
+            f,
+            &GRAVITY_ON,
+            &mut self.gravity,
+            GRAVITY.default,
+            |f, g| {
+                GRAVITY.visit(f, g);
+            },
+        );
+        ATTRACTORS.visit(f, &mut self.attractors);
+        for i in 0..2 {
+            let on = i < self.attractors.min(2);
+            f.group(&Group::read_always(on), &mut |f| {
+                ATTRACTOR_POSITIONS[i].visit(f, &mut self.attractor_positions[i]);
+                ATTRACTOR_STRENGTHS[i].visit(f, &mut self.attractor_strengths[i]);
+                ATTRACTOR_SOFTENINGS[i].visit(f, &mut self.attractor_softenings[i]);
+            });
         }
-        ATTRACTORS.write(w, self.attractors);
-        for i in 0..self.attractors.min(2) {
-            ATTRACTOR_POSITIONS[i].write(w, self.attractor_positions[i]);
-            ATTRACTOR_STRENGTHS[i].write(w, self.attractor_strengths[i]);
-            ATTRACTOR_SOFTENINGS[i].write(w, self.attractor_softenings[i]);
-        }
-        w.boolean("vortex", self.vortex.is_some());
-        if let Some((center, axis, strength)) = self.vortex {
-            VORTEX_CENTER.write(w, center);
-            VORTEX_AXIS.write(w, axis);
-            VORTEX_STRENGTH.write(w, strength);
-        }
-        w.boolean("drag", self.drag.is_some());
-        if let Some(c) = self.drag {
-            DRAG.write(w, c);
-        }
-        w.boolean("spring", self.spring.is_some());
-        if let Some((k, anchor)) = self.spring {
-            STIFFNESS.write(w, k);
-            ANCHOR.write(w, anchor);
-        }
-        w.boolean("ground", self.ground.is_some());
-        if let Some(e) = self.ground {
-            RESTITUTION.write(w, e);
-        }
-        w.option("emit", &SHAPES, &self.emitter_shape);
-        EMIT_CENTER.write(w, self.emitter_center);
-        EMIT_SIZE.write(w, self.emitter_size);
-        EMIT_DIRECTION.write(w, self.emitter_direction);
-        EMIT_SPEED.write(w, self.emitter_speed);
-        EMIT_SPREAD.write(w, self.emitter_spread);
-        LIFETIME.write(w, self.lifetime);
-        w.boolean("arrows", self.arrows);
-        SLICE.write(w, self.slice);
+        let vortex = (
+            VORTEX_CENTER.default,
+            VORTEX_AXIS.default,
+            VORTEX_STRENGTH.default,
+        );
+        optional(
+            f,
+            &VORTEX_ON,
+            &mut self.vortex,
+            vortex,
+            |f, (center, axis, strength)| {
+                VORTEX_CENTER.visit(f, center);
+                VORTEX_AXIS.visit(f, axis);
+                VORTEX_STRENGTH.visit(f, strength);
+            },
+        );
+        optional(f, &DRAG_ON, &mut self.drag, DRAG.default, |f, c| {
+            DRAG.visit(f, c);
+        });
+        let spring = (STIFFNESS.default, ANCHOR.default);
+        optional(f, &SPRING_ON, &mut self.spring, spring, |f, (k, anchor)| {
+            STIFFNESS.visit(f, k);
+            ANCHOR.visit(f, anchor);
+        });
+        optional(
+            f,
+            &GROUND_ON,
+            &mut self.ground,
+            RESTITUTION.default,
+            |f, e| {
+                RESTITUTION.visit(f, e);
+            },
+        );
+        EMITTER.visit(f, &mut self.emitter_shape);
+        EMIT_CENTER.visit(f, &mut self.emitter_center);
+        EMIT_SIZE.visit(f, &mut self.emitter_size);
+        EMIT_DIRECTION.visit(f, &mut self.emitter_direction);
+        EMIT_SPEED.visit(f, &mut self.emitter_speed);
+        EMIT_SPREAD.visit(f, &mut self.emitter_spread);
+        LIFETIME.visit(f, &mut self.lifetime);
+        ARROWS.visit(f, &mut self.arrows);
+        SLICE.visit(f, &mut self.slice);
     }
 
-    /// Every value within its limits and on its step.
-    pub fn settle(&mut self) {
-        self.count = COUNT.settle(self.count);
-        self.seed = SEED.settle(self.seed);
-        self.dt = DT.settle(self.dt);
-        self.gravity = self.gravity.map(|g| GRAVITY.settle(g));
-        self.attractors = ATTRACTORS.settle(self.attractors);
-        for i in 0..2 {
-            self.attractor_positions[i] =
-                ATTRACTOR_POSITIONS[i].settle(self.attractor_positions[i]);
-            self.attractor_strengths[i] =
-                ATTRACTOR_STRENGTHS[i].settle(self.attractor_strengths[i]);
-            self.attractor_softenings[i] =
-                ATTRACTOR_SOFTENINGS[i].settle(self.attractor_softenings[i]);
-        }
-        self.vortex = self.vortex.map(|(c, a, s)| {
-            (
-                VORTEX_CENTER.settle(c),
-                VORTEX_AXIS.settle(a),
-                VORTEX_STRENGTH.settle(s),
-            )
-        });
-        self.drag = self.drag.map(|c| DRAG.settle(c));
-        self.spring = self
-            .spring
-            .map(|(k, a)| (STIFFNESS.settle(k), ANCHOR.settle(a)));
-        self.ground = self.ground.map(|e| RESTITUTION.settle(e));
-        self.emitter_center = EMIT_CENTER.settle(self.emitter_center);
-        self.emitter_size = EMIT_SIZE.settle(self.emitter_size);
-        self.emitter_direction = EMIT_DIRECTION.settle(self.emitter_direction);
-        self.emitter_speed = EMIT_SPEED.settle(self.emitter_speed);
-        self.emitter_spread = EMIT_SPREAD.settle(self.emitter_spread);
-        self.lifetime = LIFETIME.settle(self.lifetime);
-        self.slice = SLICE.settle(self.slice);
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 }
 
-impl Particles {
-    /// Resets to the defaults, then applies a link's query; the run is emitted again and
-    /// brought to the link's `steps` (see [`Particles::tick`]).
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        let mut r = StateReader::new(query);
-        let mut config = Config::read(&mut r);
-        config.settle();
-        let steps = STEPS.read(&mut r);
-        let track = TRACK.read(&mut r);
-        let axis = r.choice("axis", &AXES, 0);
-        let camera = CAMERA.read(&mut r);
-        let warnings = r.finish();
-        *self = Self::with_config(config);
-        self.track = track;
-        self.axis = axis;
-        self.camera = camera;
-        self.run.catch_up_to(steps as u64);
-        self.settle();
-        warnings
-    }
-
-    /// The whole state as a link query. `steps` is written while the run is paused and its
-    /// history is the link's (emitted, then stepped under these very parameters); otherwise
-    /// the link starts from the emission.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        self.config.write(&mut w);
-        let steps = if self.run.playing || !self.run.exact {
+impl State for Particles {
+    /// The field, the emitter and the integration, then `steps` — written while the run is
+    /// paused and its history is the link's (emitted, then stepped under these very
+    /// parameters); otherwise the link starts from the emission.
+    fn fields(&mut self, f: &mut dyn Fields) {
+        self.config.fields(f);
+        let mut steps = if self.run.playing || !self.run.exact {
             0
         } else {
-            self.run.target_steps()
+            usize::try_from(self.run.target_steps()).unwrap_or(usize::MAX)
         };
-        STEPS.write(&mut w, usize::try_from(steps).unwrap_or(usize::MAX));
-        TRACK.write(&mut w, self.track);
-        w.option("axis", &AXES, &self.axis);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+        STEPS.visit(f, &mut steps);
+        self.link_steps = steps;
+        TRACK.visit(f, &mut self.track);
+        AXIS.visit(f, &mut self.axis);
+        CAMERA.visit(f, &mut self.camera);
+    }
+
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// Parameters within their limits; the tracked particle exists (when any does).
-    pub(super) fn settle(&mut self) {
-        self.config.settle();
-        self.track = TRACK
-            .settle(self.track)
-            .min(self.config.count.saturating_sub(1));
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
+        self.track = self.track.min(self.config.count.saturating_sub(1));
         self.axis = self.axis.min(2);
-        self.camera = CAMERA.settle(self.camera);
+    }
+
+    /// The run is emitted again and brought to the link's `steps` (see
+    /// [`Particles::tick`]).
+    fn loaded(&mut self) {
+        let (steps, track, axis, camera) = (self.link_steps, self.track, self.axis, self.camera);
+        *self = Self::with_config(self.config.clone());
+        (self.track, self.axis, self.camera) = (track, axis, camera);
+        self.run.catch_up_to(steps as u64);
+        self.settle();
     }
 }
+
+impl Particles {}

@@ -10,6 +10,7 @@ use super::emitter::EmitterShape;
 use super::integrator::Integrator;
 use super::presets::PRESETS;
 use super::report::integrator_key;
+use super::scene::{HANDLE_ANCHOR, HANDLE_ATTRACTOR, HANDLE_EMITTER, HANDLE_VORTEX};
 use super::state::{
     Config, ANCHOR, ATTRACTOR_POSITIONS, ATTRACTOR_SOFTENINGS, ATTRACTOR_STRENGTHS, CAMERA, COUNT,
     DRAG, DT, EMIT_CENTER, EMIT_DIRECTION, EMIT_SIZE, EMIT_SPEED, EMIT_SPREAD, GRAVITY, LIFETIME,
@@ -18,8 +19,10 @@ use super::state::{
 use super::trace::trace_step;
 use super::Particles;
 use crate::i18n::{Language, Text};
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 use crate::numfmt::vec3;
+use glam::Vec3;
 
 /// The plots' colours, one per integrator (as the comparison views are ordered).
 const LANE_COLORS: [egui::Color32; 4] = [
@@ -29,8 +32,8 @@ const LANE_COLORS: [egui::Color32; 4] = [
     egui::Color32::from_rgb(230, 200, 90),
 ];
 
-impl Particles {
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for Particles {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         self.preset_buttons(ui, t);
         self.run_buttons(ui, t);
@@ -52,26 +55,92 @@ impl Particles {
         self.stage_table(ui, t);
     }
 
-    pub(super) fn preset_names(&self, lang: Language) -> Vec<String> {
+    fn presets(&self, lang: Language) -> Vec<String> {
         let t = self.text(lang);
         PRESETS.iter().map(|p| t.get(p.key).to_owned()).collect()
     }
 
     /// A preset's field and emitter, keeping the camera.
-    pub(super) fn use_preset(&mut self, index: usize) {
+    fn apply_preset(&mut self, index: usize) {
         if let Some(preset) = PRESETS.get(index) {
             let camera = self.camera;
-            let _ = self.read_link(preset.query);
+            let _ = self.load_state(preset.query);
             self.camera = camera;
         }
     }
 
+    /// A handle was dragged: the attractor, the anchor, the vortex's centre or the emitter
+    /// moves there (moving the emitter emits the particles again).
+    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
+        let before = self.config.clone();
+        match handle {
+            h if (HANDLE_ATTRACTOR..HANDLE_ATTRACTOR + 2).contains(&h) => {
+                self.config.attractor_positions[(h - HANDLE_ATTRACTOR) as usize] = point_in_world;
+            }
+            HANDLE_ANCHOR => {
+                if let Some((_, anchor)) = &mut self.config.spring {
+                    *anchor = point_in_world;
+                }
+            }
+            HANDLE_VORTEX => {
+                if let Some((center, _, _)) = &mut self.config.vortex {
+                    *center = point_in_world;
+                }
+            }
+            HANDLE_EMITTER => self.config.emitter_center = point_in_world,
+            _ => return,
+        }
+        self.apply(&before);
+    }
+
+    /// A picked ray: follows the particle nearest to it (within a small angle).
+    fn click(&mut self, _view: &str, ray_origin: Vec3, ray_direction: Vec3) {
+        let Some(ray_direction) = ray_direction.try_normalize() else {
+            return;
+        };
+        let cloud = &self.run.cloud;
+        let mut best: Option<(usize, f32)> = None;
+        for i in 0..cloud.len() {
+            let Some(position) = cloud.position(i) else {
+                continue;
+            };
+            let to = position - ray_origin;
+            let along = to.dot(ray_direction);
+            if along <= 0.0 {
+                continue;
+            }
+            let off = (to - ray_direction * along).length() / along;
+            if off.is_finite() && off < 0.03 && best.is_none_or(|(_, b)| off < b) {
+                best = Some((i, off));
+            }
+        }
+        if let Some((index, _)) = best {
+            self.track = index;
+            self.run.phase = super::run::History::default();
+        }
+    }
+
+    fn tick(&mut self, dt: f32) -> bool {
+        self.run.advance(&self.config, self.track, self.axis, dt)
+    }
+
+    fn toggle_play(&mut self) -> bool {
+        self.run.playing = !self.run.playing;
+        true
+    }
+
+    fn has_own_animation(&self) -> bool {
+        true
+    }
+}
+
+impl Particles {
     fn preset_buttons(&mut self, ui: &mut egui::Ui, t: Text) {
         ui.horizontal_wrapped(|ui| {
             ui.label(t.get("presets"));
             for (index, preset) in PRESETS.iter().enumerate() {
                 if ui.button(t.get(preset.key)).clicked() {
-                    self.use_preset(index);
+                    self.apply_preset(index);
                 }
             }
         });

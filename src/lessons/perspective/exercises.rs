@@ -10,7 +10,7 @@ use super::Perspective;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 use crate::url_state::StateWriter;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -50,7 +50,7 @@ fn link(d: f64, p: [f64; 3], step: usize) -> String {
     let mut w = StateWriter::new();
     D.write(&mut w, d as f32);
     P.write(&mut w, vec3(p));
-    CHAIN.write(&mut w, step);
+    CHAIN.as_int().write(&mut w, step);
     w.boolean("obj", false);
     w.finish()
 }
@@ -404,6 +404,7 @@ fn which_case(seed: u32, t: Text) -> Problem {
 mod tests {
     use super::*;
     use crate::i18n::Language;
+    use crate::lesson::prelude::*;
 
     fn text(lang: Language) -> Text {
         Text {

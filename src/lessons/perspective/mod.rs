@@ -17,13 +17,10 @@ pub use self::scene::{CUBE_IMAGE_COLOR, POINT_COLOR};
 use glam::{Vec3, Vec4};
 
 use self::math::project;
-use self::state::{CAMERA, CHAIN, CORNER_HANDLES, D, HANDLE_CUBE, HANDLE_P, O, P};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Chain, OrbitParams};
+use self::state::{CAMERA, CHAIN, D, O, P};
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("perspective.toml")
@@ -71,73 +68,10 @@ impl Lesson for Perspective {
         exercises::SPECS
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "d=0", "p=1,1,0", "p=1,1,3", "d=2", "o=0,0,1", "step=0", "step=1", "track=c5",
         ]
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn presets(&self, lang: Language) -> Vec<String> {
-        self.preset_names(lang)
-    }
-
-    fn apply_preset(&mut self, index: usize) {
-        self.use_preset(index);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        match handle {
-            HANDLE_P => self.p = point_in_world,
-            HANDLE_CUBE => self.cube_center = point_in_world,
-            _ => {
-                let corners = self.cube_corners();
-                if let Some(offset) = CORNER_HANDLES.drag_offset(handle, point_in_world, &corners) {
-                    self.cube_center += offset;
-                }
-            }
-        }
-        self.settle();
-    }
-
-    fn pick_handle(&mut self, handle: u32) {
-        if handle == HANDLE_P {
-            self.tracked = None;
-        } else if let Some(corner) = CORNER_HANDLES.corner(handle) {
-            self.tracked = Some(corner);
-        }
-        self.settle();
-    }
-
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
-        (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
     }
 }
 

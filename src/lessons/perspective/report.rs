@@ -4,12 +4,15 @@
 use super::math::{closed_form, project, simple_perspective, Degenerate, Side};
 use super::state::CHAIN;
 use super::Perspective;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::num;
 use crate::report::{vertex_stages, Fact, MatrixEntry, Notice, Report};
 
-impl Perspective {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Perspective {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let m = simple_perspective(self.d)
             .map_err(|Degenerate::PlaneThroughCentre| t.get("undefined_d_zero").to_owned());
         let matrix = MatrixEntry::new("M", t.get("matrix_m"), "M(d)", m.clone()).with_cells([
@@ -55,7 +58,9 @@ impl Perspective {
             notices,
         }
     }
+}
 
+impl Perspective {
     /// The followed vertex (p or a cube corner) projected by the closed form
     /// (x/(z/d), y/(z/d)) and by the matrix route, side by side, and its w.
     fn closed_form_beside_the_matrix(&self, t: Text, vertex: glam::Vec3) -> Vec<Fact> {
@@ -86,7 +91,7 @@ impl Perspective {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
     use crate::report::Severity;
 
     #[test]

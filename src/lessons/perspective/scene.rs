@@ -7,7 +7,9 @@ use glam::{Mat4, Vec3};
 use super::math::{project, simple_perspective, Projection, Side};
 use super::state::{CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_P};
 use super::Perspective;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::numfmt::{num, vec3};
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, TEXT};
 use crate::scene::{
@@ -31,8 +33,9 @@ const CUBE_COLOR: Rgba = Rgba::rgb(0.3, 0.75, 0.7);
 pub const CUBE_IMAGE_COLOR: Rgba = Rgba::rgb(0.22, 0.6, 0.56);
 const CORNER_COLOR: Rgba = Rgba::rgb(0.1, 0.3, 0.28);
 
-impl Perspective {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Perspective {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let d = self.picture_d();
         // `d` here is always valid, so the projection exists.
         let projection = project(self.p, d).ok();
@@ -55,7 +58,8 @@ impl Perspective {
 
     /// The world view, the image plane as the eye sees it, and top and side views fitted
     /// around the centre, p, its image and the cube.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let d = self.picture_d();
         let projection = project(self.p, d).ok();
         let mut lo = Vec3::new(-1.0, -1.0, d.min(0.0) - 0.5);
@@ -125,7 +129,9 @@ impl Perspective {
             ),
         ]
     }
+}
 
+impl Perspective {
     /// The point p (draggable), labelled with q = M·p at step 1.
     fn add_point(&self, scene: &mut Scene) {
         let d = self.picture_d();
@@ -393,7 +399,7 @@ fn add_centre_and_plane(scene: &mut Scene, t: Text, d: f32, half: f32) {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_image_drawn_is_m_applied_to_the_cube() {

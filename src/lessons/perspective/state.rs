@@ -4,8 +4,10 @@ use glam::{Mat4, Vec3};
 
 use super::math::{project, simple_perspective, Projection};
 use super::Perspective;
-use crate::lesson::params::{Chain, CornerHandles, OrbitParams, Scalar, Vector3, CORNERS, XYZ};
-use crate::url_state::{StateReader, StateWriter, Warning};
+use crate::lesson::fields::{Fields, State};
+use crate::lesson::params::{
+    Chain, Choice, CornerHandles, Flag, OrbitParams, Scalar, Vector3, XYZ,
+};
 
 pub(super) const D: Scalar = Scalar {
     key: "d",
@@ -41,6 +43,27 @@ pub(super) const CHAIN: Chain = Chain {
     steps: 2,
     default: 2,
 };
+/// Whether the cube and its image are shown.
+pub(super) const OBJ: Flag = Flag {
+    key: "obj",
+    default: true,
+};
+/// The vertex followed through the chain: `p`, or a cube corner `c1` … `c8`.
+pub(super) const TRACK: Choice<Option<u8>> = Choice {
+    key: "track",
+    options: &[
+        ("p", None),
+        ("c1", Some(0)),
+        ("c2", Some(1)),
+        ("c3", Some(2)),
+        ("c4", Some(3)),
+        ("c5", Some(4)),
+        ("c6", Some(5)),
+        ("c7", Some(6)),
+        ("c8", Some(7)),
+    ],
+    default: None,
+};
 /// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
 pub(super) const CAMERA: OrbitParams = OrbitParams {
     target: Vec3::new(0.0, 0.0, -2.0),
@@ -48,6 +71,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 10.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 
 pub(super) const HANDLE_P: u32 = 0;
@@ -58,52 +82,25 @@ pub(super) const CORNER_HANDLES: CornerHandles = CornerHandles { first: 10 };
 const MIN_CUBE_W: f32 = 0.1;
 const CUBE_SIZE: f32 = 1.0;
 
-/// The link names of the followed vertex: `p`, or a cube corner `c1` … `c8`.
-fn track_options() -> [(&'static str, Option<u8>); 9] {
-    let mut options = [("p", None); 9];
-    for (slot, (name, corner)) in options[1..].iter_mut().zip(CORNERS) {
-        *slot = (name, Some(corner));
+impl State for Perspective {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        D.visit(f, &mut self.d);
+        P.visit(f, &mut self.p);
+        CHAIN.visit(f, &mut self.step);
+        OBJ.visit(f, &mut self.show_cube);
+        O.visit(f, &mut self.cube_center);
+        TRACK.visit(f, &mut self.tracked);
+        CAMERA.visit(f, &mut self.camera);
     }
-    options
-}
 
-impl Perspective {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+    fn reset(&mut self) {
         *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.d = D.read(&mut r);
-        self.p = P.read(&mut r);
-        self.step = CHAIN.read(&mut r);
-        self.show_cube = r.boolean("obj", true);
-        self.cube_center = O.read(&mut r);
-        self.tracked = r.choice("track", &track_options(), None);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
-    }
-
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        D.write(&mut w, self.d);
-        P.write(&mut w, self.p);
-        CHAIN.write(&mut w, self.step);
-        w.boolean("obj", self.show_cube);
-        O.write(&mut w, self.cube_center);
-        w.option("track", &track_options(), &self.tracked);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
     }
 
     /// Every parameter within its limits and on its step; remembers the last valid d; no
     /// corner is followed while the cube is hidden.
-    pub(super) fn settle(&mut self) {
-        self.d = D.settle(self.d);
-        self.p = P.settle(self.p);
-        self.cube_center = O.settle(self.cube_center);
-        self.step = CHAIN.settle(self.step);
-        self.camera = CAMERA.settle(self.camera);
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         if simple_perspective(self.d).is_ok() {
             self.last_valid_d = self.d;
         }
@@ -111,7 +108,9 @@ impl Perspective {
             self.tracked = None;
         }
     }
+}
 
+impl Perspective {
     /// The followed vertex: its name in the chain and its position.
     pub(super) fn tracked_vertex(&self) -> (String, Vec3) {
         match self.tracked {
@@ -181,7 +180,7 @@ impl Perspective {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

@@ -12,7 +12,7 @@ use super::Robot;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
     Spec {

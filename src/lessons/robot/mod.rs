@@ -15,17 +15,13 @@ mod scene;
 mod state;
 mod ui;
 
-use glam::Vec3;
-
 use self::math::{Angles, Elbow, Reach};
 pub use self::state::Shape;
 use self::state::{CAMERA, CHAIN, PHI, PSI, THETA};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Chain, OrbitParams};
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::lesson::State;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("robot.toml")
@@ -81,14 +77,6 @@ impl Lesson for Robot {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "slide=1",
@@ -106,33 +94,5 @@ impl Lesson for Robot {
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {
         exercises::SPECS
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        self.drag(handle, point_in_world);
-    }
-
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
-        (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
     }
 }

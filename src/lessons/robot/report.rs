@@ -7,12 +7,15 @@ use glam::Vec4;
 use super::math::{end_effector, end_effector_by_formula, part_matrices, Reach, UPPER_LENGTH};
 use super::state::{CHAIN, FACTOR_IDS};
 use super::Robot;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::vec3;
 use crate::report::{vertex_stages, Fact, MatrixEntry, Notice, Report};
 
-impl Robot {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Robot {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let mut matrices = self.factor_entries(t);
         matrices.extend(self.part_entries(t));
         let chain = CHAIN.entry(t, self.step, &FACTOR_IDS, t.get("tip_name"));
@@ -26,7 +29,9 @@ impl Robot {
             notices: self.notices(t),
         }
     }
+}
 
+impl Robot {
     /// `R_b`, `T_lu`, `R_lu`, `T_uu`, `R_uu` with their symbolic cells (the arms about y
     /// with the slide's axes, about z otherwise).
     fn factor_entries(&self, t: Text) -> Vec<MatrixEntry> {
@@ -166,7 +171,7 @@ fn translation_y_cells(name: &str) -> [[String; 4]; 4] {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+
     use crate::report::partial_product;
 
     #[test]

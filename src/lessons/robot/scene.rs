@@ -10,7 +10,9 @@ use super::math::{
 };
 use super::state::{Shape, CHAIN, HANDLE_ELBOW, HANDLE_TIP, PARTS};
 use super::Robot;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::hierarchy::{traversal, StackOp};
@@ -34,8 +36,9 @@ fn standing(width: f32, height: f32) -> Mat4 {
         * Mat4::from_scale(Vec3::new(width, height, width))
 }
 
-impl Robot {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Robot {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let mut scene = Scene {
             lights: vec![Light::directional(
                 Vec3::new(0.5, 1.0, 0.7),
@@ -52,7 +55,8 @@ impl Robot {
     }
 
     /// The world view to turn, and a front view fitted to the arm at full stretch.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         vec![
             View {
                 id: "world",
@@ -76,7 +80,9 @@ impl Robot {
             },
         ]
     }
+}
 
+impl Robot {
     /// Each part's shape in its own frame.
     pub(super) fn part_shape(&self, part: usize) -> (MeshKind, Mat4) {
         let (width, height) = match part {

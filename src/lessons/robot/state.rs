@@ -7,10 +7,11 @@ use super::math::{
     end_effector, factors, inverse_kinematics, wrap_degrees, Angles, Elbow, Reach, BASE_HEIGHT,
 };
 use super::Robot;
-use crate::lesson::params::{Chain, Int, OrbitParams, Scalar};
+use crate::lesson::fields::{Fields, State};
+use crate::lesson::params::{Chain, Choice, Flag, Int, OrbitParams, Scalar};
+use crate::lesson::Controls;
 use crate::report::MatrixValue;
 use crate::scene::hierarchy::{traversal, Node};
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 pub(super) const THETA: Scalar = Scalar {
     key: "theta",
@@ -59,6 +60,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 18.0,
     distance: 21.0,
     min_distance: 1.0,
+    views: &["world"],
 };
 
 /// The tree's nodes, as the traversal and the report name them.
@@ -75,66 +77,71 @@ pub enum Shape {
     Cylinder,
 }
 
-const SHAPES: [(&str, Shape); 2] = [("box", Shape::Box), ("cyl", Shape::Cylinder)];
-const ELBOWS: [(&str, Elbow); 2] = [("up", Elbow::Up), ("down", Elbow::Down)];
-const SELECTIONS: [(&str, Option<usize>); 4] = [
-    ("none", None),
-    ("base", Some(0)),
-    ("lower", Some(1)),
-    ("upper", Some(2)),
-];
+/// The parts' shape (the tree does not change).
+pub(super) const SHAPE: Choice<Shape> = Choice {
+    key: "shape",
+    options: &[("box", Shape::Box), ("cyl", Shape::Cylinder)],
+    default: Shape::Box,
+};
+/// Each part's local frame drawn.
+pub(super) const AXES: Flag = Flag {
+    key: "axes",
+    default: true,
+};
+/// The highlighted node.
+pub(super) const SELECTED: Choice<Option<usize>> = Choice {
+    key: "sel",
+    options: &[
+        ("none", None),
+        ("base", Some(0)),
+        ("lower", Some(1)),
+        ("upper", Some(2)),
+    ],
+    default: Some(2),
+};
+/// The slide's (wrong) axes: every part turns about y.
+pub(super) const SLIDE: Flag = Flag {
+    key: "slide",
+    default: false,
+};
+/// Which inverse-kinematics pose dragging the tip picks.
+pub(super) const ELBOW: Choice<Elbow> = Choice {
+    key: "elbow",
+    options: &[("up", Elbow::Up), ("down", Elbow::Down)],
+    default: Elbow::Up,
+};
 
-impl Robot {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.angles.theta_deg = THETA.read(&mut r);
-        self.angles.phi_deg = PHI.read(&mut r);
-        self.angles.psi_deg = PSI.read(&mut r);
-        self.shape = r.choice("shape", &SHAPES, Shape::Box);
-        self.axes = r.boolean("axes", true);
-        self.selected = r.choice("sel", &SELECTIONS, Some(2));
-        self.step = CHAIN.read(&mut r);
-        self.trav = TRAV.read(&mut r);
-        self.slide_axes = r.boolean("slide", false);
-        self.elbow = r.choice("elbow", &ELBOWS, Elbow::Up);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
+impl State for Robot {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        THETA.visit(f, &mut self.angles.theta_deg);
+        PHI.visit(f, &mut self.angles.phi_deg);
+        PSI.visit(f, &mut self.angles.psi_deg);
+        SHAPE.visit(f, &mut self.shape);
+        AXES.visit(f, &mut self.axes);
+        SELECTED.visit(f, &mut self.selected);
+        CHAIN.visit(f, &mut self.step);
+        TRAV.visit(f, &mut self.trav);
+        SLIDE.visit(f, &mut self.slide_axes);
+        ELBOW.visit(f, &mut self.elbow);
+        CAMERA.visit(f, &mut self.camera);
     }
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        THETA.write(&mut w, self.angles.theta_deg);
-        PHI.write(&mut w, self.angles.phi_deg);
-        PSI.write(&mut w, self.angles.psi_deg);
-        w.option("shape", &SHAPES, &self.shape);
-        w.boolean("axes", self.axes);
-        w.option("sel", &SELECTIONS, &self.selected);
-        CHAIN.write(&mut w, self.step);
-        TRAV.write(&mut w, self.trav);
-        w.boolean("slide", self.slide_axes);
-        w.option("elbow", &ELBOWS, &self.elbow);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// Every parameter within its limits and on its step; the traversal shows at most all
     /// its steps; the advice about dragging with the slide's axes goes with those axes.
-    pub(super) fn settle(&mut self) {
-        self.angles.theta_deg = THETA.settle(self.angles.theta_deg);
-        self.angles.phi_deg = PHI.settle(self.angles.phi_deg);
-        self.angles.psi_deg = PSI.settle(self.angles.psi_deg);
-        self.step = CHAIN.settle(self.step);
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         self.trav = self.trav.min(traversal(&self.tree()).len());
-        self.camera = CAMERA.settle(self.camera);
         if !self.slide_axes && self.last_reach == Reach::SlideAxes {
             self.last_reach = Reach::Exact;
         }
     }
+}
 
+impl Robot {
     /// The relationship tree: base → lower arm → upper arm, local matrices from the factors.
     pub fn tree(&self) -> Node {
         let [r_b, t_lu, r_lu, t_uu, r_uu] = factors(self.angles, self.slide_axes);
@@ -155,20 +162,9 @@ impl Robot {
             .collect()
     }
 
-    /// A handle was dragged: the tip solves the angles, the elbow sets θ and φ.
-    pub(super) fn drag(&mut self, handle: u32, point_in_world: Vec3) {
-        match handle {
-            HANDLE_TIP if self.slide_axes => self.last_reach = Reach::SlideAxes,
-            HANDLE_TIP => self.drag_tip(point_in_world),
-            HANDLE_ELBOW => self.drag_elbow(point_in_world),
-            _ => {}
-        }
-        self.settle();
-    }
-
     /// Inverse kinematics on the chosen elbow side; a target the joint limits keep the tip
     /// from reaching is said to be so.
-    fn drag_tip(&mut self, target: Vec3) {
+    pub(super) fn drag_tip(&mut self, target: Vec3) {
         let (angles, reach) = inverse_kinematics(target, self.angles, self.elbow);
         self.angles = self.nearest_equivalent(angles, target);
         self.settle();
@@ -204,7 +200,7 @@ impl Robot {
     }
 
     /// The elbow moves on a sphere around the shoulder: set θ and φ, keep ψ.
-    fn drag_elbow(&mut self, elbow: Vec3) {
+    pub(super) fn drag_elbow(&mut self, elbow: Vec3) {
         let shoulder = Vec3::new(0.0, BASE_HEIGHT, 0.0);
         let d = elbow - shoulder;
         let horizontal = Vec3::new(d.x, 0.0, d.z).length();
@@ -224,7 +220,7 @@ impl Robot {
         self.elbow = elbow;
         if !self.slide_axes {
             let tip = end_effector(self.angles, false);
-            self.drag(HANDLE_TIP, tip);
+            self.drag_handle(HANDLE_TIP, tip);
         }
     }
 }
@@ -233,7 +229,7 @@ impl Robot {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
     use crate::report::Severity;
 
     #[test]

@@ -4,15 +4,18 @@
 
 use super::math::{part_matrices, Elbow, Reach};
 use super::state::{Shape, CAMERA, PARTS, PHI, PSI, THETA};
+use super::state::{HANDLE_ELBOW, HANDLE_TIP};
 use super::Robot;
 use crate::i18n::{Language, Text};
-use crate::lesson::Lesson;
+use crate::lesson::State;
+use crate::lesson::{Controls, Lesson};
 use crate::report::MatrixEntry;
 use crate::scene::hierarchy::{traversal, StackOp, StackState};
 use crate::ui::tree::{tree_view, TreeNode};
+use glam::Vec3;
 
-impl Robot {
-    pub(super) fn controls(&mut self, ui: &mut egui::Ui, lang: Language) {
+impl Controls for Robot {
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         self.joint_controls(ui, t);
         CAMERA.ui(ui, lang, &mut self.camera);
@@ -23,6 +26,19 @@ impl Robot {
         self.settle();
     }
 
+    /// A handle was dragged: the tip solves the angles, the elbow sets θ and φ.
+    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
+        match handle {
+            HANDLE_TIP if self.slide_axes => self.last_reach = Reach::SlideAxes,
+            HANDLE_TIP => self.drag_tip(point_in_world),
+            HANDLE_ELBOW => self.drag_elbow(point_in_world),
+            _ => {}
+        }
+        self.settle();
+    }
+}
+
+impl Robot {
     /// θ, φ, ψ (moving one forgets an unreached target), the shape, the frames, the slide's
     /// axes and the elbow side.
     fn joint_controls(&mut self, ui: &mut egui::Ui, t: Text) {

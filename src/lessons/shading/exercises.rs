@@ -13,7 +13,7 @@ use super::Shading;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 use crate::scene::{Light, Material, ShadingMode};
 
 pub(super) const SPECS: &[Spec] = &[

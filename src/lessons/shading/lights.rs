@@ -6,9 +6,9 @@ use glam::Vec3;
 
 use super::Shading;
 use crate::i18n::Text;
-use crate::lesson::params::{Scalar, Vector3, RGB, XYZ};
+use crate::lesson::fields::{Fields, Group};
+use crate::lesson::params::{Choice, Flag, List, Scalar, Vector3, RGB, XYZ};
 use crate::scene::{Light, Spot, MAX_LIGHTS};
-use crate::url_state::{Expected, StateReader, StateWriter};
 
 /// The ambient light I_a.
 pub(super) const AMBIENT: Vector3 = Vector3 {
@@ -77,9 +77,25 @@ const EXPONENT: Scalar = Scalar {
 /// Light i (0-based) is dragged by handle `HANDLE_LIGHT + i`.
 pub(super) const HANDLE_LIGHT: u32 = 100;
 
-/// `l1=none`: the link of a scene whose lights were all removed (no `l…` key at all means
-/// the default light).
-const NO_LIGHT: &str = "none";
+/// Whether a light shines (`l<i>on`).
+const ON: Flag = Flag {
+    key: "on",
+    default: true,
+};
+/// The lights, `l1` … `l4`, each its kind's name; `l1=none` is a scene whose lights were all
+/// removed (no `l…` key at all means the default light).
+const LIGHTS: List = List {
+    key: "l",
+    max: MAX_LIGHTS,
+    empty: "none",
+    kinds: &["point", "dir", "spot"],
+};
+/// A light's kind, under the light's own key (`l2=spot`).
+const KIND: Choice<LightKind> = Choice {
+    key: "",
+    options: &KIND_OPTIONS,
+    default: LightKind::Point,
+};
 
 /// How a light shines.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -138,6 +154,11 @@ pub enum LightProblem {
 }
 
 impl LightSetting {
+    /// A point light with the default values (a light before the link is read into it).
+    fn default_light() -> Self {
+        Self::new(LightKind::Point)
+    }
+
     pub fn new(kind: LightKind) -> Self {
         Self {
             kind,
@@ -155,6 +176,36 @@ impl LightSetting {
             cutoff_deg: CUTOFF.default,
             exponent: EXPONENT.default,
         }
+    }
+
+    /// The light's parameters, under its own key: its kind, then only the keys that kind
+    /// has (a key of another kind needs that kind: `l1cut` needs `l1=spot`).
+    fn fields(&mut self, f: &mut dyn Fields) {
+        let mut kind = self.kind;
+        KIND.visit(f, &mut kind);
+        if kind != self.kind {
+            *self = Self::new(kind);
+        }
+        let (positioned, directed) = (kind.is_positioned(), kind.is_directed());
+        let spot = kind == LightKind::Spot;
+        f.group(
+            &Group::only_while(positioned, "", &["point", "spot"]),
+            &mut |f| POSITION.visit(f, &mut self.position),
+        );
+        f.group(
+            &Group::only_while(directed, "", &["dir", "spot"]),
+            &mut |f| DIRECTION.visit(f, &mut self.direction),
+        );
+        COLOR.visit(f, &mut self.color);
+        f.group(
+            &Group::only_while(positioned, "", &["point", "spot"]),
+            &mut |f| ATTENUATION.visit(f, &mut self.attenuation),
+        );
+        f.group(&Group::only_while(spot, "", &["spot"]), &mut |f| {
+            CUTOFF.visit(f, &mut self.cutoff_deg);
+            EXPONENT.visit(f, &mut self.exponent);
+        });
+        ON.visit(f, &mut self.on);
     }
 
     /// What the renderer and the reference use, or why this light cannot shine.
@@ -182,86 +233,6 @@ impl LightSetting {
                 })
             }
         }
-    }
-
-    /// Every parameter within its limits and on its step.
-    fn settle(&mut self) {
-        self.position = POSITION.settle(self.position);
-        self.direction = DIRECTION.settle(self.direction);
-        self.color = COLOR.settle(self.color);
-        self.attenuation = ATTENUATION.settle(self.attenuation);
-        self.cutoff_deg = CUTOFF.settle(self.cutoff_deg);
-        self.exponent = EXPONENT.settle(self.exponent);
-    }
-
-    /// Light `index` (1-based) from the link: `None` when it is absent, `none` or of an
-    /// unknown kind (that one is a warning).
-    fn read(r: &mut StateReader, index: usize) -> Option<Self> {
-        let prefix = format!("l{index}");
-        let kind_text = r.raw(&prefix)?;
-        if kind_text.trim().eq_ignore_ascii_case(NO_LIGHT) {
-            return None;
-        }
-        let Some(kind) = KIND_OPTIONS
-            .iter()
-            .find(|(n, _)| n.eq_ignore_ascii_case(kind_text.trim()))
-            .map(|(_, k)| *k)
-        else {
-            r.reject(
-                &prefix,
-                kind_text,
-                Expected::OneOf(
-                    KIND_OPTIONS
-                        .iter()
-                        .map(|(n, _)| *n)
-                        .chain([NO_LIGHT])
-                        .collect(),
-                ),
-            );
-            return None;
-        };
-        let mut light = Self::new(kind);
-        let key = |param: &str| format!("{prefix}{param}");
-        light.on = r.boolean(&key("on"), true);
-        let mut vec3 =
-            |param: Vector3, value: Vec3| r.vec3(&key(param.key), param.min..=param.max, value);
-        light.color = vec3(COLOR, light.color);
-        if kind.is_positioned() {
-            light.position = vec3(POSITION, light.position);
-            light.attenuation = vec3(ATTENUATION, light.attenuation);
-        }
-        if kind.is_directed() {
-            light.direction = vec3(DIRECTION, light.direction);
-        }
-        if kind == LightKind::Spot {
-            let mut scalar =
-                |param: Scalar, value: f32| r.scalar(&key(param.key), param.min..=param.max, value);
-            light.cutoff_deg = scalar(CUTOFF, light.cutoff_deg);
-            light.exponent = scalar(EXPONENT, light.exponent);
-        }
-        Some(light)
-    }
-
-    /// Writes light `index` (1-based): its kind, then only the keys that kind has.
-    fn write(&self, w: &mut StateWriter, index: usize) {
-        let prefix = format!("l{index}");
-        let key = |param: &str| format!("{prefix}{param}");
-        w.option(&prefix, &KIND_OPTIONS, &self.kind);
-        if self.kind.is_positioned() {
-            w.vec3(&key(POSITION.key), self.position);
-        }
-        if self.kind.is_directed() {
-            w.vec3(&key(DIRECTION.key), self.direction);
-        }
-        w.vec3(&key(COLOR.key), self.color);
-        if self.kind.is_positioned() {
-            w.vec3(&key(ATTENUATION.key), self.attenuation);
-        }
-        if self.kind == LightKind::Spot {
-            w.scalar(&key(CUTOFF.key), self.cutoff_deg);
-            w.scalar(&key(EXPONENT.key), self.exponent);
-        }
-        w.boolean(&key("on"), self.on);
     }
 
     /// One light's controls, headed by its name and number (1-based); returns whether
@@ -297,37 +268,6 @@ impl LightSetting {
     }
 }
 
-/// A light's keys that no light of the link used (`l1p=…` without `l1=point`, or `l1cut=…`
-/// for a point light): each is said to need a light of a kind that has it.
-fn report_keys_without_their_light(r: &mut StateReader) {
-    let any_kind = [LightKind::Point, LightKind::Directional, LightKind::Spot];
-    let positioned = [LightKind::Point, LightKind::Spot];
-    let directed = [LightKind::Directional, LightKind::Spot];
-    let spot = [LightKind::Spot];
-    let params: [(&str, &[LightKind]); 7] = [
-        ("on", &any_kind),
-        (COLOR.key, &any_kind),
-        (POSITION.key, &positioned),
-        (ATTENUATION.key, &positioned),
-        (DIRECTION.key, &directed),
-        (CUTOFF.key, &spot),
-        (EXPONENT.key, &spot),
-    ];
-    for index in 1..=MAX_LIGHTS {
-        for (param, kinds) in params {
-            let key = format!("l{index}{param}");
-            if r.unused(&key) {
-                let needs = KIND_OPTIONS
-                    .iter()
-                    .filter(|(_, kind)| kinds.contains(kind))
-                    .map(|(name, _)| format!("l{index}={name}"))
-                    .collect();
-                r.needs(&key, needs);
-            }
-        }
-    }
-}
-
 impl Shading {
     /// The lights that shine (on, and well defined), as the renderer receives them.
     pub fn active_lights(&self) -> Vec<Light> {
@@ -347,36 +287,15 @@ impl Shading {
             .collect()
     }
 
-    /// The ambient light and the lights from the link. No light key: the default light; any
-    /// light key: exactly the lights it lists.
-    pub(super) fn read_lights(&mut self, r: &mut StateReader) {
-        self.ambient = AMBIENT.read(r);
-        if (1..=MAX_LIGHTS).any(|i| r.has(&format!("l{i}"))) {
-            self.lights = (1..=MAX_LIGHTS)
-                .filter_map(|i| LightSetting::read(r, i))
-                .collect();
-        }
-        report_keys_without_their_light(r);
-    }
-
-    /// The ambient light and every light, or `l1=none` when there are none.
-    pub(super) fn write_lights(&self, w: &mut StateWriter) {
-        AMBIENT.write(w, self.ambient);
-        for (i, light) in self.lights.iter().enumerate() {
-            light.write(w, i + 1);
-        }
-        if self.lights.is_empty() {
-            w.choice("l1", NO_LIGHT);
-        }
-    }
-
-    /// At most four lights, each within its limits.
-    pub(super) fn settle_lights(&mut self) {
-        self.ambient = AMBIENT.settle(self.ambient);
-        self.lights.truncate(MAX_LIGHTS);
-        for light in &mut self.lights {
-            light.settle();
-        }
+    /// The ambient light and every light (`l1=none` when there are none).
+    pub(super) fn light_fields(&mut self, f: &mut dyn Fields) {
+        AMBIENT.visit(f, &mut self.ambient);
+        LIGHTS.visit(
+            f,
+            &mut self.lights,
+            LightSetting::default_light,
+            LightSetting::fields,
+        );
     }
 
     /// A light's handle was dragged: it moves there (the caller settles).
@@ -419,7 +338,7 @@ impl Shading {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn a_lights_key_without_a_light_of_its_kind_says_which_kind_it_needs() {
@@ -438,9 +357,10 @@ mod tests {
         let pair = |k: &str, n: &str| (k.to_owned(), n.to_owned());
         assert_eq!(
             needs("l1p=0,0,5&l1k=1,0,0&l1c=1,1,1"),
+            // In the order of the light's keys in a link.
             vec![
-                pair("l1c", "l1=point|l1=dir|l1=spot"),
                 pair("l1p", "l1=point|l1=spot"),
+                pair("l1c", "l1=point|l1=dir|l1=spot"),
                 pair("l1k", "l1=point|l1=spot"),
             ]
         );

@@ -7,10 +7,12 @@ use glam::Vec3;
 use super::state::Object;
 use super::Shading;
 use crate::i18n::Text;
+use crate::lesson::fields::{Fields, Group};
 use crate::lesson::params::{Scalar, Vector3, RGB};
 use crate::scene::Material;
-use crate::url_state::{Expected, StateReader, StateWriter};
 
+/// The link key of a material preset (`mat=brass`).
+const MATERIAL_KEY: &str = "mat";
 const KA: Vector3 = Vector3 {
     key: "ka",
     names: RGB,
@@ -123,12 +125,8 @@ pub const PRESETS: [Preset; 9] = [
 ];
 
 impl Preset {
-    fn named(name: &str) -> Option<&'static Preset> {
-        PRESETS.iter().find(|p| p.name == name)
-    }
-
     /// The catalog key of the preset's name (`preset_brass`).
-    fn text_key(&self) -> String {
+    pub(super) fn text_key(&self) -> String {
         format!("preset_{}", self.name)
     }
 
@@ -169,62 +167,27 @@ impl Shading {
         }
     }
 
-    pub(super) fn preset_names(&self, lang: crate::i18n::Language) -> Vec<String> {
-        let t = crate::lesson::Lesson::text(self, lang);
-        PRESETS
-            .iter()
-            .map(|p| t.get(&p.text_key()).to_owned())
-            .collect()
+    /// The preset's coefficients, as the lesson keeps them.
+    pub(super) fn use_preset(&mut self, preset: &Preset) {
+        (self.ka, self.kd, self.ks, self.alpha) = preset.settled();
     }
 
-    pub(super) fn use_preset_at(&mut self, index: usize) {
-        if let Some(preset) = PRESETS.get(index) {
-            self.use_preset(preset);
-            self.settle_material();
-        }
-    }
-
-    fn use_preset(&mut self, preset: &Preset) {
-        (self.ka, self.kd, self.ks, self.alpha) = (preset.ka, preset.kd, preset.ks, preset.alpha);
-    }
-
-    /// A preset `mat`, then each coefficient (`ka`, …) over it.
-    pub(super) fn read_material(&mut self, r: &mut StateReader) {
-        if let Some(name) = r.raw("mat") {
-            match Preset::named(name.trim()) {
-                Some(preset) => self.use_preset(preset),
-                None => r.reject(
-                    "mat",
-                    name,
-                    Expected::OneOf(PRESETS.iter().map(|p| p.name).collect()),
-                ),
-            }
-        }
-        self.ka = KA.read_or(r, self.ka);
-        self.kd = KD.read_or(r, self.kd);
-        self.ks = KS.read_or(r, self.ks);
-        self.alpha = ALPHA.read_or(r, self.alpha);
-    }
-
-    /// The preset's name when the coefficients are a preset's, else the four coefficients.
-    pub(super) fn write_material(&self, w: &mut StateWriter) {
+    /// A preset `mat` when the coefficients are a preset's, else the four coefficients; a
+    /// link may give both (each coefficient over the preset).
+    pub(super) fn material_fields(&mut self, f: &mut dyn Fields) {
         let coefficients = (self.ka, self.kd, self.ks, self.alpha);
-        if let Some(preset) = PRESETS.iter().find(|p| p.settled() == coefficients) {
-            w.choice("mat", preset.name);
-        } else {
-            KA.write(w, self.ka);
-            KD.write(w, self.kd);
-            KS.write(w, self.ks);
-            ALPHA.write(w, self.alpha);
+        let names: Vec<&'static str> = PRESETS.iter().map(|p| p.name).collect();
+        let mut preset = PRESETS.iter().position(|p| p.settled() == coefficients);
+        f.choice(MATERIAL_KEY, &names, &mut preset);
+        if let Some(named) = preset.and_then(|i| PRESETS.get(i)) {
+            self.use_preset(named);
         }
-    }
-
-    /// Within the limits and on the steps.
-    pub(super) fn settle_material(&mut self) {
-        self.ka = KA.settle(self.ka);
-        self.kd = KD.settle(self.kd);
-        self.ks = KS.settle(self.ks);
-        self.alpha = ALPHA.settle(self.alpha);
+        f.group(&Group::read_always(preset.is_none()), &mut |f| {
+            KA.visit(f, &mut self.ka);
+            KD.visit(f, &mut self.kd);
+            KS.visit(f, &mut self.ks);
+            ALPHA.visit(f, &mut self.alpha);
+        });
     }
 
     /// The presets' buttons, the coefficients and the shininess.
@@ -247,7 +210,7 @@ impl Shading {
 mod tests {
     use super::*;
     use crate::i18n::{looks_like_a_key, Language};
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     /// The presets' names are only shown on buttons, which the notable states do not see.
     #[test]

@@ -35,12 +35,9 @@ pub use self::picked::{picked_reference, reference_at, Picked, PointReport};
 pub use self::scene::LAYER_SUM;
 pub use self::state::Object;
 use self::state::{CAMERA, LEVEL};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::OrbitParams;
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, ShadingMode, View};
-use crate::url_state::Warning;
+use crate::scene::{OrbitCamera, ShadingMode};
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("shading.toml")
@@ -98,14 +95,6 @@ impl Lesson for Shading {
         catalog()
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             // Each mode, each light kind, several lights, none, the extreme levels.
@@ -147,45 +136,5 @@ impl Lesson for Shading {
 
     fn exercises(&self) -> &'static [crate::exercise::Spec] {
         exercises::SPECS
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn presets(&self, lang: Language) -> Vec<String> {
-        self.preset_names(lang)
-    }
-
-    fn apply_preset(&mut self, index: usize) {
-        self.use_preset_at(index);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        self.drag_light(handle, point_in_world);
-        self.settle();
-    }
-
-    fn click(&mut self, view: &str, ray_origin: Vec3, ray_direction: Vec3) {
-        if view == "world" {
-            self.pick_on_ray(ray_origin, ray_direction);
-        }
-    }
-
-    /// The four views share one camera: turning any of them turns them all.
-    fn orbit_mut(&mut self, _view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        Some((CAMERA, &mut self.camera))
     }
 }

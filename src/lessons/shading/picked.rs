@@ -10,10 +10,11 @@ use super::phong::{self, phong, Terms};
 use super::pick::{self, Hit};
 use super::state::{FLOOR_HALF, FLOOR_Y};
 use super::Shading;
-use crate::lesson::Lesson;
+use crate::lesson::fields::TextValue;
+use crate::lesson::State;
 use crate::scene::mesh::MeshData;
 use crate::scene::{Light, Material, MeshKind, ShadingMode};
-use crate::url_state::{format_number, snap, Expected, StateReader, StateWriter};
+use crate::url_state::{format_number, snap, Expected};
 
 /// The picked surface point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,19 +26,26 @@ pub enum Picked {
 }
 
 impl Picked {
-    /// `pick=sphere,<lat>,<lon>` or `pick=floor,<x>,<z>`; `self` when absent or unusable
-    /// (that is a warning).
-    pub(super) fn read(self, r: &mut StateReader) -> Self {
-        let Some(text) = r.raw("pick") else {
-            return self;
-        };
+    /// The sphere's point seen from its centre in `direction`.
+    fn on_sphere(direction: Vec3) -> Self {
+        let d = direction.normalize_or(Vec3::Y);
+        Picked::Sphere {
+            lat_deg: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
+            lon_deg: d.x.atan2(d.z).to_degrees(),
+        }
+    }
+}
+
+/// `pick=sphere,<lat>,<lon>` or `pick=floor,<x>,<z>`.
+impl TextValue for Picked {
+    fn parse(&mut self, text: &str) -> Result<(), Expected> {
         let parts: Vec<&str> = text.split(',').map(str::trim).collect();
         let numbers: Option<Vec<f32>> = parts
             .iter()
             .skip(1)
             .map(|p| p.parse::<f32>().ok().filter(|v| v.is_finite()))
             .collect();
-        match (parts.first().copied(), numbers.as_deref()) {
+        *self = match (parts.first().copied(), numbers.as_deref()) {
             (Some("sphere"), Some([lat, lon])) if lat.abs() <= 90.0 && lon.abs() <= 180.0 => {
                 Picked::Sphere {
                     lat_deg: *lat,
@@ -47,29 +55,22 @@ impl Picked {
             (Some("floor"), Some([x, z])) if x.abs() <= FLOOR_HALF && z.abs() <= FLOOR_HALF => {
                 Picked::Floor { x: *x, z: *z }
             }
-            _ => {
-                r.reject(
-                    "pick",
-                    text,
-                    Expected::OneOf(vec!["sphere,<lat>,<lon>", "floor,<x>,<z>"]),
-                );
-                self
-            }
-        }
+            _ => return Err(Expected::OneOf(vec!["sphere,<lat>,<lon>", "floor,<x>,<z>"])),
+        };
+        Ok(())
     }
 
-    pub(super) fn write(self, w: &mut StateWriter) {
-        let (surface, a, b) = match self {
+    fn format(&self) -> String {
+        let (surface, a, b) = match *self {
             Picked::Sphere { lat_deg, lon_deg } => ("sphere", lat_deg, lon_deg),
             Picked::Floor { x, z } => ("floor", x, z),
         };
-        let value = format!("{surface},{},{}", format_number(a), format_number(b));
-        w.choice("pick", &value);
+        format!("{surface},{},{}", format_number(a), format_number(b))
     }
 
     /// Within its surface's range, on a step of 0.1° (sphere) or 0.01 (floor).
-    pub(super) fn settle(self) -> Self {
-        match self {
+    fn settle(&mut self) {
+        *self = match *self {
             Picked::Sphere { lat_deg, lon_deg } => Picked::Sphere {
                 lat_deg: snap(lat_deg.clamp(-90.0, 90.0), 0.1),
                 lon_deg: snap(lon_deg.clamp(-180.0, 180.0), 0.1),
@@ -78,16 +79,7 @@ impl Picked {
                 x: snap(x.clamp(-FLOOR_HALF, FLOOR_HALF), 0.01),
                 z: snap(z.clamp(-FLOOR_HALF, FLOOR_HALF), 0.01),
             },
-        }
-    }
-
-    /// The sphere's point seen from its centre in `direction`.
-    fn on_sphere(direction: Vec3) -> Self {
-        let d = direction.normalize_or(Vec3::Y);
-        Picked::Sphere {
-            lat_deg: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
-            lon_deg: d.x.atan2(d.z).to_degrees(),
-        }
+        };
     }
 }
 
@@ -279,6 +271,7 @@ pub fn picked_reference(state: &str) -> Option<(Vec3, Vec3)> {
 mod tests {
     use super::*;
     use crate::i18n::Language;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn a_point_on_the_far_side_of_the_sphere_is_lit_with_its_outward_normal() {

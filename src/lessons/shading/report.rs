@@ -9,13 +9,16 @@ use super::phong::encode;
 use super::picked::PointReport;
 use super::state::{mode_key, SPHERE_RADIUS};
 use super::Shading;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec3};
 use crate::report::{Fact, MatrixEntry, Notice, Report};
 use crate::scene::ShadingMode;
 
-impl Shading {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Shading {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let mut facts = vec![Fact::new(
             t.get("fact_triangles"),
             format!("{} (4 · 4^{})", self.triangles(), self.level),
@@ -35,7 +38,9 @@ impl Shading {
             notices,
         }
     }
+}
 
+impl Shading {
     /// Each light's problems (in the panel's order), then the scene's.
     fn notices(&self, t: Text) -> Vec<Notice> {
         let mut notices = self.light_notices(t);
@@ -157,7 +162,7 @@ impl Shading {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn degenerate_lights_and_materials_explain_themselves() {

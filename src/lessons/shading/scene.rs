@@ -8,7 +8,9 @@ use super::lights::{LightKind, LightSetting, HANDLE_LIGHT};
 use super::picked::PointReport;
 use super::state::{mode_key, Object};
 use super::Shading;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::scene::palette::BACKGROUND_DARK;
 use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, ShadingMode, View};
 
@@ -30,8 +32,9 @@ const REFLECTED_COLOR: Rgba = Rgba::rgb(0.95, 0.4, 0.85);
 /// The segments of a spot's rim.
 const RIM_SEGMENTS: usize = 32;
 
-impl Shading {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Shading {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let mut scene = Scene {
             lights: self.active_lights(),
             ambient: self.ambient,
@@ -50,7 +53,8 @@ impl Shading {
     }
 
     /// The main view (the sum, with the picked point's vectors) and one view per term.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         let camera = Camera::Orbit(self.camera);
         let view = |id, title, layers| View {
             id,
@@ -75,7 +79,9 @@ impl Shading {
             ),
         ]
     }
+}
 
+impl Shading {
     /// An object four times: lit with every term, and with one term only (in the lesson's
     /// mode, or Phong while the mode is colour only).
     fn add_object(&self, scene: &mut Scene, object: &Object) {
@@ -210,7 +216,7 @@ fn add_parallel_rays(scene: &mut Scene, towards: Vec3, name: String, color: Rgba
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn the_picked_points_vectors_carry_the_panels_light_numbers() {

@@ -5,10 +5,10 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::Shading;
-use crate::lesson::params::{Int, OrbitParams};
+use crate::lesson::fields::{Fields, State};
+use crate::lesson::params::{Choice, Int, OrbitParams, TextParam};
 use crate::scene::mesh::MAX_SPHERE_LEVEL;
 use crate::scene::{Camera, MeshKind, ShadingMode};
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 /// The sphere's subdivision level: 4 · 4^level triangles.
 pub(super) const LEVEL: Int = Int {
@@ -17,12 +17,19 @@ pub(super) const LEVEL: Int = Int {
     max: MAX_SPHERE_LEVEL as usize,
     default: 4,
 };
-pub(super) const MODE_OPTIONS: [(&str, ShadingMode); 4] = [
-    ("color", ShadingMode::Unlit),
-    ("flat", ShadingMode::Flat),
-    ("gouraud", ShadingMode::Gouraud),
-    ("phong", ShadingMode::Phong),
-];
+/// How the surfaces are lit.
+pub(super) const MODE: Choice<ShadingMode> = Choice {
+    key: "mode",
+    options: &[
+        ("color", ShadingMode::Unlit),
+        ("flat", ShadingMode::Flat),
+        ("gouraud", ShadingMode::Gouraud),
+        ("phong", ShadingMode::Phong),
+    ],
+    default: ShadingMode::Phong,
+};
+/// The inspected point (`sphere,<lat>,<lon>` or `floor,<x>,<z>`).
+const PICK: TextParam = TextParam { key: "pick" };
 /// The views' camera and its link keys `yaw`, `pitch`, `dist`.
 pub(super) const CAMERA: OrbitParams = OrbitParams {
     target: Vec3::ZERO,
@@ -30,6 +37,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 18.0,
     distance: 7.5,
     min_distance: 0.3,
+    views: &[],
 };
 
 pub(super) const SPHERE_RADIUS: f32 = 1.0;
@@ -56,43 +64,24 @@ pub struct Object {
     pub diffuse: Vec3,
 }
 
-impl Shading {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
+impl State for Shading {
+    /// The sphere's level, the mode, the material, the lights, the picked point and the
+    /// camera (the material's and the lights' parts are listed by their files).
+    fn fields(&mut self, f: &mut dyn Fields) {
+        LEVEL.visit(f, &mut self.level);
+        MODE.visit(f, &mut self.mode);
+        self.material_fields(f);
+        self.light_fields(f);
+        PICK.visit(f, &mut self.picked);
+        CAMERA.visit(f, &mut self.camera);
+    }
+
+    fn reset(&mut self) {
         *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.level = LEVEL.read(&mut r);
-        self.mode = r.choice("mode", &MODE_OPTIONS, ShadingMode::Phong);
-        self.read_material(&mut r);
-        self.read_lights(&mut r);
-        self.picked = self.picked.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
     }
+}
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        LEVEL.write(&mut w, self.level);
-        w.option("mode", &MODE_OPTIONS, &self.mode);
-        self.write_material(&mut w);
-        self.write_lights(&mut w);
-        self.picked.write(&mut w);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
-    }
-
-    /// Every parameter within its limits and on its step, at most four lights, the picked
-    /// point on its surface's range.
-    pub(super) fn settle(&mut self) {
-        self.level = LEVEL.settle(self.level);
-        self.settle_material();
-        self.settle_lights();
-        self.picked = self.picked.settle();
-        self.camera = CAMERA.settle(self.camera);
-    }
-
+impl Shading {
     /// The sphere's level as the mesh takes it.
     fn sphere_level(&self) -> u32 {
         u32::try_from(self.level).unwrap_or(MAX_SPHERE_LEVEL)
@@ -140,7 +129,6 @@ impl Shading {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
 
     #[test]
     fn a_full_link_reads_back_as_written() {

@@ -12,7 +12,7 @@ use super::Shadow;
 use crate::exercise::draw::{show, show_vector, Draw};
 use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
 use crate::i18n::Text;
-use crate::lesson::Lesson;
+use crate::lesson::State;
 use crate::url_state::StateWriter;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -50,11 +50,11 @@ const V8: u8 = 7;
 fn link(light: [f64; 3], step: usize, cube: Option<[f64; 3]>) -> String {
     let mut w = StateWriter::new();
     LIGHT.write(&mut w, vec3(light));
-    CHAIN.write(&mut w, step);
+    CHAIN.as_int().write(&mut w, step);
     if let Some(centre) = cube {
         CUBE.write(&mut w, vec3(centre));
         ROT.write(&mut w, 0.0);
-        TRACK.write(&mut w, V8);
+        w.choice(TRACK.key, crate::lesson::params::corner_name(V8));
     }
     w.finish()
 }
@@ -417,6 +417,7 @@ fn order_s(seed: u32, t: Text) -> Problem {
 mod tests {
     use super::*;
     use crate::i18n::Language;
+    use crate::lesson::prelude::*;
 
     fn text(lang: Language) -> Text {
         Text {

@@ -19,16 +19,11 @@ use glam::{Vec2, Vec3};
 
 use self::math::{shadow_of, VertexShadow};
 pub use self::scene::{SHADOW_OPACITY, SHADOW_POINT_COLOR};
-use self::state::{
-    CAMERA, CHAIN, CORNER_HANDLES, CUBE, HANDLE_CUBE, HANDLE_LIGHT, HANDLE_SPHERE, LIGHT, RADIUS,
-    ROT, SAMPLES, SPHERE, TRACK,
-};
-use crate::i18n::{Catalog, Language};
-use crate::lesson::params::{Chain, OrbitParams};
+use self::state::{CAMERA, CHAIN, CUBE, LIGHT, RADIUS, ROT, SAMPLES, SPHERE, TRACK};
+use crate::i18n::Catalog;
 use crate::lesson::Lesson;
-use crate::report::Report;
-use crate::scene::{OrbitCamera, Scene, View};
-use crate::url_state::Warning;
+use crate::lesson::State;
+use crate::scene::OrbitCamera;
 
 fn catalog() -> &'static Catalog {
     crate::bundled_catalog!("shadow.toml")
@@ -80,14 +75,6 @@ impl Lesson for Shadow {
         exercises::SPECS
     }
 
-    fn load_state(&mut self, query: &str) -> Vec<Warning> {
-        self.read_link(query)
-    }
-
-    fn state_query(&self) -> String {
-        self.write_link()
-    }
-
     fn notable_states(&self) -> &'static [&'static str] {
         &[
             "light=1,0,1",
@@ -107,61 +94,6 @@ impl Lesson for Shadow {
             "r=0",
             "track=c1",
         ]
-    }
-
-    fn report(&self, lang: Language) -> Report {
-        self.build_report(self.text(lang))
-    }
-
-    fn scene(&self, lang: Language) -> Scene {
-        self.build_scene(self.text(lang))
-    }
-
-    fn views(&self, lang: Language) -> Vec<View> {
-        self.build_views(self.text(lang))
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
-        self.controls(ui, lang);
-    }
-
-    fn presets(&self, lang: Language) -> Vec<String> {
-        self.preset_names(lang)
-    }
-
-    fn apply_preset(&mut self, index: usize) {
-        self.use_preset(index);
-    }
-
-    fn drag_handle(&mut self, handle: u32, point_in_world: Vec3) {
-        match handle {
-            HANDLE_LIGHT => self.light = point_in_world,
-            HANDLE_CUBE => self.cube_center = point_in_world,
-            HANDLE_SPHERE => self.sphere_center = point_in_world,
-            _ => {
-                let corners = self.cube_corners();
-                if let Some(offset) = CORNER_HANDLES.drag_offset(handle, point_in_world, &corners) {
-                    self.cube_center += offset;
-                }
-            }
-        }
-        self.settle();
-    }
-
-    fn pick_handle(&mut self, handle: u32) {
-        if let Some(corner) = CORNER_HANDLES.corner(handle) {
-            self.tracked = corner;
-        }
-        self.settle();
-    }
-
-    /// The world and the hard view share one camera.
-    fn orbit_mut(&mut self, view: &str) -> Option<(OrbitParams, &mut OrbitCamera)> {
-        (view == "world" || view == "hard").then_some((CAMERA, &mut self.camera))
-    }
-
-    fn chain_mut(&mut self, chain: &str) -> Option<(Chain, &mut usize)> {
-        (chain == CHAIN.id).then_some((CHAIN, &mut self.step))
     }
 }
 

@@ -11,14 +11,17 @@ use super::math::{
 use super::scene::SHADOW_OPACITY;
 use super::state::CHAIN;
 use super::Shadow;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Explain, Lesson};
 use crate::numfmt::{num, vec3};
 use crate::report::{
     vertex_stages, ChainEntry, Fact, MatrixEntry, MatrixValue, Notice, Report, VertexStage,
 };
 
-impl Shadow {
-    pub(super) fn build_report(&self, t: Text) -> Report {
+impl Explain for Shadow {
+    fn report(&self, lang: Language) -> Report {
+        let t = self.text(lang);
         let undefined = |_: Degenerate| t.get("undefined_light_on_plane").to_owned();
         // The translations always exist; only M can be undefined (y_l = 0).
         let m = projection_from_light(self.light.y).map_err(undefined);
@@ -43,7 +46,9 @@ impl Shadow {
             notices,
         }
     }
+}
 
+impl Shadow {
     /// The followed corner through each factor of the chain. A vertex at or above the light
     /// (or a light under the floor) has no shadow: after the projection the tracker shows
     /// the homogeneous result (w says why) but no point.
@@ -176,7 +181,7 @@ fn translation_cells(sign: &str) -> [[String; 4]; 4] {
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
 
     #[test]
     fn degenerate_lights_explain() {

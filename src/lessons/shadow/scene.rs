@@ -16,7 +16,9 @@ use super::state::{
     Solid, CAMERA_TARGET, CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_LIGHT, HANDLE_SPHERE,
 };
 use super::Shadow;
+use crate::i18n::Language;
 use crate::i18n::Text;
+use crate::lesson::{Lesson, Picture};
 use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::mesh::MeshData;
@@ -53,8 +55,9 @@ const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
 const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
 const VERTEX_COLOR: Rgba = Rgba::WHITE;
 
-impl Shadow {
-    pub(super) fn build_scene(&self, t: Text) -> Scene {
+impl Picture for Shadow {
+    fn scene(&self, lang: Language) -> Scene {
+        let t = self.text(lang);
         let light = self.picture_light();
         let mut scene = Scene {
             lights: vec![Light::point(light, Vec3::splat(0.85))],
@@ -78,7 +81,8 @@ impl Shadow {
 
     /// The world view (soft shadows, the chain's progress), the hard shadows beside it, and
     /// the floor from above.
-    pub(super) fn build_views(&self, t: Text) -> Vec<View> {
+    fn views(&self, lang: Language) -> Vec<View> {
+        let t = self.text(lang);
         // The world view shows the chain's progress: nothing, the half-applied steps, or the
         // shadows with the ray to q.
         let world_layers = LAYER_WORLD
@@ -130,7 +134,9 @@ impl Shadow {
             ),
         ]
     }
+}
 
+impl Shadow {
     /// The cube and the sphere, with their handles and the cube's clickable corners.
     fn add_objects(&self, scene: &mut Scene) {
         for object in self.objects() {
@@ -412,7 +418,7 @@ fn shadow_caster(scene: &mut Scene, object: &Solid, light_y: f32) -> Option<(Mes
 mod tests {
     use super::*;
     use crate::i18n::Language;
-    use crate::lesson::Lesson;
+    use crate::lesson::prelude::*;
     use crate::report::Severity;
 
     #[test]

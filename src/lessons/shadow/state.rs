@@ -4,9 +4,9 @@ use glam::{Mat4, Vec3};
 
 use super::math::{dips_below_floor, reaches_light, shadow_matrix};
 use super::Shadow;
+use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, CornerHandles, Int, OrbitParams, Scalar, Vector3, XYZ};
 use crate::scene::{MeshKind, Rgba};
-use crate::url_state::{StateReader, StateWriter, Warning};
 
 /// The point light L.
 pub(super) const LIGHT: Vector3 = Vector3 {
@@ -83,6 +83,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 28.0,
     distance: 15.0,
     min_distance: 1.0,
+    views: &["world", "hard"],
 };
 
 pub(super) const HANDLE_LIGHT: u32 = 0;
@@ -108,56 +109,34 @@ pub(super) struct Solid {
     pub color: Rgba,
 }
 
-impl Shadow {
-    /// Resets to the defaults, then applies a link's query.
-    pub(super) fn read_link(&mut self, query: &str) -> Vec<Warning> {
-        *self = Self::default();
-        let mut r = StateReader::new(query);
-        self.light = LIGHT.read(&mut r);
-        self.step = CHAIN.read(&mut r);
-        self.cube_center = CUBE.read(&mut r);
-        self.cube_turn_deg = ROT.read(&mut r);
-        self.sphere_center = SPHERE.read(&mut r);
-        self.samples = SAMPLES.read(&mut r);
-        self.area_radius = RADIUS.read(&mut r);
-        self.tracked = TRACK.read(&mut r);
-        self.camera = CAMERA.read(&mut r);
-        self.settle();
-        r.finish()
+impl State for Shadow {
+    fn fields(&mut self, f: &mut dyn Fields) {
+        LIGHT.visit(f, &mut self.light);
+        CHAIN.visit(f, &mut self.step);
+        CUBE.visit(f, &mut self.cube_center);
+        ROT.visit(f, &mut self.cube_turn_deg);
+        SPHERE.visit(f, &mut self.sphere_center);
+        SAMPLES.visit(f, &mut self.samples);
+        RADIUS.visit(f, &mut self.area_radius);
+        TRACK.visit(f, &mut self.tracked);
+        CAMERA.visit(f, &mut self.camera);
     }
 
-    /// The whole state as a link query, every key in a fixed order.
-    pub(super) fn write_link(&self) -> String {
-        let mut w = StateWriter::new();
-        LIGHT.write(&mut w, self.light);
-        CHAIN.write(&mut w, self.step);
-        CUBE.write(&mut w, self.cube_center);
-        ROT.write(&mut w, self.cube_turn_deg);
-        SPHERE.write(&mut w, self.sphere_center);
-        SAMPLES.write(&mut w, self.samples);
-        RADIUS.write(&mut w, self.area_radius);
-        TRACK.write(&mut w, self.tracked);
-        CAMERA.write(&mut w, &self.camera);
-        w.finish()
+    fn reset(&mut self) {
+        *self = Self::default();
     }
 
     /// Every parameter within its limits and on its step; remembers the last light with a
     /// defined shadow matrix.
-    pub(super) fn settle(&mut self) {
-        self.light = LIGHT.settle(self.light);
-        self.cube_center = CUBE.settle(self.cube_center);
-        self.cube_turn_deg = ROT.settle(self.cube_turn_deg);
-        self.sphere_center = SPHERE.settle(self.sphere_center);
-        self.area_radius = RADIUS.settle(self.area_radius);
-        self.samples = SAMPLES.settle(self.samples);
-        self.step = CHAIN.settle(self.step);
-        self.tracked %= 8;
-        self.camera = CAMERA.settle(self.camera);
+    fn settle(&mut self) {
+        crate::lesson::fields::settle_fields(self);
         if shadow_matrix(self.light).is_ok() {
             self.last_valid_light = self.light;
         }
     }
+}
 
+impl Shadow {
     /// The light the picture is drawn with (the last valid one while y_l = 0).
     pub(super) fn picture_light(&self) -> Vec3 {
         if shadow_matrix(self.light).is_ok() {
@@ -225,7 +204,6 @@ impl Shadow {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Lesson;
 
     #[test]
     fn a_full_link_reads_back_as_written() {
