@@ -10,9 +10,7 @@ use crate::exercise::progress::{MemoryStore, Progress, ProgressStore};
 use crate::exercise::ui::Session;
 use crate::exercise::{Answer, Kind, Spec};
 use crate::i18n::{tr, warning_text, Language};
-use crate::lesson::{
-    link_embedded, link_presenting, link_with_exercise, open_link_with_language, Embedding, Lesson,
-};
+use crate::lesson::Lesson;
 use crate::lessons::registry;
 use crate::platform::LinkBridge;
 use crate::render::callback::RenderResources;
@@ -27,7 +25,10 @@ use crate::ui::{
 use crate::url_state::Warning;
 
 mod embed;
+pub mod link;
 mod presenter;
+
+use self::link::{AppLink, Embedding, ExerciseLink, Presenting};
 
 /// Seconds between steps while a chain plays.
 const PLAY_INTERVAL_S: f64 = 1.2;
@@ -182,26 +183,30 @@ impl LousaApp {
     }
 
     /// Opens a deep link (unknown parts become notices).
-    pub fn open(&mut self, link: &str) {
-        let opened = open_link_with_language(&mut self.lessons, link);
+    pub fn open(&mut self, hash: &str) {
+        let (link, mut warnings) = AppLink::parse(hash);
+        let opened = link.open(&mut self.lessons);
+        warnings.extend(opened.warnings);
         self.current = opened.index;
-        self.link_warnings = opened.warnings;
-        if let Some(lang) = opened.language {
+        self.link_warnings = warnings;
+        if let Some(lang) = link.language {
             self.set_language(lang);
         }
         self.playing = false;
         self.exercise = None;
         self.key_chain = None;
         if let Some((spec, seed)) = opened.exercise {
-            self.open_exercise(spec, seed);
+            // The link's lesson keys, when it has any, are the student's own state (see
+            // `link`): they stay; a link without them opens the exercise's scene.
+            self.start_exercise(spec, seed, link.state.is_empty());
         }
-        self.set_presenter(opened.presenting.map(|p| Presenter {
+        self.set_presenter(link.presenting.map(|p| Presenter {
             view: p.view,
             chain: None,
         }));
         // Embedded once, embedded for good: a host page's `lousa:set` sends lesson links
         // without the embed keys.
-        if let Some(embedding) = opened.embedding {
+        if let Some(embedding) = link.embedding {
             self.set_embedding(Some(embedding));
         }
     }
@@ -275,11 +280,19 @@ impl LousaApp {
 
     /// Opens an exercise of the current lesson: its scene in the lesson's views.
     pub fn open_exercise(&mut self, spec: Spec, seed: u32) {
+        self.start_exercise(spec, seed, true);
+    }
+
+    /// Opens an exercise, with its scene in the lesson's views or (`scene` false) the
+    /// lesson's state as it is.
+    fn start_exercise(&mut self, spec: Spec, seed: u32, scene: bool) {
         let lesson_id = self.lesson().id();
         let problem = (spec.make)(seed, self.lesson().text(self.lang));
-        let warnings = self.lesson_mut().load_state(&problem.scene_state);
-        if !warnings.is_empty() {
-            log::warn!("exercise {} scene: {warnings:?}", spec.id);
+        if scene {
+            let warnings = self.lesson_mut().load_state(&problem.scene_state);
+            if !warnings.is_empty() {
+                log::warn!("exercise {} scene: {warnings:?}", spec.id);
+            }
         }
         self.playing = false;
         self.exercise = Some(Session::new(lesson_id, spec, seed, &problem));
@@ -375,22 +388,37 @@ impl LousaApp {
 
     /// The link of the current state (with the open exercise, and presenter mode).
     pub fn current_link(&mut self) -> String {
-        let exercise = self.exercise.as_ref().map(|e| (e.spec.id, e.seed));
-        let link = link_with_exercise(self.lessons[self.current].as_mut(), self.lang, exercise);
-        let link = match &self.presenter {
-            Some(p) => link_presenting(&link, p.view.as_deref()),
-            None => link,
-        };
-        match &self.embedding {
-            Some(e) => link_embedded(&link, e),
-            None => link,
+        self.app_link().to_hash()
+    }
+
+    /// The current state as a link: the lesson's state and the shell's keys (the language
+    /// where it is not the default one).
+    fn app_link(&mut self) -> AppLink {
+        let language = (self.lang != Language::default()).then_some(self.lang);
+        let exercise = self.exercise.as_ref().map(|e| ExerciseLink {
+            id: e.spec.id.to_owned(),
+            seed: e.seed,
+        });
+        let presenting = self.presenter.as_ref().map(|p| Presenting {
+            view: p.view.clone(),
+        });
+        AppLink {
+            language,
+            exercise,
+            presenting,
+            embedding: self.embedding.clone(),
+            ..AppLink::of(self.lesson_mut())
         }
     }
 
     /// The link of the current state outside embed mode (what "open in Lousa" opens).
     pub fn standalone_link(&mut self) -> String {
-        let exercise = self.exercise.as_ref().map(|e| (e.spec.id, e.seed));
-        let link = link_with_exercise(self.lessons[self.current].as_mut(), self.lang, exercise);
+        let link = AppLink {
+            presenting: None,
+            embedding: None,
+            ..self.app_link()
+        }
+        .to_hash();
         match &self.bridge {
             Some(bridge) => bridge.full_link(&link),
             None => link,

@@ -6,9 +6,10 @@
 //!
 //! `S` is the same state string a link carries after `?` (e.g. `d=-2&p=1,0.5,-4`).
 
+use crate::app::link::AppLink;
 use crate::i18n::{tr, warning_text, Language};
+use crate::lesson::Lesson;
 use crate::lesson::State;
-use crate::lesson::{open_link, Lesson};
 use crate::lessons::registry;
 use crate::math::rows_of;
 use crate::report::camera_entries;
@@ -374,11 +375,13 @@ fn lesson_in_state(
     state: &str,
 ) -> Result<(Box<dyn Lesson>, Vec<Warning>), String> {
     let mut lessons = registry();
-    if crate::lesson::find(&lessons, lesson_id).is_none() {
+    if !lessons.iter().any(|l| l.id() == lesson_id) {
         return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
     }
-    let (index, warnings) = open_link(&mut lessons, &format!("#{lesson_id}?{state}"));
-    let mut lesson = lessons.swap_remove(index);
+    let (link, mut warnings) = AppLink::parse(&format!("#{lesson_id}?{state}"));
+    let opened = link.open(&mut lessons);
+    warnings.extend(opened.warnings);
+    let mut lesson = lessons.swap_remove(opened.index);
     settle_in_time(lesson.as_mut());
     Ok((lesson, warnings))
 }
@@ -386,7 +389,9 @@ fn lesson_in_state(
 /// A lesson by id with its exercises, or the error the command prints.
 fn lesson_with_exercises(lesson_id: &str) -> Result<Box<dyn Lesson>, String> {
     let mut lessons = registry();
-    let index = crate::lesson::find(&lessons, lesson_id)
+    let index = lessons
+        .iter()
+        .position(|l| l.id() == lesson_id)
         .ok_or_else(|| format!("unknown lesson {lesson_id}; try `lousa lessons`"))?;
     Ok(lessons.swap_remove(index))
 }

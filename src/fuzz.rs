@@ -8,8 +8,9 @@
 use std::collections::HashSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use crate::app::link::AppLink;
 use crate::i18n::Language;
-use crate::lesson::{open_link_with_language, Lesson};
+use crate::lesson::Lesson;
 use crate::url_state::Warning;
 
 /// A small, fast, seedable generator (SplitMix64): the same seed gives the same inputs.
@@ -207,8 +208,9 @@ pub fn check(
     input: &str,
 ) -> Result<Vec<Warning>, String> {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let _ = crate::url_state::Link::parse(input);
-        let opened = open_link_with_language(lessons, input);
+        let (link, _) = AppLink::parse(input);
+        let _ = link.to_hash();
+        let opened = link.open(lessons);
         let lesson = lessons
             .get_mut(opened.index)
             .ok_or("the link opened no lesson")?;

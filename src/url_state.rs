@@ -7,38 +7,31 @@
 use glam::Vec3;
 use std::ops::RangeInclusive;
 
-/// A parsed deep link: the lesson id and its (still unparsed) state query.
+/// One `key=value` piece of a link's query: the key and value decoded (`%XX`, `+`) and
+/// trimmed, and the piece as it was written.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Link {
-    /// Lesson id, e.g. `perspective`. May be empty (`#` or no hash at all).
-    pub lesson: String,
-    /// Everything after the first `?`, e.g. `d=-2&p=1,0.5,-4`.
-    pub query: String,
+pub struct Pair {
+    pub key: String,
+    pub value: String,
+    pub raw: String,
 }
 
-impl Link {
-    /// Parses `#perspective?d=-2`, `perspective?d=-2` or `#perspective`.
-    pub fn parse(hash: &str) -> Self {
-        let hash = hash.trim();
-        let hash = hash.strip_prefix('#').unwrap_or(hash);
-        let (lesson, query) = match hash.split_once('?') {
-            Some((lesson, query)) => (lesson, query),
-            None => (hash, ""),
-        };
-        Self {
-            lesson: percent_decode(lesson).trim().to_owned(),
-            query: query.to_owned(),
-        }
-    }
-
-    /// The hash form, `#<lesson>?<query>` (no `?` when the query is empty).
-    pub fn to_hash(&self) -> String {
-        if self.query.is_empty() {
-            format!("#{}", self.lesson)
-        } else {
-            format!("#{}?{}", self.lesson, self.query)
-        }
-    }
+/// Splits a query into its pieces (`key=value&key=value`; empty pieces are skipped, a piece
+/// without `=` has an empty value). The one tokenizer of links: the shell's keys and the
+/// lessons' are both read from it.
+pub fn pairs(query: &str) -> Vec<Pair> {
+    query
+        .split('&')
+        .filter(|piece| !piece.trim().is_empty())
+        .map(|piece| {
+            let (key, value) = piece.trim().split_once('=').unwrap_or((piece.trim(), ""));
+            Pair {
+                key: percent_decode(key).trim().to_owned(),
+                value: percent_decode(value).trim().to_owned(),
+                raw: piece.to_owned(),
+            }
+        })
+        .collect()
 }
 
 /// Why a part of a link was not used. Rendered in plain language by [`crate::i18n`].
@@ -148,14 +141,7 @@ impl StateReader {
     pub fn new(query: &str) -> Self {
         let mut pairs: Vec<(String, String)> = Vec::new();
         let mut warnings = Vec::new();
-        for piece in query.split('&') {
-            let piece = piece.trim();
-            if piece.is_empty() {
-                continue;
-            }
-            let (key, value) = piece.split_once('=').unwrap_or((piece, ""));
-            let key = percent_decode(key).trim().to_owned();
-            let value = percent_decode(value).trim().to_owned();
+        for Pair { key, value, .. } in self::pairs(query) {
             if pairs.iter().any(|(k, _)| *k == key) {
                 warnings.push(Warning::DuplicateKey(key));
                 continue;
@@ -543,14 +529,17 @@ mod tests {
     use proptest::prelude::*;
 
     #[test]
-    fn link_splits_lesson_and_query() {
-        let link = Link::parse("#perspective?d=-2&p=1,0.5,-4&step=2");
-        assert_eq!(link.lesson, "perspective");
-        assert_eq!(link.query, "d=-2&p=1,0.5,-4&step=2");
-        assert_eq!(link.to_hash(), "#perspective?d=-2&p=1,0.5,-4&step=2");
-        assert_eq!(Link::parse("").lesson, "");
-        assert_eq!(Link::parse("#shadow").query, "");
-        assert_eq!(Link::parse("#shadow").to_hash(), "#shadow");
+    fn a_query_splits_into_decoded_pieces_that_keep_their_text() {
+        let pieces = pairs(" d=-2&&p=1%2C0.5,-4& step &a+b=%41");
+        let keys: Vec<(&str, &str)> = pieces
+            .iter()
+            .map(|p| (p.key.as_str(), p.value.as_str()))
+            .collect();
+        assert_eq!(
+            keys,
+            [("d", "-2"), ("p", "1,0.5,-4"), ("step", ""), ("a b", "A")]
+        );
+        assert_eq!(pieces[1].raw, "p=1%2C0.5,-4");
     }
 
     #[test]
@@ -676,8 +665,7 @@ mod tests {
     proptest! {
         #[test]
         fn any_text_never_panics(s in "\\PC*") {
-            let link = Link::parse(&s);
-            let mut r = StateReader::new(&link.query);
+            let mut r = StateReader::new(&s);
             let d = r.scalar("d", -10.0..=10.0, -2.0);
             let p = r.vec3("p", -10.0..=10.0, Vec3::ONE);
             let _ = r.int("step", 0..=3, 0);

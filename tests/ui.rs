@@ -849,6 +849,31 @@ fn a_place_exercise_is_checked_live_and_showing_the_solution_reaches_the_goal() 
     assert!(!harness.state().progress().get(lesson.id(), spec.id).solved);
 }
 
+/// A student moves things in a placing exercise and reloads: the link the app wrote holds
+/// the moved state, which must come back (not the exercise's starting scene).
+#[test]
+fn a_placing_exercise_s_moved_state_survives_a_reload() {
+    let mut student = harness("#perspective?ex=place_image&seed=2");
+    let start = student.state_mut().current_link();
+    student
+        .state_mut()
+        .lesson_mut()
+        .drag_handle(0, glam::Vec3::new(1.23, 0.45, -6.78));
+    let moved = student.state_mut().current_link();
+    assert!(moved.contains("p=1.23,0.45,-6.78&"), "{moved}");
+    assert_ne!(moved, start);
+    let mut reloaded = harness(&moved);
+    assert_eq!(reloaded.state_mut().current_link(), moved);
+    assert_eq!(
+        reloaded.state().exercise().map(|e| (e.spec.id, e.seed)),
+        Some(("place_image", 2)),
+        "the exercise is open again"
+    );
+    // A link without lesson keys opens the exercise's own scene.
+    let mut fresh = harness("#perspective?ex=place_image&seed=2");
+    assert_eq!(fresh.state_mut().current_link(), start);
+}
+
 #[test]
 fn an_open_exercise_hides_the_lesson_s_notices_and_numbers_until_solved_or_shown() {
     // Seeds of "what happens to p?" whose scene has notices (d = 0, p behind the centre, …).

@@ -15,8 +15,9 @@ mod shading;
 mod shadow;
 
 use glam::Vec3;
+use lousa::app::link::AppLink;
 use lousa::i18n::Language;
-use lousa::lesson::{open_link, Lesson};
+use lousa::lesson::Lesson;
 use lousa::lessons::registry;
 use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
@@ -46,9 +47,11 @@ fn gpu() -> HeadlessGpu {
 /// A lesson opened at a link (`#<id>?<state>`), which must have nothing to complain about.
 fn lesson_at(link: &str) -> Box<dyn Lesson> {
     let mut lessons = registry();
-    let (index, warnings) = open_link(&mut lessons, link);
+    let (parsed, mut warnings) = AppLink::parse(link);
+    let opened = parsed.open(&mut lessons);
+    warnings.extend(opened.warnings);
     assert!(warnings.is_empty(), "{link}: {warnings:?}");
-    lessons.swap_remove(index)
+    lessons.swap_remove(opened.index)
 }
 
 /// Where a world point lands in a picture of `size` rendered through `view`.
