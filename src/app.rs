@@ -287,7 +287,7 @@ impl LousaApp {
     /// lesson's state as it is.
     fn start_exercise(&mut self, spec: Spec, seed: u32, scene: bool) {
         let lesson_id = self.lesson().id();
-        let problem = (spec.make)(seed, self.lesson().text(self.lang));
+        let problem = spec.problem(seed, self.lesson().text(self.lang));
         if scene {
             let warnings = self.lesson_mut().load_state(&problem.scene_state);
             if !warnings.is_empty() {
@@ -295,7 +295,18 @@ impl LousaApp {
             }
         }
         self.playing = false;
-        self.exercise = Some(Session::new(lesson_id, spec, seed, &problem));
+        self.exercise = Some(Session::new(lesson_id, spec, seed, problem, self.lang));
+    }
+
+    /// The open exercise's problem in the interface's language (made again only when the
+    /// language changed since it was made).
+    fn refresh_problem(&mut self) {
+        let lang = self.lang;
+        let text = self.lesson().text(lang);
+        if let Some(session) = self.exercise.as_mut().filter(|s| s.language != lang) {
+            session.problem = session.spec.problem(session.seed, text);
+            session.language = lang;
+        }
     }
 
     /// Whether the lesson's numbers (matrices, chains, the tracked vertex, facts, notices) are held
@@ -320,8 +331,7 @@ impl LousaApp {
         let Some(session) = &self.exercise else {
             return;
         };
-        let problem = (session.spec.make)(session.seed, self.lesson().text(self.lang));
-        for at in crate::exercise::goal_marks(&problem) {
+        for at in crate::exercise::goal_marks(&session.problem) {
             scene
                 .point(
                     at,
@@ -349,8 +359,9 @@ impl LousaApp {
     /// host page or a test driving the app from outside.
     pub fn answer_json(&mut self, json: &str) -> Result<crate::exercise::Verdict, String> {
         let lang = self.lang;
+        self.refresh_problem();
         let mut session = self.exercise.take().ok_or("no exercise is open")?;
-        let problem = (session.spec.make)(session.seed, self.lesson().text(lang));
+        let problem = session.problem.clone();
         let parsed = serde_json::from_str(json)
             .map_err(|e| e.to_string())
             .and_then(|value| problem.parse_answer(&value));
@@ -438,12 +449,13 @@ impl LousaApp {
     /// The open exercise's panel (at the top of the matrix column) and what it asks for.
     fn exercise_panel(&mut self, ui: &mut egui::Ui) {
         let lang = self.lang;
+        self.refresh_problem();
         let Some(mut session) = self.exercise.take() else {
             return;
         };
         let text = self.lesson().text(lang);
-        let problem = (session.spec.make)(session.seed, text);
-        let title = text.get(session.spec.title).to_owned();
+        let problem = session.problem.clone();
+        let title = text.get(&session.spec.title_key()).to_owned();
         let action = crate::exercise::ui::panel(ui, lang, &mut session, &problem, &title);
         if let Some(answer) = action.check {
             let correct = crate::exercise::ui::apply_check(&mut session, &problem, &answer, lang);
@@ -506,7 +518,7 @@ impl LousaApp {
                 for spec in specs {
                     let record = self.progress.get(lesson_id, spec.id);
                     ui.horizontal_wrapped(|ui| {
-                        if ui.button(text.get(spec.title)).clicked() {
+                        if ui.button(text.get(&spec.title_key())).clicked() {
                             chosen = Some(*spec);
                         }
                         ui.label(

@@ -404,7 +404,7 @@ pub fn exercises_json(lesson_id: &str, lang: Language) -> Result<serde_json::Val
         lesson
             .exercises()
             .iter()
-            .map(|s| serde_json::json!({"id": s.id, "kind": s.kind.code(), "title": text.get(s.title)}))
+            .map(|s| serde_json::json!({"id": s.id, "kind": s.kind.code(), "title": text.get(&s.title_key())}))
             .collect(),
     ))
 }
@@ -423,7 +423,7 @@ pub fn exercise_json(
     let ids: Vec<&str> = lesson.exercises().iter().map(|s| s.id).collect();
     let spec = crate::exercise::find(lesson.exercises(), id)
         .ok_or_else(|| format!("unknown exercise {id}; {lesson_id} has: {}", ids.join(", ")))?;
-    let problem = (spec.make)(seed, lesson.text(lang));
+    let problem = spec.problem(seed, lesson.text(lang));
     if let Some(answer) = answer {
         let value: serde_json::Value =
             serde_json::from_str(answer).map_err(|e| format!("--answer is not JSON: {e}"))?;
@@ -467,9 +467,9 @@ pub fn sheet_text(
     for seed in seeds {
         for spec in lesson.exercises() {
             entries.push(crate::exercise::sheet::Entry {
-                exercise_title: text.get(spec.title).to_owned(),
+                exercise_title: text.get(&spec.title_key()).to_owned(),
                 seed,
-                problem: (spec.make)(seed, text),
+                problem: spec.problem(seed, text),
             });
         }
     }

@@ -793,7 +793,7 @@ fn one_exercise_of_each_kind_is_solved_through_the_ui_and_the_progress_shows_it(
             Some((spec.id, seed)),
             "the deep link opens the exercise"
         );
-        let problem = (spec.make)(seed, lesson.text(Language::Pt));
+        let problem = spec.problem(seed, lesson.text(Language::Pt));
         answer_through_the_ui(&mut harness, &problem);
         harness.get_by_label("Conferir").click();
         harness.run();
@@ -915,7 +915,7 @@ fn a_placing_exercise_marks_its_goal_in_the_views_where_the_solution_puts_it() {
         let Some(spec) = lousa::exercise::find(lesson.exercises(), "place_light") else {
             panic!("shadow has place_light");
         };
-        let problem = (spec.make)(seed, lesson.text(Language::Pt));
+        let problem = spec.problem(seed, lesson.text(Language::Pt));
         let marks = goal_marks(&problem);
         assert_eq!(marks.len(), 1);
         let spot = marks[0];

@@ -10,6 +10,7 @@
 //! beside the exercise), and they win: a student who moved things and reloads finds them as
 //! they were. A link with no lesson keys opens the exercise's own scene.
 
+use crate::exercise::SEEDS;
 use crate::i18n::Language;
 use crate::lesson::Lesson;
 use crate::url_state::{pairs, percent_decode, Expected, Warning};
@@ -46,9 +47,6 @@ pub const SHELL_KEYS: [&str; 8] = [
 /// Keys kept for the shell's coming features (tours, a learning platform, the graphics
 /// backend): no lesson may take them either.
 pub const RESERVED_KEYS: [&str; 4] = ["tour", "stop", "lms", "backend"];
-
-/// The exercise seeds a link may name (one outside is reported, and seed 1 used).
-pub const SEEDS: std::ops::RangeInclusive<u32> = 1..=999_999;
 
 /// An exercise a link opens.
 #[derive(Clone, Debug, PartialEq, Eq)]

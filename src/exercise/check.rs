@@ -2,7 +2,7 @@
 //! within a tolerance (a homogeneous matrix also up to a scale, where the exercise allows
 //! it), a named mistake recognised by the wrong answer it gives, and otherwise what is off.
 
-use super::draw::{show, show_vector};
+use super::numbers::{show, show_vector};
 use super::{Answer, Expected, Problem};
 use crate::i18n::{tr, Language};
 
@@ -333,11 +333,11 @@ mod tests {
                 tolerance: 1e-3,
                 up_to_scale: false,
             },
-            vec![Mistake {
-                id: "transposed",
-                answer: Answer::Matrix(transposed.clone()),
-                feedback: "swapped rows and columns".to_owned(),
-            }],
+            vec![Mistake::new(
+                "transposed",
+                Answer::Matrix(transposed.clone()),
+                "swapped rows and columns".to_owned(),
+            )],
         );
         let lang = Language::En;
         assert!(check(&p, &Answer::Matrix(shear()), lang).correct);
@@ -402,11 +402,11 @@ mod tests {
                 factors: vec!["T(L)".into(), "M".into(), "T(−L)".into()],
                 shown: vec!["M".into(), "T(−L)".into(), "T(L)".into()],
             },
-            vec![Mistake {
-                id: "order",
-                answer: Answer::Order(vec!["T(−L)".into(), "M".into(), "T(L)".into()]),
-                feedback: "reversed".into(),
-            }],
+            vec![Mistake::new(
+                "order",
+                Answer::Order(vec!["T(−L)".into(), "M".into(), "T(L)".into()]),
+                "reversed".into(),
+            )],
         );
         let right = Answer::Order(vec!["T(L)".into(), "M".into(), "T(−L)".into()]);
         assert!(check(&order, &right, lang).correct);

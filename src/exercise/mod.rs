@@ -5,15 +5,20 @@
 //! lesson state whose views show the exercise's scene. [`check`] compares an [`Answer`]
 //! with it the way a teacher would.
 
+#[cfg(test)]
+mod audit;
 pub mod check;
-pub mod draw;
+pub mod numbers;
 pub mod progress;
+pub mod seeded;
 pub mod sheet;
+pub mod texts;
 pub mod ui;
 
 use crate::i18n::Text;
 
 pub use check::{check, Verdict};
+pub use texts::Texts;
 
 /// What the student does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,13 +73,34 @@ pub const SEEDS: std::ops::RangeInclusive<u32> = 1..=999_999;
 /// One exercise of a lesson.
 #[derive(Clone, Copy)]
 pub struct Spec {
-    /// Stable id (links `ex=<id>`, the command line).
+    /// Stable id (links `ex=<id>`, the command line); its texts are the catalog's
+    /// `exercise_<id>_…` (see [`Texts`]).
     pub id: &'static str,
     pub kind: Kind,
-    /// Key of the title in the lesson's catalog.
-    pub title: &'static str,
-    /// Makes the problem of a seed, in the language of `t` (the lesson's catalog).
-    pub make: fn(seed: u32, t: Text) -> Problem,
+    /// Makes the problem of a seed with the exercise's texts (see [`Spec::problem`]).
+    make: fn(seed: u32, t: &mut Texts) -> Problem,
+}
+
+impl Spec {
+    pub const fn new(
+        id: &'static str,
+        kind: Kind,
+        make: fn(seed: u32, t: &mut Texts) -> Problem,
+    ) -> Self {
+        Self { id, kind, make }
+    }
+
+    /// The catalog key of the exercise's title.
+    pub fn title_key(&self) -> String {
+        Texts::title_key(self.id)
+    }
+
+    /// The problem of `seed`, in the language of `t` (the lesson's catalog): the maker's,
+    /// with the named mistakes the checker cannot tell apart left out (see
+    /// [`keep_distinct`]).
+    pub fn problem(&self, seed: u32, t: Text) -> Problem {
+        keep_distinct((self.make)(seed, &mut Texts::new(t, self.id)))
+    }
 }
 
 /// A value the student is given.
@@ -84,6 +110,18 @@ pub enum Given {
     Vector(Vec<f64>),
     Matrix(Vec<Vec<f64>>),
     Text(String),
+}
+
+impl Given {
+    /// A named number.
+    pub fn number(name: impl Into<String>, value: f64) -> (String, Given) {
+        (name.into(), Given::Number(value))
+    }
+
+    /// A named vector.
+    pub fn vector(name: impl Into<String>, value: &[f64]) -> (String, Given) {
+        (name.into(), Given::Vector(value.to_vec()))
+    }
 }
 
 /// What counts as right.
@@ -127,6 +165,37 @@ pub enum Expected {
     },
 }
 
+impl Expected {
+    /// A matrix whose cells must each come within `tolerance` (no multiple accepted).
+    pub fn matrix(rows: Vec<Vec<f64>>, tolerance: f64) -> Self {
+        Expected::Matrix {
+            rows,
+            tolerance,
+            up_to_scale: false,
+        }
+    }
+
+    /// A vector whose components, named `names`, must each come within `tolerance`.
+    pub fn point(value: Vec<f64>, names: &[&str], tolerance: f64) -> Self {
+        Expected::Point {
+            value,
+            names: names.iter().map(|n| (*n).to_owned()).collect(),
+            tolerance,
+        }
+    }
+
+    /// The kind of exercise this answer belongs to.
+    pub fn kind(&self) -> Kind {
+        match self {
+            Expected::Matrix { .. } => Kind::Matrix,
+            Expected::Point { .. } => Kind::Point,
+            Expected::Order { .. } => Kind::Order,
+            Expected::Choose { .. } => Kind::Choose,
+            Expected::Place { .. } => Kind::Place,
+        }
+    }
+}
+
 /// What the student answered.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Answer {
@@ -146,6 +215,9 @@ pub struct Mistake {
     pub answer: Answer,
     /// What to tell the student, in the lesson's words.
     pub feedback: String,
+    /// Whether this mistake is the exercise's concept (what the problem exists to tell
+    /// apart from the right answer), not an incidental slip.
+    pub concept: bool,
 }
 
 impl Mistake {
@@ -154,6 +226,7 @@ impl Mistake {
             id,
             answer,
             feedback,
+            concept: false,
         }
     }
 }
@@ -264,19 +337,47 @@ pub fn given_json(given: &Given) -> serde_json::Value {
     }
 }
 
-/// Keeps the mistakes the checker tells apart: when two slips give the same answer for a
-/// seed (or one gives the right answer), only the first is named.
+/// The one rule of which named mistakes a problem keeps: a mistake is named only if the
+/// checker tells its answer apart — not accepted, and recognised as that mistake rather than
+/// an earlier one — and, for numbers, with a margin: no nearer than twice the tolerance to
+/// the reference or to an earlier kept mistake (a student whose answer is only imprecise is
+/// not told a story about a slip). When two slips give the same answer, the first is named.
 pub fn keep_distinct(mut problem: Problem) -> Problem {
     let mistakes = std::mem::take(&mut problem.mistakes);
+    let reference = problem.reference();
     for mistake in mistakes {
         let (id, answer) = (mistake.id, mistake.answer.clone());
+        let crowded = std::iter::once(&reference)
+            .chain(problem.mistakes.iter().map(|m| &m.answer))
+            .any(|other| within_margin(&problem.expected, &answer, other));
         problem.mistakes.push(mistake);
         let verdict = check(&problem, &answer, crate::i18n::Language::En);
-        if verdict.correct || verdict.mistake != Some(id) {
+        if crowded || verdict.correct || verdict.mistake != Some(id) {
             problem.mistakes.pop();
         }
     }
     problem
+}
+
+/// Whether two number answers are within twice the tolerance of each other (relative above
+/// 1, as the checker compares), or not numbers at all.
+fn within_margin(expected: &Expected, a: &Answer, b: &Answer) -> bool {
+    let tolerance = match expected {
+        Expected::Matrix { tolerance, .. } | Expected::Point { tolerance, .. } => *tolerance,
+        _ => return false,
+    };
+    let numbers = |answer: &Answer| match answer {
+        Answer::Matrix(rows) => Some(rows.concat()),
+        Answer::Point(v) => Some(v.clone()),
+        _ => None,
+    };
+    let (Some(a), Some(b)) = (numbers(a), numbers(b)) else {
+        return false;
+    };
+    a.len() == b.len()
+        && a.iter()
+            .zip(&b)
+            .all(|(x, y)| (x - y).abs() <= 2.0 * tolerance * y.abs().max(1.0))
 }
 
 /// The world points a placing exercise's goal is marked at (none for other kinds).
@@ -294,212 +395,4 @@ pub fn goal_marks(problem: &Problem) -> Vec<glam::Vec3> {
 /// Finds a lesson's exercise by id.
 pub fn find(specs: &[Spec], id: &str) -> Option<Spec> {
     specs.iter().find(|s| s.id == id).copied()
-}
-
-/// The rows of a glam matrix, in f64 (mathematical order).
-pub fn rows4(m: &glam::Mat4) -> Vec<Vec<f64>> {
-    crate::math::rows_of(m)
-        .iter()
-        .map(|row| row.iter().map(|v| f64::from(*v)).collect())
-        .collect()
-}
-
-/// The rows of a matrix, transposed (the commonest slip).
-pub fn transposed(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
-    let n = rows.len();
-    (0..n)
-        .map(|c| {
-            (0..n)
-                .map(|r| rows[r].get(c).copied().unwrap_or(0.0))
-                .collect()
-        })
-        .collect()
-}
-
-/// What every exercise of `lesson` must satisfy, for each seed in `seeds` and both
-/// languages: the problem has a prompt and finite numbers, and no text shows a catalog key or
-/// an unfilled `{placeholder}`; its reference answer is accepted; each named mistake differs
-/// from the reference and is recognised as itself; answers nudged away from the reference
-/// (and from every mistake) are rejected; the scene's and the solution's states open in the
-/// lesson without a warning (every 20th seed). Lessons' tests call it over 1,000 seeds; it
-/// panics with the seed and what failed.
-pub fn audit(
-    spec: &Spec,
-    lesson: &mut dyn crate::lesson::Lesson,
-    seeds: std::ops::RangeInclusive<u32>,
-) {
-    use crate::i18n::Language;
-    let catalog = lesson.catalog();
-    for seed in seeds {
-        for lang in Language::ALL {
-            let problem = (spec.make)(seed, Text { catalog, lang });
-            let at = format!("{} seed {seed} ({})", spec.id, lang.code());
-            for text in shown_texts(&problem) {
-                assert!(
-                    !text.contains('{') && !text.contains('}'),
-                    "{at}: a placeholder is left: {text}"
-                );
-            }
-            if seed % 20 == 1 && lang == Language::Pt {
-                for state in [&problem.scene_state, &problem.solution_state] {
-                    let warnings = lesson.load_state(state);
-                    assert!(warnings.is_empty(), "{at}: {state}: {warnings:?}");
-                }
-            }
-            assert!(!problem.prompt.trim().is_empty(), "{at}: no prompt");
-            assert!(
-                !crate::i18n::looks_like_a_key(&problem.prompt),
-                "{at}: the prompt is a catalog key: {}",
-                problem.prompt
-            );
-            for text in problem.hints.iter().chain(&problem.solution) {
-                assert!(
-                    !crate::i18n::looks_like_a_key(text),
-                    "{at}: a key shown: {text}"
-                );
-            }
-            for mistake in &problem.mistakes {
-                assert!(
-                    !crate::i18n::looks_like_a_key(&mistake.feedback),
-                    "{at}: a key shown: {}",
-                    mistake.feedback
-                );
-            }
-            assert_finite(&problem, &at);
-            let reference = problem.reference();
-            let verdict = check(&problem, &reference, lang);
-            assert!(
-                verdict.correct,
-                "{at}: the reference is rejected: {verdict:?}"
-            );
-            for mistake in &problem.mistakes {
-                let verdict = check(&problem, &mistake.answer, lang);
-                assert!(
-                    !verdict.correct,
-                    "{at}: mistake {} gives the right answer",
-                    mistake.id
-                );
-                assert_eq!(
-                    verdict.mistake,
-                    Some(mistake.id),
-                    "{at}: mistake {} not recognised: {verdict:?}",
-                    mistake.id
-                );
-            }
-            if let Some(wrong) = nudged(&problem, seed) {
-                let verdict = check(&problem, &wrong, lang);
-                assert!(
-                    !verdict.correct,
-                    "{at}: a wrong answer {wrong:?} is accepted"
-                );
-            }
-        }
-    }
-}
-
-/// Every text a problem shows: prompt, hints, solution, feedback, options, explanations.
-fn shown_texts(problem: &Problem) -> Vec<String> {
-    let mut texts = vec![problem.prompt.clone()];
-    texts.extend(problem.hints.iter().cloned());
-    texts.extend(problem.solution.iter().cloned());
-    texts.extend(problem.mistakes.iter().map(|m| m.feedback.clone()));
-    if let Expected::Choose {
-        options,
-        explanations,
-        ..
-    } = &problem.expected
-    {
-        texts.extend(options.iter().chain(explanations).cloned());
-    }
-    texts
-}
-
-fn assert_finite(problem: &Problem, at: &str) {
-    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() < 1e6);
-    for (name, given) in &problem.given {
-        let ok = match given {
-            Given::Number(x) => finite(&[*x]),
-            Given::Vector(v) => finite(v),
-            Given::Matrix(m) => m.iter().all(|r| finite(r)),
-            Given::Text(t) => !t.is_empty(),
-        };
-        assert!(ok, "{at}: given {name} is degenerate: {given:?}");
-    }
-    match &problem.expected {
-        Expected::Matrix { rows, .. } => {
-            assert!(
-                rows.iter().all(|r| finite(r) && r.len() == rows.len()),
-                "{at}: {rows:?}"
-            );
-        }
-        Expected::Point { value, names, .. } => {
-            assert!(
-                finite(value) && value.len() == names.len(),
-                "{at}: {value:?}"
-            );
-        }
-        Expected::Order { factors, shown } => {
-            let (mut a, mut b) = (factors.clone(), shown.clone());
-            a.sort();
-            b.sort();
-            assert_eq!(a, b, "{at}: the shown factors are not the factors");
-            assert_ne!(
-                factors, shown,
-                "{at}: the factors are shown already in order"
-            );
-        }
-        Expected::Choose {
-            options,
-            correct,
-            explanations,
-        } => {
-            assert!(*correct < options.len(), "{at}: no right option");
-            assert_eq!(
-                options.len(),
-                explanations.len(),
-                "{at}: an option without explanation"
-            );
-        }
-        Expected::Place {
-            measure, target, ..
-        } => {
-            assert!(finite(target), "{at}: {target:?}");
-            assert!(
-                measure(&problem.scene_state).is_some(),
-                "{at}: the exercise's own scene is degenerate"
-            );
-        }
-    }
-}
-
-/// A wrong answer near the reference (for a place exercise: the scene's own start, which
-/// must not already satisfy the goal).
-fn nudged(problem: &Problem, seed: u32) -> Option<Answer> {
-    let bump = 0.37 + f64::from(seed % 7) * 0.11;
-    match &problem.expected {
-        Expected::Matrix { rows, .. } => {
-            let mut rows = rows.clone();
-            let n = rows.len();
-            let (r, c) = ((seed as usize) % n, (seed as usize / n) % n);
-            rows[r][c] += bump;
-            Some(Answer::Matrix(rows))
-        }
-        Expected::Point { value, .. } => {
-            let mut value = value.clone();
-            let i = seed as usize % value.len().max(1);
-            if let Some(v) = value.get_mut(i) {
-                *v += bump;
-            }
-            Some(Answer::Point(value))
-        }
-        Expected::Order { factors, .. } => {
-            let mut wrong = factors.clone();
-            wrong.rotate_left(1);
-            (wrong != *factors).then_some(Answer::Order(wrong))
-        }
-        Expected::Choose {
-            options, correct, ..
-        } => Some(Answer::Choice((correct + 1) % options.len().max(1))),
-        Expected::Place { .. } => Some(Answer::State(problem.scene_state.clone())),
-    }
 }

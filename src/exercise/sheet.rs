@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use super::draw::{show, show_vector};
+use super::numbers::{show, show_vector};
 use super::{answer_json, Answer, Expected, Given, Problem};
 
 /// The sheet's format.

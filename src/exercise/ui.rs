@@ -6,7 +6,7 @@
 use egui::RichText;
 
 use super::check::{check, Verdict};
-use super::draw::show;
+use super::numbers::show;
 use super::{Answer, Expected, Given, Problem, Spec};
 use crate::i18n::{tr, Language};
 use crate::ui::palette;
@@ -18,6 +18,10 @@ pub struct Session {
     pub lesson: &'static str,
     pub spec: Spec,
     pub seed: u32,
+    /// The problem, made once while the exercise is open (again when the language changes).
+    pub problem: Problem,
+    /// The language `problem`'s texts are in.
+    pub language: Language,
     /// Matrix cells row by row, or a point's components, as typed.
     pub cells: Vec<String>,
     /// The factors in the order the student has put them.
@@ -58,7 +62,13 @@ pub struct Action {
 
 impl Session {
     /// A fresh session for `problem`.
-    pub fn new(lesson: &'static str, spec: Spec, seed: u32, problem: &Problem) -> Self {
+    pub fn new(
+        lesson: &'static str,
+        spec: Spec,
+        seed: u32,
+        problem: Problem,
+        language: Language,
+    ) -> Self {
         let cells = match &problem.expected {
             Expected::Matrix { rows, .. } => vec![String::new(); rows.len() * rows.len()],
             Expected::Point { value, .. } => vec![String::new(); value.len()],
@@ -72,6 +82,8 @@ impl Session {
             lesson,
             spec,
             seed,
+            problem,
+            language,
             cells,
             order,
             choice: None,
@@ -233,7 +245,7 @@ fn given_grid(ui: &mut egui::Ui, problem: &Problem) {
                         ui.label(RichText::new(show(*x)).monospace());
                     }
                     Given::Vector(v) => {
-                        ui.label(RichText::new(super::draw::show_vector(v)).monospace());
+                        ui.label(RichText::new(super::numbers::show_vector(v)).monospace());
                     }
                     Given::Text(t) => {
                         ui.label(t);
@@ -334,7 +346,7 @@ fn answer_widget(
                     "exercise_place_goal",
                     &[
                         ("names", format!("({})", names.join(", "))),
-                        ("target", super::draw::show_vector(target)),
+                        ("target", super::numbers::show_vector(target)),
                     ],
                 ))
                 .strong(),

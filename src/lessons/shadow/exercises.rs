@@ -2,153 +2,103 @@
 //! the light so that v8's shadow falls on a marked spot, and order the chain. Numbers come
 //! from the seed, the answers from `math.rs`.
 
-use glam::{Mat4, Vec3};
+use glam::{DVec3, Mat4, Vec3};
 
 use super::math::{
     factors, projection_from_light, shadow_homogeneous, shadow_matrix, shadow_of, VertexShadow,
 };
-use super::state::{CHAIN, CUBE, LIGHT, ROT, TRACK};
+use super::state::LIGHT;
 use super::Shadow;
-use crate::exercise::draw::{show, show_vector, Draw};
-use crate::exercise::{rows4, transposed, Answer, Expected, Given, Kind, Mistake, Problem, Spec};
-use crate::i18n::Text;
+use crate::exercise::numbers::{rows4, show, show_rows, show_vector, transposed};
+use crate::exercise::seeded::Seeded;
+use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts};
 use crate::lesson::State;
-use crate::url_state::StateWriter;
 
 pub(super) const SPECS: &[Spec] = &[
-    Spec {
-        id: "matrix_s",
-        kind: Kind::Matrix,
-        title: "exercise_matrix_s_title",
-        make: matrix_s,
-    },
-    Spec {
-        id: "shadow_point",
-        kind: Kind::Point,
-        title: "exercise_shadow_point_title",
-        make: shadow_point,
-    },
-    Spec {
-        id: "place_light",
-        kind: Kind::Place,
-        title: "exercise_place_light_title",
-        make: place_light,
-    },
-    Spec {
-        id: "order_s",
-        kind: Kind::Order,
-        title: "exercise_order_s_title",
-        make: order_s,
-    },
+    Spec::new("matrix_s", Kind::Matrix, matrix_s),
+    Spec::new("shadow_point", Kind::Point, shadow_point),
+    Spec::new("place_light", Kind::Place, place_light),
+    Spec::new("order_s", Kind::Order, order_s),
 ];
 
 /// The followed corner: v8 (index 7), the one at +x, +y, +z of the cube.
 const V8: u8 = 7;
 
-/// A lesson link: the light, the chain's step, and (for the corner exercises) the cube's
-/// centre, unturned, with v8 followed.
+/// The lesson's link: the light, the chain's step, and (for the corner exercises) the
+/// cube's centre, unturned, with v8 followed.
 fn link(light: [f64; 3], step: usize, cube: Option<[f64; 3]>) -> String {
-    let mut w = StateWriter::new();
-    LIGHT.write(&mut w, vec3(light));
-    CHAIN.as_int().write(&mut w, step);
+    let mut lesson = Shadow {
+        light: vec3(light),
+        step,
+        ..Shadow::default()
+    };
     if let Some(centre) = cube {
-        CUBE.write(&mut w, vec3(centre));
-        ROT.write(&mut w, 0.0);
-        w.choice(TRACK.key, crate::lesson::params::corner_name(V8));
+        lesson.cube_center = vec3(centre);
+        lesson.cube_turn_deg = 0.0;
+        lesson.tracked = V8;
     }
-    w.finish()
+    lesson.settle();
+    lesson.state_query()
 }
 
 fn vec3(v: [f64; 3]) -> Vec3 {
-    Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
+    DVec3::from(v).as_vec3()
 }
 
 fn f64s(v: Vec3) -> Vec<f64> {
-    v.to_array().iter().map(|x| f64::from(*x)).collect()
-}
-
-/// A matrix as rows in brackets, `[[1, 0, 0, 0], …]`.
-fn show_rows(rows: &[Vec<f64>]) -> String {
-    let rows: Vec<String> = rows
-        .iter()
-        .map(|r| show_vector(r).replace(['(', ')'], ""))
-        .collect();
-    format!("[[{}]]", rows.join("], ["))
+    v.as_dvec3().to_array().to_vec()
 }
 
 /// A light above the floor with short coordinates and a defined shadow matrix.
-fn draw_light(draw: &mut Draw) -> [f64; 3] {
-    for _ in 0..64 {
-        let light = [
-            draw.stepped(-3.0, 3.0, 0.5),
-            draw.pick(&[2.0, 2.5, 4.0, 5.0]),
-            draw.stepped(-3.0, 3.0, 0.5),
-        ];
-        if shadow_matrix(vec3(light)).is_ok() {
-            return light;
-        }
-    }
-    [1.5, 5.0, 1.0]
+fn draw_light(seeded: &mut Seeded) -> [f64; 3] {
+    seeded
+        .attempt(|seeded| {
+            let light = [
+                seeded.stepped(-3.0, 3.0, 0.5),
+                seeded.pick(&[2.0, 2.5, 4.0, 5.0]),
+                seeded.stepped(-3.0, 3.0, 0.5),
+            ];
+            shadow_matrix(vec3(light)).is_ok().then_some(light)
+        })
+        .unwrap_or([1.5, 5.0, 1.0])
 }
 
 /// Enter S = T(L)·M·T(−L).
-fn matrix_s(seed: u32, t: Text) -> Problem {
-    let light = draw_light(&mut Draw::new(seed));
+fn matrix_s(seed: u32, t: &mut Texts) -> Problem {
+    let light = draw_light(&mut Seeded::new(seed));
     let l = vec3(light);
     let [t_l, m, t_minus_l] = factors(l).unwrap_or([Mat4::IDENTITY; 3]);
     let s = t_l * m * t_minus_l;
     let rows = rows4(&s);
     let flipped = projection_from_light(-l.y).unwrap_or(Mat4::IDENTITY);
-    let args = || {
-        [
-            ("light", show_vector(&light)),
-            ("y", show(light[1])),
-            ("inv", show(-1.0 / light[1])),
-            ("m_t", show_rows(&rows4(&(m * t_minus_l)))),
-            ("s", show_rows(&rows)),
-        ]
-    };
-    let mistake = |id, product: Mat4, key| Mistake {
-        id,
-        answer: Answer::Matrix(rows4(&product)),
-        feedback: t.fill(key, &args()),
-    };
-    crate::exercise::keep_distinct(Problem {
-        prompt: t.fill("exercise_matrix_s_prompt", &args()),
-        given: vec![("L".to_owned(), Given::Vector(light.to_vec()))],
+    t.set_all([
+        ("light", show_vector(&light)),
+        ("y", show(light[1])),
+        ("inv", show(-1.0 / light[1])),
+        ("m_t", show_rows(&rows4(&(m * t_minus_l)))),
+        ("s", show_rows(&rows)),
+    ]);
+    let mistake = |id, product: Mat4| t.mistake(id, Answer::Matrix(rows4(&product)));
+    Problem {
+        prompt: t.prompt(),
+        given: vec![Given::vector("L", &light)],
         expected: Expected::Matrix {
             rows: rows.clone(),
             tolerance: 1e-3,
             up_to_scale: true,
         },
         mistakes: vec![
-            Mistake {
-                id: "transposed",
-                answer: Answer::Matrix(transposed(&rows)),
-                feedback: t.get("exercise_matrix_s_transposed").to_owned(),
-            },
-            mistake("order", t_minus_l * m * t_l, "exercise_matrix_s_order"),
-            mistake("sign", t_l * flipped * t_minus_l, "exercise_matrix_s_sign"),
-            mistake(
-                "inverse_translation",
-                t_l * m * t_l,
-                "exercise_matrix_s_inverse_translation",
-            ),
-            mistake("no_translation", m, "exercise_matrix_s_no_translation"),
+            t.mistake("transposed", Answer::Matrix(transposed(&rows))),
+            mistake("order", t_minus_l * m * t_l),
+            mistake("sign", t_l * flipped * t_minus_l),
+            mistake("inverse_translation", t_l * m * t_l),
+            mistake("no_translation", m),
         ],
-        hints: vec![
-            t.get("exercise_matrix_s_hint_1").to_owned(),
-            t.fill("exercise_matrix_s_hint_2", &args()),
-            t.get("exercise_matrix_s_hint_3").to_owned(),
-        ],
-        solution: vec![
-            t.fill("exercise_matrix_s_solution_1", &args()),
-            t.fill("exercise_matrix_s_solution_2", &args()),
-            t.fill("exercise_matrix_s_solution_3", &args()),
-        ],
+        hints: t.hints(3),
+        solution: t.solution(3),
         scene_state: link(light, 0, None),
         solution_state: link(light, 3, None),
-    })
+    }
 }
 
 /// The cube's centre that puts its corner v8 at `v8` (the cube unturned).
@@ -190,32 +140,27 @@ const HEIGHTS: [(f64, f64); 10] = [
 ];
 
 /// Predict the shadow q of corner v8.
-fn shadow_point(seed: u32, t: Text) -> Problem {
-    let mut draw = Draw::new(seed);
-    let mut numbers = None;
-    for _ in 0..64 {
-        let (y_l, p_y) = draw.pick(&HEIGHTS);
+fn shadow_point(seed: u32, t: &mut Texts) -> Problem {
+    let numbers = Seeded::new(seed).attempt(|seeded| {
+        let (y_l, p_y) = seeded.pick(&HEIGHTS);
         let light = [
-            draw.stepped(-2.5, 2.5, 0.5),
+            seeded.stepped(-2.5, 2.5, 0.5),
             y_l,
-            draw.stepped(-2.5, 2.5, 0.5),
+            seeded.stepped(-2.5, 2.5, 0.5),
         ];
         let v8 = [
-            draw.stepped(-2.0, 2.0, 0.5),
+            seeded.stepped(-2.0, 2.0, 0.5),
             p_y,
-            draw.stepped(-2.0, 2.0, 0.5),
+            seeded.stepped(-2.0, 2.0, 0.5),
         ];
         if v8[0] == light[0] && v8[2] == light[2] {
-            continue;
+            return None;
         }
         let cube = cube_centre_for(v8);
-        if let (_, Some(q)) = v8_and_shadow(&link(light, 0, Some(cube))) {
-            if q.abs().max_element() <= 8.0 {
-                numbers = Some((light, v8, cube, q));
-                break;
-            }
-        }
-    }
+        let (_, q) = v8_and_shadow(&link(light, 0, Some(cube)));
+        q.filter(|q| q.abs().max_element() <= 8.0)
+            .map(|q| (light, v8, cube, q))
+    });
     let (light, v8, cube, q) = numbers.unwrap_or((
         [0.0, 4.0, 0.0],
         [1.0, 2.0, 1.0],
@@ -237,60 +182,30 @@ fn shadow_point(seed: u32, t: Text) -> Problem {
         light[2] - rel[2] / (rel[1] * y_l),
     ];
     let not_back: Vec<f64> = q.iter().zip(light).map(|(q, l)| q - l).collect();
-    let args = || {
-        [
-            ("light", show_vector(&light)),
-            ("v8", show_vector(&v8)),
-            ("rel", show_vector(&rel)),
-            ("rel_y", show(rel[1])),
-            ("y", show(y_l)),
-            ("w", show(w)),
-            ("divided", show_vector(&divided)),
-            ("q", show_vector(&q)),
-        ]
-    };
-    crate::exercise::keep_distinct(Problem {
-        prompt: t.fill("exercise_shadow_point_prompt", &args()),
-        given: vec![
-            ("L".to_owned(), Given::Vector(light.to_vec())),
-            ("v8".to_owned(), Given::Vector(v8.to_vec())),
-        ],
-        expected: Expected::Point {
-            value: q.clone(),
-            names: ["q_x", "q_y", "q_z"].map(str::to_owned).to_vec(),
-            tolerance: 1e-3,
-        },
+    t.set_all([
+        ("light", show_vector(&light)),
+        ("v8", show_vector(&v8)),
+        ("rel", show_vector(&rel)),
+        ("rel_y", show(rel[1])),
+        ("y", show(y_l)),
+        ("w", show(w)),
+        ("divided", show_vector(&divided)),
+        ("q", show_vector(&q)),
+    ]);
+    Problem {
+        prompt: t.prompt(),
+        given: vec![Given::vector("L", &light), Given::vector("v8", &v8)],
+        expected: Expected::point(q.clone(), &["q_x", "q_y", "q_z"], 1e-3),
         mistakes: vec![
-            Mistake {
-                id: "no_divide",
-                answer: Answer::Point(no_divide),
-                feedback: t.fill("exercise_shadow_point_no_divide", &args()),
-            },
-            Mistake {
-                id: "slide_brackets",
-                answer: Answer::Point(slide),
-                feedback: t.get("exercise_shadow_point_slide_brackets").to_owned(),
-            },
-            Mistake {
-                id: "no_move_back",
-                answer: Answer::Point(not_back),
-                feedback: t.fill("exercise_shadow_point_no_move_back", &args()),
-            },
+            t.mistake("no_divide", Answer::Point(no_divide)),
+            t.mistake("slide_brackets", Answer::Point(slide)),
+            t.mistake("no_move_back", Answer::Point(not_back)),
         ],
-        hints: vec![
-            t.get("exercise_shadow_point_hint_1").to_owned(),
-            t.fill("exercise_shadow_point_hint_2", &args()),
-            t.get("exercise_shadow_point_hint_3").to_owned(),
-        ],
-        solution: vec![
-            t.fill("exercise_shadow_point_solution_1", &args()),
-            t.fill("exercise_shadow_point_solution_2", &args()),
-            t.fill("exercise_shadow_point_solution_3", &args()),
-            t.fill("exercise_shadow_point_solution_4", &args()),
-        ],
+        hints: t.hints(3),
+        solution: t.solution(4),
         scene_state: link(light, 0, Some(cube)),
         solution_state: link(light, 3, Some(cube)),
-    })
+    }
 }
 
 /// Where v8's shadow falls on the floor, (q_x, q_z), in a link state.
@@ -302,47 +217,38 @@ fn measure_v8_shadow(state: &str) -> Option<Vec<f64>> {
 const PLACE_TOLERANCE: f64 = 0.1;
 
 /// Put the light so that v8's shadow falls on a marked spot of the floor.
-fn place_light(seed: u32, t: Text) -> Problem {
-    let mut draw = Draw::new(seed);
-    let start = LIGHT.default.to_array().map(f64::from);
-    let mut numbers = None;
-    for _ in 0..64 {
+fn place_light(seed: u32, t: &mut Texts) -> Problem {
+    let start = LIGHT.default.as_dvec3().to_array();
+    let numbers = Seeded::new(seed).attempt(|seeded| {
         let v8 = [
-            draw.stepped(-1.5, 1.5, 0.5),
-            draw.pick(&[1.5, 2.0, 2.5, 3.0]),
-            draw.stepped(-1.5, 1.5, 0.5),
+            seeded.stepped(-1.5, 1.5, 0.5),
+            seeded.pick(&[1.5, 2.0, 2.5, 3.0]),
+            seeded.stepped(-1.5, 1.5, 0.5),
         ];
-        let spot = [draw.stepped(-3.0, 3.0, 0.5), draw.stepped(-3.0, 3.0, 0.5)];
+        let spot = [
+            seeded.stepped(-3.0, 3.0, 0.5),
+            seeded.stepped(-3.0, 3.0, 0.5),
+        ];
         let cube = cube_centre_for(v8);
-        let Some(at_start) = measure_v8_shadow(&link(start, 3, Some(cube))) else {
-            continue;
-        };
+        let at_start = measure_v8_shadow(&link(start, 3, Some(cube)))?;
         let far_enough = at_start
             .iter()
             .zip(&spot)
             .any(|(a, b)| (a - b).abs() > 4.0 * PLACE_TOLERANCE);
-        if far_enough {
-            numbers = Some((v8, spot, cube));
-            break;
-        }
-    }
+        far_enough.then_some((v8, spot, cube))
+    });
     let (v8, spot, cube) = numbers.unwrap_or(([1.0, 2.0, 1.0], [3.0, 3.0], [0.4, 1.4, 0.4]));
     // The light twice as high as v8, on the line from the spot through v8: L = 2·v8 − q.
     let solution = [2.0 * v8[0] - spot[0], 2.0 * v8[1], 2.0 * v8[2] - spot[1]];
-    let args = || {
-        [
-            ("v8", show_vector(&v8)),
-            ("spot", show_vector(&[spot[0], 0.0, spot[1]])),
-            ("light", show_vector(&solution)),
-            ("tolerance", show(PLACE_TOLERANCE)),
-        ]
-    };
+    t.set_all([
+        ("v8", show_vector(&v8)),
+        ("spot", show_vector(&[spot[0], 0.0, spot[1]])),
+        ("light", show_vector(&solution)),
+        ("tolerance", show(PLACE_TOLERANCE)),
+    ]);
     Problem {
-        prompt: t.fill("exercise_place_light_prompt", &args()),
-        given: vec![
-            ("v8".to_owned(), Given::Vector(v8.to_vec())),
-            ("(q_x, q_z)".to_owned(), Given::Vector(spot.to_vec())),
-        ],
+        prompt: t.prompt(),
+        given: vec![Given::vector("v8", &v8), Given::vector("(q_x, q_z)", &spot)],
         expected: Expected::Place {
             measure: measure_v8_shadow,
             target: spot.to_vec(),
@@ -351,16 +257,8 @@ fn place_light(seed: u32, t: Text) -> Problem {
             marks: vec![[spot[0], 0.0, spot[1]]],
         },
         mistakes: Vec::new(),
-        hints: vec![
-            t.get("exercise_place_light_hint_1").to_owned(),
-            t.get("exercise_place_light_hint_2").to_owned(),
-            t.fill("exercise_place_light_hint_3", &args()),
-        ],
-        solution: vec![
-            t.get("exercise_place_light_solution_1").to_owned(),
-            t.fill("exercise_place_light_solution_2", &args()),
-            t.get("exercise_place_light_solution_3").to_owned(),
-        ],
+        hints: t.hints(3),
+        solution: t.solution(3),
         scene_state: link(start, 3, Some(cube)),
         solution_state: link(solution, 3, Some(cube)),
     }
@@ -370,44 +268,29 @@ fn place_light(seed: u32, t: Text) -> Problem {
 const CHAIN_FACTORS: [&str; 3] = ["T(L)", "M", "T(−L)"];
 
 /// Order the factors of S.
-fn order_s(seed: u32, t: Text) -> Problem {
-    let mut draw = Draw::new(seed);
-    let light = draw_light(&mut draw);
-    let shown = draw
+fn order_s(seed: u32, t: &mut Texts) -> Problem {
+    let mut seeded = Seeded::new(seed);
+    let light = draw_light(&mut seeded);
+    let shown = seeded
         .shuffle(CHAIN_FACTORS.len())
         .into_iter()
         .map(|i| CHAIN_FACTORS[i].to_owned())
         .collect();
     let names = |order: [&str; 3]| Answer::Order(order.map(str::to_owned).to_vec());
-    let args = || [("light", show_vector(&light))];
+    t.set_all([("light", show_vector(&light))]);
     Problem {
-        prompt: t.fill("exercise_order_s_prompt", &args()),
-        given: vec![("L".to_owned(), Given::Vector(light.to_vec()))],
+        prompt: t.prompt(),
+        given: vec![Given::vector("L", &light)],
         expected: Expected::Order {
             factors: CHAIN_FACTORS.map(str::to_owned).to_vec(),
             shown,
         },
         mistakes: vec![
-            Mistake {
-                id: "order",
-                answer: names(["T(−L)", "M", "T(L)"]),
-                feedback: t.get("exercise_order_s_order").to_owned(),
-            },
-            Mistake {
-                id: "project_first",
-                answer: names(["T(L)", "T(−L)", "M"]),
-                feedback: t.get("exercise_order_s_project_first").to_owned(),
-            },
+            t.mistake("order", names(["T(−L)", "M", "T(L)"])),
+            t.mistake("project_first", names(["T(L)", "T(−L)", "M"])),
         ],
-        hints: vec![
-            t.get("exercise_order_s_hint_1").to_owned(),
-            t.get("exercise_order_s_hint_2").to_owned(),
-        ],
-        solution: vec![
-            t.get("exercise_order_s_solution_1").to_owned(),
-            t.get("exercise_order_s_solution_2").to_owned(),
-            t.get("exercise_order_s_solution_3").to_owned(),
-        ],
+        hints: t.hints(2),
+        solution: t.solution(3),
         scene_state: link(light, 0, None),
         solution_state: link(light, 3, None),
     }
@@ -419,11 +302,10 @@ mod tests {
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
 
-    fn text(lang: Language) -> Text {
-        Text {
-            catalog: super::super::catalog(),
-            lang,
-        }
+    /// The problem exercise `id` makes from `seed`, as the app shows it.
+    fn problem(id: &str, seed: u32, lang: Language) -> Problem {
+        let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
+        spec.problem(seed, Shadow::default().text(lang))
     }
 
     fn given_vector(problem: &Problem, i: usize) -> Vec<f64> {
@@ -434,21 +316,9 @@ mod tests {
     }
 
     #[test]
-    fn every_exercise_passes_the_audit() {
-        for spec in SPECS {
-            crate::exercise::audit(spec, &mut super::super::Shadow::default(), 1..=1000);
-        }
-    }
-
-    #[test]
-    fn the_lesson_lists_its_exercises() {
-        assert_eq!(Shadow::default().exercises().len(), SPECS.len());
-    }
-
-    #[test]
     fn s_has_the_closed_symbolic_form() {
         for seed in [1, 2, 3, 77] {
-            let problem = matrix_s(seed, text(Language::En));
+            let problem = problem("matrix_s", seed, Language::En);
             let l = given_vector(&problem, 0);
             let (x, y, z) = (l[0], l[1], l[2]);
             let want = [
@@ -471,7 +341,7 @@ mod tests {
     #[test]
     fn the_shadow_is_on_the_line_from_the_light_through_v8() {
         for seed in [1, 5, 40, 900] {
-            let problem = shadow_point(seed, text(Language::Pt));
+            let problem = problem("shadow_point", seed, Language::Pt);
             let (l, p) = (given_vector(&problem, 0), given_vector(&problem, 1));
             let Expected::Point { value, .. } = &problem.expected else {
                 panic!("not a point");
@@ -496,7 +366,7 @@ mod tests {
             "{q:?}"
         );
         for seed in [1, 2, 3] {
-            let problem = place_light(seed, text(Language::En));
+            let problem = problem("place_light", seed, Language::En);
             let Expected::Place { target, .. } = &problem.expected else {
                 panic!("not a place exercise");
             };
@@ -509,32 +379,10 @@ mod tests {
 
     #[test]
     fn the_chain_is_written_t_l_m_t_minus_l() {
-        let problem = order_s(4, text(Language::En));
+        let problem = problem("order_s", 4, Language::En);
         assert_eq!(
             problem.reference(),
             Answer::Order(vec!["T(L)".into(), "M".into(), "T(−L)".into()])
         );
-    }
-
-    #[test]
-    fn the_named_mistakes_are_kept_for_almost_every_seed() {
-        for spec in SPECS {
-            let mut counts = std::collections::BTreeMap::new();
-            let mut offered = std::collections::BTreeSet::new();
-            for seed in 1..=200 {
-                let problem = (spec.make)(seed, text(Language::En));
-                for mistake in &problem.mistakes {
-                    offered.insert(mistake.id);
-                    *counts.entry(mistake.id).or_insert(0) += 1;
-                }
-            }
-            for id in offered {
-                assert!(
-                    counts[id] >= 180,
-                    "{} drops {id} too often: {counts:?}",
-                    spec.id
-                );
-            }
-        }
     }
 }

@@ -1,15 +1,19 @@
 //! The numbers of a problem, drawn from its seed: the same seed gives the same problem on
 //! every machine (the particles' PCG hash, so no platform's random numbers are involved).
 
-use crate::lessons::particles::random::uniform;
+use lousa_particles::random::uniform;
 
-/// The draws of one seed, taken in order.
-pub struct Draw {
+/// How many times a maker draws again before it takes its fallback (see
+/// [`Seeded::attempt`]).
+pub const ATTEMPTS: usize = 64;
+
+/// The random numbers of one seed, taken in order.
+pub struct Seeded {
     seed: u32,
     next: u32,
 }
 
-impl Draw {
+impl Seeded {
     pub fn new(seed: u32) -> Self {
         Self { seed, next: 0 }
     }
@@ -40,19 +44,20 @@ impl Draw {
         (value / step).round() * step
     }
 
-    /// Like [`Draw::stepped`], but never within `gap` of zero.
+    /// Like [`Seeded::stepped`], but never within `gap` of zero.
     pub fn away_from_zero(&mut self, low: f64, high: f64, step: f64, gap: f64) -> f64 {
-        for _ in 0..64 {
-            let v = self.stepped(low, high, step);
-            if v.abs() >= gap {
-                return v;
-            }
-        }
-        if high >= gap {
-            high
-        } else {
-            low
-        }
+        let fallback = if high >= gap { high } else { low };
+        self.attempt(|seeded| {
+            let v = seeded.stepped(low, high, step);
+            (v.abs() >= gap).then_some(v)
+        })
+        .unwrap_or(fallback)
+    }
+
+    /// The first of [`ATTEMPTS`] draws that `draw` accepts (a maker keeps the degenerate
+    /// cases away this way), or `None`: then the maker's fallback.
+    pub fn attempt<T>(&mut self, mut draw: impl FnMut(&mut Self) -> Option<T>) -> Option<T> {
+        (0..ATTEMPTS).find_map(|_| draw(self))
     }
 
     /// A permutation of `0..n` (Fisher–Yates).
@@ -77,29 +82,14 @@ impl Draw {
     }
 }
 
-/// A number as a student writes it: up to four decimals, no trailing zeros.
-pub fn show(v: f64) -> String {
-    let s = format!("{:.4}", if v.abs() < 5e-5 { 0.0 } else { v });
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_owned();
-    s.replace('-', "−")
-}
-
-/// A vector as `(x, y, z)`.
-pub fn show_vector(v: &[f64]) -> String {
-    format!(
-        "({})",
-        v.iter().map(|x| show(*x)).collect::<Vec<_>>().join(", ")
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn draws_repeat_for_a_seed_and_stay_in_range() {
-        let mut a = Draw::new(7);
-        let mut b = Draw::new(7);
+        let mut a = Seeded::new(7);
+        let mut b = Seeded::new(7);
         for _ in 0..200 {
             let (x, y) = (a.stepped(-2.0, 3.0, 0.5), b.stepped(-2.0, 3.0, 0.5));
             assert_eq!(x, y);
@@ -109,19 +99,10 @@ mod tests {
             b.away_from_zero(-3.0, 3.0, 1.0, 1.0);
             assert!(z.abs() >= 1.0);
         }
-        let p = Draw::new(3).shuffle(5);
+        let p = Seeded::new(3).shuffle(5);
         let mut sorted = p.clone();
         sorted.sort_unstable();
         assert_eq!(sorted, vec![0, 1, 2, 3, 4]);
         assert_ne!(p, sorted);
-    }
-
-    #[test]
-    fn numbers_are_shown_short_with_a_true_minus() {
-        assert_eq!(show(2.0), "2");
-        assert_eq!(show(-0.25), "−0.25");
-        assert_eq!(show(1.0 / 3.0), "0.3333");
-        assert_eq!(show(-0.00001), "0");
-        assert_eq!(show_vector(&[1.0, -2.5]), "(1, −2.5)");
     }
 }
