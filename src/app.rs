@@ -1212,27 +1212,10 @@ impl LousaApp {
         let Some(resources) = renderer.callback_resources.get_mut::<RenderResources>() else {
             return;
         };
-        let mut target = crate::render::ViewResources::new(device, &resources.renderer, size);
-        let mut encoder =
-            device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor {
-                label: Some("lousa png export"),
-            });
-        let view_frame = crate::render::ViewFrame::new(view, size);
-        resources.renderer.render(
-            device,
-            &render_state.queue,
-            &mut encoder,
-            &mut target,
-            scene,
-            &view_frame,
-        );
-        render_state.queue.submit([encoder.finish()]);
-        let readback = Readback::start(
-            device,
-            &render_state.queue,
-            &target.target.resolved,
-            target.target.size,
-        );
+        let readback =
+            resources
+                .renderer
+                .render_offscreen(device, &render_state.queue, scene, view, size);
         self.pending_png = Some(PendingPng {
             file_name: format!("lousa-{}-{}-{scale}x.png", self.lesson().id(), view.id),
             readback,

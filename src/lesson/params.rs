@@ -1,12 +1,12 @@
 //! Parameters with a link key, limits, a step, a unit and a default — one description
 //! shared by the link reader/writer, the settling and the on-screen control, so they never
-//! disagree. A lesson hands each description with its value to a [`Fields`] visitor
-//! (`State::fields`); `visit` is that one call for every kind of parameter.
+//! disagree. A lesson hands each description with its value to a visitor in
+//! `State::fields` (`D.visit(f, &mut self.d)`, the `visit` methods are in
+//! `lesson::fields`).
 
 use glam::Vec3;
 
 use crate::i18n::{tr, Language, Text};
-use crate::lesson::fields::{Fields, Group, TextValue};
 use crate::report::ChainEntry;
 use crate::scene::OrbitCamera;
 
@@ -50,11 +50,6 @@ impl Scalar {
             step: 0.01,
             unit: "",
         }
-    }
-
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut f32) {
-        f.scalar(self, value);
     }
 
     /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
@@ -127,11 +122,6 @@ pub struct Vector3 {
 }
 
 impl Vector3 {
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut Vec3) {
-        f.vector(self, value);
-    }
-
     /// Writes the value as the link keeps it: on a step, so it reads back without rounding.
     pub fn write(&self, writer: &mut StateWriter, value: Vec3) {
         writer.vec3(self.key, self.settle(value));
@@ -212,11 +202,6 @@ pub struct Int {
 }
 
 impl Int {
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut usize) {
-        f.int(self, value);
-    }
-
     /// The value in the link, falling back to `fallback` (the current value).
     pub fn read_or(&self, reader: &mut StateReader, fallback: usize) -> usize {
         self.read_at(reader, self.key, fallback)
@@ -259,13 +244,6 @@ impl Int {
 #[derive(Clone, Copy, Debug)]
 pub struct Animated(pub Scalar);
 
-impl Animated {
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut f32) {
-        f.animated(&self.0, value);
-    }
-}
-
 /// A switch, written `1` or `0` in links (`true`/`false`, `on`/`off`, `yes`/`no` are read).
 #[derive(Clone, Copy, Debug)]
 pub struct Flag {
@@ -274,11 +252,6 @@ pub struct Flag {
 }
 
 impl Flag {
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut bool) {
-        f.flag(self, value);
-    }
-
     /// A checkbox; returns whether the value changed.
     pub fn checkbox(&self, ui: &mut egui::Ui, label: &str, value: &mut bool) -> bool {
         ui.checkbox(value, label).changed()
@@ -295,16 +268,6 @@ pub struct Choice<T: 'static> {
 }
 
 impl<T: Copy + PartialEq> Choice<T> {
-    /// Hands the value to a visitor (see [`Fields`]); a value with no name is not written.
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut T) {
-        let names: Vec<&'static str> = self.options.iter().map(|(name, _)| *name).collect();
-        let mut index = self.index_of(*value);
-        f.choice(self.key, &names, &mut index);
-        if let Some((_, chosen)) = index.and_then(|i| self.options.get(i)) {
-            *value = *chosen;
-        }
-    }
-
     /// Where `value` is among the options.
     pub fn index_of(&self, value: T) -> Option<usize> {
         self.options.iter().position(|(_, v)| *v == value)
@@ -326,13 +289,6 @@ pub struct TextParam {
     pub key: &'static str,
 }
 
-impl TextParam {
-    /// Hands the value to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, value: &mut dyn TextValue) {
-        f.text(self, value);
-    }
-}
-
 /// A numbered list of items (`l1` … `l4`, `i1` … `i8`): item k's keys start with `key` and
 /// k; its own key (the item's head, key `""` inside it) says whether item k is there. No
 /// head in a link keeps the default list; `<key>1=<empty>` writes an empty one.
@@ -347,39 +303,6 @@ pub struct List {
     pub kinds: &'static [&'static str],
 }
 
-impl List {
-    /// Hands the items to a visitor (see [`Fields`]): `fields` lists one item's parameters,
-    /// `new` makes a default one.
-    pub fn visit<T>(
-        &self,
-        f: &mut dyn Fields,
-        items: &mut Vec<T>,
-        new: fn() -> T,
-        fields: fn(&mut T, &mut dyn Fields),
-    ) {
-        f.list(
-            self,
-            &mut crate::lesson::fields::ListOf { items, new, fields },
-        );
-    }
-}
-
-/// Parameters that are in the link only while `on` (a term of the field that is switched
-/// on): the switch, then the value kept while off, which the link still reads.
-pub fn optional<T>(
-    f: &mut dyn Fields,
-    switch: &Flag,
-    value: &mut Option<T>,
-    off: T,
-    inner: impl Fn(&mut dyn Fields, &mut T),
-) {
-    let mut on = value.is_some();
-    switch.visit(f, &mut on);
-    let mut kept = value.take().unwrap_or(off);
-    f.group(&Group::read_always(on), &mut |f| inner(f, &mut kept));
-    *value = on.then_some(kept);
-}
-
 /// A chain's step: how many of its factors are applied (0 = none; `steps` = all, including
 /// the division where the chain has one). `id` names the chain for the stepper, `key` is the
 /// link key, and the catalog has one caption per step, `step_0` … `step_<steps>`.
@@ -392,11 +315,6 @@ pub struct Chain {
 }
 
 impl Chain {
-    /// Hands the step to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, step: &mut usize) {
-        f.chain(self, step);
-    }
-
     /// At most `steps`.
     pub fn settle(&self, step: usize) -> usize {
         step.min(self.steps)
@@ -466,18 +384,7 @@ pub struct Corner {
     pub default: u8,
 }
 
-impl Corner {
-    /// Hands the corner to a visitor (see [`Fields`]); a corner past the eighth wraps.
-    pub fn visit(&self, f: &mut dyn Fields, corner: &mut u8) {
-        *corner %= 8;
-        Choice {
-            key: self.key,
-            options: &CORNERS,
-            default: self.default,
-        }
-        .visit(f, corner);
-    }
-}
+impl Corner {}
 
 /// The clickable, draggable corners of a box: corner i (0-based, in
 /// [`crate::scene::mesh::cube_corners`] order) has handle `first + i`.
@@ -520,31 +427,13 @@ pub struct OrbitParams {
 }
 
 impl OrbitParams {
-    /// Hands the camera to a visitor (see [`Fields`]).
-    pub fn visit(&self, f: &mut dyn Fields, camera: &mut OrbitCamera) {
-        f.orbit(self, camera);
-    }
-
     /// Whether turning `view` turns this camera.
     pub fn turns_with(&self, view: &str) -> bool {
         self.views.is_empty() || self.views.contains(&view)
     }
 
-    /// The yaw, pitch and distance as the link keys them, with the camera's values (the
-    /// camera is made again from them, looking at the target).
-    pub fn visit_parts(&self, f: &mut dyn Fields, camera: &mut OrbitCamera) {
-        self.yaw().visit(f, &mut camera.yaw_deg);
-        self.pitch().visit(f, &mut camera.pitch_deg);
-        self.dist().visit(f, &mut camera.distance);
-        *camera = OrbitCamera::new(
-            self.target,
-            camera.yaw_deg,
-            camera.pitch_deg,
-            camera.distance,
-        );
-    }
-
-    fn yaw(&self) -> Scalar {
+    /// The yaw as a parameter (`yaw`, degrees).
+    pub fn yaw(&self) -> Scalar {
         Scalar {
             key: "yaw",
             min: -180.0,
@@ -555,7 +444,8 @@ impl OrbitParams {
         }
     }
 
-    fn pitch(&self) -> Scalar {
+    /// The pitch as a parameter (`pitch`, degrees).
+    pub fn pitch(&self) -> Scalar {
         let max = OrbitCamera::MAX_PITCH_DEG;
         Scalar {
             key: "pitch",
@@ -567,7 +457,8 @@ impl OrbitParams {
         }
     }
 
-    fn dist(&self) -> Scalar {
+    /// The distance as a parameter (`dist`).
+    pub fn dist(&self) -> Scalar {
         Scalar {
             key: "dist",
             min: self.min_distance,

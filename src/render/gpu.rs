@@ -54,8 +54,8 @@ pub fn required_limits(adapter_limits: &wgpu::Limits) -> wgpu::Limits {
 pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
     wgpu::DeviceDescriptor {
         label: Some("lousa device"),
-        // In the browser: GLSL as it is, for the modules written ahead (`render::glsl`).
-        required_features: super::glsl::features(adapter),
+        // In the browser: GLSL as it is, for the modules written ahead (`render::shader::glsl`).
+        required_features: super::shader::glsl::features(adapter),
         required_limits: required_limits(&adapter.limits()),
         ..Default::default()
     }

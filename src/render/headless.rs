@@ -3,7 +3,7 @@
 
 use egui_wgpu::wgpu;
 
-use super::readback::{Picture, Readback};
+use super::readback::Picture;
 use super::{gpu, SceneRenderer, ViewFrame, ViewResources};
 use crate::scene::{Scene, View};
 
@@ -63,7 +63,14 @@ impl HeadlessGpu {
         let mut times = Vec::with_capacity(frames);
         for i in 0..=frames {
             let started = std::time::Instant::now();
-            self.submit(scene, &frame, &mut resources, "lousa bench");
+            self.renderer.submit(
+                &self.device,
+                &self.queue,
+                scene,
+                &frame,
+                &mut resources,
+                "lousa bench",
+            );
             self.device
                 .poll(wgpu::PollType::Wait {
                     submission_index: None,
@@ -84,33 +91,8 @@ impl HeadlessGpu {
         view: &View,
         size: [u32; 2],
     ) -> Result<Picture, String> {
-        let size = super::clamp_size(&self.device, size);
-        let frame = ViewFrame::new(view, size);
-        let mut resources = ViewResources::new(&self.device, &self.renderer, size);
-        self.submit(scene, &frame, &mut resources, "lousa headless");
-        Readback::start(&self.device, &self.queue, &resources.target.resolved, size)
+        self.renderer
+            .render_offscreen(&self.device, &self.queue, scene, view, size)
             .wait(&self.device)
-    }
-
-    /// Records the drawing of `scene` through `frame` and submits it.
-    fn submit(
-        &mut self,
-        scene: &Scene,
-        frame: &ViewFrame,
-        resources: &mut ViewResources,
-        label: &str,
-    ) {
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
-        self.renderer.render(
-            &self.device,
-            &self.queue,
-            &mut encoder,
-            resources,
-            scene,
-            frame,
-        );
-        self.queue.submit([encoder.finish()]);
     }
 }

@@ -5,11 +5,10 @@
 use egui_wgpu::wgpu;
 
 use super::compute::{ColumnCompute, Columns};
-use super::GrowingBuffer;
+use super::renderer::GrowingBuffer;
 use crate::scene::particles::{GpuStep, ParticleDraw};
 
-/// The columns: x, y, z, vx, vy, vz.
-const COLUMNS: usize = 6;
+use super::raw::PARTICLE_COLUMNS as COLUMNS;
 
 /// One view's copy of the cloud it shows.
 #[derive(Default)]
@@ -147,38 +146,3 @@ impl GpuParticles {
         pass.draw(0..6, 0..count);
     }
 }
-
-const fn column(location: u32) -> [wgpu::VertexAttribute; 1] {
-    [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32,
-        offset: 0,
-        shader_location: location,
-    }]
-}
-
-const ATTRIBUTES: [[wgpu::VertexAttribute; 1]; COLUMNS] = [
-    column(0),
-    column(1),
-    column(2),
-    column(3),
-    column(4),
-    column(5),
-];
-
-const fn layout(index: usize) -> wgpu::VertexBufferLayout<'static> {
-    wgpu::VertexBufferLayout {
-        array_stride: 4,
-        step_mode: wgpu::VertexStepMode::Instance,
-        attributes: &ATTRIBUTES[index],
-    }
-}
-
-/// The particle pipeline's vertex buffers: one f32 column each.
-pub(super) const BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; COLUMNS] = [
-    Some(layout(0)),
-    Some(layout(1)),
-    Some(layout(2)),
-    Some(layout(3)),
-    Some(layout(4)),
-    Some(layout(5)),
-];

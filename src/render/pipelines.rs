@@ -5,38 +5,10 @@ use std::collections::HashMap;
 
 use egui_wgpu::wgpu;
 
-use super::sources::{self, Program, Stage};
-use super::{gpu, LineRaw, MeshInstanceRaw, VertexRaw, STENCIL_PASS_BITS, STENCIL_RECEIVER_BIT};
-
-const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-const MESH_INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 11] = wgpu::vertex_attr_array![
-    2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
-    6 => Float32x3, 7 => Float32x3, 8 => Float32x3,
-    9 => Float32x4, 10 => Float32x4, 11 => Float32x4,
-    12 => Float32x4
-];
-const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x3];
-
-const MESH_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 2] = [
-    Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<VertexRaw>() as u64,
-        step_mode: wgpu::VertexStepMode::Vertex,
-        attributes: &MESH_VERTEX_ATTRIBUTES,
-    }),
-    Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<MeshInstanceRaw>() as u64,
-        step_mode: wgpu::VertexStepMode::Instance,
-        attributes: &MESH_INSTANCE_ATTRIBUTES,
-    }),
-];
-const LINE_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 1] =
-    [Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<LineRaw>() as u64,
-        step_mode: wgpu::VertexStepMode::Instance,
-        attributes: &LINE_ATTRIBUTES,
-    })];
+use super::draw_list::{PipelineKind, STENCIL_PASS_BITS, STENCIL_RECEIVER_BIT};
+use super::gpu;
+use super::raw::{LINE_BUFFERS, MESH_BUFFERS, PARTICLE_BUFFERS};
+use super::shader::{sources, LightingCode, Program, Stage};
 
 /// Pulls shadows towards the eye so they never fight with their floor.
 const SHADOW_BIAS: wgpu::DepthBiasState = wgpu::DepthBiasState {
@@ -102,7 +74,7 @@ fn receiver_stencil() -> wgpu::StencilState {
 }
 
 /// What distinguishes one pipeline from another.
-struct Spec<'a> {
+struct Recipe<'a> {
     label: &'a str,
     program: Program,
     buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
@@ -113,93 +85,7 @@ struct Spec<'a> {
     bias: wgpu::DepthBiasState,
 }
 
-/// The lighting code a mesh pipeline's shaders carry (the constants `FLAT`, `GOURAUD`, `PHONG`
-/// in front of their source): the shading modes a scene's meshes use, and the lights the
-/// lighting code is written for. Unlit needs no code; a mode or a kind of light left out
-/// costs no shader compile time, which a software rasterizer pays at start.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
-pub(super) struct Shading {
-    pub flat: bool,
-    pub gouraud: bool,
-    pub phong: bool,
-    /// Empty unless a mode lights something.
-    pub lights: LightSet,
-}
-
-/// The lights a lit shader is written for: as many as the frame uniform holds, and whether
-/// any is positional (a point or a spot, `position.w > 0.5`, the shader's own test) or a
-/// spot. The shader keeps every test it has at run time, so leaving out the code of a kind
-/// no light is changes no pixel.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
-pub(super) struct LightSet {
-    /// At most [`crate::scene::MAX_LIGHTS`], like the frame uniform's count.
-    pub count: u8,
-    pub positional: bool,
-    pub spot: bool,
-}
-
-impl LightSet {
-    /// The set of a scene's `lights` (those past the uniform's room are not drawn).
-    pub fn of(lights: &[crate::scene::Light]) -> Self {
-        let lights = &lights[..lights.len().min(crate::scene::MAX_LIGHTS)];
-        Self {
-            count: lights.len() as u8,
-            positional: lights.iter().any(|l| l.position.w > 0.5),
-            spot: lights.iter().any(|l| l.spot.is_some()),
-        }
-    }
-
-    /// Whether the lighting code's part `name` (marked `//// if name`) is kept.
-    pub fn keeps(self, name: &str) -> bool {
-        match name {
-            "ONE_LIGHT" => self.count == 1,
-            "SEVERAL_LIGHTS" => self.count > 1,
-            "POSITIONAL_LIGHTS" => self.positional,
-            "SPOT_LIGHTS" => self.spot,
-            _ => false,
-        }
-    }
-}
-
-impl Shading {
-    /// The code for every mode in `modes`, lit by `lights`.
-    pub fn of(
-        modes: impl IntoIterator<Item = crate::scene::ShadingMode>,
-        lights: &[crate::scene::Light],
-    ) -> Self {
-        use crate::scene::ShadingMode;
-        let modes = modes.into_iter().fold(Self::default(), |s, mode| Self {
-            flat: s.flat || mode == ShadingMode::Flat,
-            gouraud: s.gouraud || mode == ShadingMode::Gouraud,
-            phong: s.phong || mode == ShadingMode::Phong,
-            lights: LightSet::default(),
-        });
-        Self {
-            lights: if modes.lights_something() {
-                LightSet::of(lights)
-            } else {
-                LightSet::default()
-            },
-            ..modes
-        }
-    }
-
-    /// Whether any of its modes needs the lighting model.
-    pub fn lights_something(self) -> bool {
-        self.flat || self.gouraud || self.phong
-    }
-
-    /// Its WGSL declarations.
-    pub fn wgsl(self) -> String {
-        format!(
-            "const FLAT: bool = {};\nconst GOURAUD: bool = {};\nconst PHONG: bool = {};\n\
-             const LIGHT_COUNT: i32 = {};\n",
-            self.flat, self.gouraud, self.phong, self.lights.count
-        )
-    }
-}
-
-impl<'a> Spec<'a> {
+impl<'a> Recipe<'a> {
     /// A mesh pipeline with the defaults: no blending, depth written and `Less`.
     fn mesh(label: &'a str) -> Self {
         Self {
@@ -257,7 +143,7 @@ struct Maker<'a> {
 }
 
 impl Maker<'_> {
-    fn make(&self, spec: Spec) -> wgpu::RenderPipeline {
+    fn make(&self, spec: Recipe) -> wgpu::RenderPipeline {
         self.device
             .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(spec.label),
@@ -300,93 +186,57 @@ impl Maker<'_> {
     }
 }
 
-/// One pipeline of the scene shader: what it draws and how it blends, tests and marks.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub(super) enum Kind {
-    /// Opaque meshes.
-    MeshOpaque,
-    /// Opaque meshes that receive shadows: they mark their pixels in the stencil.
-    MeshReceiver,
-    /// Translucent meshes, blended, after everything opaque.
-    MeshTranslucent,
-    /// A planar shadow: tinted or darkening, anywhere or only on receivers.
-    Shadow {
-        darkens: bool,
-        only_on_receivers: bool,
-    },
-    /// Scales the colour by the alpha darkening shadows left, and resets the alpha.
-    DarkeningResolve,
-    /// Thick lines and round points, depth tested or on top of everything.
-    Line { on_top: bool },
-    /// Particle clouds: opaque, depth tested, one quad per particle.
-    Particles,
-}
-
-impl Kind {
-    /// Whether it uses the mesh program, whose lighting code [`Shading`] chooses. Shadows are
-    /// unlit, but they use it all the same: sharing the meshes' program costs a software
-    /// rasterizer less than compiling a second, smaller one.
-    fn is_lit(self) -> bool {
-        self.program() == Program::Mesh
-    }
-
-    /// The program it draws with.
-    pub fn program(self) -> Program {
-        self.spec().program
-    }
-
-    /// How the pipeline is made.
-    fn spec(self) -> Spec<'static> {
-        let tint = wgpu::BlendState::ALPHA_BLENDING;
-        let receivers_only = |only: bool| if only { 0xff } else { STENCIL_PASS_BITS };
-        match self {
-            Kind::MeshOpaque => Spec::mesh("lousa mesh opaque"),
-            Kind::MeshReceiver => Spec {
-                stencil: receiver_stencil(),
-                ..Spec::mesh("lousa mesh receiving shadows")
+/// How the pipeline of `kind` is made.
+fn recipe(kind: PipelineKind) -> Recipe<'static> {
+    let tint = wgpu::BlendState::ALPHA_BLENDING;
+    let receivers_only = |only: bool| if only { 0xff } else { STENCIL_PASS_BITS };
+    match kind {
+        PipelineKind::MeshOpaque => Recipe::mesh("lousa mesh opaque"),
+        PipelineKind::MeshReceiver => Recipe {
+            stencil: receiver_stencil(),
+            ..Recipe::mesh("lousa mesh receiving shadows")
+        },
+        PipelineKind::MeshTranslucent => Recipe {
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            depth_write: false,
+            ..Recipe::mesh("lousa mesh translucent")
+        },
+        PipelineKind::Shadow {
+            darkens,
+            only_on_receivers,
+        } => Recipe::shadow(
+            match (darkens, only_on_receivers) {
+                (false, false) => "lousa planar shadow",
+                (false, true) => "lousa planar shadow on receivers",
+                (true, false) => "lousa planar shadow darkening",
+                (true, true) => "lousa planar shadow darkening receivers",
             },
-            Kind::MeshTranslucent => Spec {
-                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                depth_write: false,
-                ..Spec::mesh("lousa mesh translucent")
-            },
-            Kind::Shadow {
-                darkens,
-                only_on_receivers,
-            } => Spec::shadow(
-                match (darkens, only_on_receivers) {
-                    (false, false) => "lousa planar shadow",
-                    (false, true) => "lousa planar shadow on receivers",
-                    (true, false) => "lousa planar shadow darkening",
-                    (true, true) => "lousa planar shadow darkening receivers",
-                },
-                if darkens { DARKEN_BLEND } else { tint },
-                receivers_only(only_on_receivers),
-            ),
-            Kind::DarkeningResolve => Spec {
-                program: Program::Darkening,
-                buffers: &[],
-                blend: Some(RESOLVE_BLEND),
-                depth_write: false,
-                depth_compare: wgpu::CompareFunction::Always,
-                ..Spec::mesh("lousa darkening resolve")
-            },
-            Kind::Line { on_top } => Spec::overlay(
-                "lousa lines and points",
-                Program::Line,
-                &LINE_BUFFERS,
-                on_top,
-            ),
-            Kind::Particles => Spec {
-                blend: None,
-                ..Spec::overlay(
-                    "lousa particles",
-                    Program::Particle,
-                    &super::particles::BUFFERS,
-                    false,
-                )
-            },
-        }
+            if darkens { DARKEN_BLEND } else { tint },
+            receivers_only(only_on_receivers),
+        ),
+        PipelineKind::DarkeningResolve => Recipe {
+            program: Program::Darkening,
+            buffers: &[],
+            blend: Some(RESOLVE_BLEND),
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::Always,
+            ..Recipe::mesh("lousa darkening resolve")
+        },
+        PipelineKind::Line { on_top } => Recipe::overlay(
+            "lousa lines and points",
+            Program::Line,
+            &LINE_BUFFERS,
+            on_top,
+        ),
+        PipelineKind::Particles => Recipe {
+            blend: None,
+            ..Recipe::overlay(
+                "lousa particles",
+                Program::Particle,
+                &PARTICLE_BUFFERS,
+                false,
+            )
+        },
     }
 }
 
@@ -394,18 +244,18 @@ impl Kind {
 /// every pipeline is a program to compile (and, without a GPU, machine code to generate),
 /// and a lesson's first picture need not wait for the ones it does not use.
 pub(super) struct Pipelines {
-    made: HashMap<(Kind, Shading), wgpu::RenderPipeline>,
+    made: HashMap<(PipelineKind, LightingCode), wgpu::RenderPipeline>,
     /// Each stage's module (from written GLSL or not), made the first time a pipeline needs it.
-    modules: HashMap<(Program, Stage, Shading, bool), wgpu::ShaderModule>,
+    modules: HashMap<(Program, Stage, LightingCode, bool), wgpu::ShaderModule>,
     layout: wgpu::PipelineLayout,
 }
 
 /// The key of a pipeline: the shading only tells mesh pipelines apart.
-fn key(kind: Kind, shading: Shading) -> (Kind, Shading) {
+fn key(kind: PipelineKind, shading: LightingCode) -> (PipelineKind, LightingCode) {
     if kind.is_lit() {
         (kind, shading)
     } else {
-        (kind, Shading::default())
+        (kind, LightingCode::default())
     }
 }
 
@@ -423,16 +273,16 @@ impl Pipelines {
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
-        shading: Shading,
-        kinds: impl IntoIterator<Item = Kind>,
+        shading: LightingCode,
+        kinds: impl IntoIterator<Item = PipelineKind>,
     ) {
         for kind in kinds {
             let key = key(kind, shading);
             if self.made.contains_key(&key) {
                 continue;
             }
-            let spec = kind.spec();
-            let written = super::glsl::written_program(device, spec.program, key.1);
+            let spec = recipe(kind);
+            let written = super::shader::glsl::written_program(device, spec.program, key.1);
             let [vertex, fragment] =
                 [(0, Stage::Vertex), (1, Stage::Fragment)].map(|(i, stage)| {
                     self.module(device, spec.program, stage, key.1, written.map(|w| w[i]))
@@ -454,14 +304,14 @@ impl Pipelines {
         device: &wgpu::Device,
         program: Program,
         stage: Stage,
-        shading: Shading,
+        shading: LightingCode,
         glsl: Option<&'static str>,
     ) -> wgpu::ShaderModule {
         let shading = program.shading_of(stage, shading);
         self.modules
             .entry((program, stage, shading, glsl.is_some()))
             .or_insert_with(|| match glsl {
-                Some(source) => super::glsl::module(device, program, stage, source),
+                Some(source) => super::shader::glsl::module(device, program, stage, source),
                 None => device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(program.entry_point(stage)),
                     source: wgpu::ShaderSource::Wgsl(
@@ -491,7 +341,7 @@ impl Pipelines {
     }
 
     /// The pipeline of `kind` with `shading`, once [`Pipelines::prepare`] made it.
-    pub fn get(&self, kind: Kind, shading: Shading) -> Option<&wgpu::RenderPipeline> {
+    pub fn get(&self, kind: PipelineKind, shading: LightingCode) -> Option<&wgpu::RenderPipeline> {
         self.made.get(&key(kind, shading))
     }
 }
@@ -499,6 +349,26 @@ impl Pipelines {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The draw list names a pipeline's program without the GPU; the recipe that makes the
+    /// pipeline must agree.
+    #[test]
+    fn every_pipeline_draws_with_the_program_its_kind_names() {
+        for kind in [
+            PipelineKind::MeshOpaque,
+            PipelineKind::MeshReceiver,
+            PipelineKind::MeshTranslucent,
+            PipelineKind::Shadow {
+                darkens: true,
+                only_on_receivers: false,
+            },
+            PipelineKind::DarkeningResolve,
+            PipelineKind::Line { on_top: true },
+            PipelineKind::Particles,
+        ] {
+            assert_eq!(recipe(kind).program, kind.program(), "{kind:?}");
+        }
+    }
     use crate::scene::ShadingMode;
 
     #[test]
@@ -507,24 +377,27 @@ mod tests {
             glam::Vec3::Y,
             glam::Vec3::ONE,
         )];
-        assert_eq!(Shading::of([], &sun), Shading::default());
+        assert_eq!(LightingCode::of([], &sun), LightingCode::default());
         // Unlit meshes need no lights, whatever shines.
-        assert_eq!(Shading::of([ShadingMode::Unlit], &sun), Shading::default());
-        let phong = Shading::of(
+        assert_eq!(
+            LightingCode::of([ShadingMode::Unlit], &sun),
+            LightingCode::default()
+        );
+        let phong = LightingCode::of(
             [ShadingMode::Unlit, ShadingMode::Phong, ShadingMode::Phong],
             &sun,
         );
         assert_eq!(
             phong,
-            Shading {
+            LightingCode {
                 flat: false,
                 gouraud: false,
                 phong: true,
-                lights: LightSet::of(&sun),
+                lights: crate::render::shader::LightSet::of(&sun),
             }
         );
         assert_eq!(
-            Shading::of([ShadingMode::Flat, ShadingMode::Gouraud], &sun).wgsl(),
+            LightingCode::of([ShadingMode::Flat, ShadingMode::Gouraud], &sun).wgsl(),
             "const FLAT: bool = true;\nconst GOURAUD: bool = true;\nconst PHONG: bool = false;\n\
              const LIGHT_COUNT: i32 = 1;\n"
         );
@@ -532,14 +405,17 @@ mod tests {
 
     #[test]
     fn only_mesh_and_shadow_pipelines_take_the_scene_s_shading() {
-        let phong = Shading::of([ShadingMode::Phong], &[]);
-        let shadow = Kind::Shadow {
+        let phong = LightingCode::of([ShadingMode::Phong], &[]);
+        let shadow = PipelineKind::Shadow {
             darkens: true,
             only_on_receivers: false,
         };
         assert_eq!(key(shadow, phong), (shadow, phong));
-        let line = Kind::Line { on_top: true };
-        assert_eq!(key(line, phong), (line, Shading::default()));
-        assert_eq!(key(Kind::MeshOpaque, phong), (Kind::MeshOpaque, phong));
+        let line = PipelineKind::Line { on_top: true };
+        assert_eq!(key(line, phong), (line, LightingCode::default()));
+        assert_eq!(
+            key(PipelineKind::MeshOpaque, phong),
+            (PipelineKind::MeshOpaque, phong)
+        );
     }
 }

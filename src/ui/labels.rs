@@ -4,6 +4,18 @@
 
 use egui::{Pos2, Rect, Vec2};
 
+/// Font size of the labels drawn over a view, in points (before the look's text factor).
+pub const LABEL_SIZE: f32 = 13.0;
+
+/// Screen position of a world point in `rect`, when in front of the camera.
+pub fn screen_of(clip_from_world: glam::Mat4, rect: Rect, point: glam::Vec3) -> Option<Pos2> {
+    let ndc = crate::scene::camera::ndc_from_world(clip_from_world, point)?;
+    Some(Pos2::new(
+        rect.center().x + ndc.x * rect.width() * 0.5,
+        rect.center().y - ndc.y * rect.height() * 0.5,
+    ))
+}
+
 /// Gap between a label and its point, in points.
 const GAP: f32 = 3.0;
 /// How far (points) a label may be moved away from its point, ring by ring.
@@ -197,18 +209,12 @@ pub fn burn(
     let bounds = Rect::from_min_size(Pos2::ZERO, Vec2::new(w, h));
     let clip_from_world = view.camera.clip_from_world(w / h.max(1.0));
     let ppp = ctx.pixels_per_point().max(0.1);
-    let font =
-        egui::FontId::proportional(crate::ui::viewport::LABEL_SIZE * pixels_per_label_point / ppp);
+    let font = egui::FontId::proportional(LABEL_SIZE * pixels_per_label_point / ppp);
     let labels: Vec<_> = scene
         .labels
         .iter()
         .filter(|l| l.layers & view.layers != 0)
-        .filter_map(|l| {
-            Some((
-                crate::ui::viewport::screen_of(clip_from_world, bounds, l.position)?,
-                l,
-            ))
-        })
+        .filter_map(|l| Some((screen_of(clip_from_world, bounds, l.position)?, l)))
         .collect();
     let (galleys, atlas) = ctx.fonts_mut(|fonts| {
         let galleys: Vec<_> = labels
@@ -231,7 +237,7 @@ pub fn burn(
     let marks = point_marks(
         scene,
         view.layers,
-        |p| crate::ui::viewport::screen_of(clip_from_world, bounds, p),
+        |p| screen_of(clip_from_world, bounds, p),
         1.0,
     );
     for spot in place(bounds.shrink(2.0), &wanted, &marks) {

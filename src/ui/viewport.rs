@@ -10,8 +10,9 @@ use glam::{Vec2 as GVec2, Vec3};
 use crate::i18n::{tr, Language};
 use crate::render::callback::{Pictures, ViewCallback};
 use crate::render::ViewFrame;
-use crate::scene::camera::{intersect_plane, ndc_from_world, pointer_ray};
+use crate::scene::camera::{intersect_plane, pointer_ray};
 use crate::scene::{Camera, OrbitCamera, Scene, View};
+use crate::ui::labels::{screen_of, LABEL_SIZE};
 
 /// Pick radius around a handle, in points.
 const PICK_RADIUS: f32 = 16.0;
@@ -39,15 +40,6 @@ struct ActiveDrag {
     handle: u32,
     plane_point: Vec3,
     plane_normal: Vec3,
-}
-
-/// Screen position of a world point in `rect`, when in front of the camera.
-pub fn screen_of(clip_from_world: glam::Mat4, rect: Rect, point: Vec3) -> Option<Pos2> {
-    let ndc = ndc_from_world(clip_from_world, point)?;
-    Some(Pos2::new(
-        rect.center().x + ndc.x * rect.width() * 0.5,
-        rect.center().y - ndc.y * rect.height() * 0.5,
-    ))
 }
 
 fn ndc_of(rect: Rect, pos: Pos2) -> GVec2 {
@@ -270,9 +262,6 @@ impl OnScreen {
         pointer_ray(self.clip_from_world, ndc_of(self.rect, pos))
     }
 }
-
-/// Font size of the labels drawn over a view, in points (before the look's text factor).
-pub const LABEL_SIZE: f32 = 13.0;
 
 /// The view's labels, placed so that they stay inside the view and do not overlap (a leader
 /// line joins a label moved away from its point), each on a chip of the look's colour.

@@ -477,7 +477,7 @@ fn the_warm_up_makes_the_pipelines_a_lesson_draws_with_and_no_others() {
     // Its meshes are lit per fragment or not at all: no flat or Gouraud code is compiled,
     // and its shadow shares the meshes' shader. Its one light is directional: the lighting
     // code has no loop, attenuation or cone.
-    let phong_only = "Shading { flat: false, gouraud: false, phong: true, \
+    let phong_only = "LightingCode { flat: false, gouraud: false, phong: true, \
                       lights: LightSet { count: 1, positional: false, spot: false } }";
     assert!(
         made["perspective"]

@@ -6,7 +6,7 @@
 use glam::{Mat4, Vec3};
 
 use super::math::{project_along, projector_direction, shear};
-use super::state::VIEW_VOLUME;
+use super::state::{objects, VIEW_VOLUME};
 use super::Oblique;
 use crate::i18n::Language;
 use crate::i18n::Text;
@@ -27,32 +27,9 @@ const LAYER_DIRECT: Layers = 2;
 const LAYER_SHEARED: Layers = 4;
 const LAYER_TEXT: Layers = 8;
 
-const OBJECT_COLORS: [Rgba; 2] = [Rgba::rgb(0.9, 0.5, 0.3), Rgba::rgb(0.35, 0.7, 0.9)];
-
 /// How much more than the window the two image views show (so that what falls outside the
 /// window, and is clipped by glOrtho, is seen too).
 const IMAGE_VIEW_MARGIN: f32 = 1.5;
-
-/// The objects (mesh, world_from_object, colour), placed inside the oblique view volume for
-/// the presets (orthographic, cavalier, cabinet): their images fall inside the window, whose
-/// projectors lean towards +x and +y the farther a point is from the plane. The first, the
-/// cube, carries the followed corner.
-pub(super) fn objects() -> [(MeshKind, Mat4, Rgba); 2] {
-    [
-        (
-            MeshKind::Cube,
-            Mat4::from_translation(Vec3::new(-1.5, -1.2, -2.5))
-                * Mat4::from_scale(Vec3::splat(1.4)),
-            OBJECT_COLORS[0],
-        ),
-        (
-            MeshKind::Cylinder { segments: 32 },
-            Mat4::from_translation(Vec3::new(0.5, -1.1, -2.0))
-                * Mat4::from_scale(Vec3::new(1.2, 1.6, 1.2)),
-            OBJECT_COLORS[1],
-        ),
-    ]
-}
 
 /// The matrices the picture is drawn with: the shear H, the projection along the projectors
 /// (route A) and the world view's morph by H.

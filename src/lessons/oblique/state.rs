@@ -1,14 +1,14 @@
 //! The lesson's parameters, its link (keys in README.md), the fixed view volume and what
 //! `settle` guarantees.
 
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 
 use super::math::shear;
-use super::scene::objects;
 use super::Oblique;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::Volume;
+use crate::scene::{MeshKind, Rgba};
 
 /// The shear angle θ of H(θ, φ) (x by z); 90° with φ = 90° is orthographic.
 pub(super) const THETA: Scalar = Scalar {
@@ -67,6 +67,30 @@ pub(super) const VIEW_VOLUME: Volume = Volume {
     near: 1.0,
     far: 7.0,
 };
+
+/// The objects' colours.
+const OBJECT_COLORS: [Rgba; 2] = [Rgba::rgb(0.9, 0.5, 0.3), Rgba::rgb(0.35, 0.7, 0.9)];
+
+/// The objects (mesh, world_from_object, colour), placed inside the oblique view volume for
+/// the presets (orthographic, cavalier, cabinet): their images fall inside the window, whose
+/// projectors lean towards +x and +y the farther a point is from the plane. The first, the
+/// cube, carries the followed corner.
+pub(super) fn objects() -> [(MeshKind, Mat4, Rgba); 2] {
+    [
+        (
+            MeshKind::Cube,
+            Mat4::from_translation(Vec3::new(-1.5, -1.2, -2.5))
+                * Mat4::from_scale(Vec3::splat(1.4)),
+            OBJECT_COLORS[0],
+        ),
+        (
+            MeshKind::Cylinder { segments: 32 },
+            Mat4::from_translation(Vec3::new(0.5, -1.1, -2.0))
+                * Mat4::from_scale(Vec3::new(1.2, 1.6, 1.2)),
+            OBJECT_COLORS[1],
+        ),
+    ]
+}
 
 impl State for Oblique {
     fn fields(&mut self, f: &mut dyn Fields) {

@@ -8,8 +8,8 @@ use super::emitter::{Emitter, EmitterShape};
 use super::field::{Attractor, Field, Ground, Spring, Vortex};
 use super::integrator::Integrator;
 use super::Particles;
-use crate::lesson::fields::{Fields, Group, State};
-use crate::lesson::params::{optional, Choice, Flag, Int, OrbitParams, Scalar, Vector3, XYZ};
+use crate::lesson::fields::{optional, Fields, Group, State};
+use crate::lesson::params::{Choice, Flag, Int, OrbitParams, Scalar, Vector3, XYZ};
 
 /// Particle count: 0 (said so) to a million, on a logarithmic slider.
 pub(super) const COUNT: Int = Int {

@@ -8,36 +8,17 @@
 //! quickly, then optimised because it ran so much). A module of one entry point is written
 //! out as it is.
 //!
-//! Each program's file (`shaders/<program>.wgsl`) has a shared part, then `//// vertex` and
+//! Each program's file (`wgsl/<program>.wgsl`) has a shared part, then `//// vertex` and
 //! `//// fragment` sections; a module is the shared constants, the frame uniform, the helpers
 //! its stage calls, the shared part and that stage's section.
 
-use super::pipelines::{LightSet, Shading};
+use super::{LightSet, LightingCode, Program, Stage};
 
-/// What a pipeline draws, as far as its shaders go.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub(super) enum Program {
-    /// Meshes and their planar shadows.
-    Mesh,
-    /// Lines and round points.
-    Line,
-    Particle,
-    /// The darkening shadows' resolve over the whole view.
-    Darkening,
-}
-
-/// A pipeline stage with a shader.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub(super) enum Stage {
-    Vertex,
-    Fragment,
-}
-
-const FRAME: &str = include_str!("shaders/frame.wgsl");
-const COLOR: &str = include_str!("shaders/color.wgsl");
-const LIGHTING: &str = include_str!("shaders/lighting.wgsl");
-const UNLIT: &str = include_str!("shaders/unlit.wgsl");
-const QUAD: &str = include_str!("shaders/quad.wgsl");
+const FRAME: &str = include_str!("wgsl/frame.wgsl");
+const COLOR: &str = include_str!("wgsl/color.wgsl");
+const LIGHTING: &str = include_str!("wgsl/lighting.wgsl");
+const UNLIT: &str = include_str!("wgsl/unlit.wgsl");
+const QUAD: &str = include_str!("wgsl/quad.wgsl");
 
 const VERTEX_MARK: &str = "//// vertex\n";
 const FRAGMENT_MARK: &str = "//// fragment\n";
@@ -54,10 +35,10 @@ impl Program {
 
     fn file(self) -> &'static str {
         match self {
-            Program::Mesh => include_str!("shaders/mesh.wgsl"),
-            Program::Line => include_str!("shaders/line.wgsl"),
-            Program::Particle => include_str!("shaders/particle.wgsl"),
-            Program::Darkening => include_str!("shaders/darkening.wgsl"),
+            Program::Mesh => include_str!("wgsl/mesh.wgsl"),
+            Program::Line => include_str!("wgsl/line.wgsl"),
+            Program::Particle => include_str!("wgsl/particle.wgsl"),
+            Program::Darkening => include_str!("wgsl/darkening.wgsl"),
         }
     }
 
@@ -77,7 +58,7 @@ impl Program {
 
     /// The helper files its `stage` calls into, with `shading` (already [`Self::shading_of`]
     /// the stage): the lighting model only where the shading lights something.
-    fn helpers(self, stage: Stage, shading: Shading) -> &'static [&'static str] {
+    fn helpers(self, stage: Stage, shading: LightingCode) -> &'static [&'static str] {
         match (self, stage) {
             // Gouraud lights the vertices; flat and Phong the fragments.
             (Program::Mesh, Stage::Vertex) if shading.gouraud => &[LIGHTING],
@@ -92,30 +73,30 @@ impl Program {
 
     /// The part of `shading` its `stage` depends on: the lighting code only concerns meshes,
     /// and their vertex stage only Gouraud.
-    pub fn shading_of(self, stage: Stage, shading: Shading) -> Shading {
+    pub fn shading_of(self, stage: Stage, shading: LightingCode) -> LightingCode {
         match (self, stage) {
             // Gouraud's light is the vertex stage's.
-            (Program::Mesh, Stage::Fragment) if !(shading.flat || shading.phong) => Shading {
+            (Program::Mesh, Stage::Fragment) if !(shading.flat || shading.phong) => LightingCode {
                 lights: LightSet::default(),
                 ..shading
             },
             (Program::Mesh, Stage::Fragment) => shading,
-            (Program::Mesh, Stage::Vertex) => Shading {
+            (Program::Mesh, Stage::Vertex) => LightingCode {
                 gouraud: shading.gouraud,
                 lights: if shading.gouraud {
                     shading.lights
                 } else {
                     LightSet::default()
                 },
-                ..Shading::default()
+                ..LightingCode::default()
             },
-            _ => Shading::default(),
+            _ => LightingCode::default(),
         }
     }
 }
 
 /// The WGSL of `program`'s `stage` module with the lighting code of `shading` (for meshes).
-pub(super) fn source(program: Program, stage: Stage, shading: Shading) -> String {
+pub fn source(program: Program, stage: Stage, shading: LightingCode) -> String {
     let mut source = crate::scene::lighting::wgsl();
     if program == Program::Particle {
         source += &crate::scene::particles::wgsl();
@@ -172,7 +153,7 @@ fn sections(file: &str) -> (&str, &str, &str) {
 }
 
 #[cfg(test)]
-pub(super) mod tests {
+pub mod tests {
     use super::*;
     use egui_wgpu::wgpu::naga;
 
@@ -186,9 +167,9 @@ pub(super) mod tests {
         })
     }
 
-    fn every_shading() -> impl Iterator<Item = Shading> {
+    fn every_shading() -> impl Iterator<Item = LightingCode> {
         (0..8).flat_map(|bits| {
-            every_light_set().map(move |lights| Shading {
+            every_light_set().map(move |lights| LightingCode {
                 flat: bits & 1 != 0,
                 gouraud: bits & 2 != 0,
                 phong: bits & 4 != 0,
@@ -209,7 +190,7 @@ pub(super) mod tests {
     fn every_module_has_its_stage_s_entry_point_and_no_other() {
         for program in Program::ALL {
             for stage in [Stage::Vertex, Stage::Fragment] {
-                let source = source(program, stage, Shading::default());
+                let source = source(program, stage, LightingCode::default());
                 let (mine, other) = match stage {
                     Stage::Vertex => ("@vertex", "@fragment"),
                     Stage::Fragment => ("@fragment", "@vertex"),
@@ -256,22 +237,22 @@ pub(super) mod tests {
 
     #[test]
     fn a_stage_that_lights_nothing_carries_no_lighting_model() {
-        let phong = Shading {
+        let phong = LightingCode {
             phong: true,
             lights: one_light(false, false),
-            ..Shading::default()
+            ..LightingCode::default()
         };
         let model = "fn light_term(";
         assert!(!source(Program::Mesh, Stage::Vertex, phong).contains(model));
         assert!(source(Program::Mesh, Stage::Fragment, phong).contains(model));
-        let gouraud = Shading {
+        let gouraud = LightingCode {
             gouraud: true,
             lights: one_light(false, false),
-            ..Shading::default()
+            ..LightingCode::default()
         };
         assert!(source(Program::Mesh, Stage::Vertex, gouraud).contains(model));
         assert!(!source(Program::Mesh, Stage::Fragment, gouraud).contains(model));
-        assert!(!source(Program::Mesh, Stage::Fragment, Shading::default()).contains(model));
+        assert!(!source(Program::Mesh, Stage::Fragment, LightingCode::default()).contains(model));
         assert!(!source(Program::Mesh, Stage::Fragment, phong).contains("struct MeshIn"));
     }
 
@@ -281,10 +262,10 @@ pub(super) mod tests {
             source(
                 Program::Mesh,
                 Stage::Fragment,
-                Shading {
+                LightingCode {
                     phong: true,
                     lights,
-                    ..Shading::default()
+                    ..LightingCode::default()
                 },
             )
         };
@@ -362,7 +343,7 @@ pub(super) mod tests {
     #[test]
     fn only_mesh_modules_depend_on_the_shading() {
         let lights = one_light(true, false);
-        let gouraud = Shading {
+        let gouraud = LightingCode {
             gouraud: true,
             phong: true,
             flat: false,
@@ -371,14 +352,14 @@ pub(super) mod tests {
         assert_eq!(Program::Mesh.shading_of(Stage::Fragment, gouraud), gouraud);
         assert_eq!(
             Program::Mesh.shading_of(Stage::Vertex, gouraud),
-            Shading {
+            LightingCode {
                 gouraud: true,
                 lights,
-                ..Shading::default()
+                ..LightingCode::default()
             }
         );
         // A Gouraud-only fragment stage lights nothing: no light set tells it apart.
-        let gouraud_only = Shading {
+        let gouraud_only = LightingCode {
             phong: false,
             ..gouraud
         };
@@ -391,22 +372,22 @@ pub(super) mod tests {
         assert_eq!(
             Program::Mesh.shading_of(
                 Stage::Vertex,
-                Shading {
+                LightingCode {
                     gouraud: false,
                     ..gouraud
                 }
             ),
-            Shading::default()
+            LightingCode::default()
         );
         assert_eq!(
             Program::Line.shading_of(Stage::Fragment, gouraud),
-            Shading::default()
+            LightingCode::default()
         );
     }
 
     #[test]
     fn the_phong_model_uses_the_shared_lighting_guards() {
-        let source = source(Program::Mesh, Stage::Fragment, Shading::default());
+        let source = source(Program::Mesh, Stage::Fragment, LightingCode::default());
         assert!(source.starts_with(&crate::scene::lighting::wgsl()));
         for name in [
             "MIN_DISTANCE",

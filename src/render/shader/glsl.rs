@@ -9,13 +9,18 @@
 //! light or a shading mode the student switches on later) still goes through naga.
 //!
 //! A test writes each file again with naga, with the options wgpu's WebGL2 backend uses, and
-//! fails when a file differs (`LOUSA_WRITE_GLSL=1 cargo test --lib render::glsl` rewrites
+//! fails when a file differs (`LOUSA_WRITE_GLSL=1 cargo test --lib render::tests` rewrites
 //! them), or when a lesson's first picture needs a module that has no file.
 
 use egui_wgpu::wgpu;
 
-use super::pipelines::Shading;
-use super::sources::{Program, Stage};
+use super::{LightingCode, Program, Stage};
+
+/// The names of the written modules.
+#[cfg(test)]
+pub(crate) fn written_names() -> impl Iterator<Item = &'static str> {
+    WRITTEN.iter().map(|(name, _)| *name)
+}
 
 /// The written modules, by [`name`].
 const WRITTEN: &[(&str, &str)] = &[
@@ -41,7 +46,7 @@ const WRITTEN: &[(&str, &str)] = &[
 
 /// The name of `program`'s `stage` module with `shading` (already cut down to the part the
 /// stage depends on): its entry point, and for meshes the shading modes and lights.
-pub(super) fn name(program: Program, stage: Stage, shading: Shading) -> String {
+pub fn name(program: Program, stage: Stage, shading: LightingCode) -> String {
     let mut name = program.entry_point(stage).to_owned();
     if program == Program::Mesh {
         let modes = [
@@ -75,7 +80,7 @@ pub(super) fn name(program: Program, stage: Stage, shading: Shading) -> String {
 }
 
 /// The written GLSL of a module, if it is one of those.
-fn written(name: &str) -> Option<&'static str> {
+pub(crate) fn written(name: &str) -> Option<&'static str> {
     WRITTEN
         .iter()
         .find(|(written, _)| *written == name)
@@ -86,10 +91,10 @@ fn written(name: &str) -> Option<&'static str> {
 /// it is (WebGL2) and both stages are written; `None` otherwise, and the pipeline is made
 /// from WGSL. Both or neither: wgpu cannot match a GLSL stage's outputs with a WGSL stage's
 /// inputs.
-pub(super) fn written_program(
+pub fn written_program(
     device: &wgpu::Device,
     program: Program,
-    shading: Shading,
+    shading: LightingCode,
 ) -> Option<[&'static str; 2]> {
     // Only a WebGL2 device has the passthrough: [`features`] asks for it nowhere else (every
     // device is requested through `gpu::device_descriptor`).
@@ -105,7 +110,7 @@ pub(super) fn written_program(
 
 /// The module of `program`'s `stage` made from its written GLSL `source` (from
 /// [`written_program`]).
-pub(super) fn module(
+pub fn module(
     device: &wgpu::Device,
     program: Program,
     stage: Stage,
@@ -130,7 +135,7 @@ pub(super) fn module(
 
 /// The features to ask a device for so that [`module`] can be used: the passthrough, where
 /// the adapter is WebGL2's (natively, the GL backend speaks desktop GLSL, the others none).
-pub(super) fn features(adapter: &wgpu::Adapter) -> wgpu::Features {
+pub fn features(adapter: &wgpu::Adapter) -> wgpu::Features {
     if cfg!(target_arch = "wasm32") && adapter.get_info().backend == wgpu::Backend::Gl {
         adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS
     } else {
@@ -139,18 +144,16 @@ pub(super) fn features(adapter: &wgpu::Adapter) -> wgpu::Features {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::render::ViewFrame;
     use egui_wgpu::wgpu::naga;
-    use std::collections::BTreeSet;
 
     /// What wgpu's WebGL2 backend writes for the module (its options: GLSL ES 3.00 for
     /// WebGL, clip space adjusted, point size forced, the scene layout's uniform at slot 0).
-    fn naga_glsl(program: Program, stage: Stage, shading: Shading) -> String {
+    pub(crate) fn naga_glsl(program: Program, stage: Stage, shading: LightingCode) -> String {
         use naga::back::glsl;
-        let wgsl = super::super::sources::source(program, stage, shading);
-        let (module, info) = super::super::sources::tests::validated(&wgsl)
+        let wgsl = crate::render::shader::sources::source(program, stage, shading);
+        let (module, info) = crate::render::shader::sources::tests::validated(&wgsl)
             .unwrap_or_else(|e| panic!("{program:?} {stage:?}: {e}"));
         let options = glsl::Options {
             version: glsl::Version::Embedded {
@@ -193,79 +196,23 @@ mod tests {
         out
     }
 
-    /// Every module the first picture of each lesson (its default state, every view) draws
-    /// with, as (name, program, stage, shading).
-    fn first_pictures_modules() -> Vec<(String, Program, Stage, Shading)> {
-        let mut modules = Vec::new();
-        let mut seen = BTreeSet::new();
-        for lesson in crate::lessons::registry() {
-            for lang in [crate::i18n::Language::Pt, crate::i18n::Language::En] {
-                let scene = lesson.scene(lang);
-                for view in lesson.views(lang) {
-                    let frame = ViewFrame::new(&view, [64, 64]);
-                    let (shading, kinds) = super::super::pipelines_of(&scene, &frame);
-                    for kind in kinds {
-                        let program = kind.program();
-                        for stage in [Stage::Vertex, Stage::Fragment] {
-                            let shading = program.shading_of(stage, shading);
-                            let name = name(program, stage, shading);
-                            if seen.insert(name.clone()) {
-                                modules.push((name, program, stage, shading));
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        modules
-    }
-
-    #[test]
-    fn every_first_picture_s_module_is_written_as_naga_writes_it() {
-        let rewrite = std::env::var_os("LOUSA_WRITE_GLSL").is_some();
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/render/glsl");
-        let needed = first_pictures_modules();
-        for (name, program, stage, shading) in &needed {
-            let glsl = naga_glsl(*program, *stage, *shading);
-            if rewrite {
-                std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
-                std::fs::write(dir.join(format!("{name}.glsl")), &glsl)
-                    .unwrap_or_else(|e| panic!("{e}"));
-                continue;
-            }
-            let written = written(name)
-                .unwrap_or_else(|| panic!("{name} is drawn in a first picture but not in WRITTEN"));
-            assert!(
-                written == glsl,
-                "src/render/glsl/{name}.glsl is not what naga writes now \
-                 (LOUSA_WRITE_GLSL=1 cargo test --lib render::glsl rewrites it)"
-            );
-        }
-        let needed: BTreeSet<&str> = needed.iter().map(|(name, ..)| name.as_str()).collect();
-        let kept: BTreeSet<&str> = WRITTEN.iter().map(|(name, _)| *name).collect();
-        assert_eq!(
-            kept, needed,
-            "WRITTEN holds exactly the first pictures' modules"
-        );
-    }
-
     #[test]
     fn a_module_s_name_says_its_shading_and_lights() {
-        use super::super::pipelines::LightSet;
-        let phong = Shading {
+        use super::super::LightSet;
+        let phong = LightingCode {
             phong: true,
             lights: LightSet {
                 count: 1,
                 positional: false,
                 spot: false,
             },
-            ..Shading::default()
+            ..LightingCode::default()
         };
         assert_eq!(
             name(Program::Mesh, Stage::Fragment, phong),
             "fs_mesh-phong-1light"
         );
-        let many = Shading {
+        let many = LightingCode {
             flat: true,
             lights: LightSet {
                 count: 3,
@@ -279,7 +226,7 @@ mod tests {
             "fs_mesh-flat-phong-3lights-positional-spot"
         );
         assert_eq!(
-            name(Program::Mesh, Stage::Vertex, Shading::default()),
+            name(Program::Mesh, Stage::Vertex, LightingCode::default()),
             "vs_mesh-unlit"
         );
         assert_eq!(name(Program::Line, Stage::Vertex, phong), "vs_line");
