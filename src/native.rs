@@ -21,9 +21,10 @@ pub fn run_app(link: Option<String>) -> Result<(), String> {
         options,
         Box::new(move |cc| {
             Ok(Box::new(
-                LousaApp::new(cc, link.as_deref(), None).with_progress_store(Box::new(
-                    crate::exercise::progress::FileStore::for_user(),
-                )),
+                LousaApp::new(cc, link.as_deref(), Box::new(crate::platform::Desktop))
+                    .with_progress_store(
+                        Box::new(crate::exercise::progress::FileStore::for_user()),
+                    ),
             ))
         }),
     )

@@ -1,12 +1,17 @@
 //! The few things that differ between the browser and the desktop: the link in the address
-//! bar, and saving a file.
+//! bar, what the device remembers, full screen, the page that embeds the app, and saving a
+//! file.
 
-/// Where the app's deep link lives: the browser's address bar, or nowhere (native).
-pub trait LinkBridge {
+/// What the app asks of the platform it runs on. Every method has a default that does
+/// nothing, which is what the desktop ([`Desktop`]) does; the browser's is in `web.rs`.
+pub trait Platform {
     /// Writes the current link (e.g. `history.replaceState`).
-    fn write(&mut self, hash: &str);
+    fn write(&mut self, _hash: &str) {}
+
     /// A link the user typed or navigated to since the last call (`hashchange`).
-    fn take_external(&mut self) -> Option<String>;
+    fn take_external(&mut self) -> Option<String> {
+        None
+    }
 
     /// The link to copy for `hash`: the whole address (origin, path and hash) where there is
     /// one, so that it opens the app when pasted; the hash alone otherwise.
@@ -43,6 +48,11 @@ pub trait LinkBridge {
         false
     }
 }
+
+/// The desktop (and tests): no address bar, no page, nothing remembered between runs.
+pub struct Desktop;
+
+impl Platform for Desktop {}
 
 /// A named moment of the start-up for the browser's performance timeline (`performance.
 /// mark`; nothing natively): where the first frame's time goes.

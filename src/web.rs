@@ -7,7 +7,7 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 use crate::app::LousaApp;
-use crate::platform::LinkBridge;
+use crate::platform::Platform;
 
 /// Makes WebGL hand the GPU what has been recorded so far (the app's shader warm-up, see
 /// `render::warm_up`) now, without waiting for it: a browser may otherwise keep it until
@@ -70,9 +70,9 @@ impl WebHandle {
                         .and_then(|w| w.match_media("(pointer: coarse)").ok().flatten())
                         .is_some_and(|m| m.matches());
                     crate::ui::viewport::set_coarse_pointer(&cc.egui_ctx, coarse);
-                    let bridge = WebLinkBridge::install(cc.egui_ctx.clone());
+                    let platform = WebPlatform::install(cc.egui_ctx.clone());
                     Ok(Box::new(
-                        LousaApp::new(cc, Some(&hash), Some(Box::new(bridge)))
+                        LousaApp::new(cc, Some(&hash), Box::new(platform))
                             .with_progress_store(Box::new(crate::exercise::progress::LocalStore)),
                     ))
                 }),
@@ -166,7 +166,7 @@ impl WebHandle {
 
 /// The address bar: `history.replaceState` on every change, `hashchange` for edits; and,
 /// inside an iframe, the host page's messages (see [`host_message`]).
-struct WebLinkBridge {
+struct WebPlatform {
     external: Rc<RefCell<Option<String>>>,
     /// The origin allowed to drive the app (`host=`), the app's own when `None`.
     host: Rc<RefCell<Option<String>>>,
@@ -180,7 +180,7 @@ struct WebLinkBridge {
 /// The longest link a host page may send.
 const LONGEST_HOST_LINK: usize = 10_000;
 
-impl WebLinkBridge {
+impl WebPlatform {
     fn install(ctx: egui::Context) -> Self {
         let external = Rc::new(RefCell::new(None));
         let sink = Rc::clone(&external);
@@ -303,7 +303,7 @@ fn host_message(
     }
 }
 
-impl LinkBridge for WebLinkBridge {
+impl Platform for WebPlatform {
     fn write(&mut self, hash: &str) {
         let Some(window) = web_sys::window() else {
             return;

@@ -11,6 +11,7 @@ use egui_kittest::Harness;
 use lousa::app::LousaApp;
 use lousa::fuzz::Rng;
 use lousa::lessons::registry;
+use lousa::platform::Desktop;
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 860.0);
 
@@ -146,7 +147,7 @@ fn monkey(lesson: &str, seed: u64, frames: u64) {
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .wgpu_setup(lousa::render::gpu::software_wgpu_setup())
-        .build_eframe(move |cc| LousaApp::new(cc, Some(&link), None));
+        .build_eframe(move |cc| LousaApp::new(cc, Some(&link), Box::new(Desktop)));
     let mut rng = Rng::new(seed);
     let mut held = None;
     for frame in 0..frames {

@@ -7,6 +7,7 @@ use egui_kittest::Harness;
 use lousa::app::LousaApp;
 use lousa::i18n::Language;
 use lousa::lessons::registry;
+use lousa::platform::Desktop;
 use lousa::render::callback::pictures_drawn;
 
 fn harness(link: &str) -> Harness<'static, LousaApp> {
@@ -14,7 +15,7 @@ fn harness(link: &str) -> Harness<'static, LousaApp> {
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 860.0))
         .wgpu_setup(lousa::render::gpu::software_wgpu_setup())
-        .build_eframe(move |cc| LousaApp::new(cc, Some(&link), None));
+        .build_eframe(move |cc| LousaApp::new(cc, Some(&link), Box::new(Desktop)));
     harness.run();
     harness
 }
@@ -376,7 +377,7 @@ fn the_vertex_tracker_fits_a_narrow_window() {
         let mut harness = Harness::builder()
             .with_size(egui::vec2(width, 600.0))
             .wgpu_setup(lousa::render::gpu::software_wgpu_setup())
-            .build_eframe(|cc| LousaApp::new(cc, Some("#perspective"), None));
+            .build_eframe(|cc| LousaApp::new(cc, Some("#perspective"), Box::new(Desktop)));
         harness.run();
         for text in ["(1.00, 0.50, -4.00, 1.00)", "(0.50, 0.25, -2.00)"] {
             let node = harness.get_by_label(text);

@@ -68,7 +68,8 @@ impl LousaApp {
                             (ui.available_width() * 0.45).clamp(120.0, 260.0);
                         self.lesson_mut().controls_ui(ui, lang);
                         if let Some(chain) = self.keyed_chain(&report) {
-                            let action = chain_card(ui, lang, &report, &chain, self.playing);
+                            let action =
+                                chain_card(ui, lang, &report, &chain, self.playback.playing);
                             self.apply_chain_action(&chain.id, action);
                         }
                     });

@@ -94,7 +94,7 @@ impl LousaApp {
             self.set_presenter(None);
         } else if self.presenter.is_some() {
             if presenter.chain.is_some() {
-                self.key_chain.clone_from(&presenter.chain);
+                self.playback.key_chain.clone_from(&presenter.chain);
             }
             self.presenter = Some(presenter);
         }
@@ -184,7 +184,7 @@ impl LousaApp {
                 });
             return;
         };
-        let action = chain_card(ui, lang, report, &chain, self.playing);
+        let action = chain_card(ui, lang, report, &chain, self.playback.playing);
         self.apply_chain_action(&chain.id, action);
         let applied = chain.factors_applied(chain.step.min(chain.step_count()));
         let n = chain.factors.len();
