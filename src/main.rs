@@ -1,12 +1,7 @@
 //! The native binary: the app in a window, or the teachers' command line.
 
+use clap::Parser;
+
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match lousa::cli::parse(&args) {
-        Ok(command) => std::process::exit(lousa::cli::run(command)),
-        Err(message) => {
-            eprintln!("{message}\n\n{}", lousa::cli::USAGE);
-            std::process::exit(2);
-        }
-    }
+    std::process::exit(lousa::cli::run(lousa::cli::Cli::parse()));
 }
