@@ -411,7 +411,7 @@ await test("an exercise deep link opens it, an answer is checked, and the progre
   assert(wrong.correct === false && typeof wrong.feedback === "string", `a wrong answer: ${JSON.stringify(wrong)}`);
   const shown = JSON.parse(await page.evaluate(() => window.lousaHandle.answerExercise("not json")));
   assert(typeof shown.error === "string", "unreadable JSON is reported");
-  // The attempt is recorded (what is right is tested natively, in tests/ui.rs and tests/cli.rs).
+  // The attempt is recorded (what is right is tested natively, in tests/it/ui.rs and tests/it/cli.rs).
   const before = JSON.parse(await page.evaluate(() => window.lousaHandle.appProgress()));
   assert(before.records["perspective/image_point"].tried === 1, `one attempt recorded: ${JSON.stringify(before)}`);
   await page.reload();

@@ -4,7 +4,7 @@
 
 #[test]
 fn every_input_of_the_corpus_passes_the_fuzzing_check() {
-    let corpus = include_str!("fuzz/corpus.jsonl");
+    let corpus = include_str!("../fuzz/corpus.jsonl");
     let mut lessons = lousa::lessons::registry();
     let mut fresh = lousa::lessons::registry();
     let mut count = 0;

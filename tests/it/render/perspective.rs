@@ -5,7 +5,7 @@ use lousa::lessons::perspective::math::project;
 use lousa::lessons::perspective::{CUBE_IMAGE_COLOR, POINT_COLOR};
 use lousa::scene::palette;
 
-use crate::{assert_pixel, count_color, followed, gpu, lesson_at, pixel_of, render_view, SIZE};
+use super::{assert_pixel, count_color, followed, gpu, lesson_at, pixel_of, render_view, SIZE};
 
 #[test]
 fn projected_point_lands_where_the_closed_form_says() {

@@ -9,7 +9,7 @@ use lousa::scene::{
     LAYER_ALL,
 };
 
-use crate::{assert_pixel, gpu, pixel_of, SIZE};
+use super::{assert_pixel, gpu, pixel_of, SIZE};
 
 fn front_view(half_height: f32) -> View {
     View {

@@ -8,7 +8,7 @@ use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
 use lousa::scene::View;
 
-use crate::{assert_pixel, followed, gpu, lesson_at, pixel_of, SIZE};
+use super::{assert_pixel, followed, gpu, lesson_at, pixel_of, SIZE};
 
 /// The top view of the floor with and without the shadows, for darkening ratios.
 fn floor_with_and_without_shadows(

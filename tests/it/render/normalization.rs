@@ -5,7 +5,7 @@ use glam::{Mat4, Vec3};
 use lousa::i18n::Language;
 use lousa::render::headless::HeadlessGpu;
 
-use crate::{assert_pixel, background, followed, gpu, lesson_at, SIZE};
+use super::{assert_pixel, background, followed, gpu, lesson_at, SIZE};
 
 #[test]
 fn the_window_view_is_glortho_and_clips_what_is_outside() {
@@ -104,7 +104,7 @@ fn the_frustum_window_is_glfrustum_and_the_followed_corner_lands_where_p_says() 
     use lousa::lessons::frustum::math::{gl_frustum, Frustum};
     let mut gpu = gpu();
     let lesson = lesson_at("#frustum?l=-1.2&r=0.8&b=-0.75&t=0.75&n=1&f=6&track=c7");
-    let (picture, view) = crate::render_view(&mut gpu, lesson.as_ref(), "window");
+    let (picture, view) = super::render_view(&mut gpu, lesson.as_ref(), "window");
     let frustum = Frustum {
         left: -1.2,
         right: 0.8,

@@ -89,7 +89,7 @@ fn written_keys(lesson: &mut dyn Lesson) -> BTreeSet<String> {
 
 #[test]
 fn every_lessons_link_keys_are_documented_exactly() {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../../README.md");
     for mut lesson in registry() {
         let id = lesson.id();
         let documented = documented_keys(readme, id);

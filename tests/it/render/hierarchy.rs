@@ -5,7 +5,7 @@ use glam::Vec3;
 use lousa::i18n::Language;
 use lousa::render::headless::HeadlessGpu;
 
-use crate::{assert_pixel, background, followed, gpu, lesson_at, pixel_of, SIZE};
+use super::{assert_pixel, background, followed, gpu, lesson_at, pixel_of, SIZE};
 
 #[test]
 fn the_robot_end_effector_is_drawn_where_the_math_says() {

@@ -7,7 +7,7 @@ use lousa::lessons::particles::Particles;
 use lousa::scene::color::srgb_from_linear;
 use lousa::scene::particles::speed_color;
 
-use crate::{assert_pixel, followed, gpu, pixel_of, SIZE};
+use super::{assert_pixel, followed, gpu, pixel_of, SIZE};
 
 fn particles_at(state: &str) -> Particles {
     let mut lesson = Particles::default();

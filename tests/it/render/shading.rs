@@ -7,7 +7,7 @@ use lousa::render::headless::HeadlessGpu;
 use lousa::render::readback::Picture;
 use lousa::scene::camera::ndc_from_world;
 
-use crate::{gpu, lesson_at};
+use super::{gpu, lesson_at};
 
 fn lat_lon(direction: Vec3) -> (f32, f32) {
     let d = direction.normalize();
