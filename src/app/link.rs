@@ -336,6 +336,7 @@ pub fn is_origin(text: &str) -> bool {
 mod tests {
     use super::*;
     use crate::lessons::registry;
+    use crate::scene::WORLD_VIEW;
     use proptest::prelude::*;
 
     fn open(hash: &str) -> (AppLink, Opened, Vec<Box<dyn Lesson>>) {
@@ -422,7 +423,7 @@ mod tests {
             "#shadow?embed=1&view=world&panel=1&host=https://course.example:8443&light=1,4,1";
         let (link, opened, _) = open(hash);
         let embedding = link.embedding.clone().expect("embedded");
-        assert_eq!(embedding.view.as_deref(), Some("world"));
+        assert_eq!(embedding.view.as_deref(), Some(WORLD_VIEW));
         assert!(embedding.panel);
         assert_eq!(
             embedding.host.as_deref(),

@@ -19,7 +19,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::new(perspective::Perspective::default()),
         Box::new(shadow::Shadow::default()),
         Box::new(ortho::Ortho::default()),
-        Box::new(frustum::PerspectiveNormalization::default()),
+        Box::new(frustum::Frustum::default()),
         Box::new(oblique::Oblique::default()),
         Box::new(instances::Instances::default()),
         Box::new(robot::Robot::default()),

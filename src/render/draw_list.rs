@@ -454,12 +454,15 @@ pub fn mesh_raw(world_from_object: Mat4, material: &crate::scene::Material) -> M
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{Camera, Material, OrbitCamera, ShadowDraw, LAYER_WORLD};
+    use crate::scene::{Camera, Material, OrbitCamera, ShadowDraw, LAYER_WORLD, WORLD_VIEW};
     use glam::Vec3;
 
     fn frame() -> ViewFrame {
         let camera = Camera::Orbit(OrbitCamera::new(Vec3::ZERO, 30.0, 20.0, 10.0));
-        ViewFrame::new(&View::new("world", "world", camera, LAYER_WORLD), [64, 48])
+        ViewFrame::new(
+            &View::new(WORLD_VIEW, "World", camera, LAYER_WORLD),
+            [64, 48],
+        )
     }
 
     fn shadow(paint: ShadowPaint, pass: u8) -> ShadowDraw {

@@ -27,6 +27,10 @@ pub const LAYER_IMAGE: Layers = 2;
 /// Everything.
 pub const LAYER_ALL: Layers = u32::MAX;
 
+/// The id of the view every lesson has: the 3D world from an orbiting camera (a link's
+/// `view=` and the `orbit_<view>` keys name it).
+pub const WORLD_VIEW: &str = "world";
+
 /// How a surface is lit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum ShadingMode {

@@ -378,13 +378,14 @@ impl Fields for Setter<'_> {
 mod tests {
     use super::super::{keys, State};
     use super::*;
-    use crate::lessons::frustum::PerspectiveNormalization;
+    use crate::lessons::frustum::Frustum;
     use crate::lessons::shading::Shading;
+    use crate::scene::WORLD_VIEW;
     use crate::url_state::Warning;
 
     #[test]
     fn a_group_is_written_only_while_it_applies_and_its_keys_need_what_writes_them() {
-        let mut frustum = PerspectiveNormalization::default();
+        let mut frustum = Frustum::default();
         let link = frustum.state_query();
         assert!(
             link.starts_with("mode=frustum&l=") && !link.contains("fovy"),
@@ -449,7 +450,7 @@ mod tests {
             .find(|k| k.key == "l3cut")
             .map(|k| k.needs);
         assert_eq!(cut, Some(vec!["l3=spot".to_owned()]));
-        let frustum_keys: Vec<String> = keys(&mut PerspectiveNormalization::default())
+        let frustum_keys: Vec<String> = keys(&mut Frustum::default())
             .into_iter()
             .map(|k| k.key)
             .collect();
@@ -470,7 +471,7 @@ mod tests {
         let turned = OrbitCamera::new(glam::Vec3::ZERO, 12.0, 500.0, 3.0);
         lesson.set_orbit("top", turned);
         assert!(lesson.state_query().ends_with("yaw=55&pitch=20&dist=10"));
-        lesson.set_orbit("world", turned);
+        lesson.set_orbit(WORLD_VIEW, turned);
         let link = lesson.state_query();
         assert!(link.ends_with("yaw=12&pitch=89&dist=3"), "{link}");
     }

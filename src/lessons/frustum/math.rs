@@ -16,7 +16,7 @@ use crate::math::mat4_from_rows;
 /// glFrustum's arguments: the near rectangle [left, right] × [bottom, top] at distance near,
 /// and the far plane at distance far (both along −z, in front of the eye).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Frustum {
+pub struct Planes {
     pub left: f32,
     pub right: f32,
     pub bottom: f32,
@@ -41,7 +41,7 @@ pub enum Degenerate {
     AspectNotPositive,
 }
 
-impl Frustum {
+impl Planes {
     /// Whether glFrustum's matrix exists for these planes.
     pub fn check(&self) -> Result<(), Degenerate> {
         if self.near <= 0.0 {
@@ -93,7 +93,7 @@ pub fn from_perspective(
     aspect: f32,
     near: f32,
     far: f32,
-) -> Result<Frustum, Degenerate> {
+) -> Result<Planes, Degenerate> {
     if !(fovy_deg > 0.0 && fovy_deg < 180.0) {
         return Err(Degenerate::FovyOutOfRange);
     }
@@ -102,7 +102,7 @@ pub fn from_perspective(
     }
     let top = near * (f64::from(fovy_deg).to_radians() * 0.5).tan() as f32;
     let right = aspect * top;
-    let frustum = Frustum {
+    let frustum = Planes {
         left: -right,
         right,
         bottom: -top,
@@ -127,7 +127,7 @@ pub fn perspective_normalization(near: f32, far: f32) -> Mat4 {
 }
 
 /// The factors S, T, N of P = S · T · N, left to right as written.
-pub fn factors(f: &Frustum) -> Result<[Mat4; 3], Degenerate> {
+pub fn factors(f: &Planes) -> Result<[Mat4; 3], Degenerate> {
     f.check()?;
     let box_volume = f.box_after_division();
     let s = to_cube(&box_volume).map_err(|_| Degenerate::NearEqualsFar)?;
@@ -139,13 +139,13 @@ pub fn factors(f: &Frustum) -> Result<[Mat4; 3], Degenerate> {
 }
 
 /// P = S · T · N.
-pub fn frustum_matrix(f: &Frustum) -> Result<Mat4, Degenerate> {
+pub fn frustum_matrix(f: &Planes) -> Result<Mat4, Degenerate> {
     let [s, t, n] = factors(f)?;
     Ok(s * t * n)
 }
 
 /// glFrustum's matrix as its manual page writes it, for comparison.
-pub fn gl_frustum(f: &Frustum) -> Result<Mat4, Degenerate> {
+pub fn gl_frustum(f: &Planes) -> Result<Mat4, Degenerate> {
     f.check()?;
     let (l, r, b, t, n, fa) = (f.left, f.right, f.bottom, f.top, f.near, f.far);
     Ok(mat4_from_rows([
@@ -175,8 +175,8 @@ mod tests {
     use glam::Vec4;
     use proptest::prelude::*;
 
-    fn asymmetric() -> Frustum {
-        Frustum {
+    fn asymmetric() -> Planes {
+        Planes {
             left: -1.2,
             right: 0.8,
             bottom: -0.5,
@@ -256,7 +256,7 @@ mod tests {
     #[test]
     fn degenerate_planes_are_named() {
         let f = asymmetric();
-        let with = |g: &dyn Fn(&mut Frustum)| {
+        let with = |g: &dyn Fn(&mut Planes)| {
             let mut x = f;
             g(&mut x);
             frustum_matrix(&x)
@@ -303,7 +303,7 @@ mod tests {
             l in -3.0f32..-0.2, r in 0.2f32..3.0, b in -3.0f32..-0.2, t in 0.2f32..3.0,
             n in 0.1f32..2.0, depth in 0.5f32..10.0,
         ) {
-            let f = Frustum { left: l, right: r, bottom: b, top: t, near: n, far: n + depth };
+            let f = Planes { left: l, right: r, bottom: b, top: t, near: n, far: n + depth };
             let p = frustum_matrix(&f).expect("defined");
             // A point of the frustum: on the near rectangle at (x, y) in [−1, 1], pushed to
             // depth between near and far.

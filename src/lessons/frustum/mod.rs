@@ -15,7 +15,7 @@ mod scene;
 mod state;
 mod ui;
 
-use self::math::Frustum;
+use self::math::Planes;
 use self::state::{
     Mode, ASPECT, BOTTOM, CAMERA, CHAIN, FAR, FOVY, LEFT, MORPH, NEAR, RIGHT, TOP, TRACK,
 };
@@ -28,10 +28,10 @@ fn catalog() -> &'static Catalog {
 }
 
 /// The lesson and its state.
-pub struct PerspectiveNormalization {
+pub struct Frustum {
     mode: Mode,
     /// glFrustum's planes (in field-of-view mode only near and far are used).
-    planes: Frustum,
+    planes: Planes,
     fovy_deg: f32,
     aspect: f32,
     step: usize,
@@ -40,12 +40,12 @@ pub struct PerspectiveNormalization {
     tracked: u8,
     camera: OrbitCamera,
     /// The last frustum that exists: the picture keeps it while there is none.
-    last_valid: Frustum,
+    last_valid: Planes,
 }
 
-impl Default for PerspectiveNormalization {
+impl Default for Frustum {
     fn default() -> Self {
-        let planes = Frustum {
+        let planes = Planes {
             left: LEFT.default,
             right: RIGHT.default,
             bottom: BOTTOM.default,
@@ -67,7 +67,7 @@ impl Default for PerspectiveNormalization {
     }
 }
 
-impl Lesson for PerspectiveNormalization {
+impl Lesson for Frustum {
     fn id(&self) -> &'static str {
         "frustum"
     }

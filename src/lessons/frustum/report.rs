@@ -2,9 +2,9 @@
 //! chain S·T·N·p ÷ w on the followed corner, the clipping tests in homogeneous coordinates,
 //! its depth in the cube, and a notice for every degenerate frustum.
 
-use super::math::{clip_tests, depth_ndc, frustum_matrix, gl_frustum, Degenerate, Frustum};
+use super::math::{clip_tests, depth_ndc, frustum_matrix, gl_frustum, Degenerate, Planes};
 use super::state::{factor_values, Mode, CHAIN};
-use super::PerspectiveNormalization;
+use super::Frustum;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Explain, Lesson};
@@ -18,7 +18,7 @@ const FACTOR_IDS: [&str; 3] = ["S", "T", "N"];
 /// plane: the lesson says so.
 const DEPTH_PRECISION_RATIO: f32 = 0.01;
 
-impl Explain for PerspectiveNormalization {
+impl Explain for Frustum {
     fn report(&self, lang: Language) -> Report {
         let t = self.text(lang);
         let undefined = t.get("undefined_frustum");
@@ -86,7 +86,7 @@ fn factor_matrices(t: Text, factors: &[crate::report::MatrixValue; 3]) -> Vec<Ma
 }
 
 /// P = S·T·N, and the manual page's glFrustum (the same matrix, computed by its formula).
-fn product_matrices(t: Text, f: &Frustum, mode: Mode) -> Vec<MatrixEntry> {
+fn product_matrices(t: Text, f: &Planes, mode: Mode) -> Vec<MatrixEntry> {
     let p = frustum_matrix(f).map_err(|_| t.get("undefined_frustum").to_owned());
     let manual = gl_frustum(f).map_err(|_| t.get("undefined_frustum").to_owned());
     let manual_name = match mode {
@@ -112,7 +112,7 @@ fn product_matrices(t: Text, f: &Frustum, mode: Mode) -> Vec<MatrixEntry> {
 
 /// The followed vertex in clip coordinates, each of the six clipping tests, and its depth
 /// in the cube.
-fn clipping_facts(t: Text, f: &Frustum, vertex: glam::Vec3) -> Vec<Fact> {
+fn clipping_facts(t: Text, f: &Planes, vertex: glam::Vec3) -> Vec<Fact> {
     let Ok(p) = frustum_matrix(f) else {
         return Vec::new();
     };
@@ -152,7 +152,7 @@ mod tests {
 
     #[test]
     fn the_product_shown_is_glfrustum_and_every_degenerate_frustum_explains_itself() {
-        let lesson = PerspectiveNormalization::default();
+        let lesson = Frustum::default();
         let report = lesson.report(Language::En);
         let p = report.matrix("P").and_then(|m| m.value.clone().ok());
         let manual = report
@@ -168,7 +168,7 @@ mod tests {
             ("mode=perspective&fovy=180", "notice_fovy"),
             ("mode=perspective&aspect=0", "notice_aspect"),
         ] {
-            let mut lesson = PerspectiveNormalization::default();
+            let mut lesson = Frustum::default();
             assert!(lesson.load_state(state).is_empty(), "{state}");
             let report = lesson.report(Language::En);
             let text = lesson.text(Language::En).get(key);

@@ -5,14 +5,16 @@
 
 use glam::{Mat4, Vec3};
 
-use super::math::{frustum_matrix, Frustum};
-use super::PerspectiveNormalization;
+use super::math::{frustum_matrix, Planes};
+use super::Frustum;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
-use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
+use crate::scene::{
+    Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
+};
 
 /// The morphing scene (world and side views).
 const LAYER_MORPH: Layers = LAYER_WORLD;
@@ -69,7 +71,7 @@ fn through(m: Mat4, p: Vec3) -> Vec3 {
     }
 }
 
-impl Picture for PerspectiveNormalization {
+impl Picture for Frustum {
     fn scene(&self, lang: Language) -> Scene {
         let t = self.text(lang);
         let frustum = self.picture_frustum();
@@ -89,7 +91,7 @@ impl Picture for PerspectiveNormalization {
         let p = frustum_matrix(&frustum).unwrap_or(Mat4::IDENTITY);
         vec![
             View::new(
-                "world",
+                WORLD_VIEW,
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_MORPH | LAYER_TEXT,
@@ -110,10 +112,10 @@ impl Picture for PerspectiveNormalization {
     }
 }
 
-impl PerspectiveNormalization {
+impl Frustum {
     /// The frustum's edges where the morph has taken them, and (once S is applied) the
     /// canonical cube where they end up.
-    fn add_frustum_and_cube(&self, scene: &mut Scene, t: Text, f: &Frustum, transform: Mat4) {
+    fn add_frustum_and_cube(&self, scene: &mut Scene, t: Text, f: &Planes, transform: Mat4) {
         let corners = f.corners().map(|c| through(transform, c));
         scene.box_edges(&corners, VOLUME, 2.5, LAYER_MORPH);
         scene.label(
@@ -172,7 +174,7 @@ fn add_objects(scene: &mut Scene, transform: Mat4) {
 }
 
 /// The side view (−z across to the left, y up), fitted to the eye, the frustum and the cube.
-fn side_camera(f: &Frustum) -> Camera {
+fn side_camera(f: &Planes) -> Camera {
     let scale = f.far / f.near;
     let y0 = (f.bottom * scale).min(f.bottom).min(-1.0);
     let y1 = (f.top * scale).max(f.top).max(1.0);
@@ -196,7 +198,7 @@ mod tests {
 
     #[test]
     fn the_window_projects_with_the_p_shown_and_the_morph_ends_on_the_cube() {
-        let lesson = PerspectiveNormalization::default();
+        let lesson = Frustum::default();
         let report = lesson.report(Language::Pt);
         let p = report
             .matrix("P")
@@ -207,7 +209,7 @@ mod tests {
         assert_eq!(window.camera.clip_from_eye(1.0), p);
         // With every factor applied and the morph at 1, the frustum's corners are drawn on
         // the canonical cube's.
-        let mut at_clip = PerspectiveNormalization::default();
+        let mut at_clip = Frustum::default();
         at_clip.load_state("step=3&m=1");
         let frustum = at_clip.picture_frustum();
         let transform = at_clip.scene_transform(&frustum);

@@ -1,10 +1,11 @@
 //! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
 
+use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
-use super::math::{factors, from_perspective, Degenerate, Frustum};
+use super::math::{factors, from_perspective, Degenerate, Planes};
 use super::scene::objects;
-use super::PerspectiveNormalization;
+use super::Frustum;
 use crate::lesson::fields::Group;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Choice, Corner, OrbitParams, Scalar};
@@ -49,7 +50,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 12.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 
 /// How the frustum is given: by its six planes (glFrustum) or by a field of view
@@ -70,7 +71,7 @@ pub(super) const MODE: Choice<Mode> = Choice {
     default: Mode::Planes,
 };
 
-impl State for PerspectiveNormalization {
+impl State for Frustum {
     /// The planes or the field of view, whichever gives the frustum, then near and far.
     fn fields(&mut self, f: &mut dyn Fields) {
         MODE.visit(f, &mut self.mode);
@@ -113,9 +114,9 @@ impl State for PerspectiveNormalization {
     }
 }
 
-impl PerspectiveNormalization {
+impl Frustum {
     /// The frustum the state describes, or why there is none.
-    pub(super) fn frustum(&self) -> Result<Frustum, Degenerate> {
+    pub(super) fn frustum(&self) -> Result<Planes, Degenerate> {
         match self.mode {
             Mode::Planes => self.planes.check().map(|()| self.planes),
             Mode::FieldOfView => from_perspective(
@@ -128,7 +129,7 @@ impl PerspectiveNormalization {
     }
 
     /// The frustum the picture is drawn with (the last valid one while there is none).
-    pub(super) fn picture_frustum(&self) -> Frustum {
+    pub(super) fn picture_frustum(&self) -> Planes {
         self.frustum().unwrap_or(self.last_valid)
     }
 
@@ -144,7 +145,7 @@ impl PerspectiveNormalization {
     /// The matrix the world view applies to the scene: the factors applied so far, morphed
     /// in. It is projective, and every in-between matrix keeps w > 0 inside the frustum
     /// (w = 1 − t − t·z with z < 0), so the GPU's division by w draws what it does.
-    pub(super) fn scene_transform(&self, frustum: &Frustum) -> Mat4 {
+    pub(super) fn scene_transform(&self, frustum: &Planes) -> Mat4 {
         let values = factor_values(frustum, "");
         let applied = partial_product(&values, self.step).unwrap_or(Mat4::IDENTITY);
         morph(applied, self.morph)
@@ -152,7 +153,7 @@ impl PerspectiveNormalization {
 }
 
 /// The factors S, T, N of a frustum (each `undefined` while there is no frustum).
-pub(super) fn factor_values(frustum: &Frustum, undefined: &str) -> [MatrixValue; 3] {
+pub(super) fn factor_values(frustum: &Planes, undefined: &str) -> [MatrixValue; 3] {
     match factors(frustum) {
         Ok(f) => f.map(Ok),
         Err(_) => std::array::from_fn(|_| Err(undefined.to_owned())),
@@ -169,7 +170,7 @@ mod tests {
             "mode=frustum&l=-1&r=0.5&b=-0.6&t=0.7&n=0.8&f=9&step=2&m=0.5&track=c3&yaw=10&pitch=20&dist=14",
             "mode=perspective&fovy=45&aspect=1.5&n=0.5&f=20&step=4&m=1&track=c7&yaw=60&pitch=20&dist=12",
         ] {
-            let mut lesson = PerspectiveNormalization::default();
+            let mut lesson = Frustum::default();
             assert!(lesson.load_state(link).is_empty(), "{link}");
             assert_eq!(lesson.state_query(), link);
         }
@@ -177,7 +178,7 @@ mod tests {
 
     #[test]
     fn the_field_of_view_gives_the_planes() {
-        let mut lesson = PerspectiveNormalization::default();
+        let mut lesson = Frustum::default();
         lesson.load_state("mode=perspective&fovy=90&aspect=2&n=1&f=10");
         let f = lesson.frustum().expect("defined");
         assert!((f.top - 1.0).abs() < 1e-5 && (f.right - 2.0).abs() < 1e-5);

@@ -5,7 +5,7 @@ use egui::{Color32, Pos2, Sense, Stroke, Vec2};
 
 use super::math::depth_ndc;
 use super::state::{Mode, ASPECT, BOTTOM, CAMERA, FAR, FOVY, LEFT, MODE, MORPH, NEAR, RIGHT, TOP};
-use super::PerspectiveNormalization;
+use super::Frustum;
 use crate::i18n::{Language, Text};
 use crate::lesson::State;
 use crate::lesson::{Controls, Lesson};
@@ -26,7 +26,7 @@ const PRESETS: [(&str, &str); 3] = [
     ),
 ];
 
-impl Controls for PerspectiveNormalization {
+impl Controls for Frustum {
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Language) {
         let t = self.text(lang);
         ui.horizontal_wrapped(|ui| {
@@ -79,7 +79,7 @@ impl Controls for PerspectiveNormalization {
     }
 }
 
-impl PerspectiveNormalization {
+impl Frustum {
     /// z_ndc against z_eye from near to far: most of [−1, 1] is spent close to the near
     /// plane, and the followed corner's depth is marked.
     fn depth_plot(&self, ui: &mut egui::Ui, t: Text) {
@@ -158,7 +158,7 @@ mod tests {
     #[test]
     fn every_preset_opens_without_a_warning() {
         for (_, link) in PRESETS {
-            let mut lesson = PerspectiveNormalization::default();
+            let mut lesson = Frustum::default();
             assert!(lesson.load_state(link).is_empty(), "{link}");
         }
     }

@@ -12,7 +12,9 @@ use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::numfmt::num;
 use crate::scene::palette::{BACKGROUND, FLOOR, TEXT, VOLUME};
-use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
+use crate::scene::{
+    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
+};
 
 /// The text labels, world view only.
 const LAYER_TEXT: Layers = 2;
@@ -83,7 +85,7 @@ impl Picture for Instances {
         };
         vec![
             View {
-                id: "world",
+                id: WORLD_VIEW,
                 title: t.get("view_world").to_owned(),
                 camera: Camera::Orbit(self.camera),
                 layers: LAYER_WORLD | LAYER_TEXT,

@@ -1,6 +1,7 @@
 //! The lesson's parameters, its link (keys in README.md; the table's rows are `i1` … `i8`),
 //! what `settle` guarantees, and the handles: a row's to move and select it, the chassis'.
 
+use crate::scene::WORLD_VIEW;
 use glam::Vec3;
 
 use super::math::{Instance, Symbol, SYMBOLS};
@@ -98,7 +99,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 25.0,
     distance: 13.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 
 pub(super) const HANDLE_CHASSIS: u32 = 1;

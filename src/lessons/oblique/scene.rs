@@ -16,7 +16,7 @@ use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, VOLUME};
 use crate::scene::{
     Camera, Layers, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View,
-    LAYER_WORLD,
+    LAYER_WORLD, WORLD_VIEW,
 };
 
 /// The 3D scene (world view).
@@ -75,7 +75,7 @@ impl Picture for Oblique {
         let image = Camera::through(image_projection());
         vec![
             View::new(
-                "world",
+                WORLD_VIEW,
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_3D | LAYER_TEXT,

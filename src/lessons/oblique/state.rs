@@ -8,7 +8,7 @@ use super::Oblique;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::Volume;
-use crate::scene::{MeshKind, Rgba};
+use crate::scene::{MeshKind, Rgba, WORLD_VIEW};
 
 /// The shear angle θ of H(θ, φ) (x by z); 90° with φ = 90° is orthographic.
 pub(super) const THETA: Scalar = Scalar {
@@ -44,7 +44,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 12.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 /// `M_orth·S·T·H`: how many factors are applied, 0 … 4 (H first).
 pub(super) const CHAIN: Chain = Chain {

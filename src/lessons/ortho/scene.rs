@@ -15,7 +15,9 @@ use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::clip::{box_half_spaces, clip_mesh};
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
-use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
+use crate::scene::{
+    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
+};
 
 /// The morphing scene (world and top views).
 const LAYER_MORPH: Layers = LAYER_WORLD;
@@ -95,7 +97,7 @@ impl Picture for Ortho {
         let p = normalization(&volume).unwrap_or(Mat4::IDENTITY);
         vec![
             View::new(
-                "world",
+                WORLD_VIEW,
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_MORPH | LAYER_TEXT,

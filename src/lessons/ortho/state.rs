@@ -1,6 +1,7 @@
 //! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
 //! morph's animation and the matrix the morphing scene is drawn with.
 
+use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
 use super::math::{m_orth, morph, to_centre, to_cube, Volume};
@@ -42,7 +43,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 22.0,
     distance: 11.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 
 /// The factors M_orth, S, T of a volume (S is `undefined` while the volume is flat).

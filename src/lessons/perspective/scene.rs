@@ -14,7 +14,7 @@ use crate::numfmt::{num, vec3};
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, TEXT};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View, LAYER_IMAGE,
-    LAYER_WORLD,
+    LAYER_WORLD, WORLD_VIEW,
 };
 
 /// Lesson-specific layers: labels that only the top or the side view shows.
@@ -85,7 +85,7 @@ impl Picture for Perspective {
         let image_half = self.image_half(projection.as_ref(), d);
         vec![
             View::new(
-                "world",
+                WORLD_VIEW,
                 t.get("view_world"),
                 Camera::Orbit(self.camera),
                 LAYER_WORLD | LAYER_WORLD_TEXT,

@@ -1,5 +1,6 @@
 //! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
 
+use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
 use super::math::{project, simple_perspective, Projection};
@@ -71,7 +72,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 20.0,
     distance: 10.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 
 pub(super) const HANDLE_P: u32 = 0;

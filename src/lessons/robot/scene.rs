@@ -17,7 +17,9 @@ use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::hierarchy::{traversal, StackOp};
 use crate::scene::palette::{BACKGROUND, FLOOR, FOLLOWED};
-use crate::scene::{Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
+use crate::scene::{
+    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
+};
 
 /// The text labels, world view only.
 const LAYER_TEXT: Layers = 2;
@@ -59,7 +61,7 @@ impl Picture for Robot {
         let t = self.text(lang);
         vec![
             View {
-                id: "world",
+                id: WORLD_VIEW,
                 title: t.get("view_world").to_owned(),
                 camera: Camera::Orbit(self.camera),
                 layers: LAYER_WORLD | LAYER_TEXT,

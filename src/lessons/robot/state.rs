@@ -1,6 +1,7 @@
 //! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
 //! relationship tree, and dragging the joints (the tip by inverse kinematics).
 
+use crate::scene::WORLD_VIEW;
 use glam::Vec3;
 
 use super::math::{
@@ -60,7 +61,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 18.0,
     distance: 21.0,
     min_distance: 1.0,
-    views: &["world"],
+    views: &[WORLD_VIEW],
 };
 
 /// The tree's nodes, as the traversal and the report name them.

@@ -272,6 +272,7 @@ mod tests {
     use super::*;
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
+    use crate::scene::WORLD_VIEW;
 
     #[test]
     fn a_point_on_the_far_side_of_the_sphere_is_lit_with_its_outward_normal() {
@@ -323,7 +324,7 @@ mod tests {
             behind.is_some(),
             "the ray must reach the floor behind the cylinder"
         );
-        lesson.click("world", origin, direction);
+        lesson.click(WORLD_VIEW, origin, direction);
         assert_eq!(lesson.picked, before, "picked through the cylinder");
         let text = lesson
             .text(Language::En)
@@ -332,7 +333,7 @@ mod tests {
         let notices = lesson.report(Language::En).notices;
         assert!(notices.iter().any(|n| n.text == text));
         // A click on the sphere picks it and clears the notice.
-        lesson.click("world", Vec3::new(0.0, 0.0, 8.0), Vec3::NEG_Z);
+        lesson.click(WORLD_VIEW, Vec3::new(0.0, 0.0, 8.0), Vec3::NEG_Z);
         assert!(matches!(lesson.picked, Picked::Sphere { .. }));
         assert!(!lesson
             .report(Language::En)

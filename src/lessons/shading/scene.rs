@@ -12,7 +12,9 @@ use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::palette::BACKGROUND_DARK;
-use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, ShadingMode, View};
+use crate::scene::{
+    Camera, Layers, Material, MeshKind, Rgba, Scene, ShadingMode, View, WORLD_VIEW,
+};
 
 /// The four pictures: the sum, and each term alone.
 pub const LAYER_SUM: Layers = 1;
@@ -66,7 +68,7 @@ impl Picture for Shading {
         let mode = t.get(mode_key(self.mode)).to_owned();
         vec![
             view(
-                "world",
+                WORLD_VIEW,
                 t.fill("view_sum", &[("mode", mode)]),
                 LAYER_SUM | LAYER_MARKS,
             ),

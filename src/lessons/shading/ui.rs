@@ -7,6 +7,7 @@ use super::Shading;
 use crate::i18n::Language;
 use crate::lesson::State;
 use crate::lesson::{Controls, Lesson};
+use crate::scene::WORLD_VIEW;
 use glam::Vec3;
 
 impl Controls for Shading {
@@ -53,7 +54,7 @@ impl Controls for Shading {
     }
 
     fn click(&mut self, view: &str, ray_origin: Vec3, ray_direction: Vec3) {
-        if view == "world" {
+        if view == WORLD_VIEW {
             self.pick_on_ray(ray_origin, ray_direction);
         }
     }

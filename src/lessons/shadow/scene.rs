@@ -25,7 +25,7 @@ use crate::scene::mesh::MeshData;
 use crate::scene::palette::FOLLOWED;
 use crate::scene::{
     darkening_per_pass, Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene,
-    ShadowDraw, ShadowPaint, View, LAYER_WORLD,
+    ShadowDraw, ShadowPaint, View, LAYER_WORLD, WORLD_VIEW,
 };
 
 /// Shadows with N light samples (the world view at the last step, and the top view).
@@ -115,7 +115,7 @@ impl Picture for Shadow {
         );
         vec![
             View::new(
-                "world",
+                WORLD_VIEW,
                 world_title,
                 Camera::Orbit(world_camera),
                 world_layers,

@@ -6,7 +6,7 @@ use super::math::{dips_below_floor, reaches_light, shadow_matrix};
 use super::Shadow;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, CornerHandles, Int, OrbitParams, Scalar, Vector3, XYZ};
-use crate::scene::{MeshKind, Rgba};
+use crate::scene::{MeshKind, Rgba, WORLD_VIEW};
 
 /// The point light L.
 pub(super) const LIGHT: Vector3 = Vector3 {
@@ -83,7 +83,7 @@ pub(super) const CAMERA: OrbitParams = OrbitParams {
     pitch_deg: 28.0,
     distance: 15.0,
     min_distance: 1.0,
-    views: &["world", "hard"],
+    views: &[WORLD_VIEW, "hard"],
 };
 
 pub(super) const HANDLE_LIGHT: u32 = 0;

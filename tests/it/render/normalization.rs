@@ -101,11 +101,11 @@ fn oblique_projection_by_projectors_and_by_shear_give_the_same_image() {
 
 #[test]
 fn the_frustum_window_is_glfrustum_and_the_followed_corner_lands_where_p_says() {
-    use lousa::lessons::frustum::math::{gl_frustum, Frustum};
+    use lousa::lessons::frustum::math::{gl_frustum, Planes};
     let mut gpu = gpu();
     let lesson = lesson_at("#frustum?l=-1.2&r=0.8&b=-0.75&t=0.75&n=1&f=6&track=c7");
     let (picture, view) = super::render_view(&mut gpu, lesson.as_ref(), "window");
-    let frustum = Frustum {
+    let frustum = Planes {
         left: -1.2,
         right: 0.8,
         bottom: -0.75,

@@ -4,9 +4,9 @@
 
 use glam::{Mat4, Vec3};
 
-use super::math::{depth_ndc, factors, frustum_matrix, Frustum};
+use super::math::{depth_ndc, factors, frustum_matrix, Planes};
 use super::state::Mode;
-use super::PerspectiveNormalization;
+use super::Frustum;
 use crate::exercise::numbers::{rows4, show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
 use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts};
@@ -27,8 +27,8 @@ const PLACE_TOLERANCE: f64 = 0.01;
 /// glFrustum's planes from the seed: the widths r − l, t − b and the depth f − n powers of
 /// two, so every entry of P is a short decimal; redrawn while the lesson's math says the
 /// frustum does not exist.
-fn draw_frustum(seeded: &mut Seeded) -> Frustum {
-    let fallback = Frustum {
+fn draw_frustum(seeded: &mut Seeded) -> Planes {
+    let fallback = Planes {
         left: -1.0,
         right: 1.0,
         bottom: -1.0,
@@ -44,7 +44,7 @@ fn draw_frustum(seeded: &mut Seeded) -> Frustum {
             let bottom = seeded.stepped(-height, 0.0, 0.5);
             let near = seeded.pick(&[0.5, 1.0, 2.0]);
             let far = near + seeded.pick(&[1.0, 2.0, 4.0]);
-            let candidate = Frustum {
+            let candidate = Planes {
                 left: left as f32,
                 right: (left + width) as f32,
                 bottom: bottom as f32,
@@ -58,7 +58,7 @@ fn draw_frustum(seeded: &mut Seeded) -> Frustum {
 }
 
 /// The planes as given numbers.
-fn planes_given(f: &Frustum) -> Vec<(String, Given)> {
+fn planes_given(f: &Planes) -> Vec<(String, Given)> {
     [
         ("l", f.left),
         ("r", f.right),
@@ -73,7 +73,7 @@ fn planes_given(f: &Frustum) -> Vec<(String, Given)> {
 }
 
 /// The planes as placeholders.
-fn planes_args(f: &Frustum) -> Vec<(&'static str, String)> {
+fn planes_args(f: &Planes) -> Vec<(&'static str, String)> {
     vec![
         ("l", show(f64::from(f.left))),
         ("r", show(f64::from(f.right))),
@@ -85,29 +85,29 @@ fn planes_args(f: &Frustum) -> Vec<(&'static str, String)> {
 }
 
 /// The lesson's link for these planes, the chain at `step`.
-fn planes_link(f: &Frustum, step: usize) -> String {
-    link(PerspectiveNormalization {
+fn planes_link(f: &Planes, step: usize) -> String {
+    link(Frustum {
         mode: Mode::Planes,
         planes: *f,
         step,
-        ..PerspectiveNormalization::default()
+        ..Frustum::default()
     })
 }
 
 /// The lesson's link for gluPerspective's field of view, aspect, near and far.
 fn perspective_link(fovy_deg: f64, aspect: f64, near: f64, far: f64) -> String {
-    let mut lesson = PerspectiveNormalization {
+    let mut lesson = Frustum {
         mode: Mode::FieldOfView,
         fovy_deg: fovy_deg as f32,
         aspect: aspect as f32,
         step: 4,
-        ..PerspectiveNormalization::default()
+        ..Frustum::default()
     };
     (lesson.planes.near, lesson.planes.far) = (near as f32, far as f32);
     link(lesson)
 }
 
-fn link(mut lesson: PerspectiveNormalization) -> String {
+fn link(mut lesson: Frustum) -> String {
     lesson.settle();
     lesson.state_query()
 }
@@ -160,7 +160,7 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
 /// A point in front of the eye, and where P sends it: its NDC drawn on a half-unit grid (so
 /// that p is short too), at the near plane, twice as deep, or at the far plane; redrawn while
 /// w is not positive (a point at or behind the eye's plane).
-fn draw_point(seeded: &mut Seeded, f: &Frustum, p: &Mat4) -> Vec3 {
+fn draw_point(seeded: &mut Seeded, f: &Planes, p: &Mat4) -> Vec3 {
     seeded
         .attempt(|seeded| {
             let x = seeded.stepped(-1.5, 1.5, 0.5) as f32;
@@ -274,7 +274,7 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
 /// The top and right of the frustum gluPerspective gives in the state's field of view
 /// (undefined in the planes mode, or where the lesson says there is no frustum).
 fn perspective_planes(state: &str) -> Option<Vec<f64>> {
-    let mut lesson = PerspectiveNormalization::default();
+    let mut lesson = Frustum::default();
     lesson.load_state(state);
     if lesson.mode != Mode::FieldOfView {
         return None;

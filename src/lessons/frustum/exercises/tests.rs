@@ -18,7 +18,7 @@ fn given(problem: &Problem, name: &str) -> f64 {
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
     let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, PerspectiveNormalization::default().text(Language::En))
+    spec.problem(seed, Frustum::default().text(Language::En))
 }
 
 #[test]
