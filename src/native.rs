@@ -3,7 +3,7 @@
 use crate::app::LousaApp;
 
 /// Opens the app (at a link, if given).
-pub fn run_app(link: Option<String>) -> Result<(), String> {
+pub fn run_app(link: Option<String>) -> Result<(), eframe::Error> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Lousa")
@@ -28,5 +28,4 @@ pub fn run_app(link: Option<String>) -> Result<(), String> {
             ))
         }),
     )
-    .map_err(|e| e.to_string())
 }

@@ -81,6 +81,7 @@ impl LousaApp {
             Some(result) => {
                 let chip = self.look.palette().chip;
                 let saved = result
+                    .map_err(|e| e.to_string())
                     .map(|mut picture| {
                         crate::ui::labels::burn(
                             ctx,
@@ -92,7 +93,7 @@ impl LousaApp {
                         );
                         picture
                     })
-                    .and_then(|picture| picture.encode_png())
+                    .and_then(|picture| picture.encode_png().map_err(|e| e.to_string()))
                     .and_then(|bytes| crate::platform::save_file(&pending.file_name, &bytes));
                 self.status = Some(match saved {
                     Ok(place) => format!("{} {place}", tr(self.lang, "png_saved")),

@@ -10,6 +10,9 @@ use crate::math::rows_of;
 use crate::report::camera_entries;
 use crate::url_state::Warning;
 
+use super::CliError;
+use crate::render::RenderError;
+
 /// The lesson list, one `id<TAB>title` line each.
 pub fn lessons_text(lang: Language) -> String {
     registry().iter().fold(String::new(), |mut text, lesson| {
@@ -25,10 +28,12 @@ pub fn lessons_text(lang: Language) -> String {
 fn lesson_in_state(
     lesson_id: &str,
     state: &str,
-) -> Result<(Box<dyn Lesson>, Vec<Warning>), String> {
+) -> Result<(Box<dyn Lesson>, Vec<Warning>), CliError> {
     let mut lessons = registry();
     if !lessons.iter().any(|l| l.id() == lesson_id) {
-        return Err(format!("unknown lesson {lesson_id}; try `lousa lessons`"));
+        return Err(CliError::Input(format!(
+            "unknown lesson {lesson_id}; try `lousa lessons`"
+        )));
     }
     let (link, mut warnings) = AppLink::parse(&format!("#{lesson_id}?{state}"));
     let opened = link.open(&mut lessons);
@@ -39,17 +44,19 @@ fn lesson_in_state(
 }
 
 /// A lesson by id with its exercises, or the error the command prints.
-fn lesson_with_exercises(lesson_id: &str) -> Result<Box<dyn Lesson>, String> {
+fn lesson_with_exercises(lesson_id: &str) -> Result<Box<dyn Lesson>, CliError> {
     let mut lessons = registry();
     let index = lessons
         .iter()
         .position(|l| l.id() == lesson_id)
-        .ok_or_else(|| format!("unknown lesson {lesson_id}; try `lousa lessons`"))?;
+        .ok_or_else(|| {
+            CliError::Input(format!("unknown lesson {lesson_id}; try `lousa lessons`"))
+        })?;
     Ok(lessons.swap_remove(index))
 }
 
 /// `exercises <lesson>`: `[{"id","kind","title"}]`.
-pub fn exercises_json(lesson_id: &str, lang: Language) -> Result<serde_json::Value, String> {
+pub fn exercises_json(lesson_id: &str, lang: Language) -> Result<serde_json::Value, CliError> {
     let lesson = lesson_with_exercises(lesson_id)?;
     let text = lesson.text(lang);
     Ok(serde_json::Value::Array(
@@ -69,17 +76,21 @@ pub fn exercise_json(
     seed: u32,
     lang: Language,
     answer: Option<&str>,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, CliError> {
     use serde_json::json;
     let lesson = lesson_with_exercises(lesson_id)?;
     let ids: Vec<&str> = lesson.exercises().iter().map(|s| s.id).collect();
-    let spec = crate::exercise::find(lesson.exercises(), id)
-        .ok_or_else(|| format!("unknown exercise {id}; {lesson_id} has: {}", ids.join(", ")))?;
+    let spec = crate::exercise::find(lesson.exercises(), id).ok_or_else(|| {
+        CliError::Input(format!(
+            "unknown exercise {id}; {lesson_id} has: {}",
+            ids.join(", ")
+        ))
+    })?;
     let problem = spec.problem(seed, lesson.text(lang));
     if let Some(answer) = answer {
-        let value: serde_json::Value =
-            serde_json::from_str(answer).map_err(|e| format!("--answer is not JSON: {e}"))?;
-        let answer = problem.parse_answer(&value)?;
+        let value: serde_json::Value = serde_json::from_str(answer)
+            .map_err(|e| CliError::Input(format!("--answer is not JSON: {e}")))?;
+        let answer = problem.parse_answer(&value).map_err(CliError::Input)?;
         let verdict = crate::exercise::check(&problem, &answer, lang);
         return Ok(json!({
             "correct": verdict.correct,
@@ -109,10 +120,10 @@ pub fn sheet_text(
     seeds: std::ops::RangeInclusive<u32>,
     lang: Language,
     format: crate::exercise::sheet::Format,
-) -> Result<String, String> {
+) -> Result<String, CliError> {
     let lesson = lesson_with_exercises(lesson_id)?;
     if lesson.exercises().is_empty() {
-        return Err(format!("{lesson_id} has no exercises"));
+        return Err(CliError::Input(format!("{lesson_id} has no exercises")));
     }
     let text = lesson.text(lang);
     let mut entries = Vec::new();
@@ -150,7 +161,7 @@ pub fn simulation_bench_json(
     state: &str,
     steps: u32,
     gpu: bool,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, CliError> {
     let mut lesson = crate::lessons::particles::Particles::default();
     let warnings = lesson.load_state(state);
     for w in &warnings {
@@ -162,7 +173,7 @@ pub fn simulation_bench_json(
     } else {
         bench(lesson.config(), steps)
     };
-    serde_json::to_value(timing).map_err(|e| e.to_string())
+    Ok(serde_json::to_value(timing).unwrap_or_default())
 }
 
 /// The compute shader's step: milliseconds per step on the headless adapter (best of three
@@ -170,7 +181,7 @@ pub fn simulation_bench_json(
 fn gpu_step_timing(
     config: &crate::lessons::particles::state::Config,
     steps: u32,
-) -> Result<crate::lessons::particles::bench::StepTiming, String> {
+) -> Result<crate::lessons::particles::bench::StepTiming, CliError> {
     use crate::lessons::particles::cloud::Cloud;
     use crate::lessons::particles::gpu_params::{
         params_bytes, ENTRY_POINT, STEP_WGSL, WORKGROUP_SIZE,
@@ -184,7 +195,8 @@ fn gpu_step_timing(
         config.integrator,
         config.dt,
         config.seed_u32(),
-        u32::try_from(cloud.len()).map_err(|e| e.to_string())?,
+        u32::try_from(cloud.len())
+            .map_err(|_| CliError::Compute("too many particles".to_owned()))?,
     );
     let compute = ColumnCompute::new(
         &gpu.device,
@@ -198,9 +210,10 @@ fn gpu_step_timing(
             ],
             generation: &cloud.generation,
         },
-    )?;
+    )
+    .map_err(CliError::Compute)?;
     let steps = steps.max(1);
-    let run = |steps: u32| -> Result<f64, String> {
+    let run = |steps: u32| -> Result<f64, CliError> {
         let started = std::time::Instant::now();
         let mut encoder = gpu
             .device
@@ -212,7 +225,7 @@ fn gpu_step_timing(
                 submission_index: None,
                 timeout: Some(std::time::Duration::from_mins(1)),
             })
-            .map_err(|e| e.to_string())?;
+            .map_err(RenderError::from)?;
         Ok(started.elapsed().as_secs_f64())
     };
     run(1)?;
@@ -239,7 +252,7 @@ pub fn matrices_json(
     state: &str,
     lang: Language,
     size: [u32; 2],
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, CliError> {
     let (mut lesson, warnings) = lesson_in_state(lesson_id, state)?;
     let report = lesson.report(lang);
     let warnings: Vec<String> = warnings.iter().map(|w| warning_text(lang, w)).collect();
@@ -273,20 +286,19 @@ pub fn render_png(
     view_id: Option<&str>,
     size: [u32; 2],
     out: &str,
-) -> Result<String, String> {
+) -> Result<String, CliError> {
     let picture = render_picture(lesson_id, state, view_id, size)?;
     let bytes = picture.encode_png()?;
-    std::fs::write(out, bytes).map_err(|e| format!("cannot write {out}: {e}"))?;
+    std::fs::write(out, bytes).map_err(CliError::file(out))?;
     Ok(format!("wrote {out} ({}x{})", size[0], size[1]))
 }
 
-/// A lesson's scene and one of its views (the first when `view_id` is `None`).
 /// The lesson in `state`, its scene and the chosen view (the first one by default).
 fn scene_and_view(
     lesson_id: &str,
     state: &str,
     view_id: Option<&str>,
-) -> Result<(Box<dyn Lesson>, crate::scene::Scene, crate::scene::View), String> {
+) -> Result<(Box<dyn Lesson>, crate::scene::Scene, crate::scene::View), CliError> {
     let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
     for w in &warnings {
         eprintln!("warning: {}", warning_text(Language::En, w));
@@ -298,7 +310,7 @@ fn scene_and_view(
         None => views.into_iter().next(),
         Some(id) => views.into_iter().find(|v| v.id == id),
     }
-    .ok_or(message)?;
+    .ok_or(CliError::Input(message))?;
     let scene = lesson.scene(Language::Pt);
     Ok((lesson, scene, view))
 }
@@ -310,7 +322,7 @@ pub fn bench(
     view_id: Option<&str>,
     size: [u32; 2],
     frames: usize,
-) -> Result<String, String> {
+) -> Result<String, CliError> {
     let (lesson, scene, view) = scene_and_view(lesson_id, state, view_id)?;
     let mut gpu = crate::render::headless::HeadlessGpu::new()?;
     let mut times = gpu.time_frames(&scene, &view, size, frames)?;
@@ -358,35 +370,35 @@ pub fn render_picture(
     state: &str,
     view_id: Option<&str>,
     size: [u32; 2],
-) -> Result<crate::render::readback::Picture, String> {
+) -> Result<crate::render::readback::Picture, CliError> {
     let (_, scene, view) = scene_and_view(lesson_id, state, view_id)?;
     let mut gpu = crate::render::headless::HeadlessGpu::new()?;
-    gpu.render(&scene, &view, size)
+    Ok(gpu.render(&scene, &view, size)?)
 }
 
-/// Writes a command's output to stdout. A reader that went away (`lousa matrices robot |
 /// Prints JSON, pretty, with a newline.
 #[expect(clippy::needless_pass_by_value, reason = "the end of a Result chain")]
-pub fn print_json(json: serde_json::Value) -> Result<(), String> {
+pub fn print_json(json: serde_json::Value) -> Result<(), CliError> {
     print_out(&(serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"))
 }
 
+/// Writes a command's output to stdout. A reader that went away (`lousa matrices robot |
 /// head -c1`) ends the command quietly: a closed pipe is not an error of ours.
-pub fn print_out(text: &str) -> Result<(), String> {
+pub fn print_out(text: &str) -> Result<(), CliError> {
     use std::io::Write;
     let mut stdout = std::io::stdout().lock();
     match stdout
         .write_all(text.as_bytes())
         .and_then(|()| stdout.flush())
     {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.to_string()),
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Output(e)),
         _ => Ok(()),
     }
 }
 
 /// `lousa fuzz`: the summary as JSON; the inputs that found something new are added to
 /// `corpus` (JSON lines); an error when any input failed.
-pub fn fuzz(inputs: u64, seed: u64, corpus: Option<&str>) -> Result<(), String> {
+pub fn fuzz(inputs: u64, seed: u64, corpus: Option<&str>) -> Result<(), CliError> {
     // Panics are caught and reported with their input; their default message would only
     // repeat them.
     let hook = std::panic::take_hook();
@@ -397,12 +409,12 @@ pub fn fuzz(inputs: u64, seed: u64, corpus: Option<&str>) -> Result<(), String> 
         let old = std::fs::read_to_string(path).unwrap_or_default();
         let mut lines: Vec<String> = old.lines().map(str::to_owned).collect();
         for input in &summary.interesting {
-            let line = serde_json::to_string(input).map_err(|e| e.to_string())?;
+            let line = serde_json::to_string(input).unwrap_or_default();
             if !lines.contains(&line) {
                 lines.push(line);
             }
         }
-        std::fs::write(path, lines.join("\n") + "\n").map_err(|e| format!("{path}: {e}"))?;
+        std::fs::write(path, lines.join("\n") + "\n").map_err(CliError::file(path))?;
     }
     let json = serde_json::json!({
         "inputs": summary.inputs,
@@ -416,6 +428,6 @@ pub fn fuzz(inputs: u64, seed: u64, corpus: Option<&str>) -> Result<(), String> 
     if summary.failures.is_empty() {
         Ok(())
     } else {
-        Err(format!("{} inputs failed", summary.failures.len()))
+        Err(CliError::FuzzFailures(summary.failures.len()))
     }
 }

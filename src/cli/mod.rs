@@ -6,10 +6,13 @@
 //! `S` in `--state S` is the state part of a link, what follows `?` (`d=-2&p=1,0.5,-4`).
 
 pub mod commands;
+mod error;
 
 use clap::{Args, Parser, Subcommand};
 
 use crate::i18n::Language;
+
+pub use self::error::CliError;
 
 pub use self::commands::{
     bench, exercise_json, exercises_json, lessons_text, matrices_json, render_picture, render_png,
@@ -18,7 +21,14 @@ pub use self::commands::{
 
 /// Lousa — interactive computer-graphics courseware.
 #[derive(Parser, Debug, PartialEq)]
-#[command(name = "lousa", version, about)]
+#[command(
+    name = "lousa",
+    version,
+    about,
+    after_help = "Exit codes: 0 done, 1 failed (an unknown lesson, view or exercise, a file not \
+                  written), 2 a command line clap could not read, 3 no usable GPU (render, \
+                  bench)."
+)]
 pub struct Cli {
     /// Open the app at this deep link (`#<lesson>?<state>`).
     #[arg(long, value_name = "LINK")]
@@ -207,7 +217,7 @@ fn size(text: &str) -> Result<[u32; 2], String> {
 pub fn run(cli: Cli) -> i32 {
     use commands::{print_json, print_out};
     let Some(command) = cli.command else {
-        return exit_code(crate::native::run_app(cli.link));
+        return exit_code(crate::native::run_app(cli.link).map_err(CliError::from));
     };
     let result = match command {
         Command::Lessons => print_out(&lessons_text(Language::Pt)),
@@ -237,7 +247,9 @@ pub fn run(cli: Cli) -> i32 {
                 simulation_bench_json(&lesson.state, steps, gpu)
                     .and_then(|json| print_out(&(json.to_string() + "\n")))
             } else {
-                Err("--json times a simulation step; only `particles` has one".to_owned())
+                Err(CliError::Input(
+                    "--json times a simulation step; only `particles` has one".to_owned(),
+                ))
             }
         }
         Command::Bench {
@@ -276,7 +288,7 @@ pub fn run(cli: Cli) -> i32 {
             crate::exercise::sheet::Format::for_path(&out),
         )
         .and_then(|text| {
-            std::fs::write(&out, text).map_err(|e| format!("cannot write {out}: {e}"))?;
+            std::fs::write(&out, text).map_err(CliError::file(&out))?;
             eprintln!("wrote {out}");
             Ok(())
         }),
@@ -284,13 +296,13 @@ pub fn run(cli: Cli) -> i32 {
     exit_code(result)
 }
 
-/// 0 on success; the error said on stderr and 1 otherwise.
-fn exit_code(result: Result<(), String>) -> i32 {
+/// 0 on success; otherwise the error said on stderr and its [`CliError::exit_code`].
+fn exit_code(result: Result<(), CliError>) -> i32 {
     match result {
         Ok(()) => 0,
-        Err(message) => {
-            eprintln!("error: {message}");
-            1
+        Err(error) => {
+            eprintln!("error: {error}");
+            error.exit_code()
         }
     }
 }

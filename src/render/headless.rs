@@ -4,7 +4,7 @@
 use egui_wgpu::wgpu;
 
 use super::readback::Picture;
-use super::{gpu, SceneRenderer, ViewFrame, ViewResources};
+use super::{gpu, RenderError, SceneRenderer, ViewFrame, ViewResources};
 use crate::scene::{Scene, View};
 
 /// A device and queue of our own.
@@ -17,7 +17,7 @@ pub struct HeadlessGpu {
 
 impl HeadlessGpu {
     /// Opens a device (backends from `WGPU_BACKEND`, default Vulkan then GL).
-    pub fn new() -> Result<Self, String> {
+    pub fn new() -> Result<Self, RenderError> {
         let backends = wgpu::Backends::from_env().unwrap_or(
             wgpu::Backends::VULKAN
                 | wgpu::Backends::GL
@@ -32,13 +32,10 @@ impl HeadlessGpu {
             display: None,
         });
         let adapters = pollster::block_on(instance.enumerate_adapters(backends));
-        let adapter = gpu::pick_adapter(&adapters).ok_or_else(|| {
-            "no GPU adapter found (install mesa-vulkan-drivers for a software one)".to_owned()
-        })?;
+        let adapter = gpu::pick_adapter(&adapters).ok_or(RenderError::NoAdapter)?;
         let adapter_info = adapter.get_info();
         let (device, queue) =
-            pollster::block_on(adapter.request_device(&gpu::device_descriptor(&adapter)))
-                .map_err(|e| format!("could not open the GPU device: {e}"))?;
+            pollster::block_on(adapter.request_device(&gpu::device_descriptor(&adapter)))?;
         let renderer = SceneRenderer::new(&device);
         Ok(Self {
             device,
@@ -56,7 +53,7 @@ impl HeadlessGpu {
         view: &View,
         size: [u32; 2],
         frames: usize,
-    ) -> Result<Vec<std::time::Duration>, String> {
+    ) -> Result<Vec<std::time::Duration>, RenderError> {
         let size = super::clamp_size(&self.device, size);
         let frame = ViewFrame::new(view, size);
         let mut resources = ViewResources::new(&self.device, &self.renderer, size);
@@ -71,12 +68,10 @@ impl HeadlessGpu {
                 &mut resources,
                 "lousa bench",
             );
-            self.device
-                .poll(wgpu::PollType::Wait {
-                    submission_index: None,
-                    timeout: Some(std::time::Duration::from_mins(1)),
-                })
-                .map_err(|e| e.to_string())?;
+            self.device.poll(wgpu::PollType::Wait {
+                submission_index: None,
+                timeout: Some(std::time::Duration::from_mins(1)),
+            })?;
             if i > 0 {
                 times.push(started.elapsed());
             }
@@ -90,7 +85,7 @@ impl HeadlessGpu {
         scene: &Scene,
         view: &View,
         size: [u32; 2],
-    ) -> Result<Picture, String> {
+    ) -> Result<Picture, RenderError> {
         self.renderer
             .render_offscreen(&self.device, &self.queue, scene, view, size)
             .wait(&self.device)

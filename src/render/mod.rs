@@ -13,6 +13,7 @@
 pub mod callback;
 pub mod compute;
 pub mod draw_list;
+pub mod error;
 pub mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
@@ -27,6 +28,7 @@ pub mod target;
 pub mod warm_up;
 
 pub use draw_list::ViewFrame;
+pub use error::RenderError;
 pub use renderer::{clamp_size, SceneRenderer, ViewResources};
 pub use target::ViewTarget;
 

@@ -4,6 +4,8 @@ use std::sync::{Arc, Mutex};
 
 use egui_wgpu::wgpu;
 
+use super::RenderError;
+
 /// An 8-bit RGBA picture, rows top to bottom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Picture {
@@ -23,30 +25,27 @@ impl Picture {
     }
 
     /// PNG file contents.
-    pub fn encode_png(&self) -> Result<Vec<u8>, String> {
+    pub fn encode_png(&self) -> Result<Vec<u8>, png::EncodingError> {
         let mut bytes = Vec::new();
         {
             let mut encoder = png::Encoder::new(&mut bytes, self.width, self.height);
             encoder.set_color(png::ColorType::Rgba);
             encoder.set_depth(png::BitDepth::Eight);
             encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-            let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-            writer
-                .write_image_data(&self.rgba)
-                .map_err(|e| e.to_string())?;
+            encoder.write_header()?.write_image_data(&self.rgba)?;
         }
         Ok(bytes)
     }
 
     /// Reads a PNG (used by tests comparing against references).
-    pub fn decode_png(bytes: &[u8]) -> Result<Self, String> {
+    pub fn decode_png(bytes: &[u8]) -> Result<Self, DecodeError> {
         let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-        let mut reader = decoder.read_info().map_err(|e| e.to_string())?;
-        let size = reader.output_buffer_size().ok_or("image too large")?;
+        let mut reader = decoder.read_info()?;
+        let size = reader.output_buffer_size().ok_or(DecodeError::TooLarge)?;
         let mut buffer = vec![0; size];
-        let info = reader.next_frame(&mut buffer).map_err(|e| e.to_string())?;
+        let info = reader.next_frame(&mut buffer)?;
         if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
-            return Err("expected 8-bit RGBA".to_owned());
+            return Err(DecodeError::NotRgba8);
         }
         buffer.truncate(info.buffer_size());
         Ok(Self {
@@ -57,7 +56,18 @@ impl Picture {
     }
 }
 
-type MapResult = Arc<Mutex<Option<Result<(), String>>>>;
+/// Why a PNG is not a [`Picture`].
+#[derive(Debug, thiserror::Error)]
+pub enum DecodeError {
+    #[error("not a PNG: {0}")]
+    Png(#[from] png::DecodingError),
+    #[error("the image is too large")]
+    TooLarge,
+    #[error("expected 8-bit RGBA")]
+    NotRgba8,
+}
+
+type MapResult = Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>;
 
 /// A copy of a texture on its way to the CPU.
 pub struct Readback {
@@ -116,7 +126,7 @@ impl Readback {
             .slice(..)
             .map_async(wgpu::MapMode::Read, move |result| {
                 if let Ok(mut slot) = sink.lock() {
-                    *slot = Some(result.map_err(|e| e.to_string()));
+                    *slot = Some(result);
                 }
             });
         Self {
@@ -129,17 +139,13 @@ impl Readback {
     }
 
     /// The picture once the GPU is done, `None` while it is still on its way.
-    pub fn try_take(&self) -> Option<Result<Picture, String>> {
+    pub fn try_take(&self) -> Option<Result<Picture, RenderError>> {
         let state = self.mapped.lock().ok()?.clone()?;
-        Some(state.and_then(|()| self.read()))
+        Some(state.map_err(RenderError::from).and_then(|()| self.read()))
     }
 
-    fn read(&self) -> Result<Picture, String> {
-        let view = self
-            .buffer
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| format!("{e:?}"))?;
+    fn read(&self) -> Result<Picture, RenderError> {
+        let view = self.buffer.slice(..).get_mapped_range()?;
         let row = (self.width * 4) as usize;
         let mut rgba = Vec::with_capacity(row * self.height as usize);
         for y in 0..self.height as usize {
@@ -157,14 +163,11 @@ impl Readback {
 
     /// Blocks until the copy is done (native only).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(self, device: &wgpu::Device) -> Result<Picture, String> {
-        device
-            .poll(wgpu::PollType::Wait {
-                submission_index: None,
-                timeout: Some(std::time::Duration::from_secs(30)),
-            })
-            .map_err(|e| e.to_string())?;
-        self.try_take()
-            .unwrap_or_else(|| Err("the GPU did not finish the copy".to_owned()))
+    pub fn wait(self, device: &wgpu::Device) -> Result<Picture, RenderError> {
+        device.poll(wgpu::PollType::Wait {
+            submission_index: None,
+            timeout: Some(std::time::Duration::from_secs(30)),
+        })?;
+        self.try_take().unwrap_or(Err(RenderError::Unfinished))
     }
 }

@@ -138,6 +138,26 @@ fn render_writes_a_png_of_the_requested_size() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A machine without a usable GPU is told apart from a mistake in the command: exit code 3
+/// and the hint, for both commands that need one (`noop` is a backend no machine offers
+/// unless asked to).
+#[test]
+fn no_gpu_exits_with_its_own_code() {
+    for args in [
+        &["render", "perspective", "--size", "8x8", "--out", "/dev/null"][..],
+        &["bench", "robot", "--frames", "1"][..],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_lousa"))
+            .args(args)
+            .env("WGPU_BACKEND", "noop")
+            .output()
+            .expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(3), "{args:?}: {stderr}");
+        assert!(stderr.contains("no GPU adapter"), "{args:?}: {stderr}");
+    }
+}
+
 #[test]
 fn matrices_prints_the_shadow_chain_and_the_tracked_vertex() {
     let json = matrices_json("shadow", "light=2,4,-1&track=c8&step=3");
