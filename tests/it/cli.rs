@@ -144,7 +144,14 @@ fn render_writes_a_png_of_the_requested_size() {
 #[test]
 fn no_gpu_exits_with_its_own_code() {
     for args in [
-        &["render", "perspective", "--size", "8x8", "--out", "/dev/null"][..],
+        &[
+            "render",
+            "perspective",
+            "--size",
+            "8x8",
+            "--out",
+            "/dev/null",
+        ][..],
         &["bench", "robot", "--frames", "1"][..],
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_lousa"))
