@@ -504,9 +504,8 @@ mod tests {
             .prop_map(|(index, state, language, exercise, present, embed)| {
                 let mut lessons = registry();
                 let lesson = lessons[index].as_mut();
-                let states: Vec<&str> = std::iter::once("")
-                    .chain(lesson.notable_states().iter().copied())
-                    .collect();
+                let states: Vec<&str> =
+                    std::iter::once("").chain(lesson.notable_states()).collect();
                 let chosen = states[state.index(states.len())];
                 lesson.load_state(chosen);
                 let exercise = exercise.and_then(|(which, seed)| {

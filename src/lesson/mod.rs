@@ -23,13 +23,34 @@ use crate::i18n::{Catalog, Language, Text};
 use crate::report::Report;
 use crate::scene::{Scene, View};
 
+/// What a lesson is, whatever its state: one constant in each lesson's `mod.rs`.
+pub struct About {
+    /// Stable id used in links (`#<id>?...`) and on the command line.
+    pub id: &'static str,
+    /// The lesson's texts (`lessons/<id>.toml`): at least `title`, `summary` and `body`.
+    pub catalog: fn() -> &'static Catalog,
+    /// The lesson's exercises (see [`crate::exercise`]).
+    pub exercises: &'static [crate::exercise::Spec],
+    /// Link queries of states worth checking — every degenerate input and preset — one a
+    /// line (`#` starts a comment), from the lesson's `notable_states.txt`. Tests open each:
+    /// all texts exist in both languages, nothing is non-finite, the link reads back.
+    pub notable_states: &'static str,
+}
+
 /// One lesson of the course.
 pub trait Lesson: State + Explain + Picture + Controls {
-    /// Stable id used in links (`#<id>?...`) and on the command line.
-    fn id(&self) -> &'static str;
+    /// What the lesson is: id, texts, exercises, notable states.
+    fn about(&self) -> &'static About;
 
-    /// The lesson's texts (`lessons/<id>.toml`): at least `title`, `summary` and `body`.
-    fn catalog(&self) -> &'static Catalog;
+    /// [`About::id`].
+    fn id(&self) -> &'static str {
+        self.about().id
+    }
+
+    /// [`About::catalog`].
+    fn catalog(&self) -> &'static Catalog {
+        (self.about().catalog)()
+    }
 
     /// The lesson's texts in one language.
     fn text(&self, lang: Language) -> Text {
@@ -44,15 +65,19 @@ pub trait Lesson: State + Explain + Picture + Controls {
         self.catalog().get(lang, "title").to_owned()
     }
 
-    /// Link queries of states worth checking — every degenerate input and preset. Tests open
-    /// each: all texts exist in both languages, nothing is non-finite, the link reads back.
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[]
+    /// The queries of [`About::notable_states`], comments and blank lines left out.
+    fn notable_states(&self) -> Vec<&'static str> {
+        self.about()
+            .notable_states
+            .lines()
+            .map(str::trim)
+            .filter(|line| !line.is_empty() && !line.starts_with('#'))
+            .collect()
     }
 
-    /// The lesson's exercises (see [`crate::exercise`]).
+    /// [`About::exercises`].
     fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        &[]
+        self.about().exercises
     }
 }
 

@@ -79,7 +79,7 @@ mod tests {
     #[test]
     fn every_text_shown_in_a_notable_state_exists_and_is_finite() {
         for mut lesson in registry() {
-            for state in std::iter::once("").chain(lesson.notable_states().iter().copied()) {
+            for state in std::iter::once("").chain(lesson.notable_states()) {
                 let warnings = lesson.load_state(state);
                 assert!(warnings.is_empty(), "{}?{state}: {warnings:?}", lesson.id());
                 for lang in Language::ALL {
@@ -103,7 +103,7 @@ mod tests {
     #[test]
     fn every_notable_state_reads_back_from_its_own_link() {
         for mut lesson in registry() {
-            for state in std::iter::once("").chain(lesson.notable_states().iter().copied()) {
+            for state in std::iter::once("").chain(lesson.notable_states()) {
                 lesson.load_state(state);
                 let query = lesson.state_query();
                 let mut again = registry()

@@ -15,7 +15,7 @@ fn lesson(id: &str) -> Box<dyn Lesson> {
 fn an_undefined_matrix_says_undefined_once() {
     // The card shows "undefined" as its heading; the reason below must not repeat it.
     for mut lesson in registry() {
-        let states: Vec<&str> = lesson.notable_states().to_vec();
+        let states: Vec<&str> = lesson.notable_states();
         for state in states {
             lesson.load_state(state);
             for lang in Language::ALL {

@@ -158,13 +158,22 @@ impl<T> Items for ListOf<'_, T> {
     }
 }
 
+/// Back to the defaults (what a link without keys opens): any state with a `Default`.
+pub trait Reset {
+    /// Replaces the state with its default.
+    fn reset(&mut self);
+}
+
+impl<T: Default> Reset for T {
+    fn reset(&mut self) {
+        *self = T::default();
+    }
+}
+
 /// A lesson's state: its parameters, listed once, and what follows from them.
-pub trait State {
+pub trait State: Reset {
     /// Every parameter, in the link's order: each description with its value.
     fn fields(&mut self, f: &mut dyn Fields);
-
-    /// Back to the defaults (what a link without keys opens).
-    fn reset(&mut self);
 
     /// Every parameter within its limits and on its step (so the link reads back exactly),
     /// and what follows from them up to date (the last valid picture); nothing NaN. Every

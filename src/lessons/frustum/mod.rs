@@ -19,13 +19,8 @@ use self::math::Planes;
 use self::state::{
     Mode, ASPECT, BOTTOM, CAMERA, CHAIN, FAR, FOVY, LEFT, MORPH, NEAR, RIGHT, TOP, TRACK,
 };
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("frustum.toml")
-}
 
 /// The lesson and its state.
 pub struct Frustum {
@@ -68,36 +63,15 @@ impl Default for Frustum {
 }
 
 impl Lesson for Frustum {
-    fn id(&self) -> &'static str {
-        "frustum"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "l=1&r=1",
-            "b=0.5&t=0.5",
-            "n=3&f=3",
-            "n=0",
-            "n=-1",
-            "f=-2",
-            "mode=perspective",
-            "mode=perspective&fovy=0",
-            "mode=perspective&fovy=180",
-            "mode=perspective&aspect=0",
-            "n=0.01&f=100",
-            "step=0",
-            "step=1",
-            "step=3",
-            "m=0.5",
-            "track=c1",
-        ]
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "frustum",
+    catalog: || crate::bundled_catalog!("frustum.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

@@ -100,10 +100,6 @@ impl State for Frustum {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; remembers the last frustum that
     /// exists.
     fn settle(&mut self) {

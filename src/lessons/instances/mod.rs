@@ -21,13 +21,8 @@ pub use self::car::CarPart;
 use self::math::Instance;
 use self::state::{default_rows, ANGLE, CAMERA, OFFSET, RADIUS, SPEED, START};
 pub use self::state::{Model, Part};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("instances.toml")
-}
 
 /// The lesson and its state.
 pub struct Instances {
@@ -63,28 +58,15 @@ impl Default for Instances {
 }
 
 impl Lesson for Instances {
-    fn id(&self) -> &'static str {
-        "instances"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "i1=none",
-            "sel=7",
-            "i1=sphere,1,1,1,0,0,0,0,1,0&i2=cone,0.5,2,0.5,90,0,45,2,1,0&sel=2",
-            "part=car",
-            "part=car&model=flat",
-            "part=car&model=flat&dx=1.5",
-            "part=car&play=1&speed=-720&r=1",
-            "part=car&angle=36000&r=0.2",
-        ]
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "instances",
+    catalog: || crate::bundled_catalog!("instances.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

@@ -229,10 +229,6 @@ impl State for Instances {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// At most `MAX_ROWS` rows, each within its limits and on its steps; a selected row
     /// that exists (row 1 when the table is empty); the car's values within their limits
     /// (the wheel angle not rounded: a slow car turns its wheels by less than a step per

@@ -16,13 +16,8 @@ mod state;
 mod ui;
 
 use self::state::{CAMERA, CHAIN, MORPH, PHI, THETA, TRACK};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("oblique.toml")
-}
 
 /// The lesson and its state.
 pub struct Oblique {
@@ -52,29 +47,15 @@ impl Default for Oblique {
 }
 
 impl Lesson for Oblique {
-    fn id(&self) -> &'static str {
-        "oblique"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "theta=0",
-            "phi=180",
-            "theta=180&phi=0",
-            "theta=90&phi=90",
-            "theta=54.74&phi=54.74",
-            "theta=60&phi=120",
-            "step=0",
-            "m=1",
-            "track=c1",
-        ]
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "oblique",
+    catalog: || crate::bundled_catalog!("oblique.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

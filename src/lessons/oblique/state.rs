@@ -102,10 +102,6 @@ impl State for Oblique {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; remembers the last angles with a
     /// defined shear.
     fn settle(&mut self) {

@@ -17,13 +17,8 @@ mod ui;
 
 use self::math::Volume;
 use self::state::{BOTTOM, CAMERA, CHAIN, FAR, LEFT, MORPH, NEAR, RIGHT, TOP, TRACK};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("ortho.toml")
-}
 
 /// The lesson and its state.
 pub struct Ortho {
@@ -64,32 +59,15 @@ impl Default for Ortho {
 }
 
 impl Lesson for Ortho {
-    fn id(&self) -> &'static str {
-        "ortho"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "l=1&r=1",
-            "b=0.5&t=0.5",
-            "n=3&f=3",
-            "n=-1",
-            "n=5&f=2",
-            "track=c1",
-            "step=0",
-            "step=3",
-            "m=0",
-            "anim=1",
-            "m=0.8",
-            "m=0.5",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "ortho",
+    catalog: || crate::bundled_catalog!("ortho.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

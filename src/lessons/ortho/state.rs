@@ -70,10 +70,6 @@ impl State for Ortho {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; remembers the last volume that is
     /// not flat.
     fn settle(&mut self) {

@@ -26,14 +26,9 @@ mod ui;
 
 use self::run::Run;
 use self::state::{Config, CAMERA};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
 use crate::lesson::State;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("particles.toml")
-}
 
 /// The lesson and its state.
 pub struct Particles {
@@ -101,19 +96,15 @@ impl Particles {
 }
 
 impl Lesson for Particles {
-    fn id(&self) -> &'static str {
-        "particles"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        presets::NOTABLE
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "particles",
+    catalog: || crate::bundled_catalog!("particles.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

@@ -415,10 +415,6 @@ impl State for Config {
         ARROWS.visit(f, &mut self.arrows);
         SLICE.visit(f, &mut self.slice);
     }
-
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
 }
 
 impl State for Particles {
@@ -437,10 +433,6 @@ impl State for Particles {
         TRACK.visit(f, &mut self.track);
         AXIS.visit(f, &mut self.axis);
         CAMERA.visit(f, &mut self.camera);
-    }
-
-    fn reset(&mut self) {
-        *self = Self::default();
     }
 
     /// Parameters within their limits; the tracked particle exists (when any does).

@@ -18,13 +18,8 @@ use glam::{Vec3, Vec4};
 
 use self::math::project;
 use self::state::{CAMERA, CHAIN, D, O, P};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("perspective.toml")
-}
 
 /// The lesson and its state.
 pub struct Perspective {
@@ -56,24 +51,18 @@ impl Default for Perspective {
 }
 
 impl Lesson for Perspective {
-    fn id(&self) -> &'static str {
-        "perspective"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "d=0", "p=1,1,0", "p=1,1,3", "d=2", "o=0,0,1", "step=0", "step=1", "track=c5",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "perspective",
+    catalog: || crate::bundled_catalog!("perspective.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};
 
 /// The projected point of the default state, for tests that probe pixels.
 pub fn default_image_point() -> Option<Vec4> {

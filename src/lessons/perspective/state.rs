@@ -94,10 +94,6 @@ impl State for Perspective {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; remembers the last valid d; no
     /// corner is followed while the cube is hidden.
     fn settle(&mut self) {

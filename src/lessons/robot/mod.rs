@@ -18,14 +18,9 @@ mod ui;
 use self::math::{Angles, Elbow, Reach};
 pub use self::state::Shape;
 use self::state::{CAMERA, CHAIN, PHI, PSI, THETA};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
 use crate::lesson::State;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("robot.toml")
-}
 
 /// The lesson and its state.
 pub struct Robot {
@@ -69,30 +64,15 @@ impl Default for Robot {
 }
 
 impl Lesson for Robot {
-    fn id(&self) -> &'static str {
-        "robot"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "slide=1",
-            "step=0",
-            "step=3",
-            "trav=0",
-            "trav=5",
-            "shape=cyl",
-            "axes=0&sel=none",
-            "sel=base",
-            "elbow=down",
-            "theta=-180&phi=-150&psi=170",
-        ]
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "robot",
+    catalog: || crate::bundled_catalog!("robot.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

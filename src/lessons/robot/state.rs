@@ -127,10 +127,6 @@ impl State for Robot {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; the traversal shows at most all
     /// its steps; the advice about dragging with the slide's axes goes with those axes.
     fn settle(&mut self) {

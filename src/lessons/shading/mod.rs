@@ -35,13 +35,8 @@ pub use self::picked::{picked_reference, reference_at, Picked, PointReport};
 pub use self::scene::LAYER_SUM;
 pub use self::state::Object;
 use self::state::{CAMERA, LEVEL};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
+use crate::lesson::{About, Lesson};
 use crate::scene::{OrbitCamera, ShadingMode};
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("shading.toml")
-}
 
 /// The lesson and its state.
 pub struct Shading {
@@ -87,54 +82,15 @@ impl Default for Shading {
 }
 
 impl Lesson for Shading {
-    fn id(&self) -> &'static str {
-        "shading"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            // Each mode, each light kind, several lights, none, the extreme levels.
-            "mode=color",
-            "mode=flat",
-            "mode=gouraud",
-            "mode=phong",
-            "l1=dir",
-            "l1=spot",
-            "l1=point&l2=dir&l3=spot&l4=point&l4p=-3,2,1",
-            "l1=none",
-            "level=0",
-            "level=7",
-            // Each preset.
-            "mat=plastic",
-            "mat=matte",
-            "mat=metal",
-            "mat=brass",
-            "mat=chrome",
-            "mat=gold",
-            "mat=jade",
-            "mat=ruby",
-            "mat=pearl",
-            // Each degenerate input.
-            "l1=dir&l1d=0,0,0",
-            "l1=spot&l1d=0,0,0",
-            "l1=spot&l1cut=0",
-            "l1=spot&l1cut=180",
-            "alpha=0",
-            "l1=point&l1p=0.2,0,0",
-            "l1=point&l1on=0",
-            "dist=0.5",
-            "l1=point&l1k=0,0,0",
-            "l1=spot&l1k=0,0,0",
-            "pick=floor,1.5,-2",
-            "pick=sphere,0,180",
-        ]
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "shading",
+    catalog: || crate::bundled_catalog!("shading.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};

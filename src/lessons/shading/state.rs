@@ -75,10 +75,6 @@ impl State for Shading {
         PICK.visit(f, &mut self.picked);
         CAMERA.visit(f, &mut self.camera);
     }
-
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
 }
 
 impl Shading {

@@ -20,14 +20,9 @@ use glam::{Vec2, Vec3};
 use self::math::{shadow_of, VertexShadow};
 pub use self::scene::{SHADOW_OPACITY, SHADOW_POINT_COLOR};
 use self::state::{CAMERA, CHAIN, CUBE, LIGHT, RADIUS, ROT, SAMPLES, SPHERE, TRACK};
-use crate::i18n::Catalog;
-use crate::lesson::Lesson;
 use crate::lesson::State;
+use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
-
-fn catalog() -> &'static Catalog {
-    crate::bundled_catalog!("shadow.toml")
-}
 
 /// The lesson and its state.
 pub struct Shadow {
@@ -63,39 +58,18 @@ impl Default for Shadow {
 }
 
 impl Lesson for Shadow {
-    fn id(&self) -> &'static str {
-        "shadow"
-    }
-
-    fn catalog(&self) -> &'static Catalog {
-        catalog()
-    }
-
-    fn exercises(&self) -> &'static [crate::exercise::Spec] {
-        exercises::SPECS
-    }
-
-    fn notable_states(&self) -> &'static [&'static str] {
-        &[
-            "light=1,0,1",
-            "light=1,0,1&step=2",
-            "light=1,-2,1",
-            "light=2,-1,0",
-            "light=2,1,0",
-            "light=2.5,1,0",
-            "light=2.5,1,0&step=2",
-            "light=3,1.8,0.5",
-            "light=2,0,1",
-            "cube=0,-0.2,0&sphere=-2,-3,2",
-            "step=0",
-            "step=1",
-            "step=2",
-            "n=1",
-            "r=0",
-            "track=c1",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
 }
+
+/// The lesson's id, texts, exercises and the states its tests open.
+const ABOUT: About = About {
+    id: "shadow",
+    catalog: || crate::bundled_catalog!("shadow.toml"),
+    exercises: exercises::SPECS,
+    notable_states: include_str!("notable_states.txt"),
+};
 
 /// The shadow point of a state's followed vertex (for tests).
 pub fn shadow_point_of(state: &str) -> Option<Vec3> {

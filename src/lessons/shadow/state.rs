@@ -122,10 +122,6 @@ impl State for Shadow {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    fn reset(&mut self) {
-        *self = Self::default();
-    }
-
     /// Every parameter within its limits and on its step; remembers the last light with a
     /// defined shadow matrix.
     fn settle(&mut self) {
