@@ -12,6 +12,8 @@ pub mod numbers;
 pub mod progress;
 pub mod seeded;
 pub mod sheet;
+#[cfg(test)]
+pub(crate) mod testing;
 pub mod texts;
 pub mod ui;
 
@@ -250,6 +252,22 @@ pub struct Problem {
 }
 
 impl Problem {
+    /// The given number `name`, if the problem gives one by that name.
+    pub fn given_number(&self, name: &str) -> Option<f64> {
+        self.given.iter().find_map(|(n, g)| match g {
+            Given::Number(x) if n == name => Some(*x),
+            _ => None,
+        })
+    }
+
+    /// The given vector `name`, if the problem gives one by that name.
+    pub fn given_vector(&self, name: &str) -> Option<&[f64]> {
+        self.given.iter().find_map(|(n, g)| match g {
+            Given::Vector(v) if n == name => Some(v.as_slice()),
+            _ => None,
+        })
+    }
+
     /// The reference answer, as an [`Answer`] (for a place exercise: the solution's state).
     pub fn reference(&self) -> Answer {
         match &self.expected {

@@ -30,6 +30,17 @@ impl View {
             background: crate::scene::palette::BACKGROUND,
         }
     }
+
+    /// The world view every lesson has ([`WORLD_VIEW`](crate::scene::WORLD_VIEW)), from its
+    /// orbiting camera.
+    pub fn world(title: impl Into<String>, camera: OrbitCamera, layers: Layers) -> Self {
+        Self::new(
+            crate::scene::WORLD_VIEW,
+            title,
+            Camera::Orbit(camera),
+            layers,
+        )
+    }
 }
 
 /// How a view looks at the world.

@@ -333,6 +333,16 @@ impl Default for Scene {
 }
 
 impl Scene {
+    /// An empty scene lit by one white directional light from `towards_light` (intensity
+    /// 0.9) and an ambient of 0.3: how the lessons that light their solids plainly do it.
+    pub fn lit_from(towards_light: Vec3) -> Self {
+        Self {
+            lights: vec![Light::directional(towards_light, Vec3::splat(0.9))],
+            ambient: Vec3::splat(0.3),
+            ..Self::default()
+        }
+    }
+
     pub fn mesh(
         &mut self,
         mesh: MeshKind,

@@ -12,9 +12,7 @@ use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
-use crate::scene::{
-    Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
-};
+use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The morphing scene (world and side views).
 const LAYER_MORPH: Layers = LAYER_WORLD;
@@ -90,12 +88,7 @@ impl Picture for Frustum {
         let frustum = self.picture_frustum();
         let p = frustum_matrix(&frustum).unwrap_or(Mat4::IDENTITY);
         vec![
-            View::new(
-                WORLD_VIEW,
-                t.get("view_world"),
-                Camera::Orbit(self.camera),
-                LAYER_MORPH | LAYER_TEXT,
-            ),
+            View::world(t.get("view_world"), self.camera, LAYER_MORPH | LAYER_TEXT),
             View::new(
                 "window",
                 t.get("view_window"),

@@ -12,9 +12,7 @@ use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::numfmt::num;
 use crate::scene::palette::{BACKGROUND, FLOOR, TEXT, VOLUME};
-use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
-};
+use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The text labels, world view only.
 const LAYER_TEXT: Layers = 2;
@@ -53,14 +51,7 @@ fn mesh_of(symbol: Symbol) -> (MeshKind, Mat4) {
 impl Picture for Instances {
     fn scene(&self, lang: Language) -> Scene {
         let t = self.text(lang);
-        let mut scene = Scene {
-            lights: vec![Light::directional(
-                Vec3::new(0.4, 1.0, 0.6),
-                Vec3::splat(0.9),
-            )],
-            ambient: Vec3::splat(0.3),
-            ..Scene::default()
-        };
+        let mut scene = Scene::lit_from(Vec3::new(0.4, 1.0, 0.6));
         scene.floor(10.0, FLOOR, LAYER_WORLD);
         match self.part {
             Part::Table => {
@@ -84,13 +75,7 @@ impl Picture for Instances {
             Part::Car => Vec3::new(self.car_x(), 1.0, 0.0),
         };
         vec![
-            View {
-                id: WORLD_VIEW,
-                title: t.get("view_world").to_owned(),
-                camera: Camera::Orbit(self.camera),
-                layers: LAYER_WORLD | LAYER_TEXT,
-                background: BACKGROUND,
-            },
+            View::world(t.get("view_world"), self.camera, LAYER_WORLD | LAYER_TEXT),
             View {
                 id: "side",
                 title: t.get("view_side").to_owned(),

@@ -15,8 +15,7 @@ use crate::lessons::ortho::math::{m_orth, morph};
 use crate::scene::mesh::cube_corners;
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, VOLUME};
 use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View,
-    LAYER_WORLD, WORLD_VIEW,
+    Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View, LAYER_WORLD,
 };
 
 /// The 3D scene (world view).
@@ -50,14 +49,7 @@ impl Picture for Oblique {
             along: project_along(d).unwrap_or(m_orth()),
             transform: morph(h, self.morph),
         };
-        let mut scene = Scene {
-            lights: vec![Light::directional(
-                Vec3::new(0.3, 0.8, 0.6),
-                Vec3::splat(0.9),
-            )],
-            ambient: Vec3::splat(0.3),
-            ..Scene::default()
-        };
+        let mut scene = Scene::lit_from(Vec3::new(0.3, 0.8, 0.6));
         add_volume(&mut scene, t, &drawn);
         add_plane(&mut scene, t);
         add_objects(&mut scene, &drawn);
@@ -74,12 +66,7 @@ impl Picture for Oblique {
         let t = self.text(lang);
         let image = Camera::through(image_projection());
         vec![
-            View::new(
-                WORLD_VIEW,
-                t.get("view_world"),
-                Camera::Orbit(self.camera),
-                LAYER_3D | LAYER_TEXT,
-            ),
+            View::world(t.get("view_world"), self.camera, LAYER_3D | LAYER_TEXT),
             View::new("direct", t.get("view_direct"), image, LAYER_DIRECT),
             // The sheared scene (model H), seen orthographically: the same image as route A.
             View::new("sheared", t.get("view_sheared"), image, LAYER_SHEARED),

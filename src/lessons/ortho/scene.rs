@@ -15,9 +15,7 @@ use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::clip::{box_half_spaces, clip_mesh};
 use crate::scene::palette::{FOLLOWED, TEXT, VOLUME};
-use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
-};
+use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The morphing scene (world and top views).
 const LAYER_MORPH: Layers = LAYER_WORLD;
@@ -75,14 +73,7 @@ impl Picture for Ortho {
         let t = self.text(lang);
         let volume = self.picture_volume();
         let transform = self.scene_transform(&volume);
-        let mut scene = Scene {
-            lights: vec![Light::directional(
-                Vec3::new(0.3, 0.8, 0.6),
-                Vec3::splat(0.9),
-            )],
-            ambient: Vec3::splat(0.3),
-            ..Scene::default()
-        };
+        let mut scene = Scene::lit_from(Vec3::new(0.3, 0.8, 0.6));
         add_eye(&mut scene, t);
         self.add_volume_and_cube(&mut scene, t, &volume, transform);
         add_objects(&mut scene, &volume, transform);
@@ -96,12 +87,7 @@ impl Picture for Ortho {
         let volume = self.picture_volume();
         let p = normalization(&volume).unwrap_or(Mat4::IDENTITY);
         vec![
-            View::new(
-                WORLD_VIEW,
-                t.get("view_world"),
-                Camera::Orbit(self.camera),
-                LAYER_MORPH | LAYER_TEXT,
-            ),
+            View::world(t.get("view_world"), self.camera, LAYER_MORPH | LAYER_TEXT),
             View::new(
                 "window",
                 t.get("view_window"),

@@ -16,9 +16,7 @@ use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
 use crate::scene::particles::{GpuStep, ParticleDraw, ParticleStart};
-use crate::scene::{
-    palette, Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
-};
+use crate::scene::{palette, Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 pub(super) const HANDLE_ATTRACTOR: u32 = 1;
 pub(super) const HANDLE_ANCHOR: u32 = 3;
@@ -63,21 +61,11 @@ impl Picture for Particles {
     fn views(&self, lang: Language) -> Vec<View> {
         let t = self.text(lang);
         let camera = Camera::Orbit(self.camera);
+        let mut views = vec![View::world(t.get("view_world"), self.camera, LAYER_WORLD)];
         if self.run.lanes.is_empty() {
-            return vec![View::new(
-                WORLD_VIEW,
-                t.get("view_world"),
-                camera,
-                LAYER_WORLD,
-            )];
+            return views;
         }
         const LANE_IDS: [&str; 4] = ["euler", "symplectic", "verlet", "rk4"];
-        let mut views = vec![View::new(
-            WORLD_VIEW,
-            t.get("view_world"),
-            camera,
-            LAYER_WORLD,
-        )];
         for (i, lane) in self.run.lanes.iter().enumerate() {
             views.push(View::new(
                 LANE_IDS[i.min(3)],

@@ -294,13 +294,12 @@ fn which_case(seed: u32, t: &mut Texts) -> Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exercise::testing;
     use crate::i18n::Language;
-    use crate::lesson::prelude::*;
 
     /// The problem exercise `id` makes from `seed`, as the app shows it.
     fn problem(id: &str, seed: u32, lang: Language) -> Problem {
-        let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-        spec.problem(seed, Perspective::default().text(lang))
+        testing::problem(&Perspective::default(), id, seed, lang)
     }
 
     #[test]
@@ -320,9 +319,7 @@ mod tests {
                 [0.0, 0.0, 1.0 / d, 0.0],
             ];
             for (row, want) in rows.iter().zip(expected) {
-                for (a, b) in row.iter().zip(want) {
-                    assert!((a - b).abs() < 1e-6, "seed {seed}: {rows:?}");
-                }
+                testing::assert_near(row, &want, 1e-6, seed);
             }
             assert!(problem.mistakes.iter().any(|m| m.id == "transposed"));
         }
@@ -342,9 +339,7 @@ mod tests {
                 panic!("not a point");
             };
             let want = [d * p[0] / p[2], d * p[1] / p[2], d];
-            for (a, b) in value.iter().zip(want) {
-                assert!((a - b).abs() < 1e-5, "seed {seed}: {value:?} vs {want:?}");
-            }
+            testing::assert_near(&value, &want, 1e-5, seed);
         }
     }
 
@@ -358,14 +353,8 @@ mod tests {
         assert_eq!(measure_image("d=0&p=3,-1,-4"), None);
         for seed in [1, 2, 3] {
             let problem = problem("place_image", seed, Language::En);
-            let Expected::Place { target, .. } = &problem.expected else {
-                panic!("not a place exercise");
-            };
             // The solution's p is on the projector through the spot: p = 2·(x_p, y_p, d).
-            let got = measure_image(&problem.solution_state).unwrap();
-            for (a, b) in got.iter().zip(target) {
-                assert!((a - b).abs() < 1e-4, "seed {seed}");
-            }
+            testing::assert_solution_on_target(&problem, 1e-4, seed);
         }
     }
 

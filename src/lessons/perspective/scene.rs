@@ -14,7 +14,7 @@ use crate::numfmt::{num, vec3};
 use crate::scene::palette::{FOLLOWED, HELPER, PLANE, TEXT};
 use crate::scene::{
     Camera, Layers, Material, MeshKind, Rgba, Scene, ShadowDraw, ShadowPaint, View, LAYER_IMAGE,
-    LAYER_WORLD, WORLD_VIEW,
+    LAYER_WORLD,
 };
 
 /// Lesson-specific layers: labels that only the top or the side view shows.
@@ -84,10 +84,9 @@ impl Picture for Perspective {
         let side_half = extent.y.max(extent.z) * 1.2 + 0.3;
         let image_half = self.image_half(projection.as_ref(), d);
         vec![
-            View::new(
-                WORLD_VIEW,
+            View::world(
                 t.get("view_world"),
-                Camera::Orbit(self.camera),
+                self.camera,
                 LAYER_WORLD | LAYER_WORLD_TEXT,
             ),
             View::new(

@@ -17,9 +17,7 @@ use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::hierarchy::{traversal, StackOp};
 use crate::scene::palette::{BACKGROUND, FLOOR, FOLLOWED};
-use crate::scene::{
-    Camera, Layers, Light, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD, WORLD_VIEW,
-};
+use crate::scene::{Camera, Layers, Material, MeshKind, Rgba, Scene, View, LAYER_WORLD};
 
 /// The text labels, world view only.
 const LAYER_TEXT: Layers = 2;
@@ -41,14 +39,7 @@ fn standing(width: f32, height: f32) -> Mat4 {
 impl Picture for Robot {
     fn scene(&self, lang: Language) -> Scene {
         let t = self.text(lang);
-        let mut scene = Scene {
-            lights: vec![Light::directional(
-                Vec3::new(0.5, 1.0, 0.7),
-                Vec3::splat(0.9),
-            )],
-            ambient: Vec3::splat(0.3),
-            ..Scene::default()
-        };
+        let mut scene = Scene::lit_from(Vec3::new(0.5, 1.0, 0.7));
         scene.floor(10.0, FLOOR, LAYER_WORLD);
         self.add_parts(&mut scene);
         self.add_chain_in_progress(&mut scene);
@@ -60,13 +51,7 @@ impl Picture for Robot {
     fn views(&self, lang: Language) -> Vec<View> {
         let t = self.text(lang);
         vec![
-            View {
-                id: WORLD_VIEW,
-                title: t.get("view_world").to_owned(),
-                camera: Camera::Orbit(self.camera),
-                layers: LAYER_WORLD | LAYER_TEXT,
-                background: BACKGROUND,
-            },
+            View::world(t.get("view_world"), self.camera, LAYER_WORLD | LAYER_TEXT),
             View {
                 id: "front",
                 title: t.get("view_front").to_owned(),

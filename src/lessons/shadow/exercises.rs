@@ -299,13 +299,12 @@ fn order_s(seed: u32, t: &mut Texts) -> Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exercise::testing;
     use crate::i18n::Language;
-    use crate::lesson::prelude::*;
 
     /// The problem exercise `id` makes from `seed`, as the app shows it.
     fn problem(id: &str, seed: u32, lang: Language) -> Problem {
-        let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-        spec.problem(seed, Shadow::default().text(lang))
+        testing::problem(&Shadow::default(), id, seed, lang)
     }
 
     fn given_vector(problem: &Problem, i: usize) -> Vec<f64> {
@@ -327,14 +326,7 @@ mod tests {
                 [0.0, -z / y, 1.0, 0.0],
                 [0.0, -1.0 / y, 0.0, 1.0],
             ];
-            let Expected::Matrix { rows, .. } = &problem.expected else {
-                panic!("not a matrix");
-            };
-            for (row, want) in rows.iter().zip(want) {
-                for (a, b) in row.iter().zip(want) {
-                    assert!((a - b).abs() < 1e-5, "seed {seed}: {rows:?}");
-                }
-            }
+            testing::assert_rows_near(&testing::reference_rows(&problem), want, 1e-5, seed);
         }
     }
 
@@ -349,9 +341,7 @@ mod tests {
             // q = L + (p − L)·y_l/(y_l − p_y).
             let r = l[1] / (l[1] - p[1]);
             let want = [l[0] + r * (p[0] - l[0]), 0.0, l[2] + r * (p[2] - l[2])];
-            for (a, b) in value.iter().zip(want) {
-                assert!((a - b).abs() < 1e-4, "seed {seed}: {value:?} vs {want:?}");
-            }
+            testing::assert_near(value, &want, 1e-4, seed);
         }
     }
 
@@ -367,13 +357,7 @@ mod tests {
         );
         for seed in [1, 2, 3] {
             let problem = problem("place_light", seed, Language::En);
-            let Expected::Place { target, .. } = &problem.expected else {
-                panic!("not a place exercise");
-            };
-            let got = measure_v8_shadow(&problem.solution_state).unwrap();
-            for (a, b) in got.iter().zip(target) {
-                assert!((a - b).abs() < 1e-3, "seed {seed}: {got:?} vs {target:?}");
-            }
+            testing::assert_solution_on_target(&problem, 1e-3, seed);
         }
     }
 

@@ -25,7 +25,7 @@ use crate::scene::mesh::MeshData;
 use crate::scene::palette::FOLLOWED;
 use crate::scene::{
     darkening_per_pass, Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene,
-    ShadowDraw, ShadowPaint, View, LAYER_WORLD, WORLD_VIEW,
+    ShadowDraw, ShadowPaint, View, LAYER_WORLD,
 };
 
 /// Shadows with N light samples (the world view at the last step, and the top view).
@@ -114,12 +114,7 @@ impl Picture for Shadow {
             60.0,
         );
         vec![
-            View::new(
-                WORLD_VIEW,
-                world_title,
-                Camera::Orbit(world_camera),
-                world_layers,
-            ),
+            View::world(world_title, world_camera, world_layers),
             View::new(
                 "hard",
                 t.get("view_hard").to_owned(),

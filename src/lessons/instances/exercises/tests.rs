@@ -1,24 +1,16 @@
 //! The exercises' own tests (the audit of every exercise is `exercise::audit`).
 
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
-use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Instances::default().text(Language::En))
+    testing::problem(&Instances::default(), id, seed, Language::En)
 }
 
-fn vector(problem: &Problem, name: &str) -> Vec<f64> {
-    problem
-        .given
-        .iter()
-        .find_map(|(n, g)| match g {
-            Given::Vector(v) if n == name => Some(v.clone()),
-            _ => None,
-        })
-        .unwrap_or_default()
+fn vector<'a>(problem: &'a Problem, name: &str) -> &'a [f64] {
+    problem.given_vector(name).unwrap_or_default()
 }
 
 /// R_z·R_y·R_x written out by hand (rows), angles in degrees.
@@ -45,7 +37,7 @@ fn the_matrix_is_t_r_s_written_out() {
             vector(&problem, "θ (°)"),
             vector(&problem, "d"),
         );
-        let rot = rotation_by_hand(&r);
+        let rot = rotation_by_hand(r);
         // M = T·R·S: column j of R scaled by s_j, and d in column 4.
         let Answer::Matrix(rows) = problem.reference() else {
             panic!("not a matrix")
@@ -71,17 +63,12 @@ fn the_corner_is_scaled_then_turned_then_moved() {
             vector(&problem, "d"),
             vector(&problem, "q"),
         );
-        let rot = rotation_by_hand(&r);
+        let rot = rotation_by_hand(r);
         let scaled = [q[0] * s[0], q[1] * s[1], q[2] * s[2]];
         let expected: Vec<f64> = (0..3)
             .map(|i| (0..3).map(|j| rot[i][j] * scaled[j]).sum::<f64>() + d[i])
             .collect();
-        let Answer::Point(got) = problem.reference() else {
-            panic!("not a point")
-        };
-        for (g, e) in got.iter().zip(&expected) {
-            assert!((g - e).abs() < 1e-5, "seed {seed}: {got:?} vs {expected:?}");
-        }
+        testing::assert_near(&testing::reference_point(&problem), &expected, 1e-5, seed);
     }
 }
 
@@ -118,22 +105,8 @@ fn the_chain_is_t_then_the_turns_z_y_x_then_s() {
 fn the_car_rolls_r_times_theta_to_the_goal() {
     for seed in [1, 2, 3, 50] {
         let problem = problem("instances_roll", seed);
-        let number = |name: &str| {
-            problem
-                .given
-                .iter()
-                .find_map(|(n, g)| match g {
-                    Given::Number(x) if n == name => Some(*x),
-                    _ => None,
-                })
-                .unwrap_or(f64::NAN)
-        };
-        let angle = problem
-            .solution_state
-            .split('&')
-            .find_map(|kv| kv.strip_prefix("angle="))
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(f64::NAN);
+        let number = |name: &str| problem.given_number(name).unwrap_or(f64::NAN);
+        let angle = testing::state_number(&problem.solution_state, "angle");
         // x = x0 + r·θ, θ in radians.
         let x = number("x0") + number("r") * angle * std::f64::consts::PI / 180.0;
         assert!((x - number("x")).abs() < 0.01, "seed {seed}: {x}");

@@ -1,24 +1,16 @@
 //! The exercises' own tests (the audit of every exercise is `exercise::audit`).
 
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
-use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Oblique::default().text(Language::En))
+    testing::problem(&Oblique::default(), id, seed, Language::En)
 }
 
 fn number(problem: &Problem, name: &str) -> f64 {
-    problem
-        .given
-        .iter()
-        .find_map(|(n, g)| match g {
-            Given::Number(x) if n == name => Some(*x),
-            _ => None,
-        })
-        .unwrap_or(f64::NAN)
+    problem.given_number(name).unwrap_or(f64::NAN)
 }
 
 /// cot written out independently: cos/sin in f64.
@@ -37,14 +29,7 @@ fn the_shear_has_minus_cot_in_column_3() {
             [0.0, 0.0, 1.0, 0.0],
             [0.0, 0.0, 0.0, 1.0],
         ];
-        let Answer::Matrix(rows) = problem.reference() else {
-            panic!("not a matrix")
-        };
-        for (row, want) in rows.iter().zip(expected) {
-            for (got, want) in row.iter().zip(want) {
-                assert!((got - want).abs() < 1e-4, "seed {seed}: {rows:?}");
-            }
-        }
+        testing::assert_rows_near(&testing::reference_rows(&problem), expected, 1e-4, seed);
     }
 }
 
@@ -53,24 +38,13 @@ fn the_image_slides_by_minus_z_cot_and_drops_z() {
     for seed in [1, 8, 64, 512] {
         let problem = problem("oblique_image", seed);
         let (theta, phi) = (number(&problem, "θ (°)"), number(&problem, "φ (°)"));
-        let Some(Given::Vector(p)) = problem
-            .given
-            .iter()
-            .find_map(|(n, g)| (n == "p").then_some(g))
-        else {
-            panic!("no p")
-        };
+        let p = problem.given_vector("p").expect("p");
         let expected = [
             p[0] - p[2] * cot_by_hand(theta),
             p[1] - p[2] * cot_by_hand(phi),
             0.0,
         ];
-        let Answer::Point(got) = problem.reference() else {
-            panic!("not a point")
-        };
-        for (g, e) in got.iter().zip(expected) {
-            assert!((g - e).abs() < 1e-3, "seed {seed}: {got:?} vs {expected:?}");
-        }
+        testing::assert_near(&testing::reference_point(&problem), &expected, 1e-3, seed);
     }
 }
 
@@ -102,13 +76,7 @@ fn the_right_option_is_x_plus_y_cot_theta() {
     for seed in [1, 3, 30, 300] {
         let problem = problem("oblique_shear_x", seed);
         let theta = number(&problem, "θ (°)");
-        let Some(Given::Vector(p)) = problem
-            .given
-            .iter()
-            .find_map(|(n, g)| (n == "p").then_some(g))
-        else {
-            panic!("no p")
-        };
+        let p = problem.given_vector("p").expect("p");
         let Expected::Choose {
             options, correct, ..
         } = &problem.expected

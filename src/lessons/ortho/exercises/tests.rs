@@ -1,13 +1,12 @@
 //! The exercises' own tests (the audit of every exercise is `exercise::audit`).
 
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
-use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it.
 fn problem(id: &str, seed: u32, lang: Language) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Ortho::default().text(lang))
+    testing::problem(&Ortho::default(), id, seed, lang)
 }
 
 fn volume_of(problem: &Problem) -> [f64; 6] {
@@ -32,14 +31,7 @@ fn p_is_gl_ortho_as_documented() {
             [0.0, 0.0, -2.0 / (f - n), -(f + n) / (f - n)],
             [0.0, 0.0, 0.0, 1.0],
         ];
-        let Expected::Matrix { rows, .. } = &problem.expected else {
-            panic!("not a matrix");
-        };
-        for (row, want) in rows.iter().zip(want) {
-            for (a, b) in row.iter().zip(want) {
-                assert!((a - b).abs() < 1e-5, "seed {seed}: {rows:?}");
-            }
-        }
+        testing::assert_rows_near(&testing::reference_rows(&problem), want, 1e-5, seed);
     }
 }
 
@@ -60,9 +52,7 @@ fn the_ndc_are_the_point_mapped_linearly_onto_the_cube() {
             2.0 * (p[1] - b) / (t - b) - 1.0,
             2.0 * (-p[2] - n) / (f - n) - 1.0,
         ];
-        for (a, b) in value.iter().zip(want) {
-            assert!((a - b).abs() < 1e-5, "seed {seed}: {value:?} vs {want:?}");
-        }
+        testing::assert_near(value, &want, 1e-5, seed);
     }
 }
 
@@ -100,8 +90,6 @@ fn the_fitted_volume_puts_the_corner_on_the_cube_corner() {
             panic!("not a place exercise");
         };
         let got = measure(&problem.solution_state).unwrap();
-        for (a, b) in got.iter().zip(target) {
-            assert!((a - b).abs() < 0.01, "seed {seed}: {got:?} vs {target:?}");
-        }
+        testing::assert_near(&got, target, 0.01, seed);
     }
 }

@@ -1,13 +1,13 @@
 //! The exercises' own tests (the audit of every exercise is `exercise::audit`).
 
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
 use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Particles::default().text(Language::En))
+    testing::problem(&Particles::default(), id, seed, Language::En)
 }
 
 fn number(given: &Given) -> f64 {

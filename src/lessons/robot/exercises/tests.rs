@@ -1,13 +1,12 @@
 //! The exercises' own tests (the audit of every exercise is `exercise::audit`).
 
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
-use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Robot::default().text(Language::En))
+    testing::problem(&Robot::default(), id, seed, Language::En)
 }
 
 /// The tip by plane trigonometry, written out: reach r = −5 sin φ − 5 sin(φ + ψ),
@@ -109,9 +108,7 @@ fn m_lower_is_the_closed_form() {
             panic!("a matrix")
         };
         for (row, hand) in rows.iter().zip(by_hand) {
-            for (a, b) in row.iter().zip(hand) {
-                assert!((a - b).abs() < 1e-5, "seed {seed}: {rows:?}");
-            }
+            testing::assert_near(row, &hand, 1e-5, seed);
         }
     }
 }

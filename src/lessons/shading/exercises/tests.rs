@@ -2,13 +2,13 @@
 
 use super::place_light::measure_diffuse;
 use super::*;
+use crate::exercise::testing;
 use crate::i18n::Language;
 use crate::lesson::prelude::*;
 
 /// The problem exercise `id` makes from `seed`, as the app shows it (in English).
 fn problem(id: &str, seed: u32) -> Problem {
-    let spec = crate::exercise::find(SPECS, id).expect("an exercise of the lesson");
-    spec.problem(seed, Shading::default().text(Language::En))
+    testing::problem(&Shading::default(), id, seed, Language::En)
 }
 
 fn vector(given: &Given) -> Vec<f64> {
