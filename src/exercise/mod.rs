@@ -72,6 +72,10 @@ impl Kind {
 /// Seeds a problem may be made from (a link's `seed` outside is reported).
 pub const SEEDS: std::ops::RangeInclusive<u32> = 1..=999_999;
 
+/// How close a number typed by hand must come (relative above 1) when the references are
+/// short decimals, three places at most: what most exercises accept.
+pub const TYPED_BY_HAND: f64 = 0.005;
+
 /// One exercise of a lesson.
 #[derive(Clone, Copy)]
 pub struct Spec {
@@ -118,6 +122,15 @@ impl Given {
     /// A named number.
     pub fn number(name: impl Into<String>, value: f64) -> (String, Given) {
         (name.into(), Given::Number(value))
+    }
+
+    /// Numbers, each with its name.
+    pub fn numbers<const N: usize>(names: [&str; N], values: [f64; N]) -> Vec<(String, Given)> {
+        names
+            .into_iter()
+            .zip(values)
+            .map(|(name, value)| Self::number(name, value))
+            .collect()
     }
 
     /// A named vector.
@@ -168,6 +181,13 @@ pub enum Expected {
 }
 
 impl Expected {
+    /// Factors to put in the order they are written, shown to the student in a drawn order
+    /// other than that one.
+    pub fn order(factors: Vec<String>, seeded: &mut seeded::Seeded) -> Self {
+        let shown = seeded.shuffled(&factors);
+        Expected::Order { factors, shown }
+    }
+
     /// A matrix whose cells must each come within `tolerance` (no multiple accepted).
     pub fn matrix(rows: Vec<Vec<f64>>, tolerance: f64) -> Self {
         Expected::Matrix {

@@ -10,6 +10,18 @@ pub fn show(v: f64) -> String {
     s.replace('-', "−")
 }
 
+/// Numbers as placeholders: each name with its value written by [`show`].
+pub fn named<const N: usize>(
+    names: [&'static str; N],
+    values: [f64; N],
+) -> Vec<(&'static str, String)> {
+    names
+        .into_iter()
+        .zip(values)
+        .map(|(name, value)| (name, show(value)))
+        .collect()
+}
+
 /// A vector as `(x, y, z)`.
 pub fn show_vector(v: &[f64]) -> String {
     format!(

@@ -80,6 +80,14 @@ impl Seeded {
         }
         (0..n).rev().collect()
     }
+
+    /// `items` in a drawn order other than their own (see [`Seeded::shuffle`]).
+    pub fn shuffled<T: Clone>(&mut self, items: &[T]) -> Vec<T> {
+        self.shuffle(items.len())
+            .into_iter()
+            .map(|i| items[i].clone())
+            .collect()
+    }
 }
 
 #[cfg(test)]

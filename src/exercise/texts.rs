@@ -3,7 +3,7 @@
 //! and one key per named mistake, `exercise_<id>_<mistake id>`. The numbers of a problem
 //! fill their `{placeholders}`.
 
-use super::{Answer, Mistake};
+use super::{Answer, Expected, Given, Mistake, Problem};
 use crate::i18n::Text;
 
 /// The texts of one exercise in one language, with the placeholders its problem fills.
@@ -65,23 +65,32 @@ impl Texts {
         self.text.fill(key, &self.args)
     }
 
-    pub fn prompt(&self) -> String {
-        self.part("prompt")
+    /// A problem asking for `expected` from `given`, with the exercise's prompt, hints and
+    /// worked solution: every `hint_<n>` and `solution_<n>` the catalog has, from 1 on, filled.
+    /// The maker adds the mistakes and the states the views show.
+    pub fn problem(&self, given: Vec<(String, Given)>, expected: Expected) -> Problem {
+        Problem {
+            prompt: self.part("prompt"),
+            given,
+            expected,
+            mistakes: Vec::new(),
+            hints: self.numbered("hint"),
+            solution: self.numbered("solution"),
+            scene_state: String::new(),
+            solution_state: String::new(),
+        }
     }
 
-    /// `hint_1` … `hint_<count>`.
-    pub fn hints(&self, count: usize) -> Vec<String> {
-        self.numbered("hint", count)
-    }
-
-    /// `solution_1` … `solution_<count>`.
-    pub fn solution(&self, count: usize) -> Vec<String> {
-        self.numbered("solution", count)
-    }
-
-    fn numbered(&self, part: &str, count: usize) -> Vec<String> {
-        (1..=count)
-            .map(|k| self.part(&format!("{part}_{k}")))
+    /// `<part>_1`, `<part>_2` … as far as the catalog goes (twelve at most).
+    fn numbered(&self, part: &str) -> Vec<String> {
+        (1..=12)
+            .map(|k| format!("{part}_{k}"))
+            .take_while(|numbered| {
+                self.text
+                    .catalog
+                    .contains(&format!("exercise_{}_{numbered}", self.id))
+            })
+            .map(|numbered| self.part(&numbered))
             .collect()
     }
 

@@ -60,6 +60,18 @@ impl Planes {
             })
     }
 
+    /// glFrustum's arguments in its order: left, right, bottom, top, near, far.
+    pub fn to_array(&self) -> [f32; 6] {
+        [
+            self.left,
+            self.right,
+            self.bottom,
+            self.top,
+            self.near,
+            self.far,
+        ]
+    }
+
     /// The eight corners, numbered like [`crate::scene::mesh::cube_corners`] (bit 0: left or
     /// right, bit 1: bottom or top, bit 2: near or far), so that corner i goes to the
     /// canonical cube's corner i.

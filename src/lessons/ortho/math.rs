@@ -48,6 +48,18 @@ impl Volume {
         }
     }
 
+    /// glOrtho's arguments in its order: left, right, bottom, top, near, far.
+    pub fn to_array(&self) -> [f32; 6] {
+        [
+            self.left,
+            self.right,
+            self.bottom,
+            self.top,
+            self.near,
+            self.far,
+        ]
+    }
+
     /// The volume's eight corners in eye coordinates (z from −near to −far).
     pub fn corners(&self) -> [Vec3; 8] {
         std::array::from_fn(|i| {

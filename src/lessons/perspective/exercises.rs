@@ -58,22 +58,21 @@ fn matrix_m(seed: u32, t: &mut Texts) -> Problem {
     };
     t.set_all([("d", show(d)), ("inv", show(inv))]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::number("d", d)],
-        expected: Expected::Matrix {
-            rows: rows.clone(),
-            tolerance: 1e-3,
-            up_to_scale: true,
-        },
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
             t.mistake("sign", with_row_four(-inv)),
             t.mistake("d_not_reciprocal", with_row_four(d)),
         ],
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(d, [1.0, 0.5, -4.0], 0),
         solution_state: link(d, [1.0, 0.5, -4.0], 1),
+        ..t.problem(
+            vec![Given::number("d", d)],
+            Expected::Matrix {
+                rows: rows.clone(),
+                tolerance: 1e-3,
+                up_to_scale: true,
+            },
+        )
     }
 }
 
@@ -133,13 +132,6 @@ fn image_point(seed: u32, t: &mut Texts) -> Problem {
         ("image", show_vector(&image)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::number("d", d), Given::vector("p", &p)],
-        expected: Expected::Point {
-            value: image.clone(),
-            names: image_names(),
-            tolerance: 1e-3,
-        },
         mistakes: vec![
             t.mistake("no_divide", Answer::Point(p.to_vec())),
             t.mistake(
@@ -148,10 +140,16 @@ fn image_point(seed: u32, t: &mut Texts) -> Problem {
             ),
             t.mistake("w_is_z", Answer::Point(vec![x / z, y / z, 1.0])),
         ],
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(d, p, 0),
         solution_state: link(d, p, 2),
+        ..t.problem(
+            vec![Given::number("d", d), Given::vector("p", &p)],
+            Expected::Point {
+                value: image.clone(),
+                names: image_names(),
+                tolerance: 1e-3,
+            },
+        )
     }
 }
 
@@ -201,23 +199,21 @@ fn place_image(seed: u32, t: &mut Texts) -> Problem {
         ("tolerance", show(PLACE_TOLERANCE)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("d", d),
-            Given::vector("(x_p, y_p, z_p)", &spot),
-        ],
-        expected: Expected::Place {
-            measure: measure_image,
-            target: spot.to_vec(),
-            names: image_names(),
-            tolerance: PLACE_TOLERANCE,
-            marks: vec![[spot[0], spot[1], spot[2]]],
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state,
         solution_state: link(d, solution, 2),
+        ..t.problem(
+            vec![
+                Given::number("d", d),
+                Given::vector("(x_p, y_p, z_p)", &spot),
+            ],
+            Expected::Place {
+                measure: measure_image,
+                target: spot.to_vec(),
+                names: image_names(),
+                tolerance: PLACE_TOLERANCE,
+                marks: vec![[spot[0], spot[1], spot[2]]],
+            },
+        )
     }
 }
 
@@ -269,15 +265,6 @@ fn which_case(seed: u32, t: &mut Texts) -> Problem {
         .map(|case| format!("{} {fact}", t.part(&format!("explain_{case}"))))
         .collect();
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::number("d", d), Given::vector("p", &p)],
-        expected: Expected::Choose {
-            options,
-            correct,
-            explanations,
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(2),
         solution: vec![
             if correct == 3 {
                 t.part("solution_no_matrix")
@@ -288,6 +275,14 @@ fn which_case(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: link(d, p, 0),
         solution_state: link(d, p, 2),
+        ..t.problem(
+            vec![Given::number("d", d), Given::vector("p", &p)],
+            Expected::Choose {
+                options,
+                correct,
+                explanations,
+            },
+        )
     }
 }
 

@@ -80,13 +80,6 @@ fn matrix_s(seed: u32, t: &mut Texts) -> Problem {
     ]);
     let mistake = |id, product: Mat4| t.mistake(id, Answer::Matrix(rows4(&product)));
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::vector("L", &light)],
-        expected: Expected::Matrix {
-            rows: rows.clone(),
-            tolerance: 1e-3,
-            up_to_scale: true,
-        },
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
             mistake("order", t_minus_l * m * t_l),
@@ -94,10 +87,16 @@ fn matrix_s(seed: u32, t: &mut Texts) -> Problem {
             mistake("inverse_translation", t_l * m * t_l),
             mistake("no_translation", m),
         ],
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(light, 0, None),
         solution_state: link(light, 3, None),
+        ..t.problem(
+            vec![Given::vector("L", &light)],
+            Expected::Matrix {
+                rows: rows.clone(),
+                tolerance: 1e-3,
+                up_to_scale: true,
+            },
+        )
     }
 }
 
@@ -193,18 +192,17 @@ fn shadow_point(seed: u32, t: &mut Texts) -> Problem {
         ("q", show_vector(&q)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::vector("L", &light), Given::vector("v8", &v8)],
-        expected: Expected::point(q.clone(), &["q_x", "q_y", "q_z"], 1e-3),
         mistakes: vec![
             t.mistake("no_divide", Answer::Point(no_divide)),
             t.mistake("slide_brackets", Answer::Point(slide)),
             t.mistake("no_move_back", Answer::Point(not_back)),
         ],
-        hints: t.hints(3),
-        solution: t.solution(4),
         scene_state: link(light, 0, Some(cube)),
         solution_state: link(light, 3, Some(cube)),
+        ..t.problem(
+            vec![Given::vector("L", &light), Given::vector("v8", &v8)],
+            Expected::point(q.clone(), &["q_x", "q_y", "q_z"], 1e-3),
+        )
     }
 }
 
@@ -247,20 +245,18 @@ fn place_light(seed: u32, t: &mut Texts) -> Problem {
         ("tolerance", show(PLACE_TOLERANCE)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::vector("v8", &v8), Given::vector("(q_x, q_z)", &spot)],
-        expected: Expected::Place {
-            measure: measure_v8_shadow,
-            target: spot.to_vec(),
-            names: ["q_x", "q_z"].map(str::to_owned).to_vec(),
-            tolerance: PLACE_TOLERANCE,
-            marks: vec![[spot[0], 0.0, spot[1]]],
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(start, 3, Some(cube)),
         solution_state: link(solution, 3, Some(cube)),
+        ..t.problem(
+            vec![Given::vector("v8", &v8), Given::vector("(q_x, q_z)", &spot)],
+            Expected::Place {
+                measure: measure_v8_shadow,
+                target: spot.to_vec(),
+                names: ["q_x", "q_z"].map(str::to_owned).to_vec(),
+                tolerance: PLACE_TOLERANCE,
+                marks: vec![[spot[0], 0.0, spot[1]]],
+            },
+        )
     }
 }
 
@@ -271,28 +267,17 @@ const CHAIN_FACTORS: [&str; 3] = ["T(L)", "M", "T(−L)"];
 fn order_s(seed: u32, t: &mut Texts) -> Problem {
     let mut seeded = Seeded::new(seed);
     let light = draw_light(&mut seeded);
-    let shown = seeded
-        .shuffle(CHAIN_FACTORS.len())
-        .into_iter()
-        .map(|i| CHAIN_FACTORS[i].to_owned())
-        .collect();
+    let expected = Expected::order(CHAIN_FACTORS.map(str::to_owned).to_vec(), &mut seeded);
     let names = |order: [&str; 3]| Answer::Order(order.map(str::to_owned).to_vec());
     t.set_all([("light", show_vector(&light))]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![Given::vector("L", &light)],
-        expected: Expected::Order {
-            factors: CHAIN_FACTORS.map(str::to_owned).to_vec(),
-            shown,
-        },
         mistakes: vec![
             t.mistake("order", names(["T(−L)", "M", "T(L)"])),
             t.mistake("project_first", names(["T(L)", "T(−L)", "M"])),
         ],
-        hints: t.hints(2),
-        solution: t.solution(3),
         scene_state: link(light, 0, None),
         solution_state: link(light, 3, None),
+        ..t.problem(vec![Given::vector("L", &light)], expected)
     }
 }
 

@@ -7,9 +7,9 @@ use glam::{Mat4, Vec3};
 use super::math::{depth_ndc, factors, frustum_matrix, Planes};
 use super::state::Mode;
 use super::Frustum;
-use crate::exercise::numbers::{rows4, show, show_vector, transposed};
+use crate::exercise::numbers::{named, rows4, show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
-use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts};
+use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts, TYPED_BY_HAND};
 use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -19,8 +19,6 @@ pub(super) const SPECS: &[Spec] = &[
     Spec::new("frustum_fovy", Kind::Place, fovy),
 ];
 
-/// Cells and components typed by hand: every reference here is a short decimal.
-const TOLERANCE: f64 = 0.005;
 /// How close the placed frustum's top and right must come.
 const PLACE_TOLERANCE: f64 = 0.01;
 
@@ -57,31 +55,17 @@ fn draw_frustum(seeded: &mut Seeded) -> Planes {
         .unwrap_or(fallback)
 }
 
+/// glFrustum's arguments by the names the texts give them.
+const PLANE_NAMES: [&str; 6] = ["l", "r", "b", "t", "n", "f"];
+
 /// The planes as given numbers.
 fn planes_given(f: &Planes) -> Vec<(String, Given)> {
-    [
-        ("l", f.left),
-        ("r", f.right),
-        ("b", f.bottom),
-        ("t", f.top),
-        ("n", f.near),
-        ("f", f.far),
-    ]
-    .into_iter()
-    .map(|(name, v)| (name.to_owned(), Given::Number(f64::from(v))))
-    .collect()
+    Given::numbers(PLANE_NAMES, f.to_array().map(f64::from))
 }
 
 /// The planes as placeholders.
 fn planes_args(f: &Planes) -> Vec<(&'static str, String)> {
-    vec![
-        ("l", show(f64::from(f.left))),
-        ("r", show(f64::from(f.right))),
-        ("b", show(f64::from(f.bottom))),
-        ("t", show(f64::from(f.top))),
-        ("n", show(f64::from(f.near))),
-        ("f", show(f64::from(f.far))),
-    ]
+    named(PLANE_NAMES, f.to_array().map(f64::from))
 }
 
 /// The lesson's link for these planes, the chain at `step`.
@@ -128,9 +112,6 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     let cells =
         |a: (usize, usize), c: (usize, usize)| [("a", cell(a.0, a.1)), ("c", cell(c.0, c.1))];
     Problem {
-        prompt: t.prompt(),
-        given: planes_given(&f),
-        expected: Expected::matrix(rows.clone(), TOLERANCE),
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
             t.mistake("sign", Answer::Matrix(sign)),
@@ -138,7 +119,6 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
             t.mistake("order", Answer::Matrix(rows4(&(translation * s * n)))),
             t.mistake("no_n", Answer::Matrix(rows4(&(s * translation)))),
         ],
-        hints: t.hints(3),
         solution: vec![
             t.part_with(
                 "solution_1",
@@ -154,6 +134,10 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: planes_link(&f, 0),
         solution_state: planes_link(&f, 4),
+        ..t.problem(
+            planes_given(&f),
+            Expected::matrix(rows.clone(), TYPED_BY_HAND),
+        )
     }
 }
 
@@ -202,9 +186,6 @@ fn ndc(seed: u32, t: &mut Texts) -> Problem {
     let (near, far) = (f64::from(f.near), f64::from(f.far));
     let linear = 2.0 * (depth - near) / (far - near) - 1.0;
     Problem {
-        prompt: t.prompt(),
-        given,
-        expected: Expected::point(value.clone(), &["x_ndc", "y_ndc", "z_ndc"], TOLERANCE),
         mistakes: vec![
             t.mistake("no_divide", Answer::Point(as_f64(clip.truncate()))),
             t.mistake("sign", Answer::Point(value.iter().map(|v| -v).collect())),
@@ -213,10 +194,12 @@ fn ndc(seed: u32, t: &mut Texts) -> Problem {
                 Answer::Point(vec![value[0], value[1], linear]),
             ),
         ],
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: planes_link(&f, 0),
         solution_state: planes_link(&f, 4),
+        ..t.problem(
+            given,
+            Expected::point(value.clone(), &["x_ndc", "y_ndc", "z_ndc"], TYPED_BY_HAND),
+        )
     }
 }
 
@@ -235,15 +218,11 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     );
     let n_name = format!("N({}, {})", d(n.x_axis.x), d(f.far));
     let factors = vec![s_name.clone(), t_name.clone(), n_name.clone()];
-    let shown = seeded
-        .shuffle(3)
-        .into_iter()
-        .map(|i| factors[i].clone())
-        .collect();
+    let expected = Expected::order(factors.clone(), &mut seeded);
     let prompt = {
         let mut planes = t.clone();
         planes.set_all(planes_args(&f));
-        planes.prompt()
+        planes.part("prompt")
     };
     t.set_all([
         ("S", s_name.clone()),
@@ -252,11 +231,6 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     ]);
     Problem {
         prompt,
-        given: planes_given(&f),
-        expected: Expected::Order {
-            factors: factors.clone(),
-            shown,
-        },
         mistakes: vec![
             t.mistake(
                 "order",
@@ -264,10 +238,9 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
             ),
             t.mistake("scale_first", Answer::Order(vec![t_name, s_name, n_name])),
         ],
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: planes_link(&f, 0),
         solution_state: planes_link(&f, 4),
+        ..t.problem(planes_given(&f), expected)
     }
 }
 
@@ -304,20 +277,6 @@ fn fovy(seed: u32, t: &mut Texts) -> Problem {
         ("aspect", show(aspect)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("n", near),
-            Given::number("f", far),
-            Given::number("t", top),
-            Given::number("r", right),
-        ],
-        expected: Expected::Place {
-            measure: perspective_planes,
-            target: vec![top, right],
-            names: vec!["t".into(), "r".into()],
-            tolerance: PLACE_TOLERANCE,
-            marks: Vec::new(),
-        },
         mistakes: vec![
             t.mistake(
                 "half_angle",
@@ -328,10 +287,23 @@ fn fovy(seed: u32, t: &mut Texts) -> Problem {
                 Answer::State(link(fovy_deg, (100.0 / aspect).round() / 100.0)),
             ),
         ],
-        hints: t.hints(3),
-        solution: t.solution(2),
         scene_state: link(60.0, 1.33),
         solution_state: link(fovy_deg, aspect),
+        ..t.problem(
+            vec![
+                Given::number("n", near),
+                Given::number("f", far),
+                Given::number("t", top),
+                Given::number("r", right),
+            ],
+            Expected::Place {
+                measure: perspective_planes,
+                target: vec![top, right],
+                names: vec!["t".into(), "r".into()],
+                tolerance: PLACE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
 

@@ -9,7 +9,7 @@ use super::state::{Model, Part};
 use super::Instances;
 use crate::exercise::numbers::{rows4, show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
-use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts};
+use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts, TYPED_BY_HAND};
 use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -19,8 +19,6 @@ pub(super) const SPECS: &[Spec] = &[
     Spec::new("instances_roll", Kind::Place, roll),
 ];
 
-/// Cells and components typed by hand (cos 30° and the like to 3 decimals).
-const TOLERANCE: f64 = 0.005;
 /// How close the rolled car must come to its goal.
 const PLACE_TOLERANCE: f64 = 0.01;
 /// Angles a student turns by hand.
@@ -144,16 +142,6 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     t.set("m1", show_vector(&rows[0]));
     t.set("m2", show_vector(&rows[1]));
     t.set("m3", show_vector(&rows[2]));
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: row_given(&row),
-        expected: Expected::matrix(rows.clone(), TOLERANCE),
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
-        scene_state: unplaced_link(&row),
-        solution_state: row_link(&row),
-    };
     let slip = slips(&row);
     let candidates = vec![
         t.mistake("transposed", Answer::Matrix(transposed(&rows))),
@@ -170,7 +158,12 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     ];
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: unplaced_link(&row),
+        solution_state: row_link(&row),
+        ..t.problem(
+            row_given(&row),
+            Expected::matrix(rows.clone(), TYPED_BY_HAND),
+        )
     }
 }
 
@@ -197,16 +190,6 @@ fn point(seed: u32, t: &mut Texts) -> Problem {
     ]);
     let mut given = row_given(&row);
     given.push(("q".to_owned(), Given::Vector(vec3_f64(q))));
-    let problem = Problem {
-        prompt: t.prompt(),
-        given,
-        expected: Expected::point(vec3_f64(landed), &["x", "y", "z"], TOLERANCE),
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
-        scene_state: unplaced_link(&row),
-        solution_state: row_link(&row),
-    };
     let slip = slips(&row);
     let at = |m: Mat4| Answer::Point(vec3_f64(m.transform_point3(q)));
     let candidates = vec![
@@ -220,7 +203,12 @@ fn point(seed: u32, t: &mut Texts) -> Problem {
     ];
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: unplaced_link(&row),
+        solution_state: row_link(&row),
+        ..t.problem(
+            given,
+            Expected::point(vec3_f64(landed), &["x", "y", "z"], TYPED_BY_HAND),
+        )
     }
 }
 
@@ -245,27 +233,10 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
         ("S", format!("S{}", v(row.scale))),
     ];
     let factors: Vec<String> = names.iter().map(|(_, n)| n.clone()).collect();
-    let shown = seeded
-        .shuffle(factors.len())
-        .into_iter()
-        .map(|i| factors[i].clone())
-        .collect();
+    let expected = Expected::order(factors.clone(), &mut seeded);
     t.set_all(names.clone());
     let args = row_args(t, &row);
     t.set_all(args);
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: row_given(&row),
-        expected: Expected::Order {
-            factors: factors.clone(),
-            shown,
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
-        scene_state: unplaced_link(&row),
-        solution_state: row_link(&row),
-    };
     let pick = |order: [usize; 5]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
         t.mistake("order", Answer::Order(pick([4, 3, 2, 1, 0]))),
@@ -274,7 +245,9 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     ];
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: unplaced_link(&row),
+        solution_state: row_link(&row),
+        ..t.problem(row_given(&row), expected)
     }
 }
 
@@ -315,26 +288,6 @@ fn roll(seed: u32, t: &mut Texts) -> Problem {
         ("rad", show(radians)),
         ("deg", show(degrees)),
     ]);
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("x0", start),
-            Given::number("r", radius),
-            Given::number("x", goal),
-        ],
-        expected: Expected::Place {
-            measure: car_position,
-            target: vec![goal],
-            names: vec!["x".into()],
-            tolerance: PLACE_TOLERANCE,
-            marks: Vec::new(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
-        scene_state: link(0.0),
-        solution_state: link(degrees),
-    };
     let candidates = vec![
         t.mistake("degrees_as_radians", Answer::State(link(tenths(radians)))),
         t.mistake(
@@ -344,7 +297,22 @@ fn roll(seed: u32, t: &mut Texts) -> Problem {
     ];
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: link(0.0),
+        solution_state: link(degrees),
+        ..t.problem(
+            vec![
+                Given::number("x0", start),
+                Given::number("r", radius),
+                Given::number("x", goal),
+            ],
+            Expected::Place {
+                measure: car_position,
+                target: vec![goal],
+                names: vec!["x".into()],
+                tolerance: PLACE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
 

@@ -7,9 +7,11 @@ use glam::{Mat4, Vec3};
 use super::math::{cot_deg, projector_direction, shear, shear_x};
 use super::state::VIEW_VOLUME;
 use super::Oblique;
-use crate::exercise::numbers::{rows4, show, show_vector, transposed};
+use crate::exercise::numbers::{named, rows4, show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
-use crate::exercise::{Answer, Expected, Given, Kind, Mistake, Problem, Spec, Texts};
+use crate::exercise::{
+    Answer, Expected, Given, Kind, Mistake, Problem, Spec, Texts, TYPED_BY_HAND,
+};
 use crate::lesson::State;
 use crate::lessons::ortho::math::{m_orth, to_centre, to_cube};
 
@@ -21,8 +23,6 @@ pub(super) const SPECS: &[Spec] = &[
     Spec::new("oblique_chain", Kind::Order, chain),
 ];
 
-/// Cells and components typed by hand (the angles' cotangents are short to 4 decimals).
-const TOLERANCE: f64 = 0.005;
 /// How close the placed projector direction must come.
 const PLACE_TOLERANCE: f64 = 0.01;
 /// Angles (degrees, on the slider's 0.01° grid) whose cotangents are short: 2, 1, ½, 0, −½,
@@ -85,16 +85,6 @@ fn shear_matrix(seed: u32, t: &mut Texts) -> Problem {
     let (theta, phi) = draw_angles(&mut seeded);
     let rows = rows_of_shear(theta, phi).unwrap_or_else(|| rows4(&Mat4::IDENTITY));
     t.set_all(angle_args(theta, phi));
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: angles_given(theta, phi),
-        expected: Expected::matrix(rows.clone(), TOLERANCE),
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
-        scene_state: angles_link(theta, phi, 0, 0.0),
-        solution_state: angles_link(theta, phi, 1, 1.0),
-    };
     let mut sign = rows.clone();
     sign[0][2] = -sign[0][2];
     sign[1][2] = -sign[1][2];
@@ -111,7 +101,12 @@ fn shear_matrix(seed: u32, t: &mut Texts) -> Problem {
     }
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: angles_link(theta, phi, 0, 0.0),
+        solution_state: angles_link(theta, phi, 1, 1.0),
+        ..t.problem(
+            angles_given(theta, phi),
+            Expected::matrix(rows.clone(), TYPED_BY_HAND),
+        )
     }
 }
 
@@ -143,16 +138,6 @@ fn image(seed: u32, t: &mut Texts) -> Problem {
     ]);
     let mut given = angles_given(theta, phi);
     given.push(("p".to_owned(), Given::Vector(vec![x, y, z])));
-    let problem = Problem {
-        prompt: t.prompt(),
-        given,
-        expected: Expected::point(value.clone(), &["x′", "y′", "z′"], TOLERANCE),
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
-        scene_state: angles_link(theta, phi, 0, 0.0),
-        solution_state: angles_link(theta, phi, 4, 0.0),
-    };
     let mut candidates = vec![
         t.mistake(
             "sign",
@@ -166,7 +151,12 @@ fn image(seed: u32, t: &mut Texts) -> Problem {
     }
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: angles_link(theta, phi, 0, 0.0),
+        solution_state: angles_link(theta, phi, 4, 0.0),
+        ..t.problem(
+            given,
+            Expected::point(value.clone(), &["x′", "y′", "z′"], TYPED_BY_HAND),
+        )
     }
 }
 
@@ -209,22 +199,6 @@ fn picture(seed: u32, t: &mut Texts) -> Problem {
         ("phi", show(phi)),
     ]);
     let link = |theta: f64, phi: f64| angles_link(theta, phi, 4, 0.0);
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: vec![Given::number("α (°)", alpha), Given::number("L", length)],
-        expected: Expected::Place {
-            measure: drawn_edge,
-            target: vec![ct, cp],
-            names: vec!["d_x".into(), "d_y".into()],
-            tolerance: PLACE_TOLERANCE,
-            marks: Vec::new(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
-        scene_state: link(90.0, 90.0),
-        solution_state: link(theta, phi),
-    };
     let mut candidates = vec![t.mistake("swapped", Answer::State(link(phi, theta)))];
     if alpha == 45.0 {
         // The textbooks' β, the projector's angle to the plane: tan β = 1/L.
@@ -233,7 +207,18 @@ fn picture(seed: u32, t: &mut Texts) -> Problem {
     }
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: link(90.0, 90.0),
+        solution_state: link(theta, phi),
+        ..t.problem(
+            vec![Given::number("α (°)", alpha), Given::number("L", length)],
+            Expected::Place {
+                measure: drawn_edge,
+                target: vec![ct, cp],
+                names: vec!["d_x".into(), "d_y".into()],
+                tolerance: PLACE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
 
@@ -280,26 +265,6 @@ fn shear_x_choice(seed: u32, t: &mut Texts) -> Problem {
         ("c", show(c)),
         ("xp", show(right[0])),
     ]);
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("θ (°)", theta),
-            ("p".to_owned(), Given::Vector(vec![x, y, 0.0])),
-        ],
-        expected: Expected::Choose {
-            options: options
-                .iter()
-                .map(|o| format!("(x′, y′) = {}", show_vector(&o.2)))
-                .collect(),
-            correct,
-            explanations: options.iter().map(|o| t.part(o.0)).collect(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
-        scene_state: angles_link(theta, 90.0, 0, 0.0),
-        solution_state: angles_link(theta, 90.0, 1, 1.0),
-    };
     let named = options
         .iter()
         .enumerate()
@@ -308,7 +273,22 @@ fn shear_x_choice(seed: u32, t: &mut Texts) -> Problem {
         .collect();
     Problem {
         mistakes: named,
-        ..problem
+        scene_state: angles_link(theta, 90.0, 0, 0.0),
+        solution_state: angles_link(theta, 90.0, 1, 1.0),
+        ..t.problem(
+            vec![
+                Given::number("θ (°)", theta),
+                ("p".to_owned(), Given::Vector(vec![x, y, 0.0])),
+            ],
+            Expected::Choose {
+                options: options
+                    .iter()
+                    .map(|o| format!("(x′, y′) = {}", show_vector(&o.2)))
+                    .collect(),
+                correct,
+                explanations: options.iter().map(|o| t.part(o.0)).collect(),
+            },
+        )
     }
 }
 
@@ -337,36 +317,12 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
         ("H", format!("H({}°, {}°)", show(theta), show(phi))),
     ];
     let factors: Vec<String> = names.iter().map(|(_, n)| n.clone()).collect();
-    let shown = seeded
-        .shuffle(factors.len())
-        .into_iter()
-        .map(|i| factors[i].clone())
-        .collect();
+    let expected = Expected::order(factors.clone(), &mut seeded);
     let v = VIEW_VOLUME;
     t.set_all(names.clone());
-    t.set_all([
-        ("l", show(f64::from(v.left))),
-        ("r", show(f64::from(v.right))),
-        ("b", show(f64::from(v.bottom))),
-        ("t", show(f64::from(v.top))),
-        ("n", show(f64::from(v.near))),
-        ("f", show(f64::from(v.far))),
-        ("theta", show(theta)),
-        ("phi", show(phi)),
-    ]);
-    let problem = Problem {
-        prompt: t.prompt(),
-        given: angles_given(theta, phi),
-        expected: Expected::Order {
-            factors: factors.clone(),
-            shown,
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(3),
-        scene_state: angles_link(theta, phi, 0, 0.0),
-        solution_state: angles_link(theta, phi, 4, 0.0),
-    };
+    let names = ["l", "r", "b", "t", "n", "f"];
+    t.set_all(named(names, v.to_array().map(f64::from)));
+    t.set_all([("theta", show(theta)), ("phi", show(phi))]);
     let pick = |order: [usize; 4]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
         t.mistake("order", Answer::Order(pick([3, 2, 1, 0]))),
@@ -375,7 +331,9 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     ];
     Problem {
         mistakes: candidates,
-        ..problem
+        scene_state: angles_link(theta, phi, 0, 0.0),
+        solution_state: angles_link(theta, phi, 4, 0.0),
+        ..t.problem(angles_given(theta, phi), expected)
     }
 }
 

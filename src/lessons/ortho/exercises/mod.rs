@@ -143,33 +143,23 @@ fn matrix_p(seed: u32, t: &mut Texts) -> Problem {
             .map(|(id, m)| ortho_slip(t, id, Answer::Matrix(rows4(&m)))),
     );
     Problem {
-        prompt: t.prompt(),
-        given: volume_given(&v),
-        expected: Expected::Matrix {
-            rows,
-            tolerance: 1e-3,
-            up_to_scale: false,
-        },
         mistakes,
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(&v, 0, None),
         solution_state: link(&v, 2, None),
+        ..t.problem(
+            volume_given(&v),
+            Expected::Matrix {
+                rows,
+                tolerance: 1e-3,
+                up_to_scale: false,
+            },
+        )
     }
 }
 
 fn volume_given(v: &Volume) -> Vec<(String, Given)> {
-    [
-        ("left", v.left),
-        ("right", v.right),
-        ("bottom", v.bottom),
-        ("top", v.top),
-        ("near", v.near),
-        ("far", v.far),
-    ]
-    .into_iter()
-    .map(|(name, x)| (name.to_owned(), Given::Number(f64::from(x))))
-    .collect()
+    let names = ["left", "right", "bottom", "top", "near", "far"];
+    Given::numbers(names, v.to_array().map(f64::from))
 }
 
 /// Where a point (eye coordinates) lands under `m` and the division by w.
@@ -209,22 +199,21 @@ fn ndc_point(seed: u32, t: &mut Texts) -> Problem {
         .map(|(id, m)| ortho_slip(t, id, Answer::Point(through(m, point))))
         .collect();
     Problem {
-        prompt: t.prompt(),
-        given: {
-            let mut given = volume_given(&v);
-            given.push(Given::vector("p", &p));
-            given
-        },
-        expected: Expected::Point {
-            value: ndc,
-            names: ndc_names(),
-            tolerance: 1e-3,
-        },
         mistakes,
-        hints: t.hints(3),
-        solution: t.solution(3),
         scene_state: link(&v, 0, None),
         solution_state: link(&v, 2, None),
+        ..t.problem(
+            {
+                let mut given = volume_given(&v);
+                given.push(Given::vector("p", &p));
+                given
+            },
+            Expected::Point {
+                value: ndc,
+                names: ndc_names(),
+                tolerance: 1e-3,
+            },
+        )
     }
 }
 
@@ -235,30 +224,19 @@ const FINAL_FACTORS: [&str; 3] = ["M_orth", "S", "T"];
 fn order_final(seed: u32, t: &mut Texts) -> Problem {
     let mut seeded = Seeded::new(seed);
     let v = draw_volume(&mut seeded);
-    let shown = seeded
-        .shuffle(FINAL_FACTORS.len())
-        .into_iter()
-        .map(|i| FINAL_FACTORS[i].to_owned())
-        .collect();
+    let expected = Expected::order(FINAL_FACTORS.map(str::to_owned).to_vec(), &mut seeded);
     let names = |order: [&str; 3]| Answer::Order(order.map(str::to_owned).to_vec());
     t.set_all(factor_args(&v));
     let mistake = |id, order| t.mistake(id, names(order));
     Problem {
-        prompt: t.prompt(),
-        given: volume_given(&v),
-        expected: Expected::Order {
-            factors: FINAL_FACTORS.map(str::to_owned).to_vec(),
-            shown,
-        },
         mistakes: vec![
             mistake("order", ["T", "S", "M_orth"]),
             mistake("project_first", ["S", "T", "M_orth"]),
             mistake("scale_first", ["M_orth", "T", "S"]),
         ],
-        hints: t.hints(2),
-        solution: t.solution(3),
         scene_state: link(&v, 0, None),
         solution_state: link(&v, 3, None),
+        ..t.problem(volume_given(&v), expected)
     }
 }
 
@@ -355,23 +333,21 @@ fn fit_corner(seed: u32, t: &mut Texts) -> Problem {
         ("call", gl_ortho(&solution)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            (format!("v{}", corner + 1), Given::Vector(f64s(v))),
-            Given::vector("NDC", &target),
-        ],
-        expected: Expected::Place {
-            measure,
-            target: target.to_vec(),
-            names: ndc_names(),
-            tolerance: PLACE_TOLERANCE,
-            marks: Vec::new(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
         scene_state: link(&Ortho::default().volume, 2, Some(corner)),
         solution_state: link(&solution, 2, Some(corner)),
+        ..t.problem(
+            vec![
+                (format!("v{}", corner + 1), Given::Vector(f64s(v))),
+                Given::vector("NDC", &target),
+            ],
+            Expected::Place {
+                measure,
+                target: target.to_vec(),
+                names: ndc_names(),
+                tolerance: PLACE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
 

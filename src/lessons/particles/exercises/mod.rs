@@ -12,7 +12,7 @@ use super::state::Config;
 use super::Particles;
 use crate::exercise::numbers::{show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
-use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts};
+use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts, TYPED_BY_HAND};
 use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -22,8 +22,6 @@ pub(super) const SPECS: &[Spec] = &[
     Spec::new("energy", Kind::Choose, energy),
 ];
 
-/// How close a typed number must be (relative above 1).
-const TOLERANCE: f64 = 0.005;
 /// The band of the stable-dt goal: dt within 10 % below the largest stable step.
 const STABLE_TOLERANCE: f64 = 0.05;
 /// Spectral radii up to one plus this count as bounded (as the lesson's report says).
@@ -99,13 +97,6 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
         ("rows", rows_text),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("k", k),
-            Given::number("c", c),
-            Given::number("h = dt", h),
-        ],
-        expected: Expected::matrix(reference.clone(), TOLERANCE),
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&reference))),
             t.mistake(
@@ -122,6 +113,14 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
         // With dt = 0 the lesson's A is the identity: the field is there, the answer not.
         scene_state: link(spring(k, c, 0.0, integrator), 0),
         solution_state: link(spring(k, c, h, integrator), 0),
+        ..t.problem(
+            vec![
+                Given::number("k", k),
+                Given::number("c", c),
+                Given::number("h = dt", h),
+            ],
+            Expected::matrix(reference.clone(), TYPED_BY_HAND),
+        )
     }
 }
 
@@ -163,15 +162,6 @@ fn one_step(seed: u32, t: &mut Texts) -> Problem {
     let (integrator_name, other_name) = (name(t, integrator), name(t, other));
     t.set_all([("integrator", integrator_name), ("other", other_name)]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("k", k),
-            Given::number("c", c),
-            Given::number("h = dt", h),
-            Given::number("x₀", x0),
-            Given::number("v₀", v0),
-        ],
-        expected: Expected::point(reference.clone(), &["x", "v"], TOLERANCE),
         mistakes: vec![
             t.mistake("order", Answer::Point(step(other, k, h))),
             t.mistake("sign", Answer::Point(step(integrator, -k, h))),
@@ -187,6 +177,16 @@ fn one_step(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: link(config.clone(), 0),
         solution_state: link(config, 1),
+        ..t.problem(
+            vec![
+                Given::number("k", k),
+                Given::number("c", c),
+                Given::number("h = dt", h),
+                Given::number("x₀", x0),
+                Given::number("v₀", v0),
+            ],
+            Expected::point(reference.clone(), &["x", "v"], TYPED_BY_HAND),
+        )
     }
 }
 
@@ -256,33 +256,32 @@ fn stable_dt(seed: u32, t: &mut Texts) -> Problem {
         ("dt", show(solution)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("k", k),
-            Given::number("c", c),
-            (
-                t.lesson("exercise_given_integrator"),
-                Given::Text(integrator_name),
-            ),
-        ],
-        expected: Expected::Place {
-            measure: measure_stable,
-            target: vec![1.0, 0.95, k, c, integrator_index(integrator)],
-            names: vec![
-                "ρ(A) ≤ 1".to_owned(),
-                "dt/dt_max".to_owned(),
-                "k".to_owned(),
-                "c".to_owned(),
-                t.lesson("exercise_given_integrator"),
-            ],
-            tolerance: STABLE_TOLERANCE,
-            marks: Vec::new(),
-        },
-        mistakes: Vec::new(),
         hints: vec![t.part("hint_1"), t.part(formula), t.part("hint_3")],
-        solution: t.solution(2),
         scene_state: link(spring(k, c, start, integrator), 0),
         solution_state: link(spring(k, c, solution, integrator), 0),
+        ..t.problem(
+            vec![
+                Given::number("k", k),
+                Given::number("c", c),
+                (
+                    t.lesson("exercise_given_integrator"),
+                    Given::Text(integrator_name),
+                ),
+            ],
+            Expected::Place {
+                measure: measure_stable,
+                target: vec![1.0, 0.95, k, c, integrator_index(integrator)],
+                names: vec![
+                    "ρ(A) ≤ 1".to_owned(),
+                    "dt/dt_max".to_owned(),
+                    "k".to_owned(),
+                    "c".to_owned(),
+                    t.lesson("exercise_given_integrator"),
+                ],
+                tolerance: STABLE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
 
@@ -343,11 +342,7 @@ fn energy(seed: u32, t: &mut Texts) -> Problem {
     ]);
     let k = seeded.pick(&[1.0, 4.0, 9.0, 16.0, 25.0]);
     let h = seeded.pick(&[0.05, 0.1, 0.2]);
-    let shown: Vec<Integrator> = seeded
-        .shuffle(Integrator::ALL.len())
-        .into_iter()
-        .map(|i| Integrator::ALL[i])
-        .collect();
+    let shown = seeded.shuffled(&Integrator::ALL);
     let rho = |integrator: Integrator| spectral_radius(&step_matrix(integrator, k, 0.0, h));
     let correct = shown
         .iter()
@@ -367,22 +362,21 @@ fn energy(seed: u32, t: &mut Texts) -> Problem {
         ..spring(k, 0.0, h, integrator)
     };
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::number("k", k),
-            Given::number("c", 0.0),
-            Given::number("h = dt", h),
-        ],
-        expected: Expected::Choose {
-            options: shown.iter().map(|i| name(t, *i)).collect(),
-            correct,
-            explanations: shown.iter().map(|i| explain(*i)).collect(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(2),
         solution: vec![explain(answer), t.part("solution")],
         scene_state: link(compare(Integrator::SemiImplicitEuler, false), 0),
         solution_state: link(compare(answer, true), 600),
+        ..t.problem(
+            vec![
+                Given::number("k", k),
+                Given::number("c", 0.0),
+                Given::number("h = dt", h),
+            ],
+            Expected::Choose {
+                options: shown.iter().map(|i| name(t, *i)).collect(),
+                correct,
+                explanations: shown.iter().map(|i| explain(*i)).collect(),
+            },
+        )
     }
 }
 

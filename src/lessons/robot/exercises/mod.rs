@@ -103,9 +103,6 @@ fn tip(seed: u32, t: &mut Texts) -> Problem {
         + f64::from(LOWER_LENGTH) * p.cos()
         + f64::from(UPPER_LENGTH) * (p + s).cos();
     Problem {
-        prompt: t.prompt(),
-        given: angle_givens(t, pose, true),
-        expected: Expected::point(reference.clone(), &["x", "y", "z"], TOLERANCE),
         mistakes: vec![
             t.mistake("degrees_as_radians", at(radians, false)),
             t.mistake("slide_axes", at(pose, true)),
@@ -121,7 +118,6 @@ fn tip(seed: u32, t: &mut Texts) -> Problem {
                 at(angles(pose.theta_deg, -pose.phi_deg, -pose.psi_deg), false),
             ),
         ],
-        hints: t.hints(3),
         solution: vec![
             t.part_with(
                 "solution_1",
@@ -144,6 +140,10 @@ fn tip(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: pose_link(pose, |r| r.step = 0),
         solution_state: pose_link(pose, |r| r.step = 5),
+        ..t.problem(
+            angle_givens(t, pose, true),
+            Expected::point(reference.clone(), &["x", "y", "z"], TOLERANCE),
+        )
     }
 }
 
@@ -156,11 +156,7 @@ fn order(seed: u32, t: &mut Texts) -> Problem {
         .iter()
         .map(|f| (*f).to_owned())
         .collect();
-    let shown: Vec<String> = seeded
-        .shuffle(count)
-        .into_iter()
-        .map(|i| factors[i].clone())
-        .collect();
+    let expected = Expected::order(factors.clone(), &mut seeded);
     let reversed: Vec<String> = factors.iter().rev().cloned().collect();
     // Each joint's rotation written before the climb to it: R_b·R_lu·T_lu(·R_uu·T_uu).
     let mut swapped = factors.clone();
@@ -187,17 +183,10 @@ fn order(seed: u32, t: &mut Texts) -> Problem {
     t.set("matrix", matrix);
     let chain = factors.join("·");
     Problem {
-        prompt: t.prompt(),
-        given,
-        expected: Expected::Order {
-            factors: factors.clone(),
-            shown,
-        },
         mistakes: vec![
             t.mistake("order", Answer::Order(reversed)),
             t.mistake("joint_swapped", Answer::Order(swapped)),
         ],
-        hints: t.hints(2),
         solution: vec![
             t.part(if upper {
                 "solution_upper"
@@ -208,6 +197,7 @@ fn order(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: selection_link(selected, 0),
         solution_state: selection_link(selected, 5),
+        ..t.problem(given, expected)
     }
 }
 
@@ -265,20 +255,6 @@ fn reach(seed: u32, t: &mut Texts) -> Problem {
     };
     t.set("target", show_vector(&target));
     Problem {
-        prompt: t.prompt(),
-        given: vec![(
-            t.lesson("exercise_given_target"),
-            Given::Vector(target.clone()),
-        )],
-        expected: Expected::Place {
-            measure: measure_tip,
-            target: target.clone(),
-            names: ["x", "y", "z"].map(str::to_owned).to_vec(),
-            tolerance: REACH_TOLERANCE,
-            marks: vec![[target[0], target[1], target[2]]],
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
         solution: vec![
             t.part_with("solution_1", &[("theta", show(f64::from(pose.theta_deg)))]),
             t.part_with(
@@ -291,6 +267,19 @@ fn reach(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: pose_link(start, |_| {}),
         solution_state: pose_link(pose, |r| r.elbow = elbow),
+        ..t.problem(
+            vec![(
+                t.lesson("exercise_given_target"),
+                Given::Vector(target.clone()),
+            )],
+            Expected::Place {
+                measure: measure_tip,
+                target: target.clone(),
+                names: ["x", "y", "z"].map(str::to_owned).to_vec(),
+                tolerance: REACH_TOLERANCE,
+                marks: vec![[target[0], target[1], target[2]]],
+            },
+        )
     }
 }
 
@@ -309,9 +298,6 @@ fn lower(seed: u32, t: &mut Texts) -> Problem {
         f64::from(pose.phi_deg).to_radians(),
     );
     Problem {
-        prompt: t.prompt(),
-        given: angle_givens(t, pose, false),
-        expected: Expected::matrix(reference.clone(), TOLERANCE),
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&reference))),
             t.mistake("order", Answer::Matrix(rows4(&(r_lu * t_lu * base)))),
@@ -321,7 +307,6 @@ fn lower(seed: u32, t: &mut Texts) -> Problem {
             ),
             t.mistake("slide_axes", Answer::Matrix(lower_of(pose, true))),
         ],
-        hints: t.hints(3),
         solution: vec![
             t.part_with(
                 "solution_1",
@@ -337,6 +322,10 @@ fn lower(seed: u32, t: &mut Texts) -> Problem {
         ],
         scene_state: pose_link(pose, |r| r.selected = Some(0)),
         solution_state: pose_link(pose, |r| r.selected = Some(1)),
+        ..t.problem(
+            angle_givens(t, pose, false),
+            Expected::matrix(reference.clone(), TOLERANCE),
+        )
     }
 }
 

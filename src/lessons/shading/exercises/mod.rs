@@ -206,22 +206,6 @@ fn diffuse(seed: u32, t: &mut Texts) -> Problem {
     };
     let l = offset.map(|w| scale * w / distance);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            (
-                t.lesson("exercise_given_point"),
-                Given::Vector(point.to_vec()),
-            ),
-            ("n".to_owned(), Given::Vector(vec![0.0, 1.0, 0.0])),
-            (
-                t.lesson("exercise_given_light_position"),
-                Given::Vector(light.to_vec()),
-            ),
-            ("I".to_owned(), Given::Vector(vec![intensity; 3])),
-            ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
-            ("(a, b, c)".to_owned(), Given::Vector(vec![1.0, b, 0.0])),
-        ],
-        expected: Expected::point(reference.clone(), &["r", "g", "b"], TOLERANCE),
         mistakes: vec![
             t.mistake("no_normalize", by_formula(factor, scale * offset[1])),
             t.mistake("no_attenuation", by_formula(1.0, cosine)),
@@ -232,7 +216,6 @@ fn diffuse(seed: u32, t: &mut Texts) -> Problem {
             ),
             t.mistake("sign", Answer::Point(vec![0.0; 3])),
         ],
-        hints: t.hints(3),
         solution: vec![
             t.part_with(
                 "solution_1",
@@ -248,6 +231,23 @@ fn diffuse(seed: u32, t: &mut Texts) -> Problem {
         // The light is there, the picked point is still the sphere's.
         scene_state: link(point_light(light, intensity, b), default_pick(), |_| {}),
         solution_state,
+        ..t.problem(
+            vec![
+                (
+                    t.lesson("exercise_given_point"),
+                    Given::Vector(point.to_vec()),
+                ),
+                ("n".to_owned(), Given::Vector(vec![0.0, 1.0, 0.0])),
+                (
+                    t.lesson("exercise_given_light_position"),
+                    Given::Vector(light.to_vec()),
+                ),
+                ("I".to_owned(), Given::Vector(vec![intensity; 3])),
+                ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
+                ("(a, b, c)".to_owned(), Given::Vector(vec![1.0, b, 0.0])),
+            ],
+            Expected::point(reference.clone(), &["r", "g", "b"], TOLERANCE),
+        )
     }
 }
 
@@ -320,27 +320,12 @@ fn specular(seed: u32, t: &mut Texts) -> Problem {
         })
     };
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            Given::vector("n", &n),
-            Given::vector("l", &l),
-            Given::vector("v", &v),
-            Given::number("k_s", ks),
-            Given::number("I", intensity),
-            Given::number("α", alpha),
-        ],
-        expected: Expected::Point {
-            value: reference.clone(),
-            names: vec![t.part("name")],
-            tolerance: TOLERANCE,
-        },
         mistakes: vec![
             t.mistake("half_vector", term(dot(n, half), alpha)),
             t.mistake("no_power", term(r_dot_v, 1.0)),
             t.mistake("l_for_r", term(dot(l, v), alpha)),
             t.mistake("sign", Answer::Point(vec![0.0])),
         ],
-        hints: t.hints(3),
         solution: vec![
             t.part_with(
                 "solution_1",
@@ -360,6 +345,21 @@ fn specular(seed: u32, t: &mut Texts) -> Problem {
             lat_deg: 90.0,
             lon_deg: 0.0,
         }),
+        ..t.problem(
+            vec![
+                Given::vector("n", &n),
+                Given::vector("l", &l),
+                Given::vector("v", &v),
+                Given::number("k_s", ks),
+                Given::number("I", intensity),
+                Given::number("α", alpha),
+            ],
+            Expected::Point {
+                value: reference.clone(),
+                names: vec![t.part("name")],
+                tolerance: TOLERANCE,
+            },
+        )
     }
 }
 
@@ -378,11 +378,7 @@ fn mode(seed: u32, t: &mut Texts) -> Problem {
     let mut seeded = Seeded::new(seed);
     let answer = seeded.pick(&MODES);
     let level = seeded.int(1, 2);
-    let shown: Vec<ShadingMode> = seeded
-        .shuffle(MODES.len())
-        .into_iter()
-        .map(|i| MODES[i])
-        .collect();
+    let shown: Vec<ShadingMode> = seeded.shuffled(&MODES);
     let correct = shown.iter().position(|m| *m == answer).unwrap_or(0);
     let other = if answer == ShadingMode::Unlit {
         ShadingMode::Phong
@@ -401,18 +397,17 @@ fn mode(seed: u32, t: &mut Texts) -> Problem {
         lesson.state_query()
     };
     Problem {
-        prompt: t.prompt(),
-        given: Vec::new(),
-        expected: Expected::Choose {
-            options: shown.iter().map(|m| t.lesson(mode_key(*m))).collect(),
-            correct,
-            explanations: shown.iter().map(|m| t.part(mode_parts(*m).1)).collect(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(2),
         solution: vec![t.part(mode_parts(answer).1), t.part("solution")],
         scene_state: scene(other),
         solution_state: scene(answer),
+        ..t.problem(
+            Vec::new(),
+            Expected::Choose {
+                options: shown.iter().map(|m| t.lesson(mode_key(*m))).collect(),
+                correct,
+                explanations: shown.iter().map(|m| t.part(mode_parts(*m).1)).collect(),
+            },
+        )
     }
 }
 

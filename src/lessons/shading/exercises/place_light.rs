@@ -53,27 +53,25 @@ pub(super) fn place_light(seed: u32, t: &mut Texts) -> Problem {
         ("light", show_vector(&goal)),
     ]);
     Problem {
-        prompt: t.prompt(),
-        given: vec![
-            (
-                t.lesson("exercise_given_point"),
-                Given::Vector(point.to_vec()),
-            ),
-            ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
-            ("I".to_owned(), Given::Vector(vec![intensity; 3])),
-            (t.lesson("exercise_given_goal"), Given::Number(target)),
-        ],
-        expected: Expected::Place {
-            measure: measure_diffuse,
-            target: vec![target],
-            names: vec![t.part("name")],
-            tolerance: PLACE_TOLERANCE,
-            marks: Vec::new(),
-        },
-        mistakes: Vec::new(),
-        hints: t.hints(3),
-        solution: t.solution(2),
         scene_state: link(point_light(start, intensity, 0.0), on_floor(point), |_| {}),
         solution_state: link(point_light(goal, intensity, 0.0), on_floor(point), |_| {}),
+        ..t.problem(
+            vec![
+                (
+                    t.lesson("exercise_given_point"),
+                    Given::Vector(point.to_vec()),
+                ),
+                ("k_d".to_owned(), Given::Vector(tidy_colour(kd))),
+                ("I".to_owned(), Given::Vector(vec![intensity; 3])),
+                (t.lesson("exercise_given_goal"), Given::Number(target)),
+            ],
+            Expected::Place {
+                measure: measure_diffuse,
+                target: vec![target],
+                names: vec![t.part("name")],
+                tolerance: PLACE_TOLERANCE,
+                marks: Vec::new(),
+            },
+        )
     }
 }
