@@ -249,6 +249,16 @@ impl Report {
         self.matrices.iter().find(|m| m.id == id)
     }
 
+    /// The value of matrix `id`, when the report has it and it is defined.
+    pub fn defined_matrix(&self, id: &str) -> Option<Mat4> {
+        self.matrix(id).and_then(|m| m.value.as_ref().ok()).copied()
+    }
+
+    /// Whether a notice warns of something (a degenerate input, an undefined matrix).
+    pub fn warns(&self) -> bool {
+        self.notices.iter().any(|n| n.severity == Severity::Warning)
+    }
+
     /// The factor values of a chain, in order.
     pub fn chain_factors(&self, chain: &ChainEntry) -> Vec<MatrixValue> {
         chain

@@ -60,16 +60,17 @@ impl Planes {
             })
     }
 
-    /// glFrustum's arguments in its order: left, right, bottom, top, near, far.
-    pub fn to_array(&self) -> [f32; 6] {
-        [
-            self.left,
-            self.right,
-            self.bottom,
-            self.top,
-            self.near,
-            self.far,
-        ]
+    /// The frustum whose box after the division by w is `b`: glFrustum takes the same six
+    /// numbers as glOrtho.
+    pub fn from_box(b: Volume) -> Self {
+        Self {
+            left: b.left,
+            right: b.right,
+            bottom: b.bottom,
+            top: b.top,
+            near: b.near,
+            far: b.far,
+        }
     }
 
     /// The eight corners, numbered like [`crate::scene::mesh::cube_corners`] (bit 0: left or
@@ -87,14 +88,14 @@ impl Planes {
 
     /// The box N turns the frustum into (after the division by w), as glOrtho's arguments.
     pub fn box_after_division(&self) -> Volume {
-        Volume {
-            left: self.left,
-            right: self.right,
-            bottom: self.bottom,
-            top: self.top,
-            near: self.near,
-            far: self.far,
-        }
+        Volume::from_array([
+            self.left,
+            self.right,
+            self.bottom,
+            self.top,
+            self.near,
+            self.far,
+        ])
     }
 }
 

@@ -20,6 +20,7 @@ use self::state::{
     Mode, ASPECT, BOTTOM, CAMERA, CHAIN, FAR, FOVY, LEFT, MORPH, NEAR, RIGHT, TOP, TRACK,
 };
 use crate::lesson::{About, Lesson};
+use crate::lessons::ortho::math::Volume;
 use crate::scene::OrbitCamera;
 
 /// The lesson and its state.
@@ -40,14 +41,8 @@ pub struct Frustum {
 
 impl Default for Frustum {
     fn default() -> Self {
-        let planes = Planes {
-            left: LEFT.default,
-            right: RIGHT.default,
-            bottom: BOTTOM.default,
-            top: TOP.default,
-            near: NEAR.default,
-            far: FAR.default,
-        };
+        let sides = [LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR].map(|side| side.default);
+        let planes = Planes::from_box(Volume::from_array(sides));
         Self {
             mode: Mode::Planes,
             planes,

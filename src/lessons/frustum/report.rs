@@ -8,6 +8,7 @@ use super::Frustum;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Explain, Lesson};
+use crate::lessons::ortho::report::{scale_entry, translation_entry};
 use crate::numfmt::{num, vec4};
 use crate::report::{vertex_stages, Fact, MatrixEntry, Notice, Report};
 
@@ -80,8 +81,8 @@ fn factor_matrices(t: Text, factors: &[crate::report::MatrixValue; 3]) -> Vec<Ma
             ["0", "0", "n+f", "nf"],
             ["0", "0", "−1", "0"],
         ]),
-        MatrixEntry::new("T", t.get("matrix_t"), "T(−(l+r)/2, −(b+t)/2, (n+f)/2)", tr),
-        MatrixEntry::new("S", t.get("matrix_s"), "S(2/(r−l), 2/(t−b), 2/(n−f))", s),
+        translation_entry(t, tr),
+        scale_entry(t, s),
     ]
 }
 
@@ -154,10 +155,8 @@ mod tests {
     fn the_product_shown_is_glfrustum_and_every_degenerate_frustum_explains_itself() {
         let lesson = Frustum::default();
         let report = lesson.report(Language::En);
-        let p = report.matrix("P").and_then(|m| m.value.clone().ok());
-        let manual = report
-            .matrix("glFrustum")
-            .and_then(|m| m.value.clone().ok());
+        let p = report.defined_matrix("P");
+        let manual = report.defined_matrix("glFrustum");
         assert!(p.zip(manual).is_some_and(|(p, m)| p.abs_diff_eq(m, 1e-5)));
         for (state, key) in [
             ("l=1&r=1", "notice_left_right"),

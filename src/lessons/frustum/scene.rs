@@ -193,10 +193,7 @@ mod tests {
     fn the_window_projects_with_the_p_shown_and_the_morph_ends_on_the_cube() {
         let lesson = Frustum::default();
         let report = lesson.report(Language::Pt);
-        let p = report
-            .matrix("P")
-            .and_then(|m| m.value.clone().ok())
-            .expect("defined");
+        let p = report.defined_matrix("P").expect("defined");
         let views = lesson.views(Language::Pt);
         let window = views.iter().find(|v| v.id == "window").expect("window");
         assert_eq!(window.camera.clip_from_eye(1.0), p);

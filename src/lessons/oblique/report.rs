@@ -12,6 +12,7 @@ use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Explain, Lesson};
 use crate::lessons::ortho::math::{m_orth, to_centre, to_cube};
+use crate::lessons::ortho::report::{m_orth_entry, scale_entry, translation_entry};
 use crate::numfmt::{num, vec3};
 use crate::report::{
     partial_product, vertex_stages, Fact, MatrixEntry, MatrixValue, Notice, Report,
@@ -99,14 +100,9 @@ impl Oblique {
                 ["0", "0", "1", "0"],
                 ["0", "0", "0", "1"],
             ]),
-            MatrixEntry::new("M_orth", t.get("matrix_m_orth"), "M_orth", m_orth_value),
-            MatrixEntry::new("S", t.get("matrix_s"), "S(2/(r−l), 2/(t−b), 2/(n−f))", s),
-            MatrixEntry::new(
-                "T",
-                t.get("matrix_t"),
-                "T(−(l+r)/2, −(b+t)/2, (n+f)/2)",
-                translation,
-            ),
+            m_orth_entry(t, m_orth_value),
+            scale_entry(t, s),
+            translation_entry(t, translation),
             MatrixEntry::new(
                 "M_orth·H",
                 t.get("matrix_route_b"),
@@ -138,7 +134,6 @@ mod tests {
     use super::*;
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
-    use crate::report::Severity;
 
     #[test]
     fn flat_angles_explain_and_keep_the_last_picture() {
@@ -146,13 +141,7 @@ mod tests {
             let mut lesson = Oblique::default();
             lesson.load_state(state);
             let report = lesson.report(Language::En);
-            assert!(
-                report
-                    .notices
-                    .iter()
-                    .any(|n| n.severity == Severity::Warning),
-                "{state}"
-            );
+            assert!(report.warns(), "{state}");
             assert!(report.matrix("H").is_some_and(|m| m.value.is_err()));
             assert_eq!(lesson.picture_angles(), (THETA.default, PHI.default));
             assert!(lesson
@@ -167,14 +156,8 @@ mod tests {
     fn route_a_and_route_b_are_the_same_matrix_in_the_panel() {
         let lesson = Oblique::default();
         let report = lesson.report(Language::Pt);
-        let a = report
-            .matrix("Q_d")
-            .and_then(|m| m.value.clone().ok())
-            .expect("defined");
-        let b = report
-            .matrix("M_orth·H")
-            .and_then(|m| m.value.clone().ok())
-            .expect("defined");
+        let a = report.defined_matrix("Q_d").expect("defined");
+        let b = report.defined_matrix("M_orth·H").expect("defined");
         assert!(a.abs_diff_eq(b, 1e-5));
     }
 }

@@ -48,6 +48,18 @@ impl Volume {
         }
     }
 
+    /// The volume of glOrtho's arguments in its order: left, right, bottom, top, near, far.
+    pub fn from_array([left, right, bottom, top, near, far]: [f32; 6]) -> Self {
+        Self {
+            left,
+            right,
+            bottom,
+            top,
+            near,
+            far,
+        }
+    }
+
     /// glOrtho's arguments in its order: left, right, bottom, top, near, far.
     pub fn to_array(&self) -> [f32; 6] {
         [

@@ -10,7 +10,7 @@
 
 mod exercises;
 pub mod math;
-mod report;
+pub(crate) mod report;
 mod scene;
 mod state;
 mod ui;
@@ -37,14 +37,8 @@ pub struct Ortho {
 
 impl Default for Ortho {
     fn default() -> Self {
-        let volume = Volume {
-            left: LEFT.default,
-            right: RIGHT.default,
-            bottom: BOTTOM.default,
-            top: TOP.default,
-            near: NEAR.default,
-            far: FAR.default,
-        };
+        let volume =
+            Volume::from_array([LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR].map(|side| side.default));
         Self {
             volume,
             step: CHAIN.default,

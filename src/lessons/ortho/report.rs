@@ -106,35 +106,50 @@ fn degenerate_key(d: Degenerate) -> &'static str {
     }
 }
 
+/// M_orth, the projection onto z = 0 (the orthographic normalization's last factor, and the
+/// oblique one's).
+pub(crate) fn m_orth_entry(t: Text, value: MatrixValue) -> MatrixEntry {
+    MatrixEntry::new("M_orth", t.get("matrix_m_orth"), "M_orth", value)
+}
+
+/// S, which scales the centred volume onto the cube (here, in the oblique normalization and
+/// in glFrustum's S·T·N).
+pub(crate) fn scale_entry(t: Text, value: MatrixValue) -> MatrixEntry {
+    MatrixEntry::new(
+        "S",
+        t.get("matrix_s"),
+        "S(2/(r−l), 2/(t−b), 2/(n−f))",
+        value,
+    )
+}
+
+/// T, which moves the volume's centre to the origin.
+pub(crate) fn translation_entry(t: Text, value: MatrixValue) -> MatrixEntry {
+    MatrixEntry::new(
+        "T",
+        t.get("matrix_t"),
+        "T(−(l+r)/2, −(b+t)/2, (n+f)/2)",
+        value,
+    )
+}
+
 /// The chain's factors M_orth, S and T with their symbolic cells.
 fn factor_matrices(t: Text, factors: &[MatrixValue; 3]) -> Vec<MatrixEntry> {
     let [m_orth, scale, translation] = factors.clone();
     vec![
-        MatrixEntry::new("M_orth", t.get("matrix_m_orth"), "M_orth", m_orth).with_cells([
+        m_orth_entry(t, m_orth).with_cells([
             ["1", "0", "0", "0"],
             ["0", "1", "0", "0"],
             ["0", "0", "0", "0"],
             ["0", "0", "0", "1"],
         ]),
-        MatrixEntry::new(
-            "S",
-            t.get("matrix_s"),
-            "S(2/(r−l), 2/(t−b), 2/(n−f))",
-            scale,
-        )
-        .with_cells([
+        scale_entry(t, scale).with_cells([
             ["2/(r−l)", "0", "0", "0"],
             ["0", "2/(t−b)", "0", "0"],
             ["0", "0", "2/(n−f)", "0"],
             ["0", "0", "0", "1"],
         ]),
-        MatrixEntry::new(
-            "T",
-            t.get("matrix_t"),
-            "T(−(l+r)/2, −(b+t)/2, (n+f)/2)",
-            translation,
-        )
-        .with_cells([
+        translation_entry(t, translation).with_cells([
             ["1", "0", "0", "−(l+r)/2"],
             ["0", "1", "0", "−(b+t)/2"],
             ["0", "0", "1", "(n+f)/2"],
@@ -195,7 +210,6 @@ mod tests {
     use super::*;
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
-    use crate::report::Severity;
 
     #[test]
     fn flat_volumes_explain_and_keep_the_last_picture() {
@@ -203,13 +217,7 @@ mod tests {
             let mut lesson = Ortho::default();
             lesson.load_state(state);
             let report = lesson.report(Language::En);
-            assert!(
-                report
-                    .notices
-                    .iter()
-                    .any(|n| n.severity == Severity::Warning),
-                "{state}"
-            );
+            assert!(report.warns(), "{state}");
             assert!(report.matrix("S").is_some_and(|m| m.value.is_err()));
             assert_eq!(lesson.picture_volume(), Ortho::default().volume);
             assert!(lesson

@@ -207,10 +207,7 @@ mod tests {
     fn the_window_view_projects_with_the_p_the_panel_shows() {
         let lesson = Ortho::default();
         let report = lesson.report(Language::Pt);
-        let p = report
-            .matrix("P")
-            .and_then(|m| m.value.clone().ok())
-            .expect("defined");
+        let p = report.defined_matrix("P").expect("defined");
         let views = lesson.views(Language::Pt);
         let window = views
             .iter()
@@ -220,8 +217,7 @@ mod tests {
         // glam's glOrtho agrees with S·T (the corrected slide).
         assert_eq!(
             report
-                .matrix("glOrtho")
-                .and_then(|m| m.value.clone().ok())
+                .defined_matrix("glOrtho")
                 .map(|g| g.abs_diff_eq(p, 1e-6)),
             Some(true)
         );

@@ -92,7 +92,6 @@ mod tests {
     use super::*;
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
-    use crate::report::Severity;
 
     #[test]
     fn d_zero_keeps_the_last_valid_picture_and_explains() {
@@ -104,10 +103,7 @@ mod tests {
         for lang in Language::ALL {
             let report = lesson.report(lang);
             assert!(report.matrices[0].value.is_err());
-            assert!(report
-                .notices
-                .iter()
-                .any(|n| n.severity == Severity::Warning));
+            assert!(report.warns());
             assert!(report
                 .vertex
                 .iter()

@@ -227,7 +227,6 @@ mod tests {
     use super::*;
     use crate::i18n::Language;
     use crate::lesson::prelude::*;
-    use crate::report::Severity;
 
     #[test]
     fn dragging_the_tip_in_its_plane_over_the_base_axis_does_not_spin_the_base() {
@@ -267,11 +266,7 @@ mod tests {
         robot.drag_handle(HANDLE_TIP, target);
         assert!((end_effector(robot.angles, false) - target).length() < 0.05);
         robot.drag_handle(HANDLE_TIP, Vec3::new(30.0, 2.0, 0.0));
-        assert!(robot
-            .report(Language::En)
-            .notices
-            .iter()
-            .any(|n| n.severity == Severity::Warning));
+        assert!(robot.report(Language::En).warns());
     }
 
     #[test]

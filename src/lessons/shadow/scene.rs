@@ -421,10 +421,7 @@ mod tests {
         let mut lesson = Shadow::default();
         lesson.load_state("n=1");
         let report = lesson.report(Language::En);
-        let s = report
-            .matrix("S")
-            .and_then(|m| m.value.clone().ok())
-            .expect("defined");
+        let s = report.defined_matrix("S").expect("defined");
         let scene = lesson.scene(Language::En);
         let hard: Vec<_> = scene
             .shadows

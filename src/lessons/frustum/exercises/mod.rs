@@ -60,12 +60,18 @@ const PLANE_NAMES: [&str; 6] = ["l", "r", "b", "t", "n", "f"];
 
 /// The planes as given numbers.
 fn planes_given(f: &Planes) -> Vec<(String, Given)> {
-    Given::numbers(PLANE_NAMES, f.to_array().map(f64::from))
+    Given::numbers(
+        PLANE_NAMES,
+        f.box_after_division().to_array().map(f64::from),
+    )
 }
 
 /// The planes as placeholders.
 fn planes_args(f: &Planes) -> Vec<(&'static str, String)> {
-    named(PLANE_NAMES, f.to_array().map(f64::from))
+    named(
+        PLANE_NAMES,
+        f.box_after_division().to_array().map(f64::from),
+    )
 }
 
 /// The lesson's link for these planes, the chain at `step`.
