@@ -42,13 +42,26 @@ fn note_rounding(reader: &mut StateReader, key: &str, read: &[f32], used: &[f32]
 impl Scalar {
     /// A unitless number moving in steps of 0.01 (a plane, a distance, a fraction).
     pub const fn hundredths(key: &'static str, min: f32, max: f32, default: f32) -> Self {
+        Self::stepped(key, min, max, default, 0.01)
+    }
+
+    /// A unitless number moving in steps of `step`.
+    pub const fn stepped(key: &'static str, min: f32, max: f32, default: f32, step: f32) -> Self {
         Self {
             key,
             min,
             max,
             default,
-            step: 0.01,
+            step,
             unit: "",
+        }
+    }
+
+    /// An angle in degrees moving in steps of `step`.
+    pub const fn degrees(key: &'static str, min: f32, max: f32, default: f32, step: f32) -> Self {
+        Self {
+            unit: "°",
+            ..Self::stepped(key, min, max, default, step)
         }
     }
 
@@ -252,6 +265,11 @@ pub struct Flag {
 }
 
 impl Flag {
+    /// A switch under link key `key`.
+    pub const fn new(key: &'static str, default: bool) -> Self {
+        Self { key, default }
+    }
+
     /// A checkbox; returns whether the value changed.
     pub fn checkbox(&self, ui: &mut egui::Ui, label: &str, value: &mut bool) -> bool {
         ui.checkbox(value, label).changed()
@@ -315,6 +333,17 @@ pub struct Chain {
 }
 
 impl Chain {
+    /// Chain `id` of `steps` steps under the link key `step`, at `default` unless a link
+    /// says otherwise.
+    pub const fn new(id: &'static str, steps: usize, default: usize) -> Self {
+        Self {
+            id,
+            key: "step",
+            steps,
+            default,
+        }
+    }
+
     /// At most `steps`.
     pub fn settle(&self, step: usize) -> usize {
         step.min(self.steps)
@@ -384,7 +413,16 @@ pub struct Corner {
     pub default: u8,
 }
 
-impl Corner {}
+impl Corner {
+    /// The followed corner under the link key `track`, `default` (0-based) unless a link
+    /// says otherwise.
+    pub const fn tracked(default: u8) -> Self {
+        Self {
+            key: "track",
+            default,
+        }
+    }
+}
 
 /// The clickable, draggable corners of a box: corner i (0-based, in
 /// [`crate::scene::mesh::cube_corners`] order) has handle `first + i`.
@@ -427,6 +465,19 @@ pub struct OrbitParams {
 }
 
 impl OrbitParams {
+    /// The world view's camera ([`WORLD_VIEW`](crate::scene::WORLD_VIEW)) around `target`,
+    /// at least one unit away from it.
+    pub const fn world(target: Vec3, yaw_deg: f32, pitch_deg: f32, distance: f32) -> Self {
+        Self {
+            target,
+            yaw_deg,
+            pitch_deg,
+            distance,
+            min_distance: 1.0,
+            views: &[crate::scene::WORLD_VIEW],
+        }
+    }
+
     /// Whether turning `view` turns this camera.
     pub fn turns_with(&self, view: &str) -> bool {
         self.views.is_empty() || self.views.contains(&view)
@@ -507,14 +558,7 @@ impl OrbitParams {
 mod tests {
     use super::*;
 
-    const D: Scalar = Scalar {
-        key: "d",
-        min: -10.0,
-        max: 10.0,
-        default: -2.0,
-        step: 0.01,
-        unit: "",
-    };
+    const D: Scalar = Scalar::hundredths("d", -10.0, 10.0, -2.0);
 
     #[test]
     fn a_drag_value_crosses_its_range_in_400_points() {

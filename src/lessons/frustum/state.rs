@@ -1,6 +1,5 @@
 //! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
 
-use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
 use super::math::{factors, from_perspective, Degenerate, Planes};
@@ -20,38 +19,17 @@ pub(super) const TOP: Scalar = Scalar::hundredths("t", -10.0, 10.0, 0.75);
 pub(super) const NEAR: Scalar = Scalar::hundredths("n", -5.0, 50.0, 1.0);
 pub(super) const FAR: Scalar = Scalar::hundredths("f", -5.0, 100.0, 6.0);
 /// gluPerspective's field of view (degrees) and aspect ratio.
-pub(super) const FOVY: Scalar = Scalar {
-    key: "fovy",
-    min: 0.0,
-    max: 180.0,
-    default: 60.0,
-    step: 0.1,
-    unit: "°",
-};
+pub(super) const FOVY: Scalar = Scalar::degrees("fovy", 0.0, 180.0, 60.0, 0.1);
 pub(super) const ASPECT: Scalar = Scalar::hundredths("aspect", 0.0, 4.0, 1.33);
 /// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
 pub(super) const MORPH: Scalar = Scalar::hundredths("m", 0.0, 1.0, 1.0);
 /// `S·T·N` then ÷w: 0 = eye coordinates, 1 = N, 2 = T·N, 3 = S·T·N (clip), 4 = ÷w (NDC).
-pub(super) const CHAIN: Chain = Chain {
-    id: "P",
-    key: "step",
-    steps: 4,
-    default: 4,
-};
+pub(super) const CHAIN: Chain = Chain::new("P", 4, 4);
 /// The followed corner of the far cube.
-pub(super) const TRACK: Corner = Corner {
-    key: "track",
-    default: 6,
-};
+pub(super) const TRACK: Corner = Corner::tracked(6);
 /// The camera of the world view and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 0.0, -3.0),
-    yaw_deg: 60.0,
-    pitch_deg: 20.0,
-    distance: 12.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 0.0, -3.0), 60.0, 20.0, 12.0);
 
 /// How the frustum is given: by its six planes (glFrustum) or by a field of view
 /// (gluPerspective).

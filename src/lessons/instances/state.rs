@@ -1,7 +1,6 @@
 //! The lesson's parameters, its link (keys in README.md; the table's rows are `i1` … `i8`),
 //! what `settle` guarantees, and the handles: a row's to move and select it, the chassis'.
 
-use crate::scene::WORLD_VIEW;
 use glam::Vec3;
 
 use super::math::{Instance, Symbol, SYMBOLS};
@@ -49,14 +48,7 @@ const SEL: Int = Int {
     default: 1,
 };
 /// The car's wheel angle θ (moved by less than a step while the car drives).
-pub(super) const ANGLE: Animated = Animated(Scalar {
-    key: "angle",
-    min: -36000.0,
-    max: 36000.0,
-    default: 0.0,
-    step: 0.1,
-    unit: "°",
-});
+pub(super) const ANGLE: Animated = Animated(Scalar::degrees("angle", -36000.0, 36000.0, 0.0, 0.1));
 pub(super) const SPEED: Scalar = Scalar {
     key: "speed",
     min: -720.0,
@@ -66,41 +58,14 @@ pub(super) const SPEED: Scalar = Scalar {
     unit: "°/s",
 };
 /// The wheels' radius.
-pub(super) const RADIUS: Scalar = Scalar {
-    key: "r",
-    min: 0.2,
-    max: 1.0,
-    default: 0.45,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const RADIUS: Scalar = Scalar::hundredths("r", 0.2, 1.0, 0.45);
 /// Where the car starts along x.
-pub(super) const START: Scalar = Scalar {
-    key: "x0",
-    min: -8.0,
-    max: 8.0,
-    default: -3.0,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const START: Scalar = Scalar::hundredths("x0", -8.0, 8.0, -3.0);
 /// How far the chassis alone was dragged in the flat list.
-pub(super) const OFFSET: Scalar = Scalar {
-    key: "dx",
-    min: -8.0,
-    max: 8.0,
-    default: 0.0,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const OFFSET: Scalar = Scalar::hundredths("dx", -8.0, 8.0, 0.0);
 /// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 1.0, 0.0),
-    yaw_deg: 30.0,
-    pitch_deg: 25.0,
-    distance: 13.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 1.0, 0.0), 30.0, 25.0, 13.0);
 
 pub(super) const HANDLE_CHASSIS: u32 = 1;
 /// Row i (0-based) has handle `HANDLE_ROW + i`.
@@ -135,10 +100,7 @@ pub(super) const MODEL: Choice<Model> = Choice {
     default: Model::Tree,
 };
 /// The car drives.
-pub(super) const PLAY: Flag = Flag {
-    key: "play",
-    default: false,
-};
+pub(super) const PLAY: Flag = Flag::new("play", false);
 /// The table's rows, `i1` … `i8`; `i1=none` is an emptied table (no `i…` key at all means
 /// the default table).
 const ROWS: List = List {

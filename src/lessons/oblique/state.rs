@@ -8,56 +8,21 @@ use super::Oblique;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::Volume;
-use crate::scene::{MeshKind, Rgba, WORLD_VIEW};
+use crate::scene::{MeshKind, Rgba};
 
 /// The shear angle θ of H(θ, φ) (x by z); 90° with φ = 90° is orthographic.
-pub(super) const THETA: Scalar = Scalar {
-    key: "theta",
-    min: 0.0,
-    max: 180.0,
-    default: 70.53,
-    step: 0.01,
-    unit: "°",
-};
+pub(super) const THETA: Scalar = Scalar::degrees("theta", 0.0, 180.0, 70.53, 0.01);
 /// The shear angle φ of H(θ, φ) (y by z).
-pub(super) const PHI: Scalar = Scalar {
-    key: "phi",
-    min: 0.0,
-    max: 180.0,
-    default: 70.53,
-    step: 0.01,
-    unit: "°",
-};
+pub(super) const PHI: Scalar = Scalar::degrees("phi", 0.0, 180.0, 70.53, 0.01);
 /// The straightening of the oblique view volume by H: 0 = as it is, 1 = the box.
-pub(super) const MORPH: Scalar = Scalar {
-    key: "m",
-    min: 0.0,
-    max: 1.0,
-    default: 0.0,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const MORPH: Scalar = Scalar::hundredths("m", 0.0, 1.0, 0.0);
 /// The world view's camera and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 0.0, -4.0),
-    yaw_deg: 40.0,
-    pitch_deg: 20.0,
-    distance: 12.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 0.0, -4.0), 40.0, 20.0, 12.0);
 /// `M_orth·S·T·H`: how many factors are applied, 0 … 4 (H first).
-pub(super) const CHAIN: Chain = Chain {
-    id: "P_oblique",
-    key: "step",
-    steps: 4,
-    default: 4,
-};
+pub(super) const CHAIN: Chain = Chain::new("P_oblique", 4, 4);
 /// The cube corner followed through the chain.
-pub(super) const TRACK: Corner = Corner {
-    key: "track",
-    default: 7,
-};
+pub(super) const TRACK: Corner = Corner::tracked(7);
 /// The view volume whose oblique version is shown (glOrtho arguments).
 pub(super) const VIEW_VOLUME: Volume = Volume {
     left: -3.0,

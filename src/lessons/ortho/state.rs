@@ -1,7 +1,6 @@
 //! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
 //! morph's animation and the matrix the morphing scene is drawn with.
 
-use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
 use super::math::{m_orth, morph, to_centre, to_cube, Volume};
@@ -20,31 +19,14 @@ pub(super) const FAR: Scalar = Scalar::hundredths("f", -10.0, 20.0, 8.0);
 /// The morph from the scene as it is (0) to the scene under the factors applied so far (1).
 pub(super) const MORPH: Scalar = Scalar::hundredths("m", 0.0, 1.0, 1.0);
 /// `M_orth·S·T`: 0 = the vertex in eye coordinates, 1 = T, 2 = S·T, 3 = M_orth·S·T.
-pub(super) const CHAIN: Chain = Chain {
-    id: "P_final",
-    key: "step",
-    steps: 3,
-    default: 2,
-};
+pub(super) const CHAIN: Chain = Chain::new("P_final", 3, 2);
 /// The morph moves back and forth by itself.
-pub(super) const ANIMATE: Flag = Flag {
-    key: "anim",
-    default: false,
-};
+pub(super) const ANIMATE: Flag = Flag::new("anim", false);
 /// The corner of cube B followed through the pipeline.
-pub(super) const TRACK: Corner = Corner {
-    key: "track",
-    default: 7,
-};
+pub(super) const TRACK: Corner = Corner::tracked(7);
 /// The camera of the world view and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 0.0, -4.0),
-    yaw_deg: 50.0,
-    pitch_deg: 22.0,
-    distance: 11.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 0.0, -4.0), 50.0, 22.0, 11.0);
 
 /// The factors M_orth, S, T of a volume (S is `undefined` while the volume is flat).
 pub(super) fn factor_values(volume: &Volume, undefined: &str) -> [MatrixValue; 3] {

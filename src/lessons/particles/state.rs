@@ -82,22 +82,8 @@ pub(super) const ATTRACTOR_POSITIONS: [Vector3; 2] = [
     },
 ];
 pub(super) const ATTRACTOR_STRENGTHS: [Scalar; 2] = [
-    Scalar {
-        key: "a1s",
-        min: -200.0,
-        max: 200.0,
-        default: 20.0,
-        step: 0.1,
-        unit: "",
-    },
-    Scalar {
-        key: "a2s",
-        min: -200.0,
-        max: 200.0,
-        default: 10.0,
-        step: 0.1,
-        unit: "",
-    },
+    Scalar::stepped("a1s", -200.0, 200.0, 20.0, 0.1),
+    Scalar::stepped("a2s", -200.0, 200.0, 10.0, 0.1),
 ];
 pub(super) const ATTRACTOR_SOFTENINGS: [Scalar; 2] = [
     Scalar::hundredths("a1e", 0.0, 5.0, 0.1),
@@ -114,14 +100,7 @@ pub(super) const VORTEX_AXIS: Vector3 = Vector3 {
     default: Vec3::Y,
     ..POSITION
 };
-pub(super) const VORTEX_STRENGTH: Scalar = Scalar {
-    key: "vs",
-    min: -50.0,
-    max: 50.0,
-    default: 4.0,
-    step: 0.1,
-    unit: "",
-};
+pub(super) const VORTEX_STRENGTH: Scalar = Scalar::stepped("vs", -50.0, 50.0, 4.0, 0.1);
 pub(super) const DRAG: Scalar = Scalar::hundredths("c", 0.0, 10.0, 0.2);
 pub(super) const STIFFNESS: Scalar = Scalar::hundredths("k", 0.0, 400.0, 4.0);
 pub(super) const ANCHOR: Vector3 = Vector3 {
@@ -144,14 +123,7 @@ pub(super) const EMIT_DIRECTION: Vector3 = Vector3 {
     ..POSITION
 };
 pub(super) const EMIT_SPEED: Scalar = Scalar::hundredths("speed", 0.0, 50.0, 1.0);
-pub(super) const EMIT_SPREAD: Scalar = Scalar {
-    key: "spread",
-    min: 0.0,
-    max: 180.0,
-    default: 180.0,
-    step: 0.1,
-    unit: "°",
-};
+pub(super) const EMIT_SPREAD: Scalar = Scalar::degrees("spread", 0.0, 180.0, 180.0, 0.1);
 pub(super) const LIFETIME: Scalar = Scalar {
     key: "life",
     min: 0.0,
@@ -185,31 +157,13 @@ pub(super) const INTEGRATOR: Choice<Integrator> = Choice {
     default: Integrator::SemiImplicitEuler,
 };
 /// The first particles under all four integrators side by side.
-const COMPARE: Flag = Flag {
-    key: "compare",
-    default: false,
-};
+const COMPARE: Flag = Flag::new("compare", false);
 /// The terms' switches (their values stay in the link's reading while off).
-const GRAVITY_ON: Flag = Flag {
-    key: "gravity",
-    default: false,
-};
-const VORTEX_ON: Flag = Flag {
-    key: "vortex",
-    default: false,
-};
-const DRAG_ON: Flag = Flag {
-    key: "drag",
-    default: false,
-};
-const SPRING_ON: Flag = Flag {
-    key: "spring",
-    default: true,
-};
-const GROUND_ON: Flag = Flag {
-    key: "ground",
-    default: false,
-};
+const GRAVITY_ON: Flag = Flag::new("gravity", false);
+const VORTEX_ON: Flag = Flag::new("vortex", false);
+const DRAG_ON: Flag = Flag::new("drag", false);
+const SPRING_ON: Flag = Flag::new("spring", true);
+const GROUND_ON: Flag = Flag::new("ground", false);
 /// The emitter's shape.
 const EMITTER: Choice<EmitterShape> = Choice {
     key: "emit",
@@ -221,10 +175,7 @@ const EMITTER: Choice<EmitterShape> = Choice {
     default: EmitterShape::Sphere,
 };
 /// The field's arrows on the slice.
-const ARROWS: Flag = Flag {
-    key: "arrows",
-    default: true,
-};
+const ARROWS: Flag = Flag::new("arrows", true);
 /// Which component the phase plot shows.
 const AXIS: Choice<usize> = Choice {
     key: "axis",

@@ -1,6 +1,5 @@
 //! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
 
-use crate::scene::WORLD_VIEW;
 use glam::{Mat4, Vec3};
 
 use super::math::{project, simple_perspective, Projection};
@@ -10,14 +9,7 @@ use crate::lesson::params::{
     Chain, Choice, CornerHandles, Flag, OrbitParams, Scalar, Vector3, XYZ,
 };
 
-pub(super) const D: Scalar = Scalar {
-    key: "d",
-    min: -10.0,
-    max: 10.0,
-    default: -2.0,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const D: Scalar = Scalar::hundredths("d", -10.0, 10.0, -2.0);
 pub(super) const P: Vector3 = Vector3 {
     key: "p",
     names: XYZ,
@@ -38,17 +30,9 @@ pub(super) const O: Vector3 = Vector3 {
     unit: "",
 };
 /// `(M · p) ÷ w`: 0 = p, 1 = M·p, 2 = after the division.
-pub(super) const CHAIN: Chain = Chain {
-    id: "Mp",
-    key: "step",
-    steps: 2,
-    default: 2,
-};
+pub(super) const CHAIN: Chain = Chain::new("Mp", 2, 2);
 /// Whether the cube and its image are shown.
-pub(super) const OBJ: Flag = Flag {
-    key: "obj",
-    default: true,
-};
+pub(super) const OBJ: Flag = Flag::new("obj", true);
 /// The vertex followed through the chain: `p`, or a cube corner `c1` … `c8`.
 pub(super) const TRACK: Choice<Option<u8>> = Choice {
     key: "track",
@@ -66,14 +50,8 @@ pub(super) const TRACK: Choice<Option<u8>> = Choice {
     default: None,
 };
 /// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 0.0, -2.0),
-    yaw_deg: 55.0,
-    pitch_deg: 20.0,
-    distance: 10.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 0.0, -2.0), 55.0, 20.0, 10.0);
 
 pub(super) const HANDLE_P: u32 = 0;
 pub(super) const HANDLE_CUBE: u32 = 1;

@@ -1,7 +1,6 @@
 //! The lesson's parameters, its link (keys in README.md), what `settle` guarantees, the
 //! relationship tree, and dragging the joints (the tip by inverse kinematics).
 
-use crate::scene::WORLD_VIEW;
 use glam::Vec3;
 
 use super::math::{
@@ -14,39 +13,13 @@ use crate::lesson::Controls;
 use crate::report::MatrixValue;
 use crate::scene::hierarchy::{traversal, Node};
 
-pub(super) const THETA: Scalar = Scalar {
-    key: "theta",
-    min: -180.0,
-    max: 180.0,
-    default: 30.0,
-    step: 0.1,
-    unit: "°",
-};
-pub(super) const PHI: Scalar = Scalar {
-    key: "phi",
-    min: -150.0,
-    max: 150.0,
-    default: 35.0,
-    step: 0.1,
-    unit: "°",
-};
-pub(super) const PSI: Scalar = Scalar {
-    key: "psi",
-    min: -170.0,
-    max: 170.0,
-    default: -80.0,
-    step: 0.1,
-    unit: "°",
-};
+pub(super) const THETA: Scalar = Scalar::degrees("theta", -180.0, 180.0, 30.0, 0.1);
+pub(super) const PHI: Scalar = Scalar::degrees("phi", -150.0, 150.0, 35.0, 0.1);
+pub(super) const PSI: Scalar = Scalar::degrees("psi", -170.0, 170.0, -80.0, 0.1);
 /// The factors of `M_upper`, left to right as written.
 pub(super) const FACTOR_IDS: [&str; 5] = ["R_b", "T_lu", "R_lu", "T_uu", "R_uu"];
 /// `M_upper · tip`: how many factors are applied, from the right (all by default).
-pub(super) const CHAIN: Chain = Chain {
-    id: "M_upper",
-    key: "step",
-    steps: FACTOR_IDS.len(),
-    default: FACTOR_IDS.len(),
-};
+pub(super) const CHAIN: Chain = Chain::new("M_upper", FACTOR_IDS.len(), FACTOR_IDS.len());
 /// Steps of the stack traversal shown; `settle` stops it at the traversal's length.
 const TRAV: Int = Int {
     key: "trav",
@@ -55,14 +28,8 @@ const TRAV: Int = Int {
     default: 99,
 };
 /// The main view's camera and its link keys `yaw`, `pitch`, `dist`.
-pub(super) const CAMERA: OrbitParams = OrbitParams {
-    target: Vec3::new(0.0, 5.0, 0.0),
-    yaw_deg: 40.0,
-    pitch_deg: 18.0,
-    distance: 21.0,
-    min_distance: 1.0,
-    views: &[WORLD_VIEW],
-};
+pub(super) const CAMERA: OrbitParams =
+    OrbitParams::world(Vec3::new(0.0, 5.0, 0.0), 40.0, 18.0, 21.0);
 
 /// The tree's nodes, as the traversal and the report name them.
 pub(super) const PARTS: [&str; 3] = ["base", "lower", "upper"];
@@ -85,10 +52,7 @@ pub(super) const SHAPE: Choice<Shape> = Choice {
     default: Shape::Box,
 };
 /// Each part's local frame drawn.
-pub(super) const AXES: Flag = Flag {
-    key: "axes",
-    default: true,
-};
+pub(super) const AXES: Flag = Flag::new("axes", true);
 /// The highlighted node.
 pub(super) const SELECTED: Choice<Option<usize>> = Choice {
     key: "sel",
@@ -101,10 +65,7 @@ pub(super) const SELECTED: Choice<Option<usize>> = Choice {
     default: Some(2),
 };
 /// The slide's (wrong) axes: every part turns about y.
-pub(super) const SLIDE: Flag = Flag {
-    key: "slide",
-    default: false,
-};
+pub(super) const SLIDE: Flag = Flag::new("slide", false);
 /// Which inverse-kinematics pose dragging the tip picks.
 pub(super) const ELBOW: Choice<Elbow> = Choice {
     key: "elbow",

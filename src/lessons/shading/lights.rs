@@ -57,31 +57,14 @@ const ATTENUATION: Vector3 = Vector3 {
     step: 0.001,
     unit: "",
 };
-const CUTOFF: Scalar = Scalar {
-    key: "cut",
-    min: 0.0,
-    max: 180.0,
-    default: 25.0,
-    step: 0.1,
-    unit: "°",
-};
-const EXPONENT: Scalar = Scalar {
-    key: "exp",
-    min: 0.0,
-    max: 128.0,
-    default: 8.0,
-    step: 0.1,
-    unit: "",
-};
+const CUTOFF: Scalar = Scalar::degrees("cut", 0.0, 180.0, 25.0, 0.1);
+const EXPONENT: Scalar = Scalar::stepped("exp", 0.0, 128.0, 8.0, 0.1);
 
 /// Light i (0-based) is dragged by handle `HANDLE_LIGHT + i`.
 pub(super) const HANDLE_LIGHT: u32 = 100;
 
 /// Whether a light shines (`l<i>on`).
-const ON: Flag = Flag {
-    key: "on",
-    default: true,
-};
+const ON: Flag = Flag::new("on", true);
 /// The lights, `l1` … `l4`, each its kind's name; `l1=none` is a scene whose lights were all
 /// removed (no `l…` key at all means the default light).
 const LIGHTS: List = List {

@@ -40,14 +40,7 @@ const KS: Vector3 = Vector3 {
     step: 0.001,
     unit: "",
 };
-const ALPHA: Scalar = Scalar {
-    key: "alpha",
-    min: 0.0,
-    max: 256.0,
-    default: 32.0,
-    step: 0.1,
-    unit: "",
-};
+const ALPHA: Scalar = Scalar::stepped("alpha", 0.0, 256.0, 32.0, 0.1);
 
 /// A named material (classic values from the OpenGL material tables, and three of ours).
 pub struct Preset {

@@ -19,12 +19,7 @@ pub(super) const LIGHT: Vector3 = Vector3 {
     unit: "",
 };
 /// `T(L) · M · T(−L)`: 0 = nothing, 1 = T(−L), 2 = M·T(−L), 3 = the whole chain.
-pub(super) const CHAIN: Chain = Chain {
-    id: "S",
-    key: "step",
-    steps: 3,
-    default: 3,
-};
+pub(super) const CHAIN: Chain = Chain::new("S", 3, 3);
 /// The cube's centre.
 pub(super) const CUBE: Vector3 = Vector3 {
     key: "cube",
@@ -36,14 +31,7 @@ pub(super) const CUBE: Vector3 = Vector3 {
     unit: "",
 };
 /// The cube's turn about y.
-pub(super) const ROT: Scalar = Scalar {
-    key: "rot",
-    min: -180.0,
-    max: 180.0,
-    default: 30.0,
-    step: 0.5,
-    unit: "°",
-};
+pub(super) const ROT: Scalar = Scalar::degrees("rot", -180.0, 180.0, 30.0, 0.5);
 /// The sphere's centre.
 pub(super) const SPHERE: Vector3 = Vector3 {
     key: "sphere",
@@ -62,19 +50,9 @@ pub(super) const SAMPLES: Int = Int {
     default: 16,
 };
 /// Radius of the area light.
-pub(super) const RADIUS: Scalar = Scalar {
-    key: "r",
-    min: 0.0,
-    max: 2.0,
-    default: 0.35,
-    step: 0.01,
-    unit: "",
-};
+pub(super) const RADIUS: Scalar = Scalar::hundredths("r", 0.0, 2.0, 0.35);
 /// The cube corner followed through the chain (default c8).
-pub(super) const TRACK: Corner = Corner {
-    key: "track",
-    default: 7,
-};
+pub(super) const TRACK: Corner = Corner::tracked(7);
 pub(super) const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 1.0, 0.0);
 /// The main view's camera (also the hard view's) and its link keys `yaw`, `pitch`, `dist`.
 pub(super) const CAMERA: OrbitParams = OrbitParams {
