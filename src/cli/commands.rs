@@ -142,6 +142,7 @@ pub fn sheet_text(
         tr(lang, "sheet_answer_key"),
         &entries,
         format,
+        lang,
     ))
 }
 

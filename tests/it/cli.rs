@@ -327,20 +327,58 @@ fn a_sheet_has_every_variant_and_its_answer_key_and_is_well_formed_latex() {
     );
     let markdown = std::fs::read_to_string(&md).expect("the sheet");
     assert!(markdown.contains("# Answer key"));
-    // Compile it where a TeX installation is there (CI installs none; the check above
-    // stands for it then).
-    let pdflatex = Command::new("pdflatex").arg("--version").output();
-    if pdflatex.is_ok_and(|o| o.status.success()) {
-        let out = Command::new("pdflatex")
-            .args(["-interaction=nonstopmode", "-halt-on-error", "sheet.tex"])
-            .current_dir(&dir)
-            .output()
-            .expect("pdflatex runs");
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stdout)
-        );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn every_lessons_sheet_compiles_with_pdflatex_in_both_languages() {
+    // What a teacher does: `lousa sheet <lesson> --seeds 1..3 --out s.tex`, then pdflatex.
+    // Any LaTeX error fails, and so does a character the fonts do not have (pdflatex only
+    // warns about those, and the sheet would print with holes).
+    let dir = std::env::temp_dir().join(format!("lousa-sheets-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let version = Command::new("pdflatex").arg("--version").output();
+    assert!(
+        version.is_ok_and(|o| o.status.success()),
+        "pdflatex is missing: `cargo xtask install-deps` installs texlive-latex-base and \
+         texlive-latex-recommended"
+    );
+    for lesson in lousa::lessons::registry() {
+        for lang in ["pt", "en"] {
+            let name = format!("{}-{lang}", lesson.id());
+            let tex = dir.join(format!("{name}.tex"));
+            let out = lousa(&[
+                "sheet",
+                lesson.id(),
+                "--seeds",
+                "1..3",
+                "--out",
+                tex.to_str().expect("a path"),
+                "--lang",
+                lang,
+            ]);
+            assert!(
+                out.status.success(),
+                "{name}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let run = Command::new("pdflatex")
+                .args(["-interaction=nonstopmode", "-halt-on-error"])
+                .arg(format!("{name}.tex"))
+                .current_dir(&dir)
+                .output()
+                .expect("pdflatex runs");
+            let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap_or_default();
+            assert!(
+                run.status.success(),
+                "{name}: pdflatex failed:\n{}",
+                String::from_utf8_lossy(&run.stdout)
+            );
+            for sign in ["Missing character", "not set up for use with LaTeX", "! "] {
+                assert!(!log.contains(sign), "{name}: {sign:?} in the log:\n{log}");
+            }
+            assert!(dir.join(format!("{name}.pdf")).exists(), "{name}: no PDF");
+        }
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

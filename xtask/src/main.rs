@@ -183,6 +183,10 @@ fn install_deps_and(extra: &[&'static str]) -> Result {
     if !have("node") || !have("npm") {
         missing.extend(["nodejs", "npm"]);
     }
+    // The sheets' test compiles them as a teacher would.
+    if !have("pdflatex") {
+        missing.extend(["texlive-latex-base", "texlive-latex-recommended"]);
+    }
     missing.extend(extra.iter().copied().filter(|tool| !have(tool)));
     if !missing.is_empty() {
         let sudo = if Command::new("id")
