@@ -163,9 +163,23 @@ impl Text {
         self.catalog.get(self.lang, key)
     }
 
-    /// The text for `key` with its `{name}` placeholders filled.
+    /// The text for `key` with its `{name}` placeholders filled; in Portuguese the numbers
+    /// they bring take the decimal comma (see [`prose`]).
     pub fn fill(self, key: &str, args: &[(&str, String)]) -> String {
-        self.catalog.fill(self.lang, key, args)
+        let args: Vec<(&str, String)> = args
+            .iter()
+            .map(|(name, value)| (*name, prose(self.lang, value)))
+            .collect();
+        self.catalog.fill(self.lang, key, &args)
+    }
+}
+
+/// A value as a sentence in `lang` shows it: in Portuguese, decimal commas (links, code and
+/// the matrix cards keep the point; see [`crate::numfmt::decimal_comma`]).
+pub fn prose(lang: Language, value: &str) -> String {
+    match lang {
+        Language::Pt => crate::numfmt::decimal_comma(value),
+        Language::En => value.to_owned(),
     }
 }
 

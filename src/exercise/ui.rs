@@ -8,7 +8,7 @@ use egui::RichText;
 use super::check::{check, Verdict};
 use super::numbers::show;
 use super::{Answer, Expected, Given, Problem, Spec};
-use crate::i18n::{tr, Language};
+use crate::i18n::{prose, tr, Language};
 use crate::ui::palette;
 
 /// An open exercise and what the student has typed so far (kept when the answer is
@@ -179,7 +179,7 @@ pub fn panel(
             );
         });
         crate::ui::prose::show(ui, &problem.prompt);
-        given_grid(ui, problem);
+        given_grid(ui, lang, problem);
         ui.add_space(4.0);
         answer_widget(ui, lang, session, problem, &mut action);
         verdict_lines(ui, session);
@@ -231,7 +231,8 @@ pub fn panel(
     action
 }
 
-fn given_grid(ui: &mut egui::Ui, problem: &Problem) {
+/// The given values, numbers in the language's own notation (Portuguese: decimal comma).
+fn given_grid(ui: &mut egui::Ui, lang: Language, problem: &Problem) {
     if problem.given.is_empty() {
         return;
     }
@@ -242,10 +243,11 @@ fn given_grid(ui: &mut egui::Ui, problem: &Problem) {
                 ui.label(name);
                 match given {
                     Given::Number(x) => {
-                        ui.label(RichText::new(show(*x)).monospace());
+                        ui.label(RichText::new(prose(lang, &show(*x))).monospace());
                     }
                     Given::Vector(v) => {
-                        ui.label(RichText::new(super::numbers::show_vector(v)).monospace());
+                        let shown = prose(lang, &super::numbers::show_vector(v));
+                        ui.label(RichText::new(shown).monospace());
                     }
                     Given::Text(t) => {
                         ui.label(t);
