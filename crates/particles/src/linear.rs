@@ -151,12 +151,35 @@ pub fn spectral_radius(m: &Matrix) -> f64 {
 /// Spectral radii up to one plus this count as stable (round-off on undamped methods).
 const STABLE_SLACK: f64 = 1e-12;
 
-fn stable(integrator: Integrator, k: f64, c: f64, h: f64) -> bool {
-    spectral_radius(&step_matrix(integrator, k, c, h)) <= 1.0 + STABLE_SLACK
+/// Two eigenvalues on the unit circle closer than this are one double eigenvalue.
+const DOUBLE_EIGENVALUE: f64 = 1e-6;
+
+/// Whether repeating the step keeps every state bounded: ρ(A) < 1, or ρ(A) = 1 with the
+/// eigenvalues on the unit circle distinct (or A a multiple of the identity). A double
+/// eigenvalue on the circle of an A that is not λ·I is defective: Aⁿ grows like n (the
+/// undamped symplectic Euler and Verlet at k·h² = 4, both eigenvalues −1).
+pub fn is_stable(m: &Matrix) -> bool {
+    let rho = spectral_radius(m);
+    if rho > 1.0 + STABLE_SLACK {
+        return false;
+    }
+    if rho < 1.0 - DOUBLE_EIGENVALUE {
+        return true;
+    }
+    let [a, b] = eigenvalues(m);
+    let apart = (a.re - b.re).hypot(a.im - b.im);
+    let scalar = m[0][1].abs() < STABLE_SLACK && m[1][0].abs() < STABLE_SLACK;
+    apart > DOUBLE_EIGENVALUE || scalar
 }
 
-/// The largest step h with spectral radius ≤ 1 for k, c ≥ 0; `None` when no positive step is
-/// stable, infinity when every step is.
+fn stable(integrator: Integrator, k: f64, c: f64, h: f64) -> bool {
+    is_stable(&step_matrix(integrator, k, c, h))
+}
+
+/// The stability limit for k, c ≥ 0: every step h below it is stable (see [`is_stable`]);
+/// `None` when no positive step is stable, infinity when every step is. At the limit
+/// itself a method may be unstable — strictly so for undamped symplectic Euler and Verlet,
+/// whose double eigenvalue −1 at h = 2/√k is defective.
 ///
 /// Closed forms: undamped symplectic Euler and Verlet h = 2/√k (trace 2 − kh², determinant 1);
 /// undamped RK4 h = 2√2/√k (|R(iy)|² = 1 − y⁶/72 + y⁸/576); undamped explicit Euler none
@@ -368,6 +391,36 @@ mod tests {
             Some(f64::INFINITY)
         );
         assert_eq!(stability_limit(Integrator::Rk4, -1.0, 0.0), None);
+    }
+
+    #[test]
+    fn at_k_h_squared_four_the_undamped_symplectic_step_is_not_stable() {
+        // h = 2/√k: trace −2, determinant 1, both eigenvalues −1, and A ≠ −I: Aⁿ grows like n.
+        let (k, h) = (4.0, 1.0);
+        for integrator in [Integrator::SemiImplicitEuler, Integrator::VelocityVerlet] {
+            let a = step_matrix(integrator, k, 0.0, h);
+            assert!((spectral_radius(&a) - 1.0).abs() < 1e-12);
+            assert!(!is_stable(&a), "{integrator:?} at the limit");
+            assert!(is_stable(&step_matrix(integrator, k, 0.0, 0.999 * h)));
+            let mut power = a;
+            for _ in 1..100 {
+                power = multiply(&power, &a);
+            }
+            let largest = power.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+            assert!(largest > 50.0, "{integrator:?}: A¹⁰⁰ stays at {largest}");
+        }
+        // On the unit circle with two distinct eigenvalues the state stays bounded.
+        let rk4 = step_matrix(Integrator::Rk4, 1.0, 0.0, 2.0 * std::f64::consts::SQRT_2);
+        assert!(is_stable(&rk4));
+        assert!(
+            is_stable(&[[-1.0, 0.0], [0.0, -1.0]]),
+            "−I is not defective"
+        );
+    }
+
+    fn multiply(a: &Matrix, b: &Matrix) -> Matrix {
+        let cell = |i: usize, j: usize| a[i][0] * b[0][j] + a[i][1] * b[1][j];
+        [[cell(0, 0), cell(0, 1)], [cell(1, 0), cell(1, 1)]]
     }
 
     #[test]

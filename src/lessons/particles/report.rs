@@ -6,7 +6,9 @@ use glam::Mat4;
 
 use super::field::Linearity;
 use super::integrator::Integrator;
-use super::linear::{eigenvalues, spectral_radius, stability_limit, step_matrix, symbolic};
+use super::linear::{
+    eigenvalues, is_stable, spectral_radius, stability_limit, step_matrix, symbolic,
+};
 use super::run::{Stop, COMPARE_COUNT, ENERGY_SAMPLE};
 use super::Particles;
 use crate::i18n::Language;
@@ -121,8 +123,10 @@ impl Particles {
             t.get("rho_grows")
         } else if rho < 1.0 - 1e-9 {
             t.get("rho_shrinks")
-        } else {
+        } else if is_stable(&a) {
             t.get("rho_bounded")
+        } else {
+            t.get("rho_defective")
         };
         let mut facts = vec![
             Fact::new(
@@ -137,7 +141,7 @@ impl Particles {
         facts.push(Fact::new(
             t.get("fact_stability_limit"),
             match stability_limit(self.config.integrator, k, c) {
-                Some(h) if h.is_finite() => format!("dt ≤ {}", num(h as f32, 4)),
+                Some(h) if h.is_finite() => format!("dt < {}", num(h as f32, 4)),
                 Some(_) => t.get("stable_always").to_owned(),
                 None => t.get("stable_never").to_owned(),
             },

@@ -6,13 +6,15 @@
 
 use super::emitter::EmitterShape;
 use super::integrator::{advance, Integrator};
-use super::linear::{spectral_radius, stability_limit, step_matrix};
+use super::linear::{is_stable, spectral_radius, stability_limit, step_matrix};
 use super::report::integrator_key;
 use super::state::Config;
 use super::Particles;
 use crate::exercise::numbers::{show, show_vector, transposed};
 use crate::exercise::seeded::Seeded;
-use crate::exercise::{Answer, Expected, Given, Kind, Problem, Spec, Texts, TYPED_BY_HAND};
+use crate::exercise::{
+    Answer, Expected, Given, Kind, Mistake, Problem, Spec, Texts, TYPED_BY_HAND,
+};
 use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
@@ -99,9 +101,16 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     Problem {
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&reference))),
-            t.mistake(
+            // Euler and its semi-implicit twin differ in which velocity moves x; Verlet
+            // differs from Euler in the ½h²a₀ term and the averaged accelerations.
+            Mistake::new(
                 "other_integrator",
                 Answer::Matrix(rows(step_matrix(other, k, c, h))),
+                t.part(if integrator == Integrator::VelocityVerlet {
+                    "other_integrator_verlet"
+                } else {
+                    "other_integrator"
+                }),
             ),
             t.mistake(
                 "sign",
@@ -209,8 +218,11 @@ fn measure_stable(state: &str) -> Option<Vec<f64>> {
     let (k, c) = (f64::from(k), f64::from(c));
     let limit = stability_limit(config.integrator, k, c).filter(|h| h.is_finite())?;
     let dt = f64::from(config.dt);
-    let rho = spectral_radius(&step_matrix(config.integrator, k, c, dt));
-    let stable = if rho <= 1.0 + BOUNDED_SLACK { 1.0 } else { 0.0 };
+    let stable = if is_stable(&step_matrix(config.integrator, k, c, dt)) {
+        1.0
+    } else {
+        0.0
+    };
     Some(vec![
         stable,
         dt / limit,

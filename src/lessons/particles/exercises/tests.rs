@@ -170,3 +170,40 @@ fn the_energy_answer_has_the_closed_form_radius() {
         );
     }
 }
+
+#[test]
+fn verlet_taken_for_euler_is_told_the_differences_that_are_there() {
+    // Explicit Euler and Verlet move x with the same velocity: what tells them apart is the
+    // ½h²a₀ term and the averaged accelerations, not "which velocity goes into the new x".
+    let mut verlet_seeds = 0;
+    for seed in 1..=60 {
+        let problem = problem("step_matrix", seed);
+        if !problem.prompt.contains("Verlet") {
+            continue;
+        }
+        verlet_seeds += 1;
+        let Some(other) = problem.mistakes.iter().find(|m| m.id == "other_integrator") else {
+            continue;
+        };
+        assert!(
+            other.feedback.contains("h²/2") && other.feedback.contains("(a₀ + a₁)/2"),
+            "seed {seed}: {}",
+            other.feedback
+        );
+        assert!(!other.feedback.contains("which velocity"), "seed {seed}");
+    }
+    assert!(verlet_seeds > 5);
+}
+
+#[test]
+fn the_stable_dt_goal_is_not_met_at_the_limit_itself() {
+    // k·h² = 4 with semi-implicit Euler: ρ(A) = 1, but the double eigenvalue −1 is defective
+    // and the amplitude grows linearly; the goal must not count it as stable.
+    // (k = 16, dt = 0.5: both exact in binary, so the state is exactly at the limit.)
+    let state = link(spring(16.0, 0.0, 0.5, Integrator::SemiImplicitEuler), 0);
+    let measured = measure_stable(&state).expect("a linear field");
+    assert!((measured[1] - 1.0).abs() < 1e-6, "{measured:?}");
+    assert_eq!(measured[0], 0.0, "{state}: k·h² = 4 counted as stable");
+    let below = link(spring(16.0, 0.0, 0.49, Integrator::SemiImplicitEuler), 0);
+    assert_eq!(measure_stable(&below).map(|m| m[0]), Some(1.0));
+}
