@@ -86,6 +86,15 @@ impl Scalar {
         used
     }
 
+    /// The value as it was typed, in f64: a settled value is on a step of a few decimals,
+    /// which f32 keeps only to about seven digits (179.9 is stored as 179.899994). Math near
+    /// a steep function (cot near 180°) reads parameters through this, and only the GPU's
+    /// matrices go back to f32.
+    pub fn exact(&self, value: f32) -> f64 {
+        let scale = 10_f64.powi(i32::try_from(decimals(self.step)).unwrap_or(6));
+        (f64::from(value) * scale).round() / scale
+    }
+
     /// Clamped to the limits and rounded to the step; a non-finite value becomes the default.
     pub fn settle(&self, value: f32) -> f32 {
         snap(self.limit(value), self.step)

@@ -25,14 +25,14 @@ pub enum Degenerate {
 /// cot of an angle in degrees, or `None` at and next to 0° and 180° (|cot| > [`MAX_COT`]).
 /// Computed in f64 as tan(90° − θ), so that it is exactly 0 at 90° and keeps its digits near
 /// 180° (cot 179.5° = −114.5887, which f32 sine and cosine miss in the fourth decimal).
-pub fn cot_deg(angle_deg: f32) -> Option<f32> {
-    let complement = 90.0 - f64::from(angle_deg).rem_euclid(180.0);
+pub fn cot_deg(angle_deg: f64) -> Option<f32> {
+    let complement = 90.0 - angle_deg.rem_euclid(180.0);
     let cot = complement.to_radians().tan();
     (cot.is_finite() && cot.abs() <= MAX_COT).then_some(cot as f32)
 }
 
 /// H_x(θ): the shear of x by y.
-pub fn shear_x(theta_deg: f32) -> Result<Mat4, Degenerate> {
+pub fn shear_x(theta_deg: f64) -> Result<Mat4, Degenerate> {
     let c = cot_deg(theta_deg).ok_or(Degenerate::ThetaFlat)?;
     Ok(mat4_from_rows([
         [1.0, c, 0.0, 0.0],
@@ -43,7 +43,7 @@ pub fn shear_x(theta_deg: f32) -> Result<Mat4, Degenerate> {
 }
 
 /// H(θ, φ): the shear of x and y by z.
-pub fn shear(theta_deg: f32, phi_deg: f32) -> Result<Mat4, Degenerate> {
+pub fn shear(theta_deg: f64, phi_deg: f64) -> Result<Mat4, Degenerate> {
     let ct = cot_deg(theta_deg).ok_or(Degenerate::ThetaFlat)?;
     let cp = cot_deg(phi_deg).ok_or(Degenerate::PhiFlat)?;
     Ok(mat4_from_rows([
@@ -55,7 +55,7 @@ pub fn shear(theta_deg: f32, phi_deg: f32) -> Result<Mat4, Degenerate> {
 }
 
 /// The direction of projection (the projectors' direction) of H(θ, φ): `(cot θ, cot φ, 1)`.
-pub fn projector_direction(theta_deg: f32, phi_deg: f32) -> Result<Vec3, Degenerate> {
+pub fn projector_direction(theta_deg: f64, phi_deg: f64) -> Result<Vec3, Degenerate> {
     let ct = cot_deg(theta_deg).ok_or(Degenerate::ThetaFlat)?;
     let cp = cot_deg(phi_deg).ok_or(Degenerate::PhiFlat)?;
     Ok(Vec3::new(ct, cp, 1.0))
@@ -102,7 +102,7 @@ mod tests {
         // Cavalier: β = 45°; cabinet: tan β = 2. Written independently of the presets.
         for (length, beta) in [(1.0f32, 45.0f32), (0.5, 2.0f32.atan().to_degrees())] {
             let angle = preset_angle_deg(length);
-            let d = projector_direction(angle, angle).expect("defined");
+            let d = projector_direction(f64::from(angle), f64::from(angle)).expect("defined");
             assert!(
                 (projector_plane_angle_deg(d) - beta).abs() < 0.01,
                 "{length}: β = {}",
@@ -154,14 +154,14 @@ mod tests {
     fn presets_have_the_classic_lengths() {
         for (length, name) in [(1.0, "cavalier"), (0.5, "cabinet")] {
             let a = preset_angle_deg(length);
-            let d = projector_direction(a, a).expect("defined");
+            let d = projector_direction(f64::from(a), f64::from(a)).expect("defined");
             assert!((d.truncate().length() - length).abs() < 1e-5, "{name}");
         }
     }
 
     proptest! {
         #[test]
-        fn both_routes_give_the_same_projection(theta in 5.0f32..175.0, phi in 5.0f32..175.0, x in -5.0f32..5.0, y in -5.0f32..5.0, z in -5.0f32..5.0) {
+        fn both_routes_give_the_same_projection(theta in 5.0f64..175.0, phi in 5.0f64..175.0, x in -5.0f32..5.0, y in -5.0f32..5.0, z in -5.0f32..5.0) {
             let d = projector_direction(theta, phi).expect("defined");
             let along = project_along(d).expect("d_z = 1");
             let shear_then_ortho = m_orth() * shear(theta, phi).expect("defined");

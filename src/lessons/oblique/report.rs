@@ -24,7 +24,7 @@ const FACTOR_IDS: [&str; 4] = ["M_orth", "S", "T", "H"];
 impl Explain for Oblique {
     fn report(&self, lang: Language) -> Report {
         let t = self.text(lang);
-        let h = shear(self.theta_deg, self.phi_deg).map_err(|d| undefined(t, d));
+        let h = shear(self.theta(), self.phi()).map_err(|d| undefined(t, d));
         let s = to_cube(&VIEW_VOLUME).map_err(|_| String::new());
         let factors = [Ok(m_orth()), s, Ok(to_centre(&VIEW_VOLUME)), h];
         let matrices = self.matrices(t, &factors);
@@ -33,7 +33,7 @@ impl Explain for Oblique {
         let stages = vertex_stages(&chain, &factors, vertex.extend(1.0), "");
         let mut facts = Vec::new();
         let mut notices = Vec::new();
-        match projector_direction(self.theta_deg, self.phi_deg) {
+        match projector_direction(self.theta(), self.phi()) {
             Ok(d) => {
                 facts.push(Fact::new(t.get("fact_direction"), vec3(d, 3)));
                 facts.push(Fact::new(
@@ -78,7 +78,7 @@ impl Oblique {
     /// projectors) and the general P; `factors` are the chain's values, H last.
     fn matrices(&self, t: Text, factors: &[MatrixValue; 4]) -> Vec<MatrixEntry> {
         let [m_orth_value, s, translation, h] = factors.clone();
-        let along = projector_direction(self.theta_deg, self.phi_deg)
+        let along = projector_direction(self.theta(), self.phi())
             .map_err(|d| undefined(t, d))
             .and_then(|d| project_along(d).ok_or_else(String::new));
         vec![
@@ -86,7 +86,7 @@ impl Oblique {
                 "H_x",
                 t.get("matrix_shear_x"),
                 "H_x(θ)",
-                shear_x(self.theta_deg).map_err(|d| undefined(t, d)),
+                shear_x(self.theta()).map_err(|d| undefined(t, d)),
             )
             .with_cells([
                 ["1", "cot θ", "0", "0"],
@@ -143,7 +143,10 @@ mod tests {
             let report = lesson.report(Language::En);
             assert!(report.warns(), "{state}");
             assert!(report.matrix("H").is_some_and(|m| m.value.is_err()));
-            assert_eq!(lesson.picture_angles(), (THETA.default, PHI.default));
+            assert_eq!(
+                lesson.picture_angles(),
+                (THETA.exact(THETA.default), PHI.exact(PHI.default))
+            );
             assert!(lesson
                 .scene(Language::En)
                 .meshes
@@ -159,5 +162,26 @@ mod tests {
         let a = report.defined_matrix("Q_d").expect("defined");
         let b = report.defined_matrix("M_orth·H").expect("defined");
         assert!(a.abs_diff_eq(b, 1e-5));
+    }
+
+    #[test]
+    fn a_typed_angle_is_the_angle_used_near_a_steep_cotangent() {
+        // phi = 179.9 in a link: −cot 179.9° = 572.9572. Kept in f32 the angle is 179.899994
+        // and H would show 572.922 — a difference the lesson prints.
+        let mut lesson = Oblique::default();
+        assert!(lesson.load_state("theta=0.5&phi=179.9").is_empty());
+        let report = lesson.report(Language::En);
+        let h = report
+            .matrices
+            .iter()
+            .find(|m| m.id == "H")
+            .and_then(|m| m.value.as_ref().ok().copied())
+            .expect("H is defined");
+        let want = -(90.0_f64 - 179.9).to_radians().tan();
+        let got = f64::from(h.z_axis.y);
+        assert!(
+            (got - want).abs() < 1e-3,
+            "H[1][2] = {got}, −cot 179.9° = {want}"
+        );
     }
 }

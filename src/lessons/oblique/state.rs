@@ -71,19 +71,29 @@ impl State for Oblique {
     /// defined shear.
     fn settle(&mut self) {
         crate::lesson::fields::settle_fields(self);
-        if shear(self.theta_deg, self.phi_deg).is_ok() {
+        if shear(self.theta(), self.phi()).is_ok() {
             self.last_valid = (self.theta_deg, self.phi_deg);
         }
     }
 }
 
 impl Oblique {
+    /// θ as typed (see [`Scalar::exact`]): what the math takes.
+    pub(super) fn theta(&self) -> f64 {
+        THETA.exact(self.theta_deg)
+    }
+
+    /// φ as typed (see [`Scalar::exact`]).
+    pub(super) fn phi(&self) -> f64 {
+        PHI.exact(self.phi_deg)
+    }
+
     /// The angles the picture is drawn with (the last valid ones while cot is undefined).
-    pub(super) fn picture_angles(&self) -> (f32, f32) {
-        if shear(self.theta_deg, self.phi_deg).is_ok() {
-            (self.theta_deg, self.phi_deg)
+    pub(super) fn picture_angles(&self) -> (f64, f64) {
+        if shear(self.theta(), self.phi()).is_ok() {
+            (self.theta(), self.phi())
         } else {
-            self.last_valid
+            (THETA.exact(self.last_valid.0), PHI.exact(self.last_valid.1))
         }
     }
 

@@ -32,7 +32,7 @@ const ANGLES: [f64; 7] = [26.57, 45.0, 63.43, 90.0, 116.57, 135.0, 153.43];
 /// cot of an angle in degrees by the lesson's own function (0 where it is undefined, which
 /// the drawn angles never are).
 fn cot(angle_deg: f64) -> f64 {
-    cot_deg(angle_deg as f32).map_or(0.0, f64::from)
+    cot_deg(angle_deg).map_or(0.0, f64::from)
 }
 
 /// θ and φ from the seed, not both 90° (H would be the identity); redrawn while the
@@ -41,8 +41,7 @@ fn draw_angles(seeded: &mut Seeded) -> (f64, f64) {
     seeded
         .attempt(|seeded| {
             let (theta, phi) = (seeded.pick(&ANGLES), seeded.pick(&ANGLES));
-            ((theta, phi) != (90.0, 90.0) && shear(theta as f32, phi as f32).is_ok())
-                .then_some((theta, phi))
+            ((theta, phi) != (90.0, 90.0) && shear(theta, phi).is_ok()).then_some((theta, phi))
         })
         .unwrap_or((45.0, 63.43))
 }
@@ -76,7 +75,7 @@ fn angles_given(theta: f64, phi: f64) -> Vec<(String, Given)> {
 }
 
 fn rows_of_shear(theta: f64, phi: f64) -> Option<Vec<Vec<f64>>> {
-    shear(theta as f32, phi as f32).ok().map(|h| rows4(&h))
+    shear(theta, phi).ok().map(|h| rows4(&h))
 }
 
 /// Enter H(θ, φ).
@@ -89,7 +88,7 @@ fn shear_matrix(seed: u32, t: &mut Texts) -> Problem {
     sign[0][2] = -sign[0][2];
     sign[1][2] = -sign[1][2];
     let mut candidates = vec![
-        t.mistake("sign", Answer::Matrix(sign)),
+        t.concept("sign", Answer::Matrix(sign)),
         t.mistake("transposed", Answer::Matrix(transposed(&rows))),
     ];
     if let Some(swapped) = rows_of_shear(phi, theta) {
@@ -112,7 +111,7 @@ fn shear_matrix(seed: u32, t: &mut Texts) -> Problem {
 
 /// The oblique image M_orth·H(θ, φ)·p, by the lesson's matrices.
 fn oblique_image(theta: f64, phi: f64, p: Vec3) -> Option<Vec<f64>> {
-    let h = shear(theta as f32, phi as f32).ok()?;
+    let h = shear(theta, phi).ok()?;
     let q = (m_orth() * h).transform_point3(p);
     Some(vec![f64::from(q.x), f64::from(q.y), f64::from(q.z)])
 }
@@ -143,7 +142,7 @@ fn image(seed: u32, t: &mut Texts) -> Problem {
             "sign",
             Answer::Point(vec![x + z * cot(theta), y + z * cot(phi), 0.0]),
         ),
-        t.mistake("kept_z", Answer::Point(vec![value[0], value[1], z])),
+        t.concept("kept_z", Answer::Point(vec![value[0], value[1], z])),
         t.mistake("orthographic", Answer::Point(vec![x, y, 0.0])),
     ];
     if let Some(swapped) = oblique_image(phi, theta, p) {
@@ -165,7 +164,7 @@ fn image(seed: u32, t: &mut Texts) -> Problem {
 fn drawn_edge(state: &str) -> Option<Vec<f64>> {
     let mut lesson = Oblique::default();
     lesson.load_state(state);
-    let d = projector_direction(lesson.theta_deg, lesson.phi_deg).ok()?;
+    let d = projector_direction(lesson.theta(), lesson.phi()).ok()?;
     Some(vec![f64::from(d.x), f64::from(d.y)])
 }
 
@@ -230,12 +229,12 @@ fn shear_x_choice(seed: u32, t: &mut Texts) -> Problem {
     let theta = seeded
         .attempt(|seeded| {
             let theta = seeded.pick(&ANGLES);
-            (theta != 90.0 && shear_x(theta as f32).is_ok()).then_some(theta)
+            (theta != 90.0 && shear_x(theta).is_ok()).then_some(theta)
         })
         .unwrap_or(45.0);
     let x = seeded.away_from_zero(-2.0, 2.0, 0.5, 0.5);
     let y = seeded.away_from_zero(-2.0, 2.0, 0.5, 0.5);
-    let hx = shear_x(theta as f32).unwrap_or(Mat4::IDENTITY);
+    let hx = shear_x(theta).unwrap_or(Mat4::IDENTITY);
     let q = hx.transform_point3(Vec3::new(x as f32, y as f32, 0.0));
     let right = [f64::from(q.x), f64::from(q.y)];
     let c = cot(theta);
@@ -325,7 +324,7 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     t.set_all([("theta", show(theta)), ("phi", show(phi))]);
     let pick = |order: [usize; 4]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
-        t.mistake("order", Answer::Order(pick([3, 2, 1, 0]))),
+        t.concept("order", Answer::Order(pick([3, 2, 1, 0]))),
         t.mistake("project_first", Answer::Order(pick([1, 2, 3, 0]))),
         t.mistake("shear_last", Answer::Order(pick([0, 3, 1, 2]))),
     ];
