@@ -58,6 +58,10 @@ const ATTENUATION: Vector3 = Vector3 {
     unit: "",
 };
 const CUTOFF: Scalar = Scalar::degrees("cut", 0.0, 180.0, 25.0, 0.1);
+
+/// A spot's cutoff from which it has no cone: OpenGL's special GL_SPOT_CUTOFF of 180°, an
+/// ordinary point light whose exponent is ignored (the slider's last step and above).
+pub const NO_CONE_DEG: f32 = 179.95;
 const EXPONENT: Scalar = Scalar::stepped("exp", 0.0, 128.0, 8.0, 0.1);
 
 /// Light i (0-based) is dragged by handle `HANDLE_LIGHT + i`.
@@ -205,6 +209,12 @@ impl LightSetting {
             }
             LightKind::Spot => {
                 let axis = direction.ok_or(LightProblem::ZeroDirection)?;
+                if self.cutoff_deg >= NO_CONE_DEG {
+                    return Ok(Light {
+                        attenuation: self.attenuation,
+                        ..Light::point(self.position, self.color)
+                    });
+                }
                 Ok(Light {
                     attenuation: self.attenuation,
                     spot: Some(Spot {
@@ -374,5 +384,34 @@ mod tests {
         assert!(reopened.load_state(&link).is_empty());
         assert!(reopened.lights.is_empty());
         assert_eq!(reopened.state_query(), link);
+    }
+
+    #[test]
+    fn a_cutoff_of_180_degrees_is_a_point_light_whose_exponent_is_ignored() {
+        // GL_SPOT_CUTOFF = 180° is OpenGL's "no spot": the exponent must not darken anything,
+        // in any direction from the axis, behind the light included.
+        let spot = |cutoff_deg: f32, exponent: f32| {
+            LightSetting {
+                position: Vec3::new(0.0, 3.0, 0.0),
+                direction: Vec3::NEG_Y,
+                cutoff_deg,
+                exponent,
+                ..LightSetting::new(LightKind::Spot)
+            }
+            .to_light()
+            .expect("a light")
+        };
+        let point = LightSetting {
+            position: Vec3::new(0.0, 3.0, 0.0),
+            ..LightSetting::new(LightKind::Point)
+        }
+        .to_light()
+        .expect("a light");
+        let no_cone = spot(180.0, 40.0);
+        assert!(no_cone.spot.is_none(), "{no_cone:?}");
+        assert_eq!(no_cone.position, point.position);
+        assert_eq!(no_cone.attenuation, point.attenuation);
+        // Just under 180° it is still a (very wide) spot.
+        assert!(spot(179.0, 40.0).spot.is_some());
     }
 }

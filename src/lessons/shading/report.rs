@@ -4,7 +4,7 @@
 
 use glam::{Mat3, Mat4};
 
-use super::lights::LightKind;
+use super::lights::{LightKind, NO_CONE_DEG};
 use super::phong::encode;
 use super::picked::PointReport;
 use super::state::{mode_key, SPHERE_RADIUS};
@@ -73,8 +73,12 @@ impl Shading {
             if light.kind == LightKind::Spot && light.on {
                 if light.cutoff_deg < 0.05 {
                     notices.push(Notice::warning(fill("notice_cutoff_zero")));
-                } else if light.cutoff_deg >= 179.95 {
+                } else if light.cutoff_deg >= NO_CONE_DEG {
                     notices.push(Notice::info(fill("notice_cutoff_full")));
+                } else if light.cutoff_deg > 90.0 {
+                    let cutoff = num(light.cutoff_deg, 1);
+                    let args = [("n", (i + 1).to_string()), ("cutoff", cutoff)];
+                    notices.push(Notice::info(t.fill("notice_cutoff_beyond_gl", &args)));
                 }
             }
             if light.on
@@ -173,6 +177,7 @@ mod tests {
             ("l1=spot&l1d=0,0,0", "notice_zero_direction"),
             ("l1=spot&l1cut=0", "notice_cutoff_zero"),
             ("l1=spot&l1cut=180", "notice_cutoff_full"),
+            ("l1=spot&l1cut=120", "notice_cutoff_beyond_gl"),
             ("alpha=0", "notice_alpha_zero"),
             ("l1=point&l1p=0.2,0,0", "notice_light_inside"),
             ("l1=point&l1on=0", "notice_all_off"),

@@ -207,7 +207,7 @@ fn diffuse(seed: u32, t: &mut Texts) -> Problem {
     let l = offset.map(|w| scale * w / distance);
     Problem {
         mistakes: vec![
-            t.mistake("no_normalize", by_formula(factor, scale * offset[1])),
+            t.concept("no_normalize", by_formula(factor, scale * offset[1])),
             t.mistake("no_attenuation", by_formula(1.0, cosine)),
             t.mistake("one_over_d", by_formula(1.0 / distance, cosine)),
             t.mistake(
@@ -321,10 +321,12 @@ fn specular(seed: u32, t: &mut Texts) -> Problem {
     };
     Problem {
         mistakes: vec![
+            // An answer of 0 is most likely the sign slip (−r·v < 0 is cut to 0), so it
+            // speaks first; l·v ≤ 0 gives 0 too in many seeds, and then both are said.
+            t.concept("sign", Answer::Point(vec![0.0])),
             t.mistake("half_vector", term(dot(n, half), alpha)),
             t.mistake("no_power", term(r_dot_v, 1.0)),
             t.mistake("l_for_r", term(dot(l, v), alpha)),
-            t.mistake("sign", Answer::Point(vec![0.0])),
         ],
         solution: vec![
             t.part_with(

@@ -108,3 +108,23 @@ fn the_placed_light_reaches_the_goal_by_the_cosine() {
     };
     assert!((red[0] - 0.44).abs() < 1e-4, "{red:?}");
 }
+
+#[test]
+fn a_specular_of_zero_is_told_the_sign_slip_that_gives_it() {
+    // r = l − 2(l·n)n (the sign slip) gives −r·v < 0, cut to 0. When l·v ≤ 0 the "l for r"
+    // slip gives 0 too; the student must still hear about the sign.
+    let sign = Shading::default()
+        .text(Language::En)
+        .get("exercise_specular_sign")
+        .to_owned();
+    for seed in 1..=200 {
+        let problem = problem("specular", seed);
+        let verdict = crate::exercise::check(&problem, &Answer::Point(vec![0.0]), Language::En);
+        assert!(!verdict.correct, "seed {seed}");
+        assert!(
+            verdict.feedback.contains(&sign),
+            "seed {seed}: {}",
+            verdict.feedback
+        );
+    }
+}
