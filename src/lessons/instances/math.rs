@@ -2,7 +2,7 @@
 //! `M = T · R · S`, with `R = R_z(θ_z) · R_y(θ_y) · R_x(θ_x)` (x first, then y, then z, on
 //! column vectors); and the car, whose wheels roll without slipping: distance = r · angle.
 
-use glam::{EulerRot, Mat4, Quat, Vec3};
+use glam::{EulerRot, Mat3, Mat4, Quat, Vec3};
 
 /// One row of the symbol–instance table.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,6 +76,64 @@ pub fn decompose(m: Mat4) -> (Vec3, Vec3, Vec3) {
         Vec3::new(x.to_degrees(), y.to_degrees(), z.to_degrees()),
         t,
     )
+}
+
+/// The normal matrix of `m`: (M⁻¹)^T of its linear part (no translation), which turns a
+/// surface's normals so that they stay perpendicular to the transformed surface; `None`
+/// when the linear part is singular.
+pub fn normal_matrix(m: Mat4) -> Option<Mat4> {
+    let linear = Mat3::from_mat4(m);
+    let det = linear.determinant();
+    (det.is_finite() && det.abs() > 1e-9).then(|| Mat4::from_mat3(linear.inverse().transpose()))
+}
+
+/// A piece of surface in the symbol's own frame, to follow a normal through M: through
+/// [`PROBE_AT`], normal to [`PROBE_NORMAL`], spanned by [`PROBE_TANGENTS`] (on the unit
+/// sphere's surface; slanted, so a non-uniform scale tilts it).
+pub const PROBE_AT: Vec3 = Vec3::new(0.353_553_4, 0.353_553_4, 0.0);
+/// The probe's normal, (1, 1, 0)/√2.
+pub const PROBE_NORMAL: Vec3 = Vec3::new(
+    std::f32::consts::FRAC_1_SQRT_2,
+    std::f32::consts::FRAC_1_SQRT_2,
+    0.0,
+);
+/// Two directions along the probe, (1, −1, 0)/√2 and z.
+pub const PROBE_TANGENTS: [Vec3; 2] = [
+    Vec3::new(
+        std::f32::consts::FRAC_1_SQRT_2,
+        -std::f32::consts::FRAC_1_SQRT_2,
+        0.0,
+    ),
+    Vec3::Z,
+];
+
+/// The probe after M: where it is, its tangents, and its normal turned by M itself (the
+/// mistake) and by the normal matrix (the right way), both of unit length.
+#[derive(Clone, Copy, Debug)]
+pub struct NormalProbe {
+    pub at: Vec3,
+    pub tangents: [Vec3; 2],
+    pub by_m: Vec3,
+    pub by_normal_matrix: Vec3,
+}
+
+/// [`NormalProbe`] for the instance matrix `m` (`None` when M is singular).
+pub fn normal_probe(m: Mat4) -> Option<NormalProbe> {
+    let n = normal_matrix(m)?;
+    Some(NormalProbe {
+        at: m.transform_point3(PROBE_AT),
+        tangents: PROBE_TANGENTS.map(|t| m.transform_vector3(t)),
+        by_m: m.transform_vector3(PROBE_NORMAL).normalize_or_zero(),
+        by_normal_matrix: n.transform_vector3(PROBE_NORMAL).normalize_or_zero(),
+    })
+}
+
+/// The angle in degrees between a direction and a surface with these tangents (90° when
+/// the direction is the surface's normal).
+pub fn angle_to_surface_deg(direction: Vec3, tangents: [Vec3; 2]) -> f32 {
+    let normal = tangents[0].cross(tangents[1]).normalize_or_zero();
+    let sine = direction.normalize_or_zero().dot(normal).abs().min(1.0);
+    sine.asin().to_degrees()
 }
 
 /// Rolling without slipping: the distance covered by a wheel of radius `r` turned by
@@ -159,6 +217,83 @@ mod tests {
             prop_assert!((s - row.scale).abs().max_element() < 1e-3, "{s} vs {}", row.scale);
             prop_assert!((t - row.translation).abs().max_element() < 1e-4);
             prop_assert!((r - row.rotation_deg).abs().max_element() < 0.05, "{r} vs {}", row.rotation_deg);
+        }
+    }
+
+    #[test]
+    fn a_half_turn_about_y_comes_back_as_two_half_turns() {
+        // The text's claim: the decomposition gives the row back only for |θ_y| < 90°.
+        // R_y(180°), an angle the exercises draw, comes back as (180°, 0°, 180°).
+        let m = Instance {
+            symbol: Symbol::Cube,
+            scale: Vec3::ONE,
+            rotation_deg: Vec3::new(0.0, 180.0, 0.0),
+            translation: Vec3::ZERO,
+        }
+        .matrix();
+        let (_, back, _) = decompose(m);
+        assert!(
+            (back.x.abs() - 180.0).abs() < 1e-3
+                && back.y.abs() < 1e-3
+                && (back.z.abs() - 180.0).abs() < 1e-3,
+            "{back}"
+        );
+        let (_, inside, _) = decompose(rotation(Vec3::new(30.0, 60.0, -45.0)));
+        assert!(
+            inside.abs_diff_eq(Vec3::new(30.0, 60.0, -45.0), 1e-3),
+            "{inside}"
+        );
+    }
+
+    #[test]
+    fn the_normal_matrix_keeps_the_normal_perpendicular_and_m_does_not() {
+        // s = (2, 1, 1): M·n = (2, 1, 0)/√2 leans on the stretched surface, whose tangent
+        // M·t = (2, −1, 0)/√2 it meets at (4 − 1)/… ≠ 0; (M⁻¹)^T·n = (½, 1, 0)/√2 meets it at 0.
+        let row = |scale: Vec3, rotation_deg: Vec3| Instance {
+            symbol: Symbol::Sphere,
+            scale,
+            rotation_deg,
+            translation: Vec3::new(1.0, 2.0, 3.0),
+        };
+        let probe =
+            normal_probe(row(Vec3::new(2.0, 1.0, 1.0), Vec3::ZERO).matrix()).expect("invertible");
+        let along = probe.tangents[0];
+        assert!(probe.by_normal_matrix.dot(along).abs() < 1e-6);
+        assert!(probe.by_m.dot(along).abs() > 0.3);
+        assert!((angle_to_surface_deg(probe.by_normal_matrix, probe.tangents) - 90.0).abs() < 1e-3);
+        let by_m = angle_to_surface_deg(probe.by_m, probe.tangents);
+        // cos of the angle between (2, 1, 0) and the true normal (1, 2, 0): 4/5.
+        assert!(
+            (by_m - 0.8_f32.acos().to_degrees().mul_add(-1.0, 90.0)).abs() < 1e-3,
+            "{by_m}"
+        );
+        // A uniform scale or a rotation alone: M turns normals right too.
+        for m in [
+            row(Vec3::splat(2.0), Vec3::new(10.0, 20.0, 30.0)).matrix(),
+            row(Vec3::ONE, Vec3::new(-40.0, 5.0, 60.0)).matrix(),
+        ] {
+            let probe = normal_probe(m).expect("invertible");
+            assert!(probe.by_m.abs_diff_eq(probe.by_normal_matrix, 1e-5));
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn the_normal_matrix_is_perpendicular_to_every_transformed_tangent(
+            s in prop::array::uniform3(0.05f32..10.0),
+            r in prop::array::uniform3(-180.0f32..180.0),
+        ) {
+            let m = Instance {
+                symbol: Symbol::Cube,
+                scale: Vec3::from(s),
+                rotation_deg: Vec3::from(r),
+                translation: Vec3::ZERO,
+            }
+            .matrix();
+            let probe = normal_probe(m).expect("scales are at least 0.05");
+            for t in probe.tangents {
+                prop_assert!(probe.by_normal_matrix.dot(t.normalize()).abs() < 1e-3);
+            }
         }
     }
 }

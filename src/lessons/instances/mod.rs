@@ -29,6 +29,8 @@ pub struct Instances {
     part: Part,
     rows: Vec<Instance>,
     selected: usize,
+    /// The normal probe on the selected row (see `math::normal_probe`).
+    normals: bool,
     wheel_angle_deg: f32,
     speed_deg_s: f32,
     playing: bool,
@@ -45,6 +47,7 @@ impl Default for Instances {
             part: Part::Table,
             rows: default_rows(),
             selected: 0,
+            normals: false,
             wheel_angle_deg: ANGLE.0.default,
             speed_deg_s: SPEED.default,
             playing: false,

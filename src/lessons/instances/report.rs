@@ -3,7 +3,10 @@
 //! matrix, the angle, the distance r·θ and where the car is, and the flat list's notices.
 
 use super::car::node_key;
-use super::math::{decompose, rotation, scale, translation, Instance};
+use super::math::{
+    angle_to_surface_deg, decompose, normal_matrix, normal_probe, rotation, scale, translation,
+    Instance,
+};
 use super::state::{Model, Part};
 use super::Instances;
 use crate::i18n::Language;
@@ -30,6 +33,10 @@ impl Instances {
         if let Some(row) = self.rows.get(self.selected) {
             report.matrices = selected_row_entries(t, row, self.selected + 1);
             report.facts = decomposed_facts(t, row);
+            if self.normals {
+                report.matrices.push(normal_matrix_entry(t, row));
+                report.facts.extend(normal_facts(t, row));
+            }
         }
         for (i, row) in self.rows.iter().enumerate() {
             if i != self.selected {
@@ -97,6 +104,32 @@ impl Instances {
 }
 
 /// Row `n`'s T, R, S and M = T·R·S (as "M").
+/// The selected row's normal matrix (M⁻¹)^T, what turns its normals.
+fn normal_matrix_entry(t: Text, row: &Instance) -> MatrixEntry {
+    MatrixEntry::new(
+        "N",
+        t.get("matrix_normal"),
+        "(M⁻¹)^T",
+        normal_matrix(row.matrix()).ok_or_else(|| t.get("normal_matrix_singular").to_owned()),
+    )
+}
+
+/// How far from perpendicular to the transformed surface each way of turning the probe's
+/// normal lands: M·n (wrong unless the scale is uniform) and (M⁻¹)^T·n (always 90°).
+fn normal_facts(t: Text, row: &Instance) -> Vec<Fact> {
+    let Some(probe) = normal_probe(row.matrix()) else {
+        return Vec::new();
+    };
+    let angle = |d| format!("{}°", num(angle_to_surface_deg(d, probe.tangents), 1));
+    vec![
+        Fact::new(t.get("fact_normal_by_m"), angle(probe.by_m)),
+        Fact::new(
+            t.get("fact_normal_by_normal_matrix"),
+            angle(probe.by_normal_matrix),
+        ),
+    ]
+}
+
 fn selected_row_entries(t: Text, row: &Instance, n: usize) -> Vec<MatrixEntry> {
     vec![
         MatrixEntry::new(

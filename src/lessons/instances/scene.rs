@@ -4,7 +4,7 @@
 
 use glam::{Mat4, Vec3};
 
-use super::math::{rotation, Instance, Symbol};
+use super::math::{normal_probe, rotation, Instance, Symbol};
 use super::state::{row_handle, Part, HANDLE_CHASSIS};
 use super::Instances;
 use crate::i18n::Language;
@@ -24,6 +24,10 @@ const ROW_COLORS: [Rgba; 4] = [
     Rgba::rgb(0.85, 0.4, 0.4),
     Rgba::rgb(0.5, 0.8, 0.5),
 ];
+/// The probe's patch of surface, and its normal turned the wrong and the right way.
+const PROBE_COLOR: Rgba = Rgba::rgb(0.95, 0.95, 0.95);
+const WRONG_NORMAL: Rgba = Rgba::rgb(0.95, 0.35, 0.3);
+const RIGHT_NORMAL: Rgba = Rgba::rgb(0.35, 0.85, 0.4);
 /// The distance rolled, r·θ, measured along the road.
 const ROLLED_COLOR: Rgba = Rgba::rgb(1.0, 0.85, 0.3);
 
@@ -57,6 +61,9 @@ impl Picture for Instances {
             Part::Table => {
                 for (i, row) in self.rows.iter().enumerate() {
                     add_row(&mut scene, i, row, i == self.selected);
+                }
+                if let Some(row) = self.rows.get(self.selected).filter(|_| self.normals) {
+                    add_normal_probe(&mut scene, t, row);
                 }
             }
             Part::Car => {
@@ -155,6 +162,36 @@ fn add_row(scene: &mut Scene, index: usize, row: &Instance, selected: bool) {
     );
     if selected {
         add_instance_frame(scene, m, row);
+    }
+}
+
+/// The probe's patch of surface after M, and its normal turned by M (red: it leans on the
+/// surface when the scale is not uniform) and by (M⁻¹)^T (green: perpendicular).
+fn add_normal_probe(scene: &mut Scene, t: Text, row: &Instance) {
+    let Some(probe) = normal_probe(row.matrix()) else {
+        return;
+    };
+    let [a, b] = probe.tangents.map(|v| v * 0.5);
+    let corners = [
+        probe.at - a - b,
+        probe.at + a - b,
+        probe.at + a + b,
+        probe.at - a + b,
+    ];
+    for (i, from) in corners.iter().enumerate() {
+        scene.line(*from, corners[(i + 1) % 4], PROBE_COLOR, 2.0, LAYER_WORLD);
+    }
+    for (direction, color, key) in [
+        (probe.by_m, WRONG_NORMAL, "label_normal_by_m"),
+        (
+            probe.by_normal_matrix,
+            RIGHT_NORMAL,
+            "label_normal_by_normal_matrix",
+        ),
+    ] {
+        let tip = probe.at + direction * 1.1;
+        scene.arrow(probe.at, tip, color, 3.0, 0.16, LAYER_WORLD);
+        scene.label(tip, t.get(key), color, LAYER_TEXT);
     }
 }
 

@@ -101,6 +101,8 @@ pub(super) const MODEL: Choice<Model> = Choice {
 };
 /// The car drives.
 pub(super) const PLAY: Flag = Flag::new("play", false);
+/// The selected row's surface probe: a normal turned by M and by (M⁻¹)^T.
+pub(super) const NORMALS: Flag = Flag::new("normals", false);
 /// The table's rows, `i1` … `i8`; `i1=none` is an emptied table (no `i…` key at all means
 /// the default table).
 const ROWS: List = List {
@@ -181,6 +183,7 @@ impl State for Instances {
         let mut selected = self.selected + 1;
         SEL.visit(f, &mut selected);
         self.selected = selected.saturating_sub(1);
+        NORMALS.visit(f, &mut self.normals);
         ANGLE.visit(f, &mut self.wheel_angle_deg);
         SPEED.visit(f, &mut self.speed_deg_s);
         PLAY.visit(f, &mut self.playing);
@@ -268,7 +271,7 @@ mod tests {
 
     #[test]
     fn a_full_link_reads_back_as_written() {
-        let link = "part=car&i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=cone,0.35,0.8,0.35,10,0,-20,0.6,1.7,0.2&sel=2&angle=720&speed=120&play=0&r=0.5&model=flat&x0=-2&dx=1.5&yaw=10&pitch=20&dist=15";
+        let link = "part=car&i1=cube,3,0.2,2,0,15,0,0,1.6,0&i2=cone,0.35,0.8,0.35,10,0,-20,0.6,1.7,0.2&sel=2&normals=0&angle=720&speed=120&play=0&r=0.5&model=flat&x0=-2&dx=1.5&yaw=10&pitch=20&dist=15";
         let mut lesson = Instances::default();
         assert!(lesson.load_state(link).is_empty());
         assert_eq!(lesson.state_query(), link);

@@ -95,6 +95,8 @@ impl Instances {
     fn table_controls(&mut self, ui: &mut egui::Ui, t: Text) {
         ui.label(egui::RichText::new(t.get("table_title")).strong());
         ui.label(egui::RichText::new(t.get("rotation_order")).weak());
+        ui.checkbox(&mut self.normals, t.get("param_normals"))
+            .on_hover_text(t.get("param_normals_hint"));
         let mut action = None;
         for i in 0..self.rows.len() {
             let fill = if i == self.selected {

@@ -29,21 +29,37 @@ fn vec3_f64(v: Vec3) -> Vec<f64> {
 }
 
 /// A table row from the seed: a non-uniform scale on a half-unit grid, a turn about one axis
-/// by an angle from [`ANGLES`], a translation on a half-unit grid.
+/// by an angle from [`ANGLES`], a translation on a half-unit grid — drawn again until the
+/// order of R and S shows (see [`order_shows`]).
 fn draw_row(seeded: &mut Seeded) -> Instance {
-    let symbol = seeded.pick(&SYMBOLS).1;
-    let mut last = Vec3::ONE;
-    let s = seeded
-        .attempt(|seeded| {
-            last = Vec3::new(
-                seeded.stepped(0.5, 3.0, 0.5) as f32,
-                seeded.stepped(0.5, 3.0, 0.5) as f32,
-                seeded.stepped(0.5, 3.0, 0.5) as f32,
-            );
-            // A uniform scale commutes with R: the order would not show.
-            (last.x != last.y || last.y != last.z).then_some(last)
+    seeded
+        .attempt(|seeded| Some(draw_any_row(seeded)).filter(order_shows))
+        .unwrap_or(Instance {
+            symbol: SYMBOLS[0].1,
+            scale: Vec3::new(2.0, 1.0, 1.0),
+            rotation_deg: Vec3::new(0.0, 0.0, 90.0),
+            translation: Vec3::new(1.0, 0.0, 0.0),
         })
-        .unwrap_or(last);
+}
+
+/// Whether T·S·R differs clearly from T·R·S: R·S = S·R when the scale is equal in the
+/// rotation's plane or the turn is by 180°, and then the lesson's point — the order matters
+/// with a non-uniform scale — would not show.
+fn order_shows(row: &Instance) -> bool {
+    let slip = slips(row);
+    (row.matrix() - slip.rs_swapped)
+        .to_cols_array()
+        .iter()
+        .any(|d| d.abs() > 0.2)
+}
+
+fn draw_any_row(seeded: &mut Seeded) -> Instance {
+    let symbol = seeded.pick(&SYMBOLS).1;
+    let s = Vec3::new(
+        seeded.stepped(0.5, 3.0, 0.5) as f32,
+        seeded.stepped(0.5, 3.0, 0.5) as f32,
+        seeded.stepped(0.5, 3.0, 0.5) as f32,
+    );
     let mut rotation_deg = Vec3::ZERO;
     rotation_deg[seeded.int(0, 2) as usize] = seeded.pick(&ANGLES) as f32;
     let translation = Vec3::new(
@@ -146,7 +162,7 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     let candidates = vec![
         t.mistake("transposed", Answer::Matrix(transposed(&rows))),
         t.mistake("order", Answer::Matrix(rows4(&slip.order))),
-        t.mistake("rs_swapped", Answer::Matrix(rows4(&slip.rs_swapped))),
+        t.concept("rs_swapped", Answer::Matrix(rows4(&slip.rs_swapped))),
         t.mistake(
             "inverse_translation",
             Answer::Matrix(rows4(&slip.inverse_translation)),
@@ -171,11 +187,25 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
 fn point(seed: u32, t: &mut Texts) -> Problem {
     let mut seeded = Seeded::new(seed);
     let row = draw_row(&mut seeded);
-    let q = Vec3::new(
-        seeded.pick(&[-0.5, 0.5]),
-        seeded.pick(&[-0.5, 0.5]),
-        seeded.pick(&[-0.5, 0.5]),
-    );
+    // A corner where T·S·R and T·R·S land apart (one always does: the two matrices differ,
+    // and the corners span the box).
+    let corner = |seeded: &mut Seeded| {
+        Vec3::new(
+            seeded.pick(&[-0.5, 0.5]),
+            seeded.pick(&[-0.5, 0.5]),
+            seeded.pick(&[-0.5, 0.5]),
+        )
+    };
+    let apart = |q: &Vec3| {
+        let swapped = slips(&row).rs_swapped.transform_point3(*q);
+        (row.matrix().transform_point3(*q) - swapped)
+            .abs()
+            .max_element()
+            > 0.1
+    };
+    let q = seeded
+        .attempt(|seeded| Some(corner(seeded)).filter(apart))
+        .unwrap_or(Vec3::splat(0.5));
     let m = row.matrix();
     let scaled = scale(row.scale).transform_point3(q);
     let turned = (rotation(row.rotation_deg) * scale(row.scale)).transform_point3(q);
@@ -194,7 +224,7 @@ fn point(seed: u32, t: &mut Texts) -> Problem {
     let at = |m: Mat4| Answer::Point(vec3_f64(m.transform_point3(q)));
     let candidates = vec![
         t.mistake("order", at(slip.order)),
-        t.mistake("rs_swapped", at(slip.rs_swapped)),
+        t.concept("rs_swapped", at(slip.rs_swapped)),
         t.mistake("inverse_translation", at(slip.inverse_translation)),
         t.mistake(
             "no_scale",
@@ -239,7 +269,7 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
     t.set_all(args);
     let pick = |order: [usize; 5]| order.iter().map(|&i| factors[i].clone()).collect();
     let candidates = vec![
-        t.mistake("order", Answer::Order(pick([4, 3, 2, 1, 0]))),
+        t.concept("order", Answer::Order(pick([4, 3, 2, 1, 0]))),
         t.mistake("rotation_order", Answer::Order(pick([0, 3, 2, 1, 4]))),
         t.mistake("scale_last", Answer::Order(pick([4, 0, 1, 2, 3]))),
     ];
@@ -289,7 +319,7 @@ fn roll(seed: u32, t: &mut Texts) -> Problem {
         ("deg", show(degrees)),
     ]);
     let candidates = vec![
-        t.mistake("degrees_as_radians", Answer::State(link(tenths(radians)))),
+        t.concept("degrees_as_radians", Answer::State(link(tenths(radians)))),
         t.mistake(
             "diameter",
             Answer::State(link(tenths((radians / 2.0).to_degrees()))),

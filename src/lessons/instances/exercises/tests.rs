@@ -112,3 +112,44 @@ fn the_car_rolls_r_times_theta_to_the_goal() {
         assert!((x - number("x")).abs() < 0.01, "seed {seed}: {x}");
     }
 }
+
+/// T·S·R computed by hand from the problem's givens (the answer with R and S swapped).
+fn swapped_by_hand(problem: &Problem) -> [[f64; 4]; 4] {
+    let (s, r, d) = (
+        vector(problem, "s"),
+        vector(problem, "θ (°)"),
+        vector(problem, "d"),
+    );
+    let rot = rotation_by_hand(r);
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in m.iter_mut().enumerate().take(3) {
+        for (j, cell) in row.iter_mut().enumerate().take(3) {
+            *cell = s[i] * rot[i][j];
+        }
+        row[3] = d[i];
+    }
+    m[3][3] = 1.0;
+    m
+}
+
+#[test]
+fn swapping_r_and_s_is_wrong_in_every_seed() {
+    // The order of R and S is what these exercises teach: a seed whose scale is equal in the
+    // rotation's plane (or whose turn is 180°) would accept T·S·R.
+    for seed in 1..=300 {
+        let matrix = problem("instances_matrix", seed);
+        let swapped = swapped_by_hand(&matrix);
+        let answer = Answer::Matrix(swapped.iter().map(|r| r.to_vec()).collect());
+        let verdict = crate::exercise::check(&matrix, &answer, Language::En);
+        assert!(!verdict.correct, "seed {seed}: T·S·R is accepted");
+        assert_eq!(verdict.mistake, Some("rs_swapped"), "seed {seed}");
+        let point = problem("instances_point", seed);
+        let q = vector(&point, "q");
+        let m = swapped_by_hand(&point);
+        let landed: Vec<f64> = (0..3)
+            .map(|i| m[i][0] * q[0] + m[i][1] * q[1] + m[i][2] * q[2] + m[i][3])
+            .collect();
+        let verdict = crate::exercise::check(&point, &Answer::Point(landed), Language::En);
+        assert!(!verdict.correct, "seed {seed}: T·S·R·q is accepted");
+    }
+}
