@@ -59,9 +59,18 @@ fn the_named_mistakes_are_kept_for_almost_every_seed() {
             let mut kept = std::collections::BTreeMap::new();
             let seeds = 1..=200;
             for seed in seeds.clone() {
-                let problem = spec.problem(seed, lesson.text(Language::En));
-                for mistake in &problem.mistakes {
-                    *kept.entry(mistake.id).or_insert(0) += 1;
+                let text = lesson.text(Language::En);
+                let problem = spec.problem(seed, text);
+                // Kept: named on its own, or said together with a slip that gives the same
+                // answer.
+                for mistake in spec.made(seed, text).mistakes {
+                    if problem
+                        .mistakes
+                        .iter()
+                        .any(|m| m.id == mistake.id || m.feedback.contains(&mistake.feedback))
+                    {
+                        *kept.entry(mistake.id).or_insert(0) += 1;
+                    }
                 }
             }
             for (id, count) in &kept {
@@ -83,7 +92,9 @@ fn the_named_mistakes_are_kept_for_almost_every_seed() {
 /// What one exercise of `lesson` must satisfy, for each seed in `seeds` and both
 /// languages: the problem is of the exercise's kind, has a prompt and finite numbers, and no
 /// text shows a catalog key or an unfilled `{placeholder}`; its reference answer is
-/// accepted; each named mistake differs from the reference and is recognised as itself;
+/// accepted and −1 × a matrix reference is not (every w negative: clipped away); each
+/// concept mistake the maker names is kept (told apart from the reference); each named
+/// mistake differs from the reference and is recognised as itself;
 /// answers nudged away from the reference (and from every mistake) are rejected; the
 /// scene's and the solution's states open in the lesson without a warning (every 20th
 /// seed). It panics with the seed and what failed.
@@ -92,6 +103,7 @@ fn audit(spec: &Spec, lesson: &mut dyn Lesson, seeds: std::ops::RangeInclusive<u
     for seed in seeds {
         for lang in Language::ALL {
             let problem = spec.problem(seed, Text { catalog, lang });
+            let made = spec.made(seed, Text { catalog, lang });
             let at = format!("{}/{} seed {seed} ({})", lesson.id(), spec.id, lang.code());
             assert_eq!(
                 problem.expected.kind(),
@@ -129,6 +141,14 @@ fn audit(spec: &Spec, lesson: &mut dyn Lesson, seeds: std::ops::RangeInclusive<u
                     mistake.feedback
                 );
             }
+            for concept in made.mistakes.iter().filter(|m| m.concept) {
+                assert!(
+                    problem.mistakes.iter().any(|m| m.id == concept.id),
+                    "{at}: the concept mistake {} gives (nearly) the right answer, or \
+                     another concept's: the problem does not show what it teaches",
+                    concept.id
+                );
+            }
             assert_finite(&problem, &at);
             let reference = problem.reference();
             let verdict = check(&problem, &reference, lang);
@@ -148,6 +168,17 @@ fn audit(spec: &Spec, lesson: &mut dyn Lesson, seeds: std::ops::RangeInclusive<u
                     Some(mistake.id),
                     "{at}: mistake {} not recognised: {verdict:?}",
                     mistake.id
+                );
+            }
+            if let Expected::Matrix { rows, .. } = &problem.expected {
+                let negated = rows
+                    .iter()
+                    .map(|r| r.iter().map(|v| -v).collect())
+                    .collect();
+                let verdict = check(&problem, &Answer::Matrix(negated), lang);
+                assert!(
+                    !verdict.correct,
+                    "{at}: −1 × the reference is accepted: {verdict:?}"
                 );
             }
             if let Some(wrong) = nudged(&problem, seed) {

@@ -38,7 +38,11 @@ impl Verdict {
 }
 
 fn fill(lang: Language, key: &'static str, args: &[(&str, String)]) -> String {
-    crate::i18n::shell().fill(lang, key, args)
+    crate::i18n::Text {
+        catalog: crate::i18n::shell(),
+        lang,
+    }
+    .fill(key, args)
 }
 
 /// Whether two numbers agree within `tolerance` (absolute, or relative for large ones).
@@ -139,8 +143,8 @@ fn wrong_shape(problem: &Problem, answer: &Answer, lang: Language) -> Option<Ver
     }
 }
 
-/// The verdict when the answer is right (for a matrix, also a multiple of the reference
-/// when the exercise accepts one).
+/// The verdict when the answer is right (for a matrix, also a positive multiple of the
+/// reference when the exercise accepts one; a negative multiple is told why it is not).
 fn right_answer(
     problem: &Problem,
     answer: &Answer,
@@ -181,12 +185,24 @@ fn right_answer(
                 .iter()
                 .map(|r| r.iter().map(|v| v * scale).collect())
                 .collect();
-            same(answer, &Answer::Matrix(scaled), tolerance).then(|| {
-                Verdict::right(fill(
-                    lang,
-                    "exercise_right_up_to_scale",
-                    &[("s", show(scale))],
-                ))
+            if !same(answer, &Answer::Matrix(scaled), tolerance) {
+                return None;
+            }
+            // k·M with k < 0 gives every point a negative w: the clip test −w ≤ x ≤ w then
+            // holds for no point, and the GPU draws nothing (the classic planar-shadow bug).
+            let (key, correct) = if scale > 0.0 {
+                ("exercise_right_up_to_scale", true)
+            } else {
+                ("exercise_negative_multiple", false)
+            };
+            let feedback = fill(lang, key, &[("s", show(scale))]);
+            Some(if correct {
+                Verdict::right(feedback)
+            } else {
+                Verdict {
+                    wrong_cells: wrong_cells(problem, answer, tolerance),
+                    ..Verdict::wrong(feedback)
+                }
             })
         }
         _ => same(answer, &problem.reference(), tolerance)
@@ -380,6 +396,27 @@ mod tests {
         );
         let zero = vec![vec![0.0; 2]; 2];
         assert!(!check(&homogeneous, &Answer::Matrix(zero), lang).correct);
+    }
+
+    #[test]
+    fn a_negative_multiple_is_refused_and_told_why() {
+        let homogeneous = problem(
+            Expected::Matrix {
+                rows: shear(),
+                tolerance: 1e-3,
+                up_to_scale: true,
+            },
+            Vec::new(),
+        );
+        let negated = vec![vec![-1.0, -2.0], vec![0.0, -1.0]];
+        for lang in Language::ALL {
+            let verdict = check(&homogeneous, &Answer::Matrix(negated.clone()), lang);
+            assert!(!verdict.correct, "{verdict:?}");
+            assert!(verdict.feedback.contains("−1"), "{}", verdict.feedback);
+            assert!(verdict.feedback.contains('w'), "{}", verdict.feedback);
+        }
+        let half_negated = vec![vec![-0.5, -1.0], vec![0.0, -0.5]];
+        assert!(!check(&homogeneous, &Answer::Matrix(half_negated), Language::En).correct);
     }
 
     #[test]

@@ -105,7 +105,13 @@ impl Spec {
     /// with the named mistakes the checker cannot tell apart left out (see
     /// [`keep_distinct`]).
     pub fn problem(&self, seed: u32, t: Text) -> Problem {
-        keep_distinct((self.make)(seed, &mut Texts::new(t, self.id)))
+        keep_distinct(self.made(seed, t), t.lang)
+    }
+
+    /// The problem as the maker made it, every named mistake still in (the audit compares
+    /// it with [`Spec::problem`]'s to see that no concept mistake was lost).
+    pub(crate) fn made(&self, seed: u32, t: Text) -> Problem {
+        (self.make)(seed, &mut Texts::new(t, self.id))
     }
 }
 
@@ -143,7 +149,8 @@ impl Given {
 #[derive(Clone, Debug)]
 pub enum Expected {
     /// Rows of a square matrix, each cell within `tolerance`; `up_to_scale` accepts any
-    /// non-zero multiple (a homogeneous matrix and its multiples act alike).
+    /// positive multiple (k·M with k > 0 maps every point to the same place after ÷ w and
+    /// clips the same; k < 0 makes every w negative, so clipping removes everything).
     Matrix {
         rows: Vec<Vec<f64>>,
         tolerance: f64,
@@ -378,23 +385,56 @@ pub fn given_json(given: &Given) -> serde_json::Value {
 /// The one rule of which named mistakes a problem keeps: a mistake is named only if the
 /// checker tells its answer apart — not accepted, and recognised as that mistake rather than
 /// an earlier one — and, for numbers, with a margin: no nearer than twice the tolerance to
-/// the reference or to an earlier kept mistake (a student whose answer is only imprecise is
-/// not told a story about a slip). When two slips give the same answer, the first is named.
-pub fn keep_distinct(mut problem: Problem) -> Problem {
-    let mistakes = std::mem::take(&mut problem.mistakes);
+/// the reference (a student whose answer is only imprecise is not told a story about a
+/// slip). The exercise's concept mistakes come first. When two slips give the same answer
+/// (within the margin), the first is named and says both: the student hears each way to it.
+pub fn keep_distinct(mut problem: Problem, lang: crate::i18n::Language) -> Problem {
+    let mut mistakes = std::mem::take(&mut problem.mistakes);
+    mistakes.sort_by_key(|m| !m.concept);
     let reference = problem.reference();
     for mistake in mistakes {
-        let (id, answer) = (mistake.id, mistake.answer.clone());
-        let crowded = std::iter::once(&reference)
-            .chain(problem.mistakes.iter().map(|m| &m.answer))
-            .any(|other| within_margin(&problem.expected, &answer, other));
-        problem.mistakes.push(mistake);
-        let verdict = check(&problem, &answer, crate::i18n::Language::En);
-        if crowded || verdict.correct || verdict.mistake != Some(id) {
-            problem.mistakes.pop();
+        if within_margin(&problem.expected, &mistake.answer, &reference) {
+            continue;
+        }
+        let mut same_as = problem
+            .mistakes
+            .iter()
+            .position(|m| within_margin(&problem.expected, &mistake.answer, &m.answer));
+        if same_as.is_none() {
+            let (id, answer) = (mistake.id, mistake.answer.clone());
+            let feedback = mistake.feedback.clone();
+            problem.mistakes.push(mistake);
+            let verdict = check(&problem, &answer, lang);
+            if verdict.correct || verdict.mistake != Some(id) {
+                problem.mistakes.pop();
+                same_as = (!verdict.correct)
+                    .then(|| {
+                        problem
+                            .mistakes
+                            .iter()
+                            .position(|m| Some(m.id) == verdict.mistake)
+                    })
+                    .flatten();
+            }
+            if let Some(earlier) = same_as.and_then(|i| problem.mistakes.get_mut(i)) {
+                earlier.feedback = two_slips(lang, &earlier.feedback, &feedback);
+            }
+            continue;
+        }
+        if let Some(earlier) = same_as.and_then(|i| problem.mistakes.get_mut(i)) {
+            earlier.feedback = two_slips(lang, &earlier.feedback, &mistake.feedback);
         }
     }
     problem
+}
+
+/// What a student hears when two slips lead to the same answer: both.
+fn two_slips(lang: crate::i18n::Language, first: &str, second: &str) -> String {
+    crate::i18n::shell().fill(
+        lang,
+        "exercise_two_slips",
+        &[("first", first.to_owned()), ("second", second.to_owned())],
+    )
 }
 
 /// Whether two number answers are within twice the tolerance of each other (relative above

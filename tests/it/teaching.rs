@@ -69,42 +69,116 @@ fn a_plane_through_the_centre_is_not_said_to_meet_every_projector_only_there() {
     }
 }
 
+/// (lesson, language, a phrase that is no longer true, a phrase that must be there instead)
+const OUTGROWN: [(&str, Language, &str, &str); 17] = [
+    (
+        "robot",
+        Language::Pt,
+        "(com o cotovelo para cima)",
+        "cotovelo para baixo",
+    ),
+    ("robot", Language::En, "(elbow up)", "elbow down"),
+    (
+        "instances",
+        Language::Pt,
+        "Dá para ler a tabela de volta",
+        "nem sempre é única",
+    ),
+    (
+        "instances",
+        Language::En,
+        "The table can be read back from M",
+        "not always unique",
+    ),
+    // GL_SPOT_CUTOFF = 180° is no spot at all: the exponent is ignored, as in OpenGL.
+    (
+        "shading",
+        Language::Pt,
+        "Só com expoente e = 0",
+        "o expoente e é ignorado",
+    ),
+    (
+        "shading",
+        Language::En,
+        "Only with exponent e = 0",
+        "the exponent e is ignored",
+    ),
+    // Fixed-function OpenGL's highlight is Blinn–Phong's, not "the same model".
+    (
+        "shading",
+        Language::Pt,
+        "calcula esse mesmo modelo",
+        "GL_LIGHT_MODEL_LOCAL_VIEWER",
+    ),
+    (
+        "shading",
+        Language::En,
+        "computes this same model",
+        "GL_LIGHT_MODEL_LOCAL_VIEWER",
+    ),
+    // The morph's flat point is (f−n)/(f−n+2), 0.78 only for n = 1, f = 8.
+    (
+        "ortho",
+        Language::Pt,
+        "perto de t ≈ 0,78 a cena",
+        "t = (far−near)/(far−near+2)",
+    ),
+    (
+        "ortho",
+        Language::En,
+        "near t ≈ 0.78 the scene",
+        "t = (far−near)/(far−near+2)",
+    ),
+    // Stability is strict, and |λ| = 1 bounds the energy, it does not keep it.
+    (
+        "particles",
+        Language::Pt,
+        "|λ| = 1 guarda a energia",
+        "k·h² < 4, isto é, h < 2/√k",
+    ),
+    (
+        "particles",
+        Language::En,
+        "|λ| = 1 keeps the energy",
+        "k·h² < 4, that is h < 2/√k",
+    ),
+    (
+        "particles",
+        Language::Pt,
+        "estáveis enquanto k·h² ≤ 4",
+        "autovalor duplo",
+    ),
+    (
+        "particles",
+        Language::En,
+        "stable while k·h² ≤ 4",
+        "double eigenvalue",
+    ),
+    // True only for |θ_y| < 90°.
+    (
+        "instances",
+        Language::Pt,
+        "θ_y longe de ±90°",
+        "(180°, 0°, 180°)",
+    ),
+    (
+        "instances",
+        Language::En,
+        "θ_y away from ±90°",
+        "(180°, 0°, 180°)",
+    ),
+    // Blinn–Phong is what fixed GL computes, not only a student's slip.
+    (
+        "shading",
+        Language::En,
+        "That is the Blinn–Phong model",
+        "it is what fixed-function OpenGL computes",
+    ),
+];
+
 #[test]
 fn texts_that_the_app_has_outgrown_are_gone() {
-    // (lesson, a phrase that is no longer true, a phrase that must be there instead)
-    let cases = [
-        (
-            "robot",
-            Language::Pt,
-            "(com o cotovelo para cima)",
-            "cotovelo para baixo",
-        ),
-        ("robot", Language::En, "(elbow up)", "elbow down"),
-        (
-            "instances",
-            Language::Pt,
-            "Dá para ler a tabela de volta",
-            "nem sempre é única",
-        ),
-        (
-            "instances",
-            Language::En,
-            "The table can be read back from M",
-            "not always unique",
-        ),
-        (
-            "shading",
-            Language::Pt,
-            "cobre todas as direções e ele age como uma luz pontual",
-            "Só com expoente e = 0",
-        ),
-        (
-            "shading",
-            Language::En,
-            "covers every direction and it acts as a point light",
-            "Only with exponent e = 0",
-        ),
-    ];
+    let cases = OUTGROWN;
     for (id, lang, gone, there) in cases {
         let catalog = lesson(id).catalog();
         let all: String = catalog.texts(lang).map(|(_, text)| text).collect();
@@ -223,6 +297,14 @@ fn the_portuguese_uses_the_fields_own_terms() {
         "somam-se",
         "\"brigar\"",
         "o stencil",
+        "trava do cardã",
+        "deslize tem o sinal trocado",
+        "o deslize por unidade",
+        "a origem da reta",
+        "projeção ortográfica",
+        "matriz normal ",
+        " o app ",
+        "O app ",
     ];
     let mut catalogs: Vec<&lousa::i18n::Catalog> = registry().iter().map(|l| l.catalog()).collect();
     catalogs.push(lousa::i18n::shell());
@@ -263,7 +345,8 @@ fn the_portuguese_uses_the_fields_own_terms() {
                 "coordenadas normalizadas de dispositivo",
             ][..],
         ),
-        ("robot", &["efetuador"][..]),
+        ("robot", &["efetuador final"][..]),
+        ("shading", &["Sombreamento (a aula diz tonalização)"][..]),
     ] {
         let body = lesson(id).catalog().get(Language::Pt, "body");
         for term in terms {
@@ -287,6 +370,12 @@ fn the_phong_text_has_the_clamps_the_renderer_has_and_the_calls_the_lecture_asks
                 "glLightfv(GL_LIGHT0, GL_POSITION, pos)",
                 "glEnable(GL_LIGHTING)",
                 "w = 0",
+                "(−ω′·n)",
+                "não tem solução analítica",
+                "traçado de raios",
+                "k_d · I_d · max(l·n, 0)",
+                "θ é o ângulo entre −l",
+                "não tem sombreamento de Phong por pixel",
             ][..],
         ),
         (
@@ -300,6 +389,12 @@ fn the_phong_text_has_the_clamps_the_renderer_has_and_the_calls_the_lecture_asks
                 "glLightfv(GL_LIGHT0, GL_POSITION, pos)",
                 "glEnable(GL_LIGHTING)",
                 "w = 0",
+                "(−ω′·n)",
+                "no analytic solution",
+                "ray tracing",
+                "k_d · I_d · max(l·n, 0)",
+                "θ is the angle between −l",
+                "no per-pixel Phong shading",
             ][..],
         ),
     ] {

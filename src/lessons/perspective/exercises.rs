@@ -61,7 +61,7 @@ fn matrix_m(seed: u32, t: &mut Texts) -> Problem {
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
             t.mistake("sign", with_row_four(-inv)),
-            t.mistake("d_not_reciprocal", with_row_four(d)),
+            t.concept("d_not_reciprocal", with_row_four(d)),
         ],
         scene_state: link(d, [1.0, 0.5, -4.0], 0),
         solution_state: link(d, [1.0, 0.5, -4.0], 1),
@@ -133,7 +133,7 @@ fn image_point(seed: u32, t: &mut Texts) -> Problem {
     ]);
     Problem {
         mistakes: vec![
-            t.mistake("no_divide", Answer::Point(p.to_vec())),
+            t.concept("no_divide", Answer::Point(p.to_vec())),
             t.mistake(
                 "slide_brackets",
                 Answer::Point(vec![x / (z * d), y / (z * d), d]),
@@ -239,7 +239,8 @@ fn which_case(seed: u32, t: &mut Texts) -> Problem {
     let wanted = seeded.int(0, 3);
     let d: f64 = match wanted {
         3 => 0.0,
-        _ => seeded.pick(&[-1.0, -2.0, -3.0, -4.0, 2.0, 3.0]),
+        // d < 0, as in the lecture: the plane in front of an eye that looks down −z.
+        _ => seeded.pick(&[-1.0, -2.0, -3.0, -4.0]),
     };
     let z_side = match wanted {
         0 => d.signum(),
@@ -369,5 +370,16 @@ mod tests {
             seen[correct] = true;
         }
         assert_eq!(seen, [true; 4], "every case comes up");
+    }
+
+    #[test]
+    fn which_case_looks_down_minus_z_as_the_lecture_does() {
+        // With d > 0 the options contradict the lesson's own notice (the eye looks down −z,
+        // the plane is in front of it): the exercise draws d ≤ 0 only.
+        for seed in 1..=1000 {
+            let problem = problem("which_case", seed, Language::En);
+            let d = problem.given_number("d").unwrap_or(f64::NAN);
+            assert!(d <= 0.0, "seed {seed}: d = {d}");
+        }
     }
 }

@@ -82,7 +82,7 @@ fn matrix_s(seed: u32, t: &mut Texts) -> Problem {
     Problem {
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
-            mistake("order", t_minus_l * m * t_l),
+            t.concept("order", Answer::Matrix(rows4(&(t_minus_l * m * t_l)))),
             mistake("sign", t_l * flipped * t_minus_l),
             mistake("inverse_translation", t_l * m * t_l),
             mistake("no_translation", m),
@@ -157,7 +157,9 @@ fn shadow_point(seed: u32, t: &mut Texts) -> Problem {
         }
         let cube = cube_centre_for(v8);
         let (_, q) = v8_and_shadow(&link(light, 0, Some(cube)));
-        q.filter(|q| q.abs().max_element() <= 8.0)
+        // A shadow at the origin is its own S·p before the division (w·0 = 0): forgetting
+        // ÷ w would give the right answer.
+        q.filter(|q| q.abs().max_element() <= 8.0 && q.x.abs() + q.z.abs() > 0.25)
             .map(|q| (light, v8, cube, q))
     });
     let (light, v8, cube, q) = numbers.unwrap_or((
@@ -193,7 +195,7 @@ fn shadow_point(seed: u32, t: &mut Texts) -> Problem {
     ]);
     Problem {
         mistakes: vec![
-            t.mistake("no_divide", Answer::Point(no_divide)),
+            t.concept("no_divide", Answer::Point(no_divide)),
             t.mistake("slide_brackets", Answer::Point(slide)),
             t.mistake("no_move_back", Answer::Point(not_back)),
         ],
@@ -272,7 +274,7 @@ fn order_s(seed: u32, t: &mut Texts) -> Problem {
     t.set_all([("light", show_vector(&light))]);
     Problem {
         mistakes: vec![
-            t.mistake("order", names(["T(−L)", "M", "T(L)"])),
+            t.concept("order", names(["T(−L)", "M", "T(L)"])),
             t.mistake("project_first", names(["T(L)", "T(−L)", "M"])),
         ],
         scene_state: link(light, 0, None),

@@ -120,7 +120,7 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     Problem {
         mistakes: vec![
             t.mistake("transposed", Answer::Matrix(transposed(&rows))),
-            t.mistake("sign", Answer::Matrix(sign)),
+            t.concept("sign", Answer::Matrix(sign)),
             t.mistake("w_sign", Answer::Matrix(w_sign)),
             t.mistake("order", Answer::Matrix(rows4(&(translation * s * n)))),
             t.mistake("no_n", Answer::Matrix(rows4(&(s * translation)))),
@@ -147,23 +147,43 @@ fn matrix(seed: u32, t: &mut Texts) -> Problem {
     }
 }
 
-/// A point in front of the eye, and where P sends it: its NDC drawn on a half-unit grid (so
-/// that p is short too), at the near plane, twice as deep, or at the far plane; redrawn while
-/// w is not positive (a point at or behind the eye's plane).
+/// A point inside the frustum, and where P sends it: its x and y in NDC drawn on a half-unit
+/// grid in [−1, 1] (so that p is short too), its depth twice or three times near or halfway
+/// to far, short of far; redrawn while w is not positive (a point at or behind the eye's
+/// plane).
 fn draw_point(seeded: &mut Seeded, f: &Planes, p: &Mat4) -> Vec3 {
     seeded
         .attempt(|seeded| {
-            let x = seeded.stepped(-1.5, 1.5, 0.5) as f32;
-            let y = seeded.stepped(-1.5, 1.5, 0.5) as f32;
-            let depth = seeded.pick(&[f.near, 2.0 * f.near, f.far]);
+            // Inside the frustum (what survives clipping lands in [−1, 1]³), strictly
+            // between near and far, where z_ndc is not the straight line's.
+            let x = seeded.stepped(-1.0, 1.0, 0.5) as f32;
+            let y = seeded.stepped(-1.0, 1.0, 0.5) as f32;
+            let (n, f_) = (f.near, f.far);
+            let depth = seeded.pick(&[
+                2.0 * n,
+                3.0 * n,
+                0.5 * (n + f_),
+                0.25 * (3.0 * n + f_),
+                0.25 * (n + 3.0 * f_),
+            ]);
+            if depth >= f.far {
+                return None;
+            }
             let on_near = (
                 f.left + (x + 1.0) * 0.5 * (f.right - f.left),
                 f.bottom + (y + 1.0) * 0.5 * (f.top - f.bottom),
             );
             let candidate = Vec3::new(on_near.0, on_near.1, -f.near) * (depth / f.near);
-            ((*p * candidate.extend(1.0)).w > 1e-3).then_some(candidate)
+            let clip = *p * candidate.extend(1.0);
+            // Forgetting ÷ w must give another answer (not so at w = 1, nor at the centre
+            // of the depth range on the axis).
+            let apart = (clip.truncate() - clip.truncate() / clip.w)
+                .abs()
+                .max_element()
+                > 0.05;
+            (clip.w > 1e-3 && apart).then_some(candidate)
         })
-        .unwrap_or(Vec3::new(0.0, 0.0, -f.near))
+        .unwrap_or(Vec3::new(0.0, 0.0, -0.25 * (3.0 * f.near + f.far)))
 }
 
 /// Predict where p lands in NDC.
@@ -193,7 +213,7 @@ fn ndc(seed: u32, t: &mut Texts) -> Problem {
     let linear = 2.0 * (depth - near) / (far - near) - 1.0;
     Problem {
         mistakes: vec![
-            t.mistake("no_divide", Answer::Point(as_f64(clip.truncate()))),
+            t.concept("no_divide", Answer::Point(as_f64(clip.truncate()))),
             t.mistake("sign", Answer::Point(value.iter().map(|v| -v).collect())),
             t.mistake(
                 "linear_depth",
@@ -242,7 +262,7 @@ fn chain(seed: u32, t: &mut Texts) -> Problem {
                 "order",
                 Answer::Order(vec![n_name.clone(), t_name.clone(), s_name.clone()]),
             ),
-            t.mistake("scale_first", Answer::Order(vec![t_name, s_name, n_name])),
+            t.concept("scale_first", Answer::Order(vec![t_name, s_name, n_name])),
         ],
         scene_state: planes_link(&f, 0),
         solution_state: planes_link(&f, 4),

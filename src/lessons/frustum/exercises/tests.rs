@@ -87,3 +87,22 @@ fn the_placed_field_of_view_gives_the_asked_planes() {
         assert!((target[0] - problem.given_number("t").unwrap_or(f64::NAN)).abs() < 1e-9);
     }
 }
+
+#[test]
+fn the_ndc_point_is_inside_the_frustum_as_the_hint_says() {
+    // Hint 2 says the three coordinates of a point inside the frustum are in [−1, 1]: the
+    // point drawn must be one of those (and not on the near or far plane, where the depth's
+    // straight line and its hyperbola agree).
+    for seed in 1..=1000 {
+        let problem = problem("frustum_ndc", seed);
+        let ndc = testing::reference_point(&problem);
+        assert!(
+            ndc.iter().all(|c| c.abs() <= 1.0 + 1e-9),
+            "seed {seed}: {ndc:?} is clipped away"
+        );
+        assert!(
+            ndc[2].abs() < 1.0 - 1e-6,
+            "seed {seed}: {ndc:?} on near or far"
+        );
+    }
+}

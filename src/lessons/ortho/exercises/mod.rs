@@ -136,7 +136,7 @@ fn matrix_p(seed: u32, t: &mut Texts) -> Problem {
     let rows = rows4(&p);
     t.set_all(factor_args(&v));
     t.set("p", show_rows(&rows));
-    let mut mistakes = vec![t.mistake("transposed", Answer::Matrix(transposed(&rows)))];
+    let mut mistakes = vec![t.concept("transposed", Answer::Matrix(transposed(&rows)))];
     mistakes.extend(
         wrong_ps(&v)
             .into_iter()
@@ -230,7 +230,7 @@ fn order_final(seed: u32, t: &mut Texts) -> Problem {
     let mistake = |id, order| t.mistake(id, names(order));
     Problem {
         mistakes: vec![
-            mistake("order", ["T", "S", "M_orth"]),
+            t.concept("order", names(["T", "S", "M_orth"])),
             mistake("project_first", ["S", "T", "M_orth"]),
             mistake("scale_first", ["M_orth", "T", "S"]),
         ],
@@ -293,10 +293,15 @@ fn fit_corner(seed: u32, t: &mut Texts) -> Problem {
     } else {
         (y, y + 3.0)
     };
+    // Near stays in front of the eye (near > 0): a volume reaching behind the viewer would
+    // raise the lesson's own notice about it.
     let (near, far) = if target[2] < 0.0 {
         (near_or_far, near_or_far + 6.0)
     } else {
-        (near_or_far - 6.0, near_or_far)
+        (
+            (near_or_far - 6.0).max(round(near_or_far * 0.25)),
+            near_or_far,
+        )
     };
     let solution = Volume {
         left,

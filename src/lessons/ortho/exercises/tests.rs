@@ -93,3 +93,19 @@ fn the_fitted_volume_puts_the_corner_on_the_cube_corner() {
         testing::assert_near(&got, target, 0.01, seed);
     }
 }
+
+#[test]
+fn the_fitted_volume_keeps_near_in_front_of_the_eye() {
+    // A worked solution with near < 0 would raise the lesson's own notice about a volume
+    // that reaches behind the viewer.
+    for seed in 1..=1000 {
+        let problem = problem("fit_corner", seed, Language::En);
+        let near = testing::state_number(&problem.solution_state, "n");
+        let far = testing::state_number(&problem.solution_state, "f");
+        assert!(
+            near > 0.0 && near < far,
+            "seed {seed}: {}",
+            problem.solution_state
+        );
+    }
+}

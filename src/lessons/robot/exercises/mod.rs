@@ -105,7 +105,7 @@ fn tip(seed: u32, t: &mut Texts) -> Problem {
     Problem {
         mistakes: vec![
             t.mistake("degrees_as_radians", at(radians, false)),
-            t.mistake("slide_axes", at(pose, true)),
+            t.concept("slide_axes", at(pose, true)),
             t.mistake(
                 "psi_absolute",
                 at(
@@ -184,7 +184,7 @@ fn order(seed: u32, t: &mut Texts) -> Problem {
     let chain = factors.join("·");
     Problem {
         mistakes: vec![
-            t.mistake("order", Answer::Order(reversed)),
+            t.concept("order", Answer::Order(reversed)),
             t.mistake("joint_swapped", Answer::Order(swapped)),
         ],
         solution: vec![
@@ -305,7 +305,7 @@ fn lower(seed: u32, t: &mut Texts) -> Problem {
                 "degrees_as_radians",
                 Answer::Matrix(lower_of(radians, false)),
             ),
-            t.mistake("slide_axes", Answer::Matrix(lower_of(pose, true))),
+            t.concept("slide_axes", Answer::Matrix(lower_of(pose, true))),
         ],
         solution: vec![
             t.part_with(
