@@ -151,8 +151,12 @@ pub fn spectral_radius(m: &Matrix) -> f64 {
 /// Spectral radii up to one plus this count as stable (round-off on undamped methods).
 const STABLE_SLACK: f64 = 1e-12;
 
-/// Two eigenvalues on the unit circle closer than this are one double eigenvalue.
-const DOUBLE_EIGENVALUE: f64 = 1e-6;
+/// A spectral radius this close to 1 is on the unit circle (round-off of an exact 1).
+const ON_THE_CIRCLE: f64 = 1e-9;
+
+/// A discriminant ((m00 − m11)/2)² + m01·m10 this small is a double eigenvalue (round-off
+/// of an exact 0; a tiny step's distinct eigenvalues 1 and 1 − c·h still give (c·h/2)²).
+const DOUBLE_EIGENVALUE: f64 = 1e-14;
 
 /// Whether repeating the step keeps every state bounded: ρ(A) < 1, or ρ(A) = 1 with the
 /// eigenvalues on the unit circle distinct (or A a multiple of the identity). A double
@@ -163,13 +167,13 @@ pub fn is_stable(m: &Matrix) -> bool {
     if rho > 1.0 + STABLE_SLACK {
         return false;
     }
-    if rho < 1.0 - DOUBLE_EIGENVALUE {
+    if rho < 1.0 - ON_THE_CIRCLE {
         return true;
     }
-    let [a, b] = eigenvalues(m);
-    let apart = (a.re - b.re).hypot(a.im - b.im);
+    let half_difference = 0.5 * (m[0][0] - m[1][1]);
+    let discriminant = half_difference * half_difference + m[0][1] * m[1][0];
     let scalar = m[0][1].abs() < STABLE_SLACK && m[1][0].abs() < STABLE_SLACK;
-    apart > DOUBLE_EIGENVALUE || scalar
+    discriminant.abs() > DOUBLE_EIGENVALUE || scalar
 }
 
 fn stable(integrator: Integrator, k: f64, c: f64, h: f64) -> bool {
