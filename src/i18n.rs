@@ -269,6 +269,7 @@ pub fn warning_text(lang: Language, warning: &Warning) -> String {
             let expected = match expected {
                 Expected::Number => s.get(lang, "expected_number").to_owned(),
                 Expected::Vector(n) => s.fill(lang, "expected_vector", &[("n", n.to_string())]),
+                Expected::Homogeneous => s.get(lang, "expected_homogeneous").to_owned(),
                 Expected::Integer => s.get(lang, "expected_integer").to_owned(),
                 Expected::Boolean => s.get(lang, "expected_boolean").to_owned(),
                 Expected::OneOf(names) => {

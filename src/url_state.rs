@@ -4,7 +4,7 @@
 //! and never panics: every value that cannot be used becomes a [`Warning`] and falls back to
 //! its default, while the rest of the link still applies.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 use std::ops::RangeInclusive;
 
 /// One `key=value` piece of a link's query: the key and value decoded (`%XX`, `+`) and
@@ -77,6 +77,8 @@ pub enum Warning {
 pub enum Expected {
     Number,
     Vector(usize),
+    /// `x,y,z` (a point) or `x,y,z,w` with w = 1 (a point) or 0 (a direction).
+    Homogeneous,
     Integer,
     OneOf(Vec<&'static str>),
     Boolean,
@@ -287,6 +289,43 @@ impl StateReader {
         }
     }
 
+    /// Four comma-separated numbers, component `i` within `min[i]..=max[i]`; with
+    /// `implied_w` the fourth may be left out (`light=x,y,z` is a point, w = 1).
+    pub fn vec4(
+        &mut self,
+        key: &str,
+        (min, max): (Vec4, Vec4),
+        implied_w: Option<f32>,
+        default: Vec4,
+    ) -> Vec4 {
+        let Some(text) = self.take(key) else {
+            return default;
+        };
+        let mut parts: Vec<Number> = text.split(',').map(parse_number).collect();
+        if let (Some(w), 3) = (implied_w, parts.len()) {
+            parts.push(Number::Finite(w));
+        }
+        let expected = match implied_w {
+            Some(_) => Expected::Homogeneous,
+            None => Expected::Vector(4),
+        };
+        if parts.len() != 4 || parts.contains(&Number::NotOne) {
+            self.malformed(key, text, expected);
+            return default;
+        }
+        let mut value = [0.0; 4];
+        for (i, part) in parts.iter().enumerate() {
+            match part {
+                Number::Finite(v) if (min[i]..=max[i]).contains(v) => value[i] = *v,
+                _ => {
+                    self.out_of_range(key, text, min[i]..=max[i]);
+                    return default;
+                }
+            }
+        }
+        Vec4::from_array(value)
+    }
+
     /// A whole number within `range`.
     pub fn int(&mut self, key: &str, range: RangeInclusive<i32>, default: i32) -> i32 {
         let Some(text) = self.take(key) else {
@@ -462,6 +501,17 @@ impl StateWriter {
             format_number(value.y),
             format_number(value.z)
         ));
+        self
+    }
+
+    /// Four numbers, or three where the fourth is `implied_w` (a point's w = 1).
+    pub fn vec4(&mut self, key: &str, value: Vec4, implied_w: Option<f32>) -> &mut Self {
+        let shown = if implied_w == Some(value.w) { 3 } else { 4 };
+        let text: Vec<String> = value.to_array()[..shown]
+            .iter()
+            .map(|v| format_number(*v))
+            .collect();
+        self.parts.push(format!("{key}={}", text.join(",")));
         self
     }
 

@@ -11,15 +11,18 @@ mod visitors;
 
 pub use self::visit::optional;
 use self::visitors::{Lister, Reader, Setter, Settler, Writer};
-use crate::lesson::params::{Chain, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3};
+use crate::lesson::params::{
+    Chain, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3, Vector4,
+};
 use crate::scene::OrbitCamera;
 use crate::url_state::{Expected, StateReader, StateWriter, Warning};
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 /// What a lesson's `fields` hands each parameter to.
 pub trait Fields {
     fn scalar(&mut self, param: &Scalar, value: &mut f32);
     fn vector(&mut self, param: &Vector3, value: &mut Vec3);
+    fn vector4(&mut self, param: &Vector4, value: &mut Vec4);
     fn int(&mut self, param: &Int, value: &mut usize);
     fn flag(&mut self, param: &Flag, value: &mut bool);
     /// One of `names` (`index`: which; `None` is a value with no name, not written).

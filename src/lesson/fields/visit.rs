@@ -4,10 +4,10 @@
 use super::{Fields, Group, ListOf, TextValue};
 use crate::lesson::params::{
     Animated, Chain, Choice, Corner, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3,
-    CORNERS,
+    Vector4, CORNERS,
 };
 use crate::scene::OrbitCamera;
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 impl Scalar {
     /// Hands the value to a visitor (see [`Fields`]).
@@ -20,6 +20,13 @@ impl Vector3 {
     /// Hands the value to a visitor (see [`Fields`]).
     pub fn visit(&self, f: &mut dyn Fields, value: &mut Vec3) {
         f.vector(self, value);
+    }
+}
+
+impl Vector4 {
+    /// Hands the value to a visitor (see [`Fields`]).
+    pub fn visit(&self, f: &mut dyn Fields, value: &mut Vec4) {
+        f.vector4(self, value);
     }
 }
 

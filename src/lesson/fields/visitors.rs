@@ -1,10 +1,12 @@
 //! The visitors: reading a link, writing it, settling, listing the keys, and setting one
 //! chain's step or one view's camera.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 use super::{Fields, Group, Items, Key, TextValue};
-use crate::lesson::params::{Chain, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3};
+use crate::lesson::params::{
+    Chain, Flag, Int, List, OrbitParams, Scalar, TextParam, Vector3, Vector4,
+};
 use crate::scene::OrbitCamera;
 use crate::url_state::{Expected, StateReader, StateWriter};
 
@@ -58,6 +60,11 @@ impl Fields for Reader {
     }
 
     fn vector(&mut self, param: &Vector3, value: &mut Vec3) {
+        let key = full_key(&self.prefix, param.key);
+        *value = param.read_at(&mut self.link, &key, *value);
+    }
+
+    fn vector4(&mut self, param: &Vector4, value: &mut Vec4) {
         let key = full_key(&self.prefix, param.key);
         *value = param.read_at(&mut self.link, &key, *value);
     }
@@ -166,6 +173,14 @@ impl Fields for Writer {
             .vec3(&full_key(&self.prefix, param.key), param.settle(*value));
     }
 
+    fn vector4(&mut self, param: &Vector4, value: &mut Vec4) {
+        self.link.vec4(
+            &full_key(&self.prefix, param.key),
+            param.settle(*value),
+            param.implied_w,
+        );
+    }
+
     fn int(&mut self, param: &Int, value: &mut usize) {
         let value = i32::try_from(param.settle(*value)).unwrap_or(i32::MAX);
         self.link.int(&full_key(&self.prefix, param.key), value);
@@ -226,6 +241,10 @@ impl Fields for Settler {
     }
 
     fn vector(&mut self, param: &Vector3, value: &mut Vec3) {
+        *value = param.settle(*value);
+    }
+
+    fn vector4(&mut self, param: &Vector4, value: &mut Vec4) {
         *value = param.settle(*value);
     }
 
@@ -296,6 +315,10 @@ impl Fields for Lister {
         self.add(param.key);
     }
 
+    fn vector4(&mut self, param: &Vector4, _value: &mut Vec4) {
+        self.add(param.key);
+    }
+
     fn int(&mut self, param: &Int, _value: &mut usize) {
         self.add(param.key);
     }
@@ -344,6 +367,7 @@ pub(super) struct Setter<'a> {
 impl Fields for Setter<'_> {
     fn scalar(&mut self, _param: &Scalar, _value: &mut f32) {}
     fn vector(&mut self, _param: &Vector3, _value: &mut Vec3) {}
+    fn vector4(&mut self, _param: &Vector4, _value: &mut Vec4) {}
     fn int(&mut self, _param: &Int, _value: &mut usize) {}
     fn flag(&mut self, _param: &Flag, _value: &mut bool) {}
     fn choice(&mut self, _key: &'static str, _names: &[&'static str], _index: &mut Option<usize>) {}

@@ -5,7 +5,7 @@
 use glam::{DVec3, Mat4, Vec3};
 
 use super::math::{
-    factors, projection_from_light, shadow_homogeneous, shadow_matrix, shadow_of, VertexShadow,
+    factors, projection_from_light, shadow_homogeneous, shadow_matrix, VertexShadow,
 };
 use super::state::LIGHT;
 use super::Shadow;
@@ -28,7 +28,7 @@ const V8: u8 = 7;
 /// cube's centre, unturned, with v8 followed.
 fn link(light: [f64; 3], step: usize, cube: Option<[f64; 3]>) -> String {
     let mut lesson = Shadow {
-        light: vec3(light),
+        light: vec3(light).extend(1.0),
         step,
         ..Shadow::default()
     };
@@ -118,8 +118,12 @@ fn v8_and_shadow(state: &str) -> (Vec3, Option<Vec3>) {
     let mut lesson = Shadow::default();
     lesson.load_state(state);
     let v8 = lesson.cube_corners()[usize::from(V8)];
-    match shadow_of(lesson.light, v8) {
-        Ok(VertexShadow::OnFloor(q)) if lesson.light.y > 0.0 => (v8, Some(q)),
+    // The exercises are about the floor and a point light: a moved plane measures nothing.
+    let setup = lesson.setup();
+    match setup.shadow_of(v8) {
+        Ok(VertexShadow::OnFloor(q)) if setup.is_lecture_case() && setup.lights_front() => {
+            (v8, Some(q))
+        }
         _ => (v8, None),
     }
 }
@@ -218,7 +222,7 @@ const PLACE_TOLERANCE: f64 = 0.1;
 
 /// Put the light so that v8's shadow falls on a marked spot of the floor.
 fn place_light(seed: u32, t: &mut Texts) -> Problem {
-    let start = LIGHT.default.as_dvec3().to_array();
+    let start = LIGHT.default.truncate().as_dvec3().to_array();
     let numbers = Seeded::new(seed).attempt(|seeded| {
         let v8 = [
             seeded.stepped(-1.5, 1.5, 0.5),

@@ -20,8 +20,14 @@ pub const ABOVE_LIGHT_MARGIN: f32 = 1e-3;
 /// Why there is no shadow matrix.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Degenerate {
-    /// y_l = 0: the light lies in the floor's plane; M needs −1/y_l.
+    /// y_l = 0 (π·L = 0): the light lies in the receiving plane; M needs −1/y_l (−n/d′).
     LightOnPlane,
+    /// A directional light along the plane (n·l = 0): its rays never reach it.
+    LightParallel,
+    /// A plane with n = (a, b, c) = 0 (general case).
+    NoPlane,
+    /// A directional light (w = 0) with no direction: (x, y, z) = 0.
+    NoDirection,
 }
 
 /// `T(v)`.
@@ -129,16 +135,33 @@ pub fn clip_to_shadow_casting(mesh: &MeshData, max_y: f32) -> MeshData {
 /// Light positions for a soft shadow: `n` points over a horizontal disc of `radius` around
 /// `light` (a golden-angle spiral, deterministic). `n = 1` gives the light itself.
 pub fn area_light_samples(light: Vec3, radius: f32, n: usize) -> Vec<Vec3> {
+    disc_samples(light, Vec3::Y, radius, n)
+}
+
+/// Two directions spanning the plane perpendicular to `axis` (x and z about +y).
+pub fn disc_axes(axis: Vec3) -> (Vec3, Vec3) {
+    let axis = axis.normalize_or(Vec3::Y);
+    if axis == Vec3::Y {
+        (Vec3::X, Vec3::Z)
+    } else {
+        axis.any_orthonormal_pair()
+    }
+}
+
+/// `n` points over a disc of `radius` around `center`, perpendicular to `axis` (a
+/// golden-angle spiral, deterministic); about +y the disc's axes are x and z.
+pub fn disc_samples(center: Vec3, axis: Vec3, radius: f32, n: usize) -> Vec<Vec3> {
     let n = n.max(1);
     if n == 1 || radius <= 0.0 {
-        return vec![light; n];
+        return vec![center; n];
     }
+    let (u, v) = disc_axes(axis);
     let golden = std::f32::consts::PI * (3.0 - 5f32.sqrt());
     (0..n)
         .map(|i| {
             let r = radius * ((i as f32 + 0.5) / n as f32).sqrt();
             let angle = i as f32 * golden;
-            light + Vec3::new(r * angle.cos(), 0.0, r * angle.sin())
+            center + u * (r * angle.cos()) + v * (r * angle.sin())
         })
         .collect()
 }

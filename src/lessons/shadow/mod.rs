@@ -2,31 +2,38 @@
 //!
 //! The shadow of an object on the floor y = 0 cast by a point light L is the object drawn a
 //! second time with `S = T(L) · M · T(−L)` as its model matrix; N such shadows from samples
-//! over a disc make a soft one. The files: `state.rs` (parameters, link keys — listed in
+//! over a disc make a soft one. The same on any plane π and from a directional light is the
+//! lesson's general case. The files: `state.rs` (parameters, link keys — listed in
 //! README.md —, settle, the objects), `report.rs` (T(−L), M, T(L), S, the chain on the
-//! followed corner, the closed form beside it, notices), `scene.rs` (the floor, light,
-//! objects, shadows, the chain's steps and the three views), `ui.rs` (controls and presets),
-//! `math.rs` (pure formulas).
+//! followed corner, the closed form beside it, notices), `scene.rs` (the floor or plane,
+//! light, objects, shadows, the chain's steps and the three views), `ui.rs` (controls and
+//! presets), `math.rs` (the lecture's formulas on the floor), `general.rs` (any plane, a
+//! point or a directional light).
 
 mod exercises;
+pub mod general;
 pub mod math;
 mod report;
 mod scene;
 mod state;
 mod ui;
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
-use self::math::{shadow_of, VertexShadow};
+use self::general::Setup;
+use self::math::VertexShadow;
 pub use self::scene::{SHADOW_OPACITY, SHADOW_POINT_COLOR};
-use self::state::{CAMERA, CHAIN, CUBE, LIGHT, RADIUS, ROT, SAMPLES, SPHERE, TRACK};
+use self::state::{CAMERA, CHAIN, CUBE, LIGHT, PLANE, RADIUS, ROT, SAMPLES, SPHERE, TRACK};
 use crate::lesson::State;
 use crate::lesson::{About, Lesson};
 use crate::scene::OrbitCamera;
 
 /// The lesson and its state.
 pub struct Shadow {
-    light: Vec3,
+    /// L = (x, y, z, w): w = 1 a point light, w = 0 a direction towards the light.
+    light: Vec4,
+    /// π = (a, b, c, d): the plane that receives the shadow.
+    plane: Vec4,
     step: usize,
     cube_center: Vec3,
     cube_turn_deg: f32,
@@ -36,14 +43,16 @@ pub struct Shadow {
     /// The cube corner followed through the chain (0-based).
     tracked: u8,
     camera: OrbitCamera,
-    /// The last light with a defined shadow matrix: the picture keeps it while y_l = 0.
-    last_valid_light: Vec3,
+    /// The last light and plane with a defined shadow matrix: the picture keeps them while
+    /// there is none (y_l = 0).
+    last_valid: Setup,
 }
 
 impl Default for Shadow {
     fn default() -> Self {
         Self {
             light: LIGHT.default,
+            plane: PLANE.default,
             step: CHAIN.default,
             cube_center: CUBE.default,
             cube_turn_deg: ROT.default,
@@ -52,7 +61,10 @@ impl Default for Shadow {
             area_radius: RADIUS.default,
             tracked: TRACK.default,
             camera: CAMERA.default_camera(),
-            last_valid_light: LIGHT.default,
+            last_valid: Setup {
+                plane: PLANE.default,
+                light: LIGHT.default,
+            },
         }
     }
 }
@@ -76,7 +88,7 @@ pub fn shadow_point_of(state: &str) -> Option<Vec3> {
     let mut lesson = Shadow::default();
     lesson.load_state(state);
     let (_, vertex) = lesson.tracked_vertex();
-    match shadow_of(lesson.light, vertex) {
+    match lesson.setup().shadow_of(vertex) {
         Ok(VertexShadow::OnFloor(q)) => Some(q),
         _ => None,
     }
@@ -86,8 +98,8 @@ pub fn shadow_point_of(state: &str) -> Option<Vec3> {
 pub fn cube_shadow_points(state: &str) -> (Vec<Vec2>, Vec2) {
     let mut lesson = Shadow::default();
     lesson.load_state(state);
-    let light = lesson.light;
-    let project = |p: Vec3| match shadow_of(light, p) {
+    let setup = lesson.setup();
+    let project = |p: Vec3| match setup.shadow_of(p) {
         Ok(VertexShadow::OnFloor(q)) => Some(Vec2::new(q.x, q.z)),
         _ => None,
     };

@@ -1,13 +1,12 @@
 //! What the panel shows: the four matrices T(−L), M, T(L) and S, the chain T(L)·M·T(−L) on
 //! the followed corner, the chain beside the closed form, and a notice for every degenerate
-//! input.
+//! input. On another plane, or with a directional light, the same with M_π (or P_l and the
+//! plane's point p₀) and the closed form (π·L)·I − L·π^T beside the chain's S.
 
 use glam::Vec3;
 
-use super::math::{
-    closed_form, projection_from_light, shadow_matrix, shadow_of, translation, Degenerate,
-    VertexShadow,
-};
+use super::general::Setup;
+use super::math::{closed_form, Degenerate, VertexShadow};
 use super::scene::SHADOW_OPACITY;
 use super::state::CHAIN;
 use super::Shadow;
@@ -19,19 +18,55 @@ use crate::report::{
     vertex_stages, ChainEntry, Fact, MatrixEntry, MatrixValue, Notice, Report, VertexStage,
 };
 
+/// The chain's factor names, left to right as written, in each case.
+const LECTURE_FACTORS: [&str; 3] = ["T(L)", "M", "T(−L)"];
+const PLANE_FACTORS: [&str; 3] = ["T(L)", "M_π", "T(−L)"];
+const SUN_FACTORS: [&str; 3] = ["T(p₀)", "P_l", "T(−p₀)"];
+
+/// The factor names for a setup.
+pub(super) fn factor_names(setup: &Setup) -> [&'static str; 3] {
+    if setup.is_lecture_case() {
+        LECTURE_FACTORS
+    } else if setup.is_point() {
+        PLANE_FACTORS
+    } else {
+        SUN_FACTORS
+    }
+}
+
+/// Why there is no matrix, in a few words (the matrix cards' value).
+fn undefined_text(t: Text, lecture: bool, why: Degenerate) -> String {
+    t.get(match why {
+        Degenerate::LightOnPlane if lecture => "undefined_light_on_plane",
+        Degenerate::LightOnPlane => "undefined_light_in_plane",
+        Degenerate::LightParallel => "undefined_light_parallel",
+        Degenerate::NoPlane => "undefined_no_plane",
+        Degenerate::NoDirection => "undefined_no_direction",
+    })
+    .to_owned()
+}
+
 impl Explain for Shadow {
     fn report(&self, lang: Language) -> Report {
         let t = self.text(lang);
-        let undefined = |_: Degenerate| t.get("undefined_light_on_plane").to_owned();
-        // The translations always exist; only M can be undefined (y_l = 0).
-        let m = projection_from_light(self.light.y).map_err(undefined);
+        let setup = self.setup();
+        let lecture = setup.is_lecture_case();
+        // The translations always exist; only the projection can be undefined.
+        let m = setup
+            .projection()
+            .map_err(|why| undefined_text(t, lecture, why));
         let (vertex_name, vertex) = self.tracked_vertex();
-        let chain = CHAIN.entry(t, self.step, &["T(L)", "M", "T(−L)"], vertex_name);
+        let chain = CHAIN.entry(t, self.step, &factor_names(&setup), vertex_name);
         let vertex_through_chain = self.vertex_through_chain(t, &chain, m.clone(), vertex);
         let (facts, mut notices) = self.facts_and_notices(t, &chain.vertex_name, vertex);
         if self.is_soft() {
+            let key = if setup.is_point() {
+                "notice_soft"
+            } else {
+                "notice_soft_sun"
+            };
             notices.push(Notice::info(t.fill(
-                "notice_soft",
+                key,
                 &[
                     ("n", self.samples.to_string()),
                     ("alpha", num(SHADOW_OPACITY / self.samples as f32, 3)),
@@ -39,7 +74,7 @@ impl Explain for Shadow {
             )));
         }
         Report {
-            matrices: matrix_entries(t, self.light, m),
+            matrices: matrix_entries(t, &setup, m),
             chains: vec![chain],
             vertex: vertex_through_chain,
             facts,
@@ -49,9 +84,9 @@ impl Explain for Shadow {
 }
 
 impl Shadow {
-    /// The followed corner through each factor of the chain. A vertex at or above the light
-    /// (or a light under the floor) has no shadow: after the projection the tracker shows
-    /// the homogeneous result (w says why) but no point.
+    /// The followed corner through each factor of the chain. A vertex at or beyond the
+    /// light (or a light behind the plane) has no shadow: after the projection the tracker
+    /// shows the homogeneous result (w says why) but no point.
     fn vertex_through_chain(
         &self,
         t: Text,
@@ -59,16 +94,21 @@ impl Shadow {
         m: MatrixValue,
         vertex: Vec3,
     ) -> Vec<VertexStage> {
-        let light = self.light;
-        let chain_factors = [Ok(translation(light)), m, Ok(translation(-light))];
+        let setup = self.setup();
+        let pivot = setup.pivot();
+        let chain_factors = [
+            Ok(glam::Mat4::from_translation(pivot)),
+            m,
+            Ok(glam::Mat4::from_translation(-pivot)),
+        ];
         let mut stages = vertex_stages(
             chain,
             &chain_factors,
             vertex.extend(1.0),
             t.get("no_shadow_short"),
         );
-        let no_real_shadow =
-            light.y < 0.0 || matches!(shadow_of(light, vertex), Ok(VertexShadow::NoneAboveLight));
+        let no_real_shadow = !setup.lights_front()
+            || matches!(setup.shadow_of(vertex), Ok(VertexShadow::NoneAboveLight));
         if no_real_shadow {
             for stage in stages.iter_mut().skip(2) {
                 if stage.divided.take().is_some() {
@@ -80,43 +120,90 @@ impl Shadow {
     }
 
     /// The followed corner's shadow by the chain and by the closed form, side by side, and
-    /// why there is none (light on or under the floor, vertex above the light); whether parts
-    /// of the objects were cut at the light or at the floor.
+    /// why there is none (light on, under or behind the plane, along it, vertex beyond the
+    /// light); whether parts of the objects were cut at the light or at the plane.
     fn facts_and_notices(
         &self,
         t: Text,
         vertex_name: &str,
         vertex: Vec3,
     ) -> (Vec<Fact>, Vec<Notice>) {
-        let light = self.light;
+        let setup = self.setup();
+        let lecture = setup.is_lecture_case();
+        let pick = |lecture_key: &'static str, plane_key: &'static str| {
+            if lecture {
+                lecture_key
+            } else {
+                plane_key
+            }
+        };
         let mut notices = Vec::new();
         let mut facts = Vec::new();
         let v = || [("v", vertex_name.to_owned())];
         let no_shadow = || t.get("no_shadow_short").to_owned();
         let point = |q: Vec3| format!("({}, {}, {})", num(q.x, 3), num(q.y, 3), num(q.z, 3));
-        match shadow_of(light, vertex) {
-            Err(Degenerate::LightOnPlane) => notices.push(Notice::warning(t.fill(
-                "notice_light_on_plane",
-                &[("light", vec3(self.last_valid_light, 2))],
-            ))),
-            Ok(_) if light.y < 0.0 => notices.push(Notice::warning(t.get("notice_light_below"))),
+        let last = self.last_valid;
+        let last_state = || {
+            [
+                ("light", homogeneous(last.light, last.is_point())),
+                ("plane", plane_text(last.plane)),
+            ]
+        };
+        if !lecture {
+            facts.push(Fact::new(
+                t.get(if setup.is_point() {
+                    "fact_pi_dot_l"
+                } else {
+                    "fact_n_dot_l"
+                }),
+                num(setup.pi_dot_l(), 3),
+            ));
+        }
+        match setup.shadow_of(vertex) {
+            Err(why) => {
+                let key = match why {
+                    Degenerate::LightOnPlane => {
+                        pick("notice_light_on_plane", "notice_light_in_plane")
+                    }
+                    Degenerate::LightParallel => "notice_light_parallel",
+                    Degenerate::NoPlane => "notice_no_plane",
+                    Degenerate::NoDirection => "notice_no_direction",
+                };
+                notices.push(Notice::warning(t.fill(key, &last_state())));
+            }
+            Ok(_) if !setup.lights_front() => notices.push(Notice::warning(
+                t.get(pick("notice_light_below", "notice_light_behind")),
+            )),
             Ok(shadow) => {
                 let by_chain = match shadow {
                     VertexShadow::OnFloor(q) => point(q),
                     VertexShadow::NoneAboveLight => no_shadow(),
                 };
-                let by_formula = closed_form(light, vertex).map_or_else(no_shadow, point);
+                let by_formula = if lecture {
+                    closed_form(setup.light_xyz(), vertex)
+                } else {
+                    setup.ray_meets_plane(vertex)
+                };
                 facts.push(Fact::new(t.fill("fact_chain", &v()), by_chain));
-                facts.push(Fact::new(t.fill("fact_closed_form", &v()), by_formula));
+                facts.push(Fact::new(
+                    t.fill(pick("fact_closed_form", "fact_ray_plane"), &v()),
+                    by_formula.map_or_else(no_shadow, point),
+                ));
                 if shadow == VertexShadow::NoneAboveLight {
-                    notices.push(Notice::warning(t.fill("notice_vertex_above", &v())));
+                    notices.push(Notice::warning(
+                        t.fill(pick("notice_vertex_above", "notice_vertex_beyond"), &v()),
+                    ));
                 }
-                let (reach_light, below_floor) = self.objects_reach_light_or_floor(light);
+                let (reach_light, behind_plane) = self.objects_reach_light_or_plane(&setup);
                 if reach_light {
-                    notices.push(Notice::info(t.get("notice_clipped")));
+                    notices.push(Notice::info(
+                        t.get(pick("notice_clipped", "notice_clipped_plane")),
+                    ));
                 }
-                if below_floor {
-                    notices.push(Notice::info(t.get("notice_below_floor")));
+                if behind_plane {
+                    notices.push(Notice::info(
+                        t.get(pick("notice_below_floor", "notice_behind_plane")),
+                    ));
                 }
             }
         }
@@ -124,38 +211,69 @@ impl Shadow {
     }
 }
 
-/// T(−L), M, T(L) and their product S, each with its symbolic cells.
-fn matrix_entries(t: Text, light: Vec3, m: MatrixValue) -> Vec<MatrixEntry> {
-    let undefined = |_: Degenerate| t.get("undefined_light_on_plane").to_owned();
-    let t_minus_l = MatrixEntry {
-        symbolic_cells: Some(translation_cells("−")),
-        ..MatrixEntry::new(
-            "T(−L)",
-            t.get("matrix_to_origin"),
-            "T(−x_l, −y_l, −z_l)",
-            Ok(translation(-light)),
+/// `(x, y, z)` for a point, `(x, y, z, 0)` for a direction.
+fn homogeneous(light: glam::Vec4, is_point: bool) -> String {
+    if is_point {
+        vec3(light.truncate(), 2)
+    } else {
+        format!(
+            "({}, {}, {}, 0)",
+            num(light.x, 2),
+            num(light.y, 2),
+            num(light.z, 2)
         )
-    };
-    let m = MatrixEntry::new("M", t.get("matrix_projection"), "M(y_l)", m).with_cells([
+    }
+}
+
+/// `(a, b, c, d)`.
+fn plane_text(plane: glam::Vec4) -> String {
+    let [a, b, c, d] = plane.to_array().map(|v| num(v, 2));
+    format!("({a}, {b}, {c}, {d})")
+}
+
+/// The matrices of the case: T(−L), M, T(L) and their product S, each with its symbolic
+/// cells (on another plane or from a direction also (π·L)·I − L·π^T).
+fn matrix_entries(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> {
+    if setup.is_lecture_case() {
+        lecture_matrices(t, setup, m)
+    } else {
+        general_matrices(t, setup, m)
+    }
+}
+
+/// A translation's card: by `sign` times the pivot (the light or the plane's point).
+fn translation_entry(
+    setup: &Setup,
+    (name, description, formula): (&str, &str, &str),
+    sign: f32,
+    cells: [[String; 4]; 4],
+) -> MatrixEntry {
+    with_cells(
+        MatrixEntry::new(
+            name,
+            description,
+            formula,
+            Ok(glam::Mat4::from_translation(setup.pivot() * sign)),
+        ),
+        cells,
+    )
+}
+
+/// The lecture's floor: T(−L), M(y_l), T(L), S with the cells the slides write.
+fn lecture_matrices(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> {
+    let undefined = |why: Degenerate| undefined_text(t, true, why);
+    let [back, projection, to_origin] = LECTURE_FACTORS;
+    let m = MatrixEntry::new(projection, t.get("matrix_projection"), "M(y_l)", m).with_cells([
         ["1", "0", "0", "0"],
         ["0", "1", "0", "0"],
         ["0", "0", "1", "0"],
         ["0", "−1/y_l", "0", "0"],
     ]);
-    let t_l = MatrixEntry {
-        symbolic_cells: Some(translation_cells("")),
-        ..MatrixEntry::new(
-            "T(L)",
-            t.get("matrix_back"),
-            "T(x_l, y_l, z_l)",
-            Ok(translation(light)),
-        )
-    };
     let s = MatrixEntry::new(
         "S",
         t.get("matrix_shadow"),
         "S = T(L)·M·T(−L)",
-        shadow_matrix(light).map_err(undefined),
+        setup.matrix().map_err(undefined),
     )
     .with_cells([
         ["1", "−x_l/y_l", "0", "0"],
@@ -163,18 +281,167 @@ fn matrix_entries(t: Text, light: Vec3, m: MatrixValue) -> Vec<MatrixEntry> {
         ["0", "−z_l/y_l", "1", "0"],
         ["0", "−1/y_l", "0", "1"],
     ]);
-    vec![t_minus_l, m, t_l, s]
+    vec![
+        translation_entry(
+            setup,
+            (to_origin, t.get("matrix_to_origin"), "T(−x_l, −y_l, −z_l)"),
+            -1.0,
+            translation_cells("−", LIGHT_NAMES),
+        ),
+        m,
+        translation_entry(
+            setup,
+            (back, t.get("matrix_back"), "T(x_l, y_l, z_l)"),
+            1.0,
+            translation_cells("", LIGHT_NAMES),
+        ),
+        s,
+    ]
 }
 
-/// The symbolic cells of T(±L): `sign` is `−` or empty.
-fn translation_cells(sign: &str) -> [[String; 4]; 4] {
-    let t = |axis: &str| format!("{sign}{axis}_l");
+/// Any plane, a point or a directional light: the chain's three factors, S, and the
+/// closed form S_π beside it.
+fn general_matrices(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> {
+    let undefined = |why: Degenerate| undefined_text(t, false, why);
+    let [back_name, m_name, to_origin_name] = factor_names(setup);
+    let point = setup.is_point();
+    let (l_names, divisor) = if point {
+        (["x_l", "y_l", "z_l", "1"], "d′")
+    } else {
+        (["l_x", "l_y", "l_z", "0"], "(n·l)")
+    };
+    let (to_origin, back, projection) = if point {
+        (
+            (
+                to_origin_name,
+                t.get("matrix_to_origin"),
+                "T(−x_l, −y_l, −z_l)",
+            ),
+            (back_name, t.get("matrix_back"), "T(x_l, y_l, z_l)"),
+            (
+                t.get("matrix_projection_plane"),
+                "M_π = [[I, 0], [−n^T/d′, 0]], d′ = π·L",
+            ),
+        )
+    } else {
+        (
+            (
+                to_origin_name,
+                t.get("matrix_plane_to_origin"),
+                "T(−p₀), p₀ = −d·n/|n|²",
+            ),
+            (back_name, t.get("matrix_plane_back"), "T(p₀)"),
+            (t.get("matrix_parallel"), "P_l = I − l·n^T/(n·l)"),
+        )
+    };
+    let names = if point {
+        LIGHT_NAMES
+    } else {
+        PLANE_POINT_NAMES
+    };
+    // T(−L) adds −L; T(−p₀) adds −p₀ = d·n/|n|², which the names already carry.
+    let (to_origin_sign, back_sign) = if point { ("−", "") } else { ("", "−") };
+    let s = MatrixEntry::new(
+        "S",
+        t.get("matrix_shadow"),
+        format!("S = {back_name}·{m_name}·{to_origin_name}"),
+        setup.matrix().map_err(undefined),
+    );
+    let closed = MatrixEntry::new(
+        "S_π",
+        t.get("matrix_shadow_closed"),
+        "S_π = (π·L)·I − L·π^T",
+        setup.closed_form_matrix().map_err(undefined),
+    );
+    vec![
+        translation_entry(
+            setup,
+            to_origin,
+            -1.0,
+            translation_cells(to_origin_sign, names),
+        ),
+        with_cells(
+            MatrixEntry::new(m_name, projection.0, projection.1, m),
+            projection_cells(l_names, divisor, point),
+        ),
+        translation_entry(setup, back, 1.0, translation_cells(back_sign, names)),
+        with_cells(s, outer_cells(l_names, "1", Some(divisor))),
+        with_cells(closed, outer_cells(l_names, "π·L", None)),
+    ]
+}
+
+const LIGHT_NAMES: [&str; 3] = ["x_l", "y_l", "z_l"];
+/// −p₀'s components, d·n/|n|² (T(−p₀) moves the plane through the origin).
+const PLANE_POINT_NAMES: [&str; 3] = ["d·a/|n|²", "d·b/|n|²", "d·c/|n|²"];
+const PLANE_NAMES: [&str; 4] = ["a", "b", "c", "d"];
+
+fn with_cells(entry: MatrixEntry, cells: [[String; 4]; 4]) -> MatrixEntry {
+    MatrixEntry {
+        symbolic_cells: Some(cells),
+        ..entry
+    }
+}
+
+/// The symbolic cells of a translation by `sign` times `names`.
+fn translation_cells(sign: &str, names: [&str; 3]) -> [[String; 4]; 4] {
+    let t = |i: usize| format!("{sign}{}", names[i]);
     [
-        ["1".into(), "0".into(), "0".into(), t("x")],
-        ["0".into(), "1".into(), "0".into(), t("y")],
-        ["0".into(), "0".into(), "1".into(), t("z")],
+        ["1".into(), "0".into(), "0".into(), t(0)],
+        ["0".into(), "1".into(), "0".into(), t(1)],
+        ["0".into(), "0".into(), "1".into(), t(2)],
         ["0".into(), "0".into(), "0".into(), "1".into()],
     ]
+}
+
+/// One cell of `diagonal·I − L·π^T / divisor`: `L_i·π_j` with a light component `l`
+/// (`1` and `0` simplify) and a plane component `p`.
+fn outer_cell(l: &str, p: &str, diagonal: Option<&str>, divisor: Option<&str>) -> String {
+    let product = match l {
+        "0" => None,
+        "1" => Some(p.to_owned()),
+        l => Some(format!("{l}·{p}")),
+    };
+    let product = product.map(|x| divisor.map_or(x.clone(), |d| format!("{x}/{d}")));
+    match (diagonal, product) {
+        (Some(d), Some(x)) => format!("{d} − {x}"),
+        (Some(d), None) => d.to_owned(),
+        (None, Some(x)) => format!("−{x}"),
+        (None, None) => "0".to_owned(),
+    }
+}
+
+/// `diagonal·I − L·π^T (/ divisor)`, cell by cell.
+fn outer_cells(l_names: [&str; 4], diagonal: &str, divisor: Option<&str>) -> [[String; 4]; 4] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            outer_cell(
+                l_names[i],
+                PLANE_NAMES[j],
+                (i == j).then_some(diagonal),
+                divisor,
+            )
+        })
+    })
+}
+
+/// M_π (`[[I, 0], [−n^T/d′, 0]]`) or P_l (`I − l·n^T/(n·l)`), cell by cell.
+fn projection_cells(l_names: [&str; 4], divisor: &str, point: bool) -> [[String; 4]; 4] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| match (point, i, j) {
+            (_, _, 3) if i < 3 => "0".to_owned(),
+            (true, 3, 3) => "0".to_owned(),
+            (false, 3, 3) => "1".to_owned(),
+            (true, 3, _) => outer_cell("1", PLANE_NAMES[j], None, Some(divisor)),
+            (false, 3, _) => "0".to_owned(),
+            (true, _, _) => if i == j { "1" } else { "0" }.to_owned(),
+            (false, _, _) => outer_cell(
+                l_names[i],
+                PLANE_NAMES[j],
+                (i == j).then_some("1"),
+                Some(divisor),
+            ),
+        })
+    })
 }
 
 #[cfg(test)]

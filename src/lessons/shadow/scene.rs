@@ -8,10 +8,9 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use super::math::{
-    area_light_samples, clip_to_shadow_casting, dips_below_floor, factors, reaches_light,
-    shadow_matrix, shadow_of, VertexShadow, ABOVE_LIGHT_MARGIN,
-};
+use super::general::Setup;
+use super::math::{disc_axes, disc_samples, VertexShadow, ABOVE_LIGHT_MARGIN};
+use super::report::factor_names;
 use super::state::{
     Solid, CAMERA_TARGET, CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_LIGHT, HANDLE_SPHERE,
 };
@@ -19,7 +18,7 @@ use super::Shadow;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
-use crate::numfmt::vec3;
+use crate::numfmt::{num, vec3};
 use crate::report::partial_product;
 use crate::scene::mesh::MeshData;
 use crate::scene::palette::FOLLOWED;
@@ -48,6 +47,9 @@ pub const SHADOW_OPACITY: f32 = 0.55;
 /// The shadow point q of the followed vertex (tests look for this colour).
 pub const SHADOW_POINT_COLOR: Rgba = FOLLOWED;
 const FLOOR_HALF: f32 = 7.0;
+/// How far from the plane's centre a directional light's marker (the "sun") is drawn; its
+/// soft shadow's disc of radius r is this far away too.
+pub(super) const SUN_DISTANCE: f32 = 6.0;
 /// This lesson's light floor (lighter than `palette::FLOOR`, so the shadows read).
 const FLOOR_COLOR: Rgba = Rgba::rgb(0.78, 0.78, 0.74);
 const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
@@ -55,32 +57,52 @@ const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
 const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
 const VERTEX_COLOR: Rgba = Rgba::WHITE;
 
+/// Where the receiving plane is drawn: its point nearest the camera's target.
+pub(super) fn plane_center(setup: &Setup) -> Vec3 {
+    setup.foot_of(CAMERA_TARGET)
+}
+
+/// Where the light's marker is: the point light itself, or the sun, `SUN_DISTANCE` from
+/// the plane's centre towards the light.
+pub(super) fn light_marker(setup: &Setup) -> Vec3 {
+    if setup.is_point() {
+        setup.light_xyz()
+    } else {
+        plane_center(setup) + setup.light_xyz().normalize_or(Vec3::Y) * SUN_DISTANCE
+    }
+}
+
 impl Picture for Shadow {
     fn scene(&self, lang: Language) -> Scene {
         let t = self.text(lang);
-        let light = self.picture_light();
+        let setup = self.picture_setup();
+        let light = if setup.is_point() {
+            Light::point(setup.light_xyz(), Vec3::splat(0.85))
+        } else {
+            Light::directional(setup.light_xyz(), Vec3::splat(0.85))
+        };
         let mut scene = Scene {
-            lights: vec![Light::point(light, Vec3::splat(0.85))],
+            lights: vec![light],
             ambient: Vec3::splat(0.3),
             ..Scene::default()
         };
-        add_floor(&mut scene);
-        add_light(&mut scene, light);
+        add_receiver(&mut scene, &setup);
+        add_light(&mut scene, &setup);
         self.add_objects(&mut scene);
-        let above_floor = light.y > 0.0;
-        if above_floor {
+        let lit = setup.lights_front();
+        if lit {
             if self.is_soft() {
-                add_area_light_outline(&mut scene, light, self.area_radius);
+                add_area_light_outline(&mut scene, &setup, self.area_radius);
             }
-            self.add_shadows(&mut scene, light);
+            self.add_shadows(&mut scene, &setup);
         }
-        self.add_chain_step(&mut scene, t, light);
-        self.add_tracked_vertex_and_ray(&mut scene, light, above_floor);
+        self.add_chain_step(&mut scene, t, &setup);
+        self.add_tracked_vertex_and_ray(&mut scene, &setup, lit);
         scene
     }
 
     /// The world view (soft shadows, the chain's progress), the hard shadows beside it, and
-    /// the floor from above.
+    /// the floor from above (another plane face on).
     fn views(&self, lang: Language) -> Vec<View> {
         let t = self.text(lang);
         // The world view shows the chain's progress: nothing, the half-applied steps, or the
@@ -92,11 +114,17 @@ impl Picture for Shadow {
                 s if s == CHAIN.steps => LAYER_FLOOR | LAYER_SOFT | LAYER_RAY,
                 _ => LAYER_STEPS,
             };
-        // Half-way, the scene reaches down to y = −y_l: the camera looks at the middle.
-        let light = self.picture_light();
-        let world_camera = match self.step {
-            1 | 2 if light.y > 0.0 => OrbitCamera {
-                target: Vec3::new(0.0, (CAMERA_TARGET.y - light.y) * 0.5, 0.0),
+        // Half-way, the scene reaches down to y = −y_l (the plane moved by −L or −p₀): the
+        // camera looks at the middle.
+        let setup = self.picture_setup();
+        let half_way = matches!(self.step, 1 | 2) && setup.lights_front();
+        let world_camera = match (half_way, setup.is_lecture_case()) {
+            (true, true) => OrbitCamera {
+                target: Vec3::new(0.0, (CAMERA_TARGET.y - setup.light_xyz().y) * 0.5, 0.0),
+                ..self.camera
+            },
+            (true, false) => OrbitCamera {
+                target: CAMERA_TARGET - setup.pivot() * 0.5,
                 ..self.camera
             },
             _ => self.camera,
@@ -106,13 +134,19 @@ impl Picture for Shadow {
         } else {
             t.get("view_world").to_owned()
         };
-        let top = Camera::ortho_looking_at(
-            Vec3::new(0.0, 30.0, 0.0),
-            Vec3::ZERO,
-            Vec3::NEG_Z,
-            FLOOR_HALF,
-            60.0,
-        );
+        let center = plane_center(&setup);
+        let normal = setup.normal().normalize_or(Vec3::Y);
+        let up = if normal.y.abs() > 0.5 {
+            Vec3::NEG_Z
+        } else {
+            Vec3::Y
+        };
+        let top = Camera::ortho_looking_at(center + normal * 30.0, center, up, FLOOR_HALF, 60.0);
+        let top_title = if setup.plane == super::general::FLOOR {
+            t.get("view_top")
+        } else {
+            t.get("view_top_plane")
+        };
         vec![
             View::world(world_title, world_camera, world_layers),
             View::new(
@@ -123,7 +157,7 @@ impl Picture for Shadow {
             ),
             View::new(
                 "top",
-                t.get("view_top").to_owned(),
+                top_title.to_owned(),
                 top,
                 LAYER_WORLD | LAYER_FLOOR | LAYER_SOFT | LAYER_RAY | LAYER_TOP_TEXT,
             ),
@@ -149,18 +183,51 @@ impl Shadow {
         }
     }
 
+    /// The lights of the soft shadow: positions over a disc around a point light (facing
+    /// the plane), or directions towards a disc around the sun.
+    fn light_samples(&self, setup: &Setup) -> Vec<Setup> {
+        if setup.is_point() {
+            disc_samples(
+                setup.light_xyz(),
+                setup.normal(),
+                self.area_radius,
+                self.samples,
+            )
+            .into_iter()
+            .map(|p| Setup {
+                light: p.extend(1.0),
+                ..*setup
+            })
+            .collect()
+        } else {
+            let center = plane_center(setup);
+            disc_samples(
+                light_marker(setup),
+                setup.light_xyz(),
+                self.area_radius,
+                self.samples,
+            )
+            .into_iter()
+            .map(|p| Setup {
+                light: (p - center).extend(0.0),
+                ..*setup
+            })
+            .collect()
+        }
+    }
+
     /// Each object drawn again with a shadow matrix: soft, N passes from light positions
     /// over a disc, each darkening its share; hard, one pass from L.
-    fn add_shadows(&self, scene: &mut Scene, light: Vec3) {
-        let samples = area_light_samples(light, self.area_radius, self.samples);
+    fn add_shadows(&self, scene: &mut Scene, setup: &Setup) {
+        let samples = self.light_samples(setup);
         let darkening = darkening_per_pass(SHADOW_OPACITY, samples.len());
         let hard_darkening = darkening_per_pass(SHADOW_OPACITY, 1)[0];
         for object in self.objects() {
-            let Some((mesh, world_from_object)) = shadow_caster(scene, &object, light.y) else {
+            let Some((mesh, world_from_object)) = shadow_caster(scene, &object, setup) else {
                 continue;
             };
             for (pass, sample) in samples.iter().enumerate() {
-                if let Ok(shadow_from_world) = shadow_matrix(*sample) {
+                if let Ok(shadow_from_world) = sample.matrix() {
                     scene.shadows.push(ShadowDraw {
                         mesh,
                         world_from_object,
@@ -172,7 +239,7 @@ impl Shadow {
                     });
                 }
             }
-            if let Ok(shadow_from_world) = shadow_matrix(light) {
+            if let Ok(shadow_from_world) = setup.matrix() {
                 scene.shadows.push(ShadowDraw {
                     mesh,
                     world_from_object,
@@ -186,32 +253,33 @@ impl Shadow {
         }
     }
 
-    /// The chain half applied (steps 1 and 2), in the world view: the floor and the light
+    /// The chain half applied (steps 1 and 2), in the world view: the plane and the light
     /// moved along, the followed vertex and the objects after the factors so far.
-    fn add_chain_step(&self, scene: &mut Scene, t: Text, light: Vec3) {
-        let (Ok(factor_values), 1..=2) = (factors(light), self.step) else {
+    fn add_chain_step(&self, scene: &mut Scene, t: Text, setup: &Setup) {
+        let (Ok(factor_values), 1..=2) = (setup.factors(), self.step) else {
             return;
         };
         let values: Vec<_> = factor_values.iter().map(|m| Ok(*m)).collect();
         let Ok(so_far) = partial_product(&values, self.step) else {
             return;
         };
-        add_moved_floor_and_light(scene, t, light);
-        self.add_moved_vertex(scene, so_far);
-        self.add_moved_objects(scene, so_far, light);
+        add_moved_plane_and_light(scene, t, setup);
+        self.add_moved_vertex(scene, setup, so_far);
+        self.add_moved_objects(scene, setup, so_far);
     }
 
     /// The followed vertex after the factors applied so far.
-    fn add_moved_vertex(&self, scene: &mut Scene, so_far: Mat4) {
+    fn add_moved_vertex(&self, scene: &mut Scene, setup: &Setup, so_far: Mat4) {
         let (name, vertex) = self.tracked_vertex();
         let Some(moved) = crate::math::divide_by_w(so_far * vertex.extend(1.0)) else {
             return;
         };
         scene.point(moved, VERTEX_COLOR, 12.0, LAYER_STEPS).on_top = true;
+        let [_, projection, to_origin] = factor_names(setup);
         let applied = if self.step == 1 {
-            "T(−L)"
+            to_origin.to_owned()
         } else {
-            "M·T(−L)"
+            format!("{projection}·{to_origin}")
         };
         scene.label(
             moved + Vec3::new(0.12, 0.12, 0.0),
@@ -222,8 +290,8 @@ impl Shadow {
     }
 
     /// The objects after the factors applied so far: moved with T(−L) (a ghost), or
-    /// flattened onto y = −y_l with M·T(−L) (a tinted shadow).
-    fn add_moved_objects(&self, scene: &mut Scene, so_far: Mat4, light: Vec3) {
+    /// flattened onto the moved plane with M·T(−L) (a tinted shadow).
+    fn add_moved_objects(&self, scene: &mut Scene, setup: &Setup, so_far: Mat4) {
         for object in self.objects() {
             if self.step == 1 {
                 let ghost = Material::lit(GHOST_COLOR).with_opacity(0.55);
@@ -233,7 +301,7 @@ impl Shadow {
                     ghost,
                     LAYER_STEPS,
                 );
-            } else if let Some((mesh, world_from_object)) = shadow_caster(scene, &object, light.y) {
+            } else if let Some((mesh, world_from_object)) = shadow_caster(scene, &object, setup) {
                 scene.shadows.push(ShadowDraw {
                     mesh,
                     world_from_object,
@@ -247,9 +315,9 @@ impl Shadow {
         }
     }
 
-    /// The followed vertex, and (with the light above the floor) the ray from L through it
-    /// to its shadow q, or leaving upwards, dashed, when there is no shadow.
-    fn add_tracked_vertex_and_ray(&self, scene: &mut Scene, light: Vec3, above_floor: bool) {
+    /// The followed vertex, and (with the light in front of the plane) the ray from L
+    /// through it to its shadow q, or leaving the plane, dashed, when there is no shadow.
+    fn add_tracked_vertex_and_ray(&self, scene: &mut Scene, setup: &Setup, lit: bool) {
         let (name, vertex) = self.tracked_vertex();
         scene
             .point(vertex, VERTEX_COLOR, 12.0, LAYER_WORLD | LAYER_RAY)
@@ -260,11 +328,17 @@ impl Shadow {
             VERTEX_COLOR,
             LAYER_WORLD | LAYER_RAY,
         );
-        if !above_floor {
+        if !lit {
             return;
         }
-        if let Ok(VertexShadow::OnFloor(q)) = shadow_of(light, vertex) {
-            scene.line(light, q, LIGHT_COLOR, 2.0, LAYER_RAY);
+        let source = if setup.is_point() {
+            setup.light_xyz()
+        } else {
+            // A sun's ray through the vertex, from as far out as the sun's marker.
+            vertex + setup.light_xyz().normalize_or(Vec3::Y) * SUN_DISTANCE * 0.5
+        };
+        if let Ok(VertexShadow::OnFloor(q)) = setup.shadow_of(vertex) {
+            scene.line(source, q, LIGHT_COLOR, 2.0, LAYER_RAY);
             scene.point(q, SHADOW_POINT_COLOR, 13.0, LAYER_RAY).on_top = true;
             scene.label(
                 q + Vec3::new(0.15, 0.0, 0.15),
@@ -273,16 +347,25 @@ impl Shadow {
                 LAYER_TEXT,
             );
         } else {
-            let direction = (vertex - light).normalize_or(Vec3::Y);
+            let direction = (vertex - source).normalize_or(Vec3::Y);
             scene
-                .line(light, light + direction * 4.0, LIGHT_COLOR, 1.5, LAYER_RAY)
+                .line(
+                    source,
+                    source + direction * 4.0,
+                    LIGHT_COLOR,
+                    1.5,
+                    LAYER_RAY,
+                )
                 .dash_px = 6.0;
         }
     }
 }
 
-fn floor_from_plane() -> Mat4 {
-    Mat4::from_scale(Vec3::new(2.0 * FLOOR_HALF, 1.0, 2.0 * FLOOR_HALF))
+/// The receiving plane's grid: the floor y = 0 (or the plane π) as a square around its
+/// centre.
+fn receiver_from_grid(setup: &Setup) -> Mat4 {
+    Mat4::from_rotation_translation(setup.plane_rotation(), plane_center(setup))
+        * Mat4::from_scale(Vec3::new(2.0 * FLOOR_HALF, 1.0, 2.0 * FLOOR_HALF))
 }
 
 fn floor_material() -> Material {
@@ -293,51 +376,70 @@ fn floor_material() -> Material {
     }
 }
 
-/// The floor y = 0 with its grid; it receives the shadows.
-fn add_floor(scene: &mut Scene) {
+/// The floor y = 0 (or the plane π) with its grid; it receives the shadows.
+fn add_receiver(scene: &mut Scene, setup: &Setup) {
     scene
         .mesh(
             MeshKind::Grid { divisions: 28 },
-            floor_from_plane(),
+            receiver_from_grid(setup),
             floor_material(),
             LAYER_FLOOR,
         )
         .receives_shadows = true;
 }
 
-/// The light L with its handle, its labels and its foot on the floor (to read its height).
-fn add_light(scene: &mut Scene, light: Vec3) {
-    scene.point(light, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
-    scene.handle(HANDLE_LIGHT, light, None, LAYER_WORLD);
+/// The light L with its handle, its labels and its foot on the plane (to read its
+/// height); a directional light as a sun with a ray towards the plane.
+fn add_light(scene: &mut Scene, setup: &Setup) {
+    let marker = light_marker(setup);
+    let light = setup.light_xyz();
+    scene.point(marker, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
+    scene.handle(HANDLE_LIGHT, marker, None, LAYER_WORLD);
+    let text = if setup.is_point() {
+        format!("L = {}", vec3(light, 2))
+    } else {
+        format!(
+            "L = ({}, {}, {}, 0)",
+            num(light.x, 2),
+            num(light.y, 2),
+            num(light.z, 2)
+        )
+    };
     scene.label(
-        light + Vec3::new(0.25, 0.25, 0.0),
-        format!("L = {}", vec3(light, 2)),
+        marker + Vec3::new(0.25, 0.25, 0.0),
+        text,
         LIGHT_COLOR,
         LAYER_TEXT,
     );
     scene.label(
-        light + Vec3::new(0.2, 0.0, 0.2),
+        marker + Vec3::new(0.2, 0.0, 0.2),
         "L",
         LIGHT_COLOR,
         LAYER_TOP_TEXT,
     );
+    let foot = if setup.is_point() {
+        setup.foot_of(light)
+    } else {
+        plane_center(setup)
+    };
     scene
-        .line(
-            light,
-            Vec3::new(light.x, 0.0, light.z),
-            LIGHT_COLOR.with_alpha(0.6),
-            1.0,
-            LAYER_WORLD,
-        )
+        .line(marker, foot, LIGHT_COLOR.with_alpha(0.6), 1.0, LAYER_WORLD)
         .dash_px = 4.0;
 }
 
-/// The disc the soft shadow's light samples lie on.
-fn add_area_light_outline(scene: &mut Scene, light: Vec3, radius: f32) {
+/// The disc the soft shadow's light samples lie on (facing the plane, or the sun's).
+fn add_area_light_outline(scene: &mut Scene, setup: &Setup, radius: f32) {
+    let axis = if setup.is_point() {
+        setup.normal()
+    } else {
+        setup.light_xyz()
+    };
     let n = 48;
+    let (u, v) = disc_axes(axis);
+    let center = light_marker(setup);
     for k in 0..n {
         let a = |k: usize| k as f32 / n as f32 * std::f32::consts::TAU;
-        let p = |k| light + Vec3::new(a(k).cos(), 0.0, a(k).sin()) * radius;
+        let p = |k| center + (u * a(k).cos() + v * a(k).sin()) * radius;
         scene.line(
             p(k),
             p(k + 1),
@@ -348,64 +450,62 @@ fn add_area_light_outline(scene: &mut Scene, light: Vec3, radius: f32) {
     }
 }
 
-/// Steps 1 and 2: the floor see-through (so that what moved below it stays visible), the
-/// floor and the light moved along (the floor becomes the plane y = −y_l, L the origin).
-fn add_moved_floor_and_light(scene: &mut Scene, t: Text, light: Vec3) {
+/// Steps 1 and 2: the plane see-through (so that what moved behind it stays visible), the
+/// plane and the light moved along (the floor becomes the plane y = −y_l, L the origin; a
+/// sun's plane goes through the origin).
+fn add_moved_plane_and_light(scene: &mut Scene, t: Text, setup: &Setup) {
     let glass = Material {
         opacity: 0.3,
         ..floor_material()
     };
     scene.mesh(
         MeshKind::Grid { divisions: 28 },
-        floor_from_plane(),
+        receiver_from_grid(setup),
         glass,
         LAYER_STEPS,
     );
-    let moved_floor = Mat4::from_translation(-light) * floor_from_plane();
+    let pivot = setup.pivot();
+    let moved = Mat4::from_translation(-pivot) * receiver_from_grid(setup);
     scene.mesh(
         MeshKind::Plane,
-        moved_floor,
+        moved,
         Material::unlit(GHOST_COLOR.with_alpha(0.18)),
         LAYER_STEPS,
     );
+    let (color, label) = if setup.is_point() {
+        (LIGHT_COLOR, "label_light_at_origin")
+    } else {
+        (GHOST_COLOR, "label_plane_at_origin")
+    };
+    scene.point(Vec3::ZERO, color, 14.0, LAYER_STEPS).on_top = true;
+    scene.label(Vec3::new(0.2, -0.3, 0.0), t.get(label), color, LAYER_STEPS);
     scene
-        .point(Vec3::ZERO, LIGHT_COLOR, 14.0, LAYER_STEPS)
-        .on_top = true;
-    scene.label(
-        Vec3::new(0.2, -0.3, 0.0),
-        t.get("label_light_at_origin"),
-        LIGHT_COLOR,
-        LAYER_STEPS,
-    );
-    scene
-        .line(light, Vec3::ZERO, LIGHT_COLOR, 1.5, LAYER_STEPS)
+        .line(pivot, Vec3::ZERO, color, 1.5, LAYER_STEPS)
         .dash_px = 6.0;
 }
 
 /// The geometry whose shadow is drawn, with the model matrix to draw it with: the object
-/// itself, or (when it reaches the light's height or dips under the floor) only its part
-/// between the floor and the light, in world coordinates.
-fn shadow_caster(scene: &mut Scene, object: &Solid, light_y: f32) -> Option<(MeshKind, Mat4)> {
+/// itself, or (when it reaches the light's distance from the plane or dips behind the
+/// plane) only its part between the plane and the light, in world coordinates.
+fn shadow_caster(scene: &mut Scene, object: &Solid, setup: &Setup) -> Option<(MeshKind, Mat4)> {
     let world = object.mesh.build().transformed(object.world_from_object);
     let points = || world.positions.iter().map(|p| Vec3::from(*p));
-    if !reaches_light(light_y, points()) && !dips_below_floor(points()) {
+    if !points().any(|p| setup.beyond_light(p) || setup.behind_plane(p)) {
         return Some((object.mesh, object.world_from_object));
     }
-    let below: MeshData = clip_to_shadow_casting(&world, light_y - 2.0 * ABOVE_LIGHT_MARGIN);
-    if below.indices.is_empty() {
+    let spaces = setup.casting_half_spaces(2.0 * ABOVE_LIGHT_MARGIN);
+    let part: MeshData = crate::scene::clip::clip_mesh(&world, &spaces);
+    if part.indices.is_empty() {
         return None;
     }
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     object.id.hash(&mut hasher);
-    for v in object
-        .world_from_object
-        .to_cols_array()
-        .iter()
-        .chain(&[light_y])
-    {
+    let numbers = object.world_from_object.to_cols_array();
+    let setup_numbers = [setup.plane.to_array(), setup.light.to_array()].concat();
+    for v in numbers.iter().chain(&setup_numbers) {
         v.to_bits().hash(&mut hasher);
     }
-    let kind = scene.custom_mesh(hasher.finish(), Arc::new(below));
+    let kind = scene.custom_mesh(hasher.finish(), Arc::new(part));
     Some((kind, Mat4::IDENTITY))
 }
 
@@ -449,7 +549,10 @@ mod tests {
         }
         let mut on_plane = Shadow::default();
         on_plane.load_state("light=1,0,1");
-        assert_eq!(on_plane.picture_light(), super::super::state::LIGHT.default);
+        assert_eq!(
+            on_plane.picture_setup().light,
+            super::super::state::LIGHT.default
+        );
         let mut below = Shadow::default();
         below.load_state("light=1,-2,1");
         assert!(
@@ -522,5 +625,103 @@ mod tests {
             .notices
             .iter()
             .any(|n| n.text == below));
+    }
+
+    #[test]
+    fn another_plane_and_a_sun_draw_the_product_shown_on_a_grid_in_that_plane() {
+        for state in [
+            "light=4,2,0.5,0&plane=1,0,0,3.5&n=1",
+            "light=4,2,0.5&plane=1,0,0,3.5&n=1",
+            "light=1.5,5,1&plane=0,1,-0.3,1&n=1",
+        ] {
+            let mut lesson = Shadow::default();
+            assert!(lesson.load_state(state).is_empty(), "{state}");
+            let report = lesson.report(Language::En);
+            let s = report.defined_matrix("S").expect("defined");
+            let closed = report.defined_matrix("S_π").expect("defined");
+            let setup = lesson.setup();
+            assert!(
+                (closed * (1.0 / setup.pi_dot_l())).abs_diff_eq(s, 1e-5),
+                "{state}"
+            );
+            let factors = report.chain_factors(&report.chains[0]);
+            assert_eq!(partial_product(&factors, 3), Ok(s), "{state}");
+            let scene = lesson.scene(Language::En);
+            let hard: Vec<_> = scene
+                .shadows
+                .iter()
+                .filter(|d| d.layers == LAYER_HARD)
+                .collect();
+            assert!(!hard.is_empty(), "{state}");
+            assert!(hard.iter().all(|d| d.shadow_from_world == s), "{state}");
+            // The receiving grid's corners lie in π.
+            let grid = receiver_from_grid(&setup);
+            for corner in [Vec3::new(0.5, 0.0, 0.5), Vec3::new(-0.5, 0.0, 0.3)] {
+                let p = grid.transform_point3(corner);
+                assert!(setup.signed_distance(p).abs() < 1e-4, "{state}: {p}");
+            }
+            // The chain's q and the ray's q agree.
+            let facts: Vec<_> = report.facts.iter().map(|f| f.value.clone()).collect();
+            assert_eq!(facts.len(), 3, "{state}: {facts:?}");
+            assert_eq!(facts[1], facts[2], "{state}");
+        }
+    }
+
+    #[test]
+    fn a_sun_s_soft_shadow_takes_its_directions_from_a_disc_around_the_sun() {
+        let mut lesson = Shadow::default();
+        assert!(lesson.load_state("light=1,2,0,0&n=8&r=0.5").is_empty());
+        let setup = lesson.setup();
+        let samples = lesson.light_samples(&setup);
+        assert_eq!(samples.len(), 8);
+        let sun = light_marker(&setup);
+        for sample in samples {
+            assert!(!sample.is_point());
+            let towards = plane_center(&setup) + sample.light_xyz();
+            assert!((towards - sun).length() <= 0.5 + 1e-4);
+            assert!(
+                sample
+                    .light_xyz()
+                    .normalize()
+                    .dot(setup.light_xyz().normalize())
+                    > 0.99
+            );
+        }
+    }
+
+    #[test]
+    fn general_degenerate_setups_explain_and_keep_the_last_picture() {
+        for (state, key) in [
+            ("light=0,1,1,0&plane=1,0,0,3.5", "notice_light_parallel"),
+            ("light=0,0,0,0", "notice_no_direction"),
+            ("plane=0,0,0,1", "notice_no_plane"),
+            ("light=-3.5,2,0&plane=1,0,0,3.5", "notice_light_in_plane"),
+            ("light=1.5,5,1&plane=0,-1,0,0", "notice_light_behind"),
+        ] {
+            let mut lesson = Shadow::default();
+            assert!(lesson.load_state(state).is_empty(), "{state}");
+            for lang in Language::ALL {
+                let report = lesson.report(lang);
+                let t = lesson.text(lang);
+                let expected = t.get(key).split('{').next().unwrap_or_default().to_owned();
+                assert!(
+                    report.notices.iter().any(|n| n.text.starts_with(&expected)),
+                    "{state}: {:?}",
+                    report.notices
+                );
+                let scene = lesson.scene(lang);
+                assert!(scene
+                    .shadows
+                    .iter()
+                    .all(|s| s.shadow_from_world.is_finite()));
+            }
+        }
+        // Behind the plane nothing is drawn; a degenerate one keeps the last valid picture.
+        let mut behind = Shadow::default();
+        behind.load_state("light=1.5,5,1&plane=0,-1,0,0");
+        assert!(behind.scene(Language::Pt).shadows.is_empty());
+        let mut parallel = Shadow::default();
+        parallel.load_state("light=0,1,1,0&plane=1,0,0,3.5");
+        assert!(parallel.picture_setup().degenerate().is_none());
     }
 }

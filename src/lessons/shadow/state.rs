@@ -1,22 +1,36 @@
 //! The lesson's parameters, its link (keys in README.md) and what `settle` guarantees.
 
-use glam::{Mat4, Vec3};
+use glam::{Mat4, Vec3, Vec4};
 
-use super::math::{dips_below_floor, reaches_light, shadow_matrix};
+use super::general::{Setup, FLOOR};
 use super::Shadow;
 use crate::lesson::fields::{Fields, State};
-use crate::lesson::params::{Chain, Corner, CornerHandles, Int, OrbitParams, Scalar, Vector3, XYZ};
+use crate::lesson::params::{
+    Chain, Corner, CornerHandles, Int, OrbitParams, Scalar, Vector3, Vector4, XYZ,
+};
 use crate::scene::{MeshKind, Rgba, WORLD_VIEW};
 
-/// The point light L.
-pub(super) const LIGHT: Vector3 = Vector3 {
+/// The light L = (x, y, z, w): a point (w = 1, the link's `light=x,y,z`) or the direction
+/// towards a light at infinity (w = 0, `light=x,y,z,0`).
+pub(super) const LIGHT: Vector4 = Vector4 {
     key: "light",
-    names: XYZ,
-    min: -10.0,
-    max: 10.0,
-    default: Vec3::new(1.5, 5.0, 1.0),
-    step: 0.01,
-    unit: "",
+    names: ["x", "y", "z", "w"],
+    min: Vec4::new(-10.0, -10.0, -10.0, 0.0),
+    max: Vec4::new(10.0, 10.0, 10.0, 1.0),
+    default: Vec4::new(1.5, 5.0, 1.0, 1.0),
+    step: Vec4::new(0.01, 0.01, 0.01, 1.0),
+    implied_w: Some(1.0),
+};
+/// The plane π = (a, b, c, d) that receives the shadow, a·x + b·y + c·z + d = 0 (the floor
+/// y = 0 by default).
+pub(super) const PLANE: Vector4 = Vector4 {
+    key: "plane",
+    names: ["a", "b", "c", "d"],
+    min: Vec4::new(-1.0, -1.0, -1.0, -10.0),
+    max: Vec4::new(1.0, 1.0, 1.0, 10.0),
+    default: FLOOR,
+    step: Vec4::splat(0.01),
+    implied_w: None,
 };
 /// `T(L) · M · T(−L)`: 0 = nothing, 1 = T(−L), 2 = M·T(−L), 3 = the whole chain.
 pub(super) const CHAIN: Chain = Chain::new("S", 3, 3);
@@ -90,6 +104,7 @@ pub(super) struct Solid {
 impl State for Shadow {
     fn fields(&mut self, f: &mut dyn Fields) {
         LIGHT.visit(f, &mut self.light);
+        PLANE.visit(f, &mut self.plane);
         CHAIN.visit(f, &mut self.step);
         CUBE.visit(f, &mut self.cube_center);
         ROT.visit(f, &mut self.cube_turn_deg);
@@ -100,23 +115,32 @@ impl State for Shadow {
         CAMERA.visit(f, &mut self.camera);
     }
 
-    /// Every parameter within its limits and on its step; remembers the last light with a
-    /// defined shadow matrix.
+    /// Every parameter within its limits and on its step; remembers the last light and
+    /// plane with a defined shadow matrix.
     fn settle(&mut self) {
         crate::lesson::fields::settle_fields(self);
-        if shadow_matrix(self.light).is_ok() {
-            self.last_valid_light = self.light;
+        if self.setup().degenerate().is_none() {
+            self.last_valid = self.setup();
         }
     }
 }
 
 impl Shadow {
-    /// The light the picture is drawn with (the last valid one while y_l = 0).
-    pub(super) fn picture_light(&self) -> Vec3 {
-        if shadow_matrix(self.light).is_ok() {
-            self.light
+    /// The light and the plane as the link gives them.
+    pub(super) fn setup(&self) -> Setup {
+        Setup {
+            plane: self.plane,
+            light: self.light,
+        }
+    }
+
+    /// The light and plane the picture is drawn with: the last valid ones while the shadow
+    /// matrix is undefined (y_l = 0, a light along the plane, no plane).
+    pub(super) fn picture_setup(&self) -> Setup {
+        if self.setup().degenerate().is_none() {
+            self.setup()
         } else {
-            self.last_valid_light
+            self.last_valid
         }
     }
 
@@ -161,17 +185,18 @@ impl Shadow {
         (format!("v{}", i + 1), self.cube_corners()[i])
     }
 
-    /// Whether any part of any object is at or above the light, and whether any part is
-    /// under the floor (no shadow on the floor for those parts).
-    pub(super) fn objects_reach_light_or_floor(&self, light: Vec3) -> (bool, bool) {
-        let (mut reach, mut below) = (false, false);
+    /// Whether any part of any object is as far from the plane as a point light or farther,
+    /// and whether any part is behind the plane (no shadow on the plane for those parts).
+    pub(super) fn objects_reach_light_or_plane(&self, setup: &Setup) -> (bool, bool) {
+        let (mut reach, mut behind) = (false, false);
         for object in self.objects() {
             let mesh = object.mesh.build().transformed(object.world_from_object);
-            let points = || mesh.positions.iter().map(|p| Vec3::from(*p));
-            reach |= reaches_light(light.y, points());
-            below |= dips_below_floor(points());
+            for p in mesh.positions.iter().map(|p| Vec3::from(*p)) {
+                reach |= setup.beyond_light(p);
+                behind |= setup.behind_plane(p);
+            }
         }
-        (reach, below)
+        (reach, behind)
     }
 }
 
@@ -181,9 +206,41 @@ mod tests {
 
     #[test]
     fn a_full_link_reads_back_as_written() {
-        let link = "light=2,4.5,-1&step=2&cube=0.5,0.6,0&rot=45&sphere=-2,1,2&n=8&r=0.5&track=c3&yaw=10&pitch=30&dist=12";
+        let link = "light=2,4.5,-1&plane=0,1,0,0&step=2&cube=0.5,0.6,0&rot=45&sphere=-2,1,2&n=8&r=0.5&track=c3&yaw=10&pitch=30&dist=12";
         let mut lesson = Shadow::default();
         assert!(lesson.load_state(link).is_empty());
         assert_eq!(lesson.state_query(), link);
+    }
+
+    #[test]
+    fn a_directional_light_and_a_plane_read_back_and_old_links_keep_their_meaning() {
+        let link = "light=1,2,0.5,0&plane=1,0,0,3&step=3";
+        let mut lesson = Shadow::default();
+        assert!(lesson.load_state(link).is_empty());
+        assert_eq!(lesson.light, Vec4::new(1.0, 2.0, 0.5, 0.0));
+        assert_eq!(lesson.plane, Vec4::new(1.0, 0.0, 0.0, 3.0));
+        assert!(
+            lesson.state_query().starts_with(link),
+            "{}",
+            lesson.state_query()
+        );
+        // A link without the new keys is the lecture's floor with a point light.
+        assert!(lesson.load_state("light=2,4,1").is_empty());
+        assert!(lesson.setup().is_lecture_case());
+        assert!(lesson
+            .state_query()
+            .starts_with("light=2,4,1&plane=0,1,0,0&"));
+        // `light=x,y,z,1` is the same point; anything else for w is said.
+        assert!(lesson.load_state("light=2,4,1,1").is_empty());
+        assert!(lesson.setup().is_point());
+        for bad in [
+            "light=2,4,1,0,0",
+            "light=2,4",
+            "plane=0,1,0",
+            "light=2,4,1,3",
+        ] {
+            assert!(!lesson.load_state(bad).is_empty(), "{bad}");
+            assert!(lesson.setup().is_lecture_case(), "{bad}: the default stays");
+        }
     }
 }

@@ -167,3 +167,26 @@ fn no_anti_shadow_for_parts_above_the_light() {
         );
     }
 }
+
+#[test]
+fn a_directional_light_s_shadow_on_a_wall_lands_where_its_rays_meet_the_wall() {
+    use lousa::lessons::shadow::shadow_point_of;
+    let mut gpu = gpu();
+    // The sun towards (4, 2, 0.5) over the wall x = −3.5, seen face on from +x.
+    let state = "light=4,2,0.5,0&plane=1,0,0,3.5&n=1&sphere=5,0.8,5&rot=0&track=c1";
+    let lesson = lesson_at(&format!("#shadow?{state}"));
+    let (with, without, view) = floor_with_and_without_shadows(&mut gpu, lesson.as_ref());
+    // Parallel rays: q = p − l·(p_x + 3.5)/l_x. The cube's centre (0, 0.6, 0) falls at
+    // (−3.5, −1.15, −0.4375), well inside its shadow and below the cube as seen from +x.
+    let along = |p: Vec3| p - Vec3::new(4.0, 2.0, 0.5) * ((p.x + 3.5) / 4.0);
+    let inside = along(Vec3::new(0.0, 0.6, 0.0));
+    let d_in = darkening(&with, &without, pixel_of(&view, SIZE, inside));
+    assert!((d_in - 0.45).abs() < 0.04, "inside the shadow: {d_in}");
+    let lit = Vec3::new(-3.5, 4.5, -4.5);
+    let d_out = darkening(&with, &without, pixel_of(&view, SIZE, lit));
+    assert!((d_out - 1.0).abs() < 0.02, "lit wall: {d_out}");
+    // The followed corner's shadow point is marked where the rays put it.
+    let q = shadow_point_of(state).expect("a shadow on the wall");
+    assert!((q.x + 3.5).abs() < 1e-4, "{q}");
+    assert_pixel(&with, pixel_of(&view, SIZE, q), followed(), 12, "q marker");
+}
