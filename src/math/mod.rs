@@ -41,6 +41,14 @@ pub fn wgpu_from_gl_clip() -> Mat4 {
 }
 
 /// A matrix given row by row, as it is written on the blackboard.
+/// The decimal a student typed for an f32, in f64: the shortest decimal that reads back as
+/// the same f32 (49.99 for 49.990001678…). Math that subtracts close values (f − n) or sits
+/// near a steep function computes from this, so every digit it prints is the typed value's;
+/// for a value nobody typed it is as close as the f32 itself.
+pub fn typed(value: f32) -> f64 {
+    value.to_string().parse().unwrap_or(f64::from(value))
+}
+
 pub fn mat4_from_rows(rows: [[f32; 4]; 4]) -> Mat4 {
     Mat4::from_cols_array_2d(&rows).transpose()
 }

@@ -8,10 +8,12 @@
 //! gluPerspective(fovy, aspect, n, f) is glFrustum with t = n·tan(fovy/2), b = −t,
 //! r = aspect·t, l = −r.
 
-use glam::{Mat4, Vec3};
+use glam::{DMat4, DVec4, Mat4, Vec3};
 
-use crate::lessons::ortho::math::{to_centre, to_cube, Degenerate as OrthoDegenerate, Volume};
-use crate::math::mat4_from_rows;
+use crate::lessons::ortho::math::{
+    normalization_exact, to_centre, to_cube, Degenerate as OrthoDegenerate, Volume,
+};
+use crate::math::typed;
 
 /// glFrustum's arguments: the near rectangle [left, right] × [bottom, top] at distance near,
 /// and the far plane at distance far (both along −z, in front of the eye).
@@ -131,12 +133,18 @@ pub fn from_perspective(
 /// point's projection on the near plane, and z = −(n+f) − nf/z runs from −n (near) to −f
 /// (far) in the same order: the frustum becomes a box.
 pub fn perspective_normalization(near: f32, far: f32) -> Mat4 {
-    mat4_from_rows([
-        [near, 0.0, 0.0, 0.0],
-        [0.0, near, 0.0, 0.0],
-        [0.0, 0.0, near + far, near * far],
-        [0.0, 0.0, -1.0, 0.0],
-    ])
+    perspective_normalization_exact(near, far).as_mat4()
+}
+
+/// N in f64, from near and far as typed (see [`typed`]).
+fn perspective_normalization_exact(near: f32, far: f32) -> DMat4 {
+    let (n, f) = (typed(near), typed(far));
+    DMat4::from_cols(
+        DVec4::new(n, 0.0, 0.0, 0.0),
+        DVec4::new(0.0, n, 0.0, 0.0),
+        DVec4::new(0.0, 0.0, n + f, -1.0),
+        DVec4::new(0.0, 0.0, n * f, 0.0),
+    )
 }
 
 /// The factors S, T, N of P = S · T · N, left to right as written.
@@ -151,29 +159,38 @@ pub fn factors(f: &Planes) -> Result<[Mat4; 3], Degenerate> {
     ])
 }
 
-/// P = S · T · N.
+/// P = S · T · N (multiplied in f64, from the planes as typed: with n = 49.99, f = 50 its
+/// −2fn/(f − n) is −499 900, not the −499 985 of f32's 49.9900017).
 pub fn frustum_matrix(f: &Planes) -> Result<Mat4, Degenerate> {
-    let [s, t, n] = factors(f)?;
-    Ok(s * t * n)
+    f.check()?;
+    let st = normalization_exact(&f.box_after_division()).map_err(|_| Degenerate::NearEqualsFar)?;
+    Ok((st * perspective_normalization_exact(f.near, f.far)).as_mat4())
 }
 
 /// glFrustum's matrix as its manual page writes it, for comparison.
 pub fn gl_frustum(f: &Planes) -> Result<Mat4, Degenerate> {
     f.check()?;
-    let (l, r, b, t, n, fa) = (f.left, f.right, f.bottom, f.top, f.near, f.far);
-    Ok(mat4_from_rows([
-        [2.0 * n / (r - l), 0.0, (r + l) / (r - l), 0.0],
-        [0.0, 2.0 * n / (t - b), (t + b) / (t - b), 0.0],
-        [0.0, 0.0, -(fa + n) / (fa - n), -2.0 * fa * n / (fa - n)],
-        [0.0, 0.0, -1.0, 0.0],
-    ]))
+    let [l, r, b, t, n, fa] = [f.left, f.right, f.bottom, f.top, f.near, f.far].map(typed);
+    Ok(DMat4::from_cols(
+        DVec4::new(2.0 * n / (r - l), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 2.0 * n / (t - b), 0.0, 0.0),
+        DVec4::new(
+            (r + l) / (r - l),
+            (t + b) / (t - b),
+            -(fa + n) / (fa - n),
+            -1.0,
+        ),
+        DVec4::new(0.0, 0.0, -2.0 * fa * n / (fa - n), 0.0),
+    )
+    .as_mat4())
 }
 
 /// The depth a point at eye depth `z_eye` (< 0) gets in the canonical cube:
 /// z_ndc = (f+n)/(f−n) + 2fn/((f−n)·z_eye) — −1 at the near plane, +1 at the far one, and
 /// most of the range spent close to the near plane.
 pub fn depth_ndc(z_eye: f32, near: f32, far: f32) -> f32 {
-    (far + near) / (far - near) + 2.0 * far * near / ((far - near) * z_eye)
+    let (z, n, f) = (f64::from(z_eye), typed(near), typed(far));
+    ((f + n) / (f - n) + 2.0 * f * n / ((f - n) * z)) as f32
 }
 
 /// Which of the clipping inequalities −w ≤ x, y, z ≤ w a clip-space point meets: for x, y
@@ -197,6 +214,22 @@ mod tests {
             near: 1.0,
             far: 6.0,
         }
+    }
+
+    #[test]
+    fn typed_near_and_far_are_the_values_used_where_they_nearly_meet() {
+        // n = 49.99 is stored as 49.9900017: f − n would be 0.0099983, and −2fn/(f − n)
+        // −499 985 instead of −2·50·49.99/0.01 = −499 900.
+        let planes = Planes {
+            near: 49.99,
+            far: 50.0,
+            ..asymmetric()
+        };
+        let p = frustum_matrix(&planes).expect("defined");
+        assert_eq!(p.w_axis.z, -499_900.0, "−2fn/(f − n)");
+        assert_eq!(p.z_axis.z, -9999.0, "−(f + n)/(f − n)");
+        assert_eq!(gl_frustum(&planes).expect("defined"), p);
+        assert_eq!(depth_ndc(-50.0, 49.99, 50.0), 1.0);
     }
 
     #[test]

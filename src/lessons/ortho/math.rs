@@ -9,9 +9,9 @@
 //! column 4 — `S · T` gives `(near+far)/(near−far) = −(far+near)/(far−near)`, as glOrtho is
 //! documented and as `glam::Mat4::orthographic_rh_gl` computes.
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{DMat4, DVec3, DVec4, Mat4, Vec3, Vec4};
 
-use crate::math::mat4_from_rows;
+use crate::math::{mat4_from_rows, typed};
 
 /// Sizes below this count as zero (a flat view volume).
 pub const MIN_EXTENT: f32 = 1e-3;
@@ -98,28 +98,53 @@ impl Volume {
     }
 }
 
+impl Volume {
+    /// glOrtho's arguments as typed, in f64 (see [`typed`]): the matrices are computed from
+    /// these, so 2/(f − n) with n = 19.99, f = 20 is 200, not 199.995.
+    fn typed(&self) -> [f64; 6] {
+        self.to_array().map(typed)
+    }
+}
+
+/// T in f64.
+fn to_centre_exact(v: &Volume) -> DMat4 {
+    let [l, r, b, t, n, f] = v.typed();
+    DMat4::from_translation(DVec3::new(
+        -f64::midpoint(l, r),
+        -f64::midpoint(b, t),
+        f64::midpoint(n, f),
+    ))
+}
+
+/// S in f64.
+fn to_cube_exact(v: &Volume) -> Result<DMat4, Degenerate> {
+    v.check()?;
+    let [l, r, b, t, n, f] = v.typed();
+    Ok(DMat4::from_scale(DVec3::new(
+        2.0 / (r - l),
+        2.0 / (t - b),
+        2.0 / (n - f),
+    )))
+}
+
 /// T: moves the volume's centre to the origin.
 pub fn to_centre(v: &Volume) -> Mat4 {
-    Mat4::from_translation(Vec3::new(
-        -f32::midpoint(v.left, v.right),
-        -f32::midpoint(v.bottom, v.top),
-        f32::midpoint(v.near, v.far),
-    ))
+    to_centre_exact(v).as_mat4()
 }
 
 /// S: scales the centred volume to sides of length 2.
 pub fn to_cube(v: &Volume) -> Result<Mat4, Degenerate> {
-    v.check()?;
-    Ok(Mat4::from_scale(Vec3::new(
-        2.0 / (v.right - v.left),
-        2.0 / (v.top - v.bottom),
-        2.0 / (v.near - v.far),
-    )))
+    Ok(to_cube_exact(v)?.as_mat4())
 }
 
-/// P = S · T.
+/// P = S · T (multiplied in f64).
 pub fn normalization(v: &Volume) -> Result<Mat4, Degenerate> {
-    Ok(to_cube(v)? * to_centre(v))
+    Ok((to_cube_exact(v)? * to_centre_exact(v)).as_mat4())
+}
+
+/// S · T in f64 (for the frustum's S · T · N).
+pub(crate) fn normalization_exact(v: &Volume) -> Result<DMat4, Degenerate> {
+    Ok(to_cube_exact(v)? * to_centre_exact(v))
 }
 
 /// M_orth = diag(1, 1, 0, 1): the projection onto z = 0.
@@ -130,29 +155,33 @@ pub fn m_orth() -> Mat4 {
 /// The closed form of S · T, as written out on the slide (with the corrected sign).
 pub fn normalization_closed_form(v: &Volume) -> Result<Mat4, Degenerate> {
     v.check()?;
-    let (l, r, b, t, n, f) = (v.left, v.right, v.bottom, v.top, v.near, v.far);
-    Ok(mat4_from_rows([
-        [2.0 / (r - l), 0.0, 0.0, -(r + l) / (r - l)],
-        [0.0, 2.0 / (t - b), 0.0, -(t + b) / (t - b)],
-        [0.0, 0.0, 2.0 / (n - f), (n + f) / (n - f)],
-        [0.0, 0.0, 0.0, 1.0],
-    ]))
+    let [l, r, b, t, n, f] = v.typed();
+    Ok(DMat4::from_cols(
+        DVec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
+        DVec4::new(0.0, 0.0, 2.0 / (n - f), 0.0),
+        DVec4::new(
+            -(r + l) / (r - l),
+            -(t + b) / (t - b),
+            (n + f) / (n - f),
+            1.0,
+        ),
+    )
+    .as_mat4())
 }
 
 /// The slide's S, with 2/(left − right) in x (an erratum: it mirrors x).
 pub fn slide_scale(v: &Volume) -> Result<Mat4, Degenerate> {
     v.check()?;
-    Ok(Mat4::from_scale(Vec3::new(
-        2.0 / (v.left - v.right),
-        2.0 / (v.top - v.bottom),
-        2.0 / (v.near - v.far),
-    )))
+    let [l, r, b, t, n, f] = v.typed();
+    Ok(DMat4::from_scale(DVec3::new(2.0 / (l - r), 2.0 / (t - b), 2.0 / (n - f))).as_mat4())
 }
 
 /// The slide's printed S · T, with +(far + near)/(far − near) in row 3, column 4 (an erratum).
 pub fn slide_normalization(v: &Volume) -> Result<Mat4, Degenerate> {
     let mut m = normalization_closed_form(v)?;
-    m.w_axis.z = (v.far + v.near) / (v.far - v.near);
+    let [.., n, f] = v.typed();
+    m.w_axis.z = ((f + n) / (f - n)) as f32;
     Ok(m)
 }
 
@@ -296,6 +325,20 @@ mod tests {
         );
         assert!(morph(Mat4::from_scale(Vec3::splat(3.0)), 0.5)
             .abs_diff_eq(Mat4::from_scale(Vec3::splat(2.0)), 1e-6));
+    }
+
+    #[test]
+    fn typed_near_and_far_are_the_values_used_where_they_nearly_meet() {
+        // n = 19.99 is stored as 19.9899998; f − n would be 0.0100002 and 2/(n − f) −199.995.
+        let v = Volume {
+            near: 19.99,
+            far: 20.0,
+            ..volume()
+        };
+        let p = normalization(&v).expect("defined");
+        assert_eq!(p.z_axis.z, -200.0, "2/(n − f)");
+        assert_eq!(p.w_axis.z, -3999.0, "(n + f)/(n − f)");
+        assert_eq!(normalization_closed_form(&v).expect("defined"), p);
     }
 
     proptest! {

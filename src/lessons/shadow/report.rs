@@ -56,7 +56,14 @@ impl Explain for Shadow {
             .projection()
             .map_err(|why| undefined_text(t, lecture, why));
         let (vertex_name, vertex) = self.tracked_vertex();
-        let chain = CHAIN.entry(t, self.step, &factor_names(&setup), vertex_name);
+        let mut chain = CHAIN.entry(t, self.step, &factor_names(&setup), vertex_name);
+        if !lecture {
+            // Steps 1 to 3 say what happens to π (the floor's captions name y = −y_l).
+            let case = if setup.is_point() { "plane" } else { "sun" };
+            for (k, caption) in chain.captions.iter_mut().enumerate().skip(1) {
+                t.get(&format!("step_{case}_{k}")).clone_into(caption);
+            }
+        }
         let vertex_through_chain = self.vertex_through_chain(t, &chain, m.clone(), vertex);
         let (facts, mut notices) = self.facts_and_notices(t, &chain.vertex_name, vertex);
         if self.is_soft() {
