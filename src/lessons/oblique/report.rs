@@ -145,7 +145,10 @@ mod tests {
             assert!(report.matrix("H").is_some_and(|m| m.value.is_err()));
             assert_eq!(
                 lesson.picture_angles(),
-                (THETA.exact(THETA.default), PHI.exact(PHI.default))
+                (
+                    crate::math::typed(THETA.default),
+                    crate::math::typed(PHI.default)
+                )
             );
             assert!(lesson
                 .scene(Language::En)

@@ -8,6 +8,7 @@ use super::Oblique;
 use crate::lesson::fields::{Fields, State};
 use crate::lesson::params::{Chain, Corner, OrbitParams, Scalar};
 use crate::lessons::ortho::math::Volume;
+use crate::math::typed;
 use crate::scene::{MeshKind, Rgba};
 
 /// The shear angle θ of H(θ, φ) (x by z); 90° with φ = 90° is orthographic.
@@ -78,14 +79,14 @@ impl State for Oblique {
 }
 
 impl Oblique {
-    /// θ as typed (see [`Scalar::exact`]): what the math takes.
+    /// θ as typed (see [`crate::math::typed`]): what the math takes.
     pub(super) fn theta(&self) -> f64 {
-        THETA.exact(self.theta_deg)
+        typed(self.theta_deg)
     }
 
-    /// φ as typed (see [`Scalar::exact`]).
+    /// φ as typed (see [`crate::math::typed`]).
     pub(super) fn phi(&self) -> f64 {
-        PHI.exact(self.phi_deg)
+        typed(self.phi_deg)
     }
 
     /// The angles the picture is drawn with (the last valid ones while cot is undefined).
@@ -93,7 +94,7 @@ impl Oblique {
         if shear(self.theta(), self.phi()).is_ok() {
             (self.theta(), self.phi())
         } else {
-            (THETA.exact(self.last_valid.0), PHI.exact(self.last_valid.1))
+            (typed(self.last_valid.0), typed(self.last_valid.1))
         }
     }
 

@@ -7,12 +7,14 @@
 //! README.md —, settle, the objects), `report.rs` (T(−L), M, T(L), S, the chain on the
 //! followed corner, the closed form beside it, notices), `scene.rs` (the floor or plane,
 //! light, objects, shadows, the chain's steps and the three views), `ui.rs` (controls and
-//! presets), `math.rs` (the lecture's formulas on the floor), `general.rs` (any plane, a
+//! presets), `receiver.rs` (the plane and the light as drawn), `math.rs` (the lecture's
+//! formulas on the floor), `general.rs` (any plane, a
 //! point or a directional light).
 
 mod exercises;
 pub mod general;
 pub mod math;
+mod receiver;
 mod report;
 mod scene;
 mod state;

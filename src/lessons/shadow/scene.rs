@@ -9,16 +9,18 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3};
 
 use super::general::Setup;
-use super::math::{disc_axes, disc_samples, VertexShadow, ABOVE_LIGHT_MARGIN};
-use super::report::factor_names;
-use super::state::{
-    Solid, CAMERA_TARGET, CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_LIGHT, HANDLE_SPHERE,
+use super::math::{disc_samples, VertexShadow, ABOVE_LIGHT_MARGIN};
+use super::receiver::{
+    add_area_light_outline, add_light, add_moved_plane_and_light, add_receiver, light_marker,
+    plane_center,
 };
+use super::report::factor_names;
+use super::state::{Solid, CAMERA_TARGET, CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_SPHERE};
 use super::Shadow;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Lesson, Picture};
-use crate::numfmt::{num, vec3};
+use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::mesh::MeshData;
 use crate::scene::palette::FOLLOWED;
@@ -32,45 +34,30 @@ const LAYER_SOFT: Layers = 4;
 /// Hard shadows (one sample), for the comparison view.
 const LAYER_HARD: Layers = 8;
 /// What the intermediate steps show (world view only).
-const LAYER_STEPS: Layers = 16;
+pub(super) const LAYER_STEPS: Layers = 16;
 /// The ray from L through the followed vertex to its shadow.
 const LAYER_RAY: Layers = 32;
 /// Long labels, world view only.
-const LAYER_TEXT: Layers = 64;
+pub(super) const LAYER_TEXT: Layers = 64;
 /// Short labels for the top view.
-const LAYER_TOP_TEXT: Layers = 128;
+pub(super) const LAYER_TOP_TEXT: Layers = 128;
 /// The solid floor (replaced by a see-through one while the chain is half applied).
-const LAYER_FLOOR: Layers = 256;
+pub(super) const LAYER_FLOOR: Layers = 256;
 
 /// Darkness of a hard shadow (the opacity of its black).
 pub const SHADOW_OPACITY: f32 = 0.55;
 /// The shadow point q of the followed vertex (tests look for this colour).
 pub const SHADOW_POINT_COLOR: Rgba = FOLLOWED;
-const FLOOR_HALF: f32 = 7.0;
+pub(super) const FLOOR_HALF: f32 = 7.0;
 /// How far from the plane's centre a directional light's marker (the "sun") is drawn; its
 /// soft shadow's disc of radius r is this far away too.
 pub(super) const SUN_DISTANCE: f32 = 6.0;
 /// This lesson's light floor (lighter than `palette::FLOOR`, so the shadows read).
-const FLOOR_COLOR: Rgba = Rgba::rgb(0.78, 0.78, 0.74);
-const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
+pub(super) const FLOOR_COLOR: Rgba = Rgba::rgb(0.78, 0.78, 0.74);
+pub(super) const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
 /// The objects, floor and light moved by the factors applied so far.
-const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
+pub(super) const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
 const VERTEX_COLOR: Rgba = Rgba::WHITE;
-
-/// Where the receiving plane is drawn: its point nearest the camera's target.
-pub(super) fn plane_center(setup: &Setup) -> Vec3 {
-    setup.foot_of(CAMERA_TARGET)
-}
-
-/// Where the light's marker is: the point light itself, or the sun, `SUN_DISTANCE` from
-/// the plane's centre towards the light.
-pub(super) fn light_marker(setup: &Setup) -> Vec3 {
-    if setup.is_point() {
-        setup.light_xyz()
-    } else {
-        plane_center(setup) + setup.light_xyz().normalize_or(Vec3::Y) * SUN_DISTANCE
-    }
-}
 
 impl Picture for Shadow {
     fn scene(&self, lang: Language) -> Scene {
@@ -361,129 +348,6 @@ impl Shadow {
     }
 }
 
-/// The receiving plane's grid: the floor y = 0 (or the plane π) as a square around its
-/// centre.
-fn receiver_from_grid(setup: &Setup) -> Mat4 {
-    Mat4::from_rotation_translation(setup.plane_rotation(), plane_center(setup))
-        * Mat4::from_scale(Vec3::new(2.0 * FLOOR_HALF, 1.0, 2.0 * FLOOR_HALF))
-}
-
-fn floor_material() -> Material {
-    Material {
-        specular: Vec3::splat(0.05),
-        grid_spacing: 1.0,
-        ..Material::lit(FLOOR_COLOR)
-    }
-}
-
-/// The floor y = 0 (or the plane π) with its grid; it receives the shadows.
-fn add_receiver(scene: &mut Scene, setup: &Setup) {
-    scene
-        .mesh(
-            MeshKind::Grid { divisions: 28 },
-            receiver_from_grid(setup),
-            floor_material(),
-            LAYER_FLOOR,
-        )
-        .receives_shadows = true;
-}
-
-/// The light L with its handle, its labels and its foot on the plane (to read its
-/// height); a directional light as a sun with a ray towards the plane.
-fn add_light(scene: &mut Scene, setup: &Setup) {
-    let marker = light_marker(setup);
-    let light = setup.light_xyz();
-    scene.point(marker, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
-    scene.handle(HANDLE_LIGHT, marker, None, LAYER_WORLD);
-    let text = if setup.is_point() {
-        format!("L = {}", vec3(light, 2))
-    } else {
-        format!(
-            "L = ({}, {}, {}, 0)",
-            num(light.x, 2),
-            num(light.y, 2),
-            num(light.z, 2)
-        )
-    };
-    scene.label(
-        marker + Vec3::new(0.25, 0.25, 0.0),
-        text,
-        LIGHT_COLOR,
-        LAYER_TEXT,
-    );
-    scene.label(
-        marker + Vec3::new(0.2, 0.0, 0.2),
-        "L",
-        LIGHT_COLOR,
-        LAYER_TOP_TEXT,
-    );
-    let foot = if setup.is_point() {
-        setup.foot_of(light)
-    } else {
-        plane_center(setup)
-    };
-    scene
-        .line(marker, foot, LIGHT_COLOR.with_alpha(0.6), 1.0, LAYER_WORLD)
-        .dash_px = 4.0;
-}
-
-/// The disc the soft shadow's light samples lie on (facing the plane, or the sun's).
-fn add_area_light_outline(scene: &mut Scene, setup: &Setup, radius: f32) {
-    let axis = if setup.is_point() {
-        setup.normal()
-    } else {
-        setup.light_xyz()
-    };
-    let n = 48;
-    let (u, v) = disc_axes(axis);
-    let center = light_marker(setup);
-    for k in 0..n {
-        let a = |k: usize| k as f32 / n as f32 * std::f32::consts::TAU;
-        let p = |k| center + (u * a(k).cos() + v * a(k).sin()) * radius;
-        scene.line(
-            p(k),
-            p(k + 1),
-            LIGHT_COLOR.with_alpha(0.7),
-            1.5,
-            LAYER_WORLD,
-        );
-    }
-}
-
-/// Steps 1 and 2: the plane see-through (so that what moved behind it stays visible), the
-/// plane and the light moved along (the floor becomes the plane y = −y_l, L the origin; a
-/// sun's plane goes through the origin).
-fn add_moved_plane_and_light(scene: &mut Scene, t: Text, setup: &Setup) {
-    let glass = Material {
-        opacity: 0.3,
-        ..floor_material()
-    };
-    scene.mesh(
-        MeshKind::Grid { divisions: 28 },
-        receiver_from_grid(setup),
-        glass,
-        LAYER_STEPS,
-    );
-    let pivot = setup.pivot();
-    let moved = Mat4::from_translation(-pivot) * receiver_from_grid(setup);
-    scene.mesh(
-        MeshKind::Plane,
-        moved,
-        Material::unlit(GHOST_COLOR.with_alpha(0.18)),
-        LAYER_STEPS,
-    );
-    let (color, label) = if setup.is_point() {
-        (LIGHT_COLOR, "label_light_at_origin")
-    } else {
-        (GHOST_COLOR, "label_plane_at_origin")
-    };
-    scene.point(Vec3::ZERO, color, 14.0, LAYER_STEPS).on_top = true;
-    scene.label(Vec3::new(0.2, -0.3, 0.0), t.get(label), color, LAYER_STEPS);
-    scene
-        .line(pivot, Vec3::ZERO, color, 1.5, LAYER_STEPS)
-        .dash_px = 6.0;
-}
-
 /// The geometry whose shadow is drawn, with the model matrix to draw it with: the object
 /// itself, or (when it reaches the light's distance from the plane or dips behind the
 /// plane) only its part between the plane and the light, in world coordinates.
@@ -655,7 +519,7 @@ mod tests {
             assert!(!hard.is_empty(), "{state}");
             assert!(hard.iter().all(|d| d.shadow_from_world == s), "{state}");
             // The receiving grid's corners lie in π.
-            let grid = receiver_from_grid(&setup);
+            let grid = super::super::receiver::receiver_from_grid(&setup);
             for corner in [Vec3::new(0.5, 0.0, 0.5), Vec3::new(-0.5, 0.0, 0.3)] {
                 let p = grid.transform_point3(corner);
                 assert!(setup.signed_distance(p).abs() < 1e-4, "{state}: {p}");

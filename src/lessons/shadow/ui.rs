@@ -4,7 +4,7 @@
 use glam::{Vec3, Vec4};
 
 use super::general::FLOOR;
-use super::scene::plane_center;
+use super::receiver::plane_center;
 use super::state::{CAMERA, CUBE, LIGHT, PLANE, RADIUS, ROT, SAMPLES, SPHERE};
 use super::state::{CORNER_HANDLES, HANDLE_CUBE, HANDLE_LIGHT, HANDLE_SPHERE};
 use super::Shadow;
