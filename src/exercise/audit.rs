@@ -89,6 +89,38 @@ fn the_named_mistakes_are_kept_for_almost_every_seed() {
     }
 }
 
+/// The scene's and the solution's states open without a link warning, and (unless the
+/// warning is what the exercise teaches) the worked solution's state is one the lesson has
+/// no warning about (a negative near, an eye behind
+/// the plane, a light on the floor): a solution the lesson itself contradicts would teach the
+/// wrong thing.
+fn states_open_without_warnings(
+    lesson: &mut dyn Lesson,
+    problem: &Problem,
+    warning_is_the_point: bool,
+    at: &str,
+) {
+    for state in [&problem.scene_state, &problem.solution_state] {
+        let warnings = lesson.load_state(state);
+        assert!(warnings.is_empty(), "{at}: {state}: {warnings:?}");
+    }
+    if warning_is_the_point {
+        return;
+    }
+    let warned: Vec<String> = lesson
+        .report(Language::Pt)
+        .notices
+        .into_iter()
+        .filter(|n| n.severity == crate::report::Severity::Warning)
+        .map(|n| n.text)
+        .collect();
+    assert!(
+        warned.is_empty(),
+        "{at}: the solution's state {} warns: {warned:?}",
+        problem.solution_state
+    );
+}
+
 /// What one exercise of `lesson` must satisfy, for each seed in `seeds` and both
 /// languages: the problem is of the exercise's kind, has a prompt and finite numbers, and no
 /// text shows a catalog key or an unfilled `{placeholder}`; its reference answer is
@@ -96,8 +128,8 @@ fn the_named_mistakes_are_kept_for_almost_every_seed() {
 /// concept mistake the maker names is kept (told apart from the reference); each named
 /// mistake differs from the reference and is recognised as itself;
 /// answers nudged away from the reference (and from every mistake) are rejected; the
-/// scene's and the solution's states open in the lesson without a warning (every 20th
-/// seed). It panics with the seed and what failed.
+/// scene's and the solution's states open in the lesson without a warning, and the lesson
+/// has no warning about the solution's state. It panics with the seed and what failed.
 fn audit(spec: &Spec, lesson: &mut dyn Lesson, seeds: std::ops::RangeInclusive<u32>) {
     let catalog = lesson.catalog();
     for seed in seeds {
@@ -116,11 +148,8 @@ fn audit(spec: &Spec, lesson: &mut dyn Lesson, seeds: std::ops::RangeInclusive<u
                     "{at}: a placeholder is left: {text}"
                 );
             }
-            if seed % 20 == 1 && lang == Language::Pt {
-                for state in [&problem.scene_state, &problem.solution_state] {
-                    let warnings = lesson.load_state(state);
-                    assert!(warnings.is_empty(), "{at}: {state}: {warnings:?}");
-                }
+            if lang == Language::Pt {
+                states_open_without_warnings(lesson, &problem, spec.warning_is_the_point, &at);
             }
             assert!(!problem.prompt.trim().is_empty(), "{at}: no prompt");
             assert!(

@@ -85,6 +85,10 @@ pub struct Spec {
     pub kind: Kind,
     /// Makes the problem of a seed with the exercise's texts (see [`Spec::problem`]).
     make: fn(seed: u32, t: &mut Texts) -> Problem,
+    /// Whether the lesson's warning about the solution's state is what the exercise is
+    /// about (a point with no image, an unstable step); otherwise the audit requires the
+    /// lesson to have no warning there.
+    pub warning_is_the_point: bool,
 }
 
 impl Spec {
@@ -93,7 +97,21 @@ impl Spec {
         kind: Kind,
         make: fn(seed: u32, t: &mut Texts) -> Problem,
     ) -> Self {
-        Self { id, kind, make }
+        Self {
+            id,
+            kind,
+            make,
+            warning_is_the_point: false,
+        }
+    }
+
+    /// An exercise whose solution's state may carry the lesson's warning: the warning is
+    /// what it teaches.
+    pub const fn about_a_warning(self) -> Self {
+        Self {
+            warning_is_the_point: true,
+            ..self
+        }
     }
 
     /// The catalog key of the exercise's title.

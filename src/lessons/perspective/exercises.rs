@@ -15,7 +15,7 @@ pub(super) const SPECS: &[Spec] = &[
     Spec::new("matrix_m", Kind::Matrix, matrix_m),
     Spec::new("image_point", Kind::Point, image_point),
     Spec::new("place_image", Kind::Place, place_image),
-    Spec::new("which_case", Kind::Choose, which_case),
+    Spec::new("which_case", Kind::Choose, which_case).about_a_warning(),
 ];
 
 /// The names of an image's components.
@@ -45,7 +45,8 @@ fn matrix_m(seed: u32, t: &mut Texts) -> Problem {
     let mut seeded = Seeded::new(seed);
     let (d, m) = seeded
         .attempt(|seeded| {
-            let d = seeded.pick(&[-0.5, -2.0, -2.5, -4.0, -5.0, 2.0]);
+            // d < 0: the eye looks down −z, so the scene's point (z = −4) is in front of it.
+            let d = seeded.pick(&[-0.5, -2.0, -2.5, -4.0, -5.0, -8.0]);
             simple_perspective(d as f32).ok().map(|m| (d, m))
         })
         .unwrap_or((-2.0, glam::Mat4::IDENTITY));

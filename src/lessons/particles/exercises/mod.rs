@@ -18,10 +18,10 @@ use crate::exercise::{
 use crate::lesson::State;
 
 pub(super) const SPECS: &[Spec] = &[
-    Spec::new("step_matrix", Kind::Matrix, matrix),
-    Spec::new("one_step", Kind::Point, one_step),
+    Spec::new("step_matrix", Kind::Matrix, matrix).about_a_warning(),
+    Spec::new("one_step", Kind::Point, one_step).about_a_warning(),
     Spec::new("stable_dt", Kind::Place, stable_dt),
-    Spec::new("energy", Kind::Choose, energy),
+    Spec::new("energy", Kind::Choose, energy).about_a_warning(),
 ];
 
 /// The band of the stable-dt goal: dt within 10 % below the largest stable step.
