@@ -347,6 +347,23 @@ await test("the shadow lesson opens by deep link, and moving the light moves the
   assert(link.includes("light=-3,2.5,-1") && link.includes("n=1"), `link not kept: ${link}`);
 });
 
+await test("the shadow lesson's general case opens by deep link: a directional light on a wall", async () => {
+  const region = [215, 40, Math.floor(1280 * 0.6), 420];
+  await openLesson(page, "#shadow?light=1.5,5,1&n=1", 3);
+  const floor = await shot(page);
+  await openLesson(page, "#shadow?light=4,2,0.5,0&plane=1,0,0,3.5&n=1", 3);
+  const wall = await shot(page);
+  // The followed corner's shadow point q is drawn on the wall, and the picture is another.
+  const q = findMarker(wall, IMAGE_COLOR, region);
+  assert(q.n > 30, `the shadow point q is not drawn on the wall (${q.n})`);
+  assert(differingFraction(floor, wall) > 0.05, "the wall in the sun looks like the floor");
+  // The shadow darkens the wall as it darkens the floor: to 1 − 0.55 of its colour.
+  const edges = shadowEdges(wall, [215, 60, Math.floor(1280 * 0.6), 400], 0.45);
+  assert(edges.n > 30, `no 45 % shadow edges on the wall (${edges.n})`);
+  const link = await hash(page);
+  assert(link.includes("light=4,2,0.5,0") && link.includes("plane=1,0,0,3.5"), `link not kept: ${link}`);
+});
+
 await test("the shading lesson opens by deep link, and a link with a directional light changes it", async () => {
   await openLesson(page, "#shading?level=4&mode=phong&pick=sphere,0,-60", 4);
   const one = await shot(page);
