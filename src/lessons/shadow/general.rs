@@ -21,6 +21,12 @@ pub const FLOOR: Vec4 = Vec4::new(0.0, 1.0, 0.0, 0.0);
 /// A normal shorter than this is no plane; a direction shorter than this is none.
 pub const LENGTH_EPSILON: f32 = 1e-3;
 
+/// The chain's factor names, left to right as written: the lecture's, another plane's and a
+/// directional light's.
+const LECTURE_FACTORS: [&str; 3] = ["T(L)", "M", "T(−L)"];
+const PLANE_FACTORS: [&str; 3] = ["T(L)", "M_π", "T(−L)"];
+const SUN_FACTORS: [&str; 3] = ["T(p₀)", "P_l", "T(−p₀)"];
+
 /// The light and the plane that receives its shadow: what the shadow matrix depends on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Setup {
@@ -43,6 +49,17 @@ impl Setup {
     /// lesson writes with y_l rather than π.
     pub fn is_lecture_case(&self) -> bool {
         self.plane == FLOOR && self.is_point()
+    }
+
+    /// The chain's factor names, left to right as written.
+    pub fn factor_names(&self) -> [&'static str; 3] {
+        if self.is_lecture_case() {
+            LECTURE_FACTORS
+        } else if self.is_point() {
+            PLANE_FACTORS
+        } else {
+            SUN_FACTORS
+        }
     }
 
     /// Whether the light is a point (w ≠ 0) rather than a direction.

@@ -7,12 +7,13 @@
 //! README.md —, settle, the objects), `report.rs` (T(−L), M, T(L), S, the chain on the
 //! followed corner, the closed form beside it, notices), `scene.rs` (the floor or plane,
 //! light, objects, shadows, the chain's steps and the three views), `ui.rs` (controls and
-//! presets), `receiver.rs` (the plane and the light as drawn), `math.rs` (the lecture's
+//! presets), `receiver.rs` (the plane and the light as drawn), `look.rs` (layers and colours), `math.rs` (the lecture's
 //! formulas on the floor), `general.rs` (any plane, a
 //! point or a directional light).
 
 mod exercises;
 pub mod general;
+mod look;
 pub mod math;
 mod receiver;
 mod report;
@@ -23,8 +24,8 @@ mod ui;
 use glam::{Vec2, Vec3, Vec4};
 
 use self::general::Setup;
+pub use self::look::{SHADOW_OPACITY, SHADOW_POINT_COLOR};
 use self::math::VertexShadow;
-pub use self::scene::{SHADOW_OPACITY, SHADOW_POINT_COLOR};
 use self::state::{CAMERA, CHAIN, CUBE, LIGHT, PLANE, RADIUS, ROT, SAMPLES, SPHERE, TRACK};
 use crate::lesson::State;
 use crate::lesson::{About, Lesson};

@@ -5,11 +5,11 @@
 use glam::{Mat4, Vec3};
 
 use super::general::Setup;
-use super::math::disc_axes;
-use super::scene::{
+use super::look::{
     FLOOR_COLOR, FLOOR_HALF, GHOST_COLOR, LAYER_FLOOR, LAYER_STEPS, LAYER_TEXT, LAYER_TOP_TEXT,
     LIGHT_COLOR, SUN_DISTANCE,
 };
+use super::math::disc_axes;
 use super::state::{CAMERA_TARGET, HANDLE_LIGHT};
 use crate::i18n::Text;
 use crate::numfmt::{num, vec3};

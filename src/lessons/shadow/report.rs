@@ -6,8 +6,8 @@
 use glam::Vec3;
 
 use super::general::Setup;
+use super::look::SHADOW_OPACITY;
 use super::math::{closed_form, Degenerate, VertexShadow};
-use super::scene::SHADOW_OPACITY;
 use super::state::CHAIN;
 use super::Shadow;
 use crate::i18n::Language;
@@ -17,22 +17,6 @@ use crate::numfmt::{num, vec3};
 use crate::report::{
     vertex_stages, ChainEntry, Fact, MatrixEntry, MatrixValue, Notice, Report, VertexStage,
 };
-
-/// The chain's factor names, left to right as written, in each case.
-const LECTURE_FACTORS: [&str; 3] = ["T(L)", "M", "T(−L)"];
-const PLANE_FACTORS: [&str; 3] = ["T(L)", "M_π", "T(−L)"];
-const SUN_FACTORS: [&str; 3] = ["T(p₀)", "P_l", "T(−p₀)"];
-
-/// The factor names for a setup.
-pub(super) fn factor_names(setup: &Setup) -> [&'static str; 3] {
-    if setup.is_lecture_case() {
-        LECTURE_FACTORS
-    } else if setup.is_point() {
-        PLANE_FACTORS
-    } else {
-        SUN_FACTORS
-    }
-}
 
 /// Why there is no matrix, in a few words (the matrix cards' value).
 fn undefined_text(t: Text, lecture: bool, why: Degenerate) -> String {
@@ -56,7 +40,7 @@ impl Explain for Shadow {
             .projection()
             .map_err(|why| undefined_text(t, lecture, why));
         let (vertex_name, vertex) = self.tracked_vertex();
-        let mut chain = CHAIN.entry(t, self.step, &factor_names(&setup), vertex_name);
+        let mut chain = CHAIN.entry(t, self.step, &setup.factor_names(), vertex_name);
         if !lecture {
             // Steps 1 to 3 say what happens to π (the floor's captions name y = −y_l).
             let case = if setup.is_point() { "plane" } else { "sun" };
@@ -269,7 +253,7 @@ fn translation_entry(
 /// The lecture's floor: T(−L), M(y_l), T(L), S with the cells the slides write.
 fn lecture_matrices(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> {
     let undefined = |why: Degenerate| undefined_text(t, true, why);
-    let [back, projection, to_origin] = LECTURE_FACTORS;
+    let [back, projection, to_origin] = setup.factor_names();
     let m = MatrixEntry::new(projection, t.get("matrix_projection"), "M(y_l)", m).with_cells([
         ["1", "0", "0", "0"],
         ["0", "1", "0", "0"],
@@ -310,7 +294,7 @@ fn lecture_matrices(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> 
 /// closed form S_π beside it.
 fn general_matrices(t: Text, setup: &Setup, m: MatrixValue) -> Vec<MatrixEntry> {
     let undefined = |why: Degenerate| undefined_text(t, false, why);
-    let [back_name, m_name, to_origin_name] = factor_names(setup);
+    let [back_name, m_name, to_origin_name] = setup.factor_names();
     let point = setup.is_point();
     let (l_names, divisor) = if point {
         (["x_l", "y_l", "z_l", "1"], "d′")

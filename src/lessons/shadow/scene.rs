@@ -9,12 +9,16 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3};
 
 use super::general::Setup;
+use super::look::{
+    FLOOR_HALF, GHOST_COLOR, LAYER_FLOOR, LAYER_HARD, LAYER_RAY, LAYER_SOFT, LAYER_STEPS,
+    LAYER_TEXT, LAYER_TOP_TEXT, LIGHT_COLOR, SHADOW_OPACITY, SHADOW_POINT_COLOR, SUN_DISTANCE,
+    VERTEX_COLOR,
+};
 use super::math::{disc_samples, VertexShadow, ABOVE_LIGHT_MARGIN};
 use super::receiver::{
     add_area_light_outline, add_light, add_moved_plane_and_light, add_receiver, light_marker,
     plane_center,
 };
-use super::report::factor_names;
 use super::state::{Solid, CAMERA_TARGET, CHAIN, CORNER_HANDLES, HANDLE_CUBE, HANDLE_SPHERE};
 use super::Shadow;
 use crate::i18n::Language;
@@ -23,41 +27,10 @@ use crate::lesson::{Lesson, Picture};
 use crate::numfmt::vec3;
 use crate::report::partial_product;
 use crate::scene::mesh::MeshData;
-use crate::scene::palette::FOLLOWED;
 use crate::scene::{
-    darkening_per_pass, Camera, Layers, Light, Material, MeshKind, OrbitCamera, Rgba, Scene,
-    ShadowDraw, ShadowPaint, View, LAYER_WORLD,
+    darkening_per_pass, Camera, Light, Material, MeshKind, OrbitCamera, Scene, ShadowDraw,
+    ShadowPaint, View, LAYER_WORLD,
 };
-
-/// Shadows with N light samples (the world view at the last step, and the top view).
-const LAYER_SOFT: Layers = 4;
-/// Hard shadows (one sample), for the comparison view.
-const LAYER_HARD: Layers = 8;
-/// What the intermediate steps show (world view only).
-pub(super) const LAYER_STEPS: Layers = 16;
-/// The ray from L through the followed vertex to its shadow.
-const LAYER_RAY: Layers = 32;
-/// Long labels, world view only.
-pub(super) const LAYER_TEXT: Layers = 64;
-/// Short labels for the top view.
-pub(super) const LAYER_TOP_TEXT: Layers = 128;
-/// The solid floor (replaced by a see-through one while the chain is half applied).
-pub(super) const LAYER_FLOOR: Layers = 256;
-
-/// Darkness of a hard shadow (the opacity of its black).
-pub const SHADOW_OPACITY: f32 = 0.55;
-/// The shadow point q of the followed vertex (tests look for this colour).
-pub const SHADOW_POINT_COLOR: Rgba = FOLLOWED;
-pub(super) const FLOOR_HALF: f32 = 7.0;
-/// How far from the plane's centre a directional light's marker (the "sun") is drawn; its
-/// soft shadow's disc of radius r is this far away too.
-pub(super) const SUN_DISTANCE: f32 = 6.0;
-/// This lesson's light floor (lighter than `palette::FLOOR`, so the shadows read).
-pub(super) const FLOOR_COLOR: Rgba = Rgba::rgb(0.78, 0.78, 0.74);
-pub(super) const LIGHT_COLOR: Rgba = Rgba::rgb(1.0, 0.9, 0.35);
-/// The objects, floor and light moved by the factors applied so far.
-pub(super) const GHOST_COLOR: Rgba = Rgba::rgb(1.0, 0.6, 0.15);
-const VERTEX_COLOR: Rgba = Rgba::WHITE;
 
 impl Picture for Shadow {
     fn scene(&self, lang: Language) -> Scene {
@@ -262,7 +235,7 @@ impl Shadow {
             return;
         };
         scene.point(moved, VERTEX_COLOR, 12.0, LAYER_STEPS).on_top = true;
-        let [_, projection, to_origin] = factor_names(setup);
+        let [_, projection, to_origin] = setup.factor_names();
         let applied = if self.step == 1 {
             to_origin.to_owned()
         } else {
