@@ -275,21 +275,9 @@ impl StateReader {
             return default;
         };
         let parts: Vec<Number> = text.split(',').map(parse_number).collect();
-        if parts.len() != 3 || parts.contains(&Number::NotOne) {
-            self.malformed(key, text, Expected::Vector(3));
-            return default;
-        }
-        match parts[..] {
-            [Number::Finite(x), Number::Finite(y), Number::Finite(z)]
-                if [x, y, z].iter().all(|c| range.contains(c)) =>
-            {
-                Vec3::new(x, y, z)
-            }
-            _ => {
-                self.out_of_range(key, text, range);
-                default
-            }
-        }
+        let ranges = [range.clone(), range.clone(), range];
+        self.components(key, text, &parts, ranges, Expected::Vector(3))
+            .map_or(default, Vec3::from_array)
     }
 
     /// Four comma-separated numbers, component `i` within `min[i]..=max[i]`; with
@@ -312,21 +300,36 @@ impl StateReader {
             Some(_) => Expected::Homogeneous,
             None => Expected::Vector(4),
         };
-        if parts.len() != 4 || parts.contains(&Number::NotOne) {
+        let ranges = std::array::from_fn(|i| min[i]..=max[i]);
+        self.components(key, text, &parts, ranges, expected)
+            .map_or(default, Vec4::from_array)
+    }
+
+    /// The `N` numbers of `text` (split into `parts`), component `i` within `ranges[i]`;
+    /// anything else is reported (as not `expected`, or out of its range) and gives `None`.
+    fn components<const N: usize>(
+        &mut self,
+        key: &str,
+        text: String,
+        parts: &[Number],
+        ranges: [RangeInclusive<f32>; N],
+        expected: Expected,
+    ) -> Option<[f32; N]> {
+        if parts.len() != N || parts.contains(&Number::NotOne) {
             self.malformed(key, text, expected);
-            return default;
+            return None;
         }
-        let mut value = [0.0; 4];
-        for (i, part) in parts.iter().enumerate() {
+        let mut value = [0.0; N];
+        for ((slot, part), range) in value.iter_mut().zip(parts).zip(ranges) {
             match part {
-                Number::Finite(v) if (min[i]..=max[i]).contains(v) => value[i] = *v,
+                Number::Finite(v) if range.contains(v) => *slot = *v,
                 _ => {
-                    self.out_of_range(key, text, min[i]..=max[i]);
-                    return default;
+                    self.out_of_range(key, text, range);
+                    return None;
                 }
             }
         }
-        Vec4::from_array(value)
+        Some(value)
     }
 
     /// A whole number within `range`.

@@ -2,8 +2,8 @@
 
 use glam::Vec4;
 
-use super::DRAG_POINTS_FOR_RANGE;
-use crate::url_state::{decimals_for as decimals, format_number, snap, StateReader, StateWriter};
+use super::{note_rounding, DRAG_POINTS_FOR_RANGE};
+use crate::url_state::{decimals_for as decimals, snap, StateReader, StateWriter};
 
 /// Four numbers written `a,b,c,d` in links: a plane `n·x + d = 0`, or a homogeneous point
 /// `x,y,z,w` whose fourth component the link may leave out (`implied_w`: a light's w = 1,
@@ -31,16 +31,9 @@ impl Vector4 {
     pub fn read_at(&self, reader: &mut StateReader, key: &str, fallback: Vec4) -> Vec4 {
         let read = reader.vec4(key, (self.min, self.max), self.implied_w, fallback);
         let used = self.settle(read);
-        if read != fallback && read != used {
-            let text = |v: Vec4| {
-                v.to_array()
-                    .iter()
-                    .map(|c| format_number(*c))
-                    .collect::<Vec<_>>()
-                    .join(",")
-            };
+        if read != fallback {
             let step = self.step.min_element();
-            reader.rounded(key, text(read), text(used), step);
+            note_rounding(reader, key, &read.to_array(), &used.to_array(), step);
         }
         used
     }

@@ -1,8 +1,22 @@
-//! What the shadow lesson's views share: their layers and colours, the floor's size, the
-//! hard shadow's opacity and how far the sun is drawn.
+//! What the shadow lesson's views and panel share: their layers and colours, the floor's
+//! size, the hard shadow's opacity, how far the sun is drawn and how the light is written.
 
+use super::general::Setup;
+use crate::numfmt::{num, vec3};
 use crate::scene::palette::FOLLOWED;
 use crate::scene::{Layers, Rgba};
+
+/// The light's coordinates as the lesson writes them: `(x, y, z)` for a point,
+/// `(x, y, z, 0)` for a direction.
+pub(super) fn light_coordinates(setup: &Setup) -> String {
+    let light = setup.light_xyz();
+    if setup.is_point() {
+        vec3(light, 2)
+    } else {
+        let [x, y, z] = light.to_array().map(|v| num(v, 2));
+        format!("({x}, {y}, {z}, 0)")
+    }
+}
 
 /// Shadows with N light samples (the world view at the last step, and the top view).
 pub(super) const LAYER_SOFT: Layers = 4;

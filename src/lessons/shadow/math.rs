@@ -7,8 +7,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::math::{divide_by_w, mat4_from_rows};
-use crate::scene::mesh::MeshData;
+use crate::math::mat4_from_rows;
 
 /// |y_l| below this counts as a light on the plane.
 pub const LIGHT_HEIGHT_EPSILON: f32 = 1e-3;
@@ -78,15 +77,6 @@ pub fn shadow_homogeneous(light: Vec3, p: Vec3) -> Result<Vec4, Degenerate> {
     Ok(shadow_matrix(light)? * p.extend(1.0))
 }
 
-/// The shadow of `p` by the matrix route. Assumes the light is above the floor.
-pub fn shadow_of(light: Vec3, p: Vec3) -> Result<VertexShadow, Degenerate> {
-    let q = shadow_homogeneous(light, p)?;
-    if p.y >= light.y - ABOVE_LIGHT_MARGIN {
-        return Ok(VertexShadow::NoneAboveLight);
-    }
-    Ok(divide_by_w(q).map_or(VertexShadow::NoneAboveLight, VertexShadow::OnFloor))
-}
-
 /// The closed form from the lecture, computed independently of the matrices.
 pub fn closed_form(light: Vec3, p: Vec3) -> Option<Vec3> {
     if light.y.abs() < LIGHT_HEIGHT_EPSILON || p.y >= light.y - ABOVE_LIGHT_MARGIN {
@@ -101,42 +91,8 @@ pub fn closed_form(light: Vec3, p: Vec3) -> Option<Vec3> {
     q.is_finite().then_some(q)
 }
 
-/// Whether any vertex reaches the light's height (then only the part below casts a shadow).
-pub fn reaches_light(light_y: f32, points: impl IntoIterator<Item = Vec3>) -> bool {
-    points
-        .into_iter()
-        .any(|p| p.y >= light_y - ABOVE_LIGHT_MARGIN)
-}
-
-/// Whether any vertex is under the floor y = 0 (the floor hides that part from the light,
-/// so it casts no shadow on the floor).
-pub fn dips_below_floor(points: impl IntoIterator<Item = Vec3>) -> bool {
-    points.into_iter().any(|p| p.y < -BELOW_FLOOR_MARGIN)
-}
-
 /// How far under the floor a vertex must be to count as below it (rounding noise aside).
 pub const BELOW_FLOOR_MARGIN: f32 = 1e-4;
-
-/// The part of a world-space triangle mesh between the floor and `max_y` (triangles cut by
-/// the planes y = 0 and y = max_y): what really casts a shadow on the floor. Feeding the
-/// part above the light to the shadow matrix would draw an anti-shadow; the part under the
-/// floor is hidden from the light by the floor itself.
-pub fn clip_to_shadow_casting(mesh: &MeshData, max_y: f32) -> MeshData {
-    use crate::scene::clip::{clip_mesh, HalfSpace};
-    clip_mesh(
-        mesh,
-        &[
-            HalfSpace::new(Vec3::Y, max_y),
-            HalfSpace::new(Vec3::NEG_Y, 0.0),
-        ],
-    )
-}
-
-/// Light positions for a soft shadow: `n` points over a horizontal disc of `radius` around
-/// `light` (a golden-angle spiral, deterministic). `n = 1` gives the light itself.
-pub fn area_light_samples(light: Vec3, radius: f32, n: usize) -> Vec<Vec3> {
-    disc_samples(light, Vec3::Y, radius, n)
-}
 
 /// Two directions spanning the plane perpendicular to `axis` (x and z about +y).
 pub fn disc_axes(axis: Vec3) -> (Vec3, Vec3) {
@@ -168,8 +124,30 @@ pub fn disc_samples(center: Vec3, axis: Vec3, radius: f32, n: usize) -> Vec<Vec3
 
 #[cfg(test)]
 mod tests {
+    use super::super::general::Setup;
     use super::*;
+    use crate::math::divide_by_w;
+    use crate::scene::clip::clip_mesh;
+    use crate::scene::mesh::MeshData;
     use proptest::prelude::*;
+
+    /// The shadow of `p` on the floor by the matrix route (the lesson's general setup on the
+    /// lecture's floor).
+    fn shadow_of(light: Vec3, p: Vec3) -> Result<VertexShadow, Degenerate> {
+        Setup::floor(light).shadow_of(p)
+    }
+
+    /// The part of a world-space mesh between the floor and the height `max_y`.
+    fn clip_to_shadow_casting(mesh: &MeshData, max_y: f32) -> MeshData {
+        let light = Setup::floor(Vec3::new(0.0, max_y, 0.0));
+        clip_mesh(mesh, &light.casting_half_spaces(0.0))
+    }
+
+    /// Whether any point is under the floor.
+    fn dips_below_floor(points: impl IntoIterator<Item = Vec3>) -> bool {
+        let floor = Setup::floor(Vec3::Y);
+        points.into_iter().any(|p| floor.behind_plane(p))
+    }
 
     #[test]
     fn m_has_minus_one_over_y_l_in_row_four_column_two() {
@@ -261,13 +239,13 @@ mod tests {
     #[test]
     fn area_samples_stay_on_the_disc() {
         let light = Vec3::new(1.0, 5.0, 2.0);
-        let samples = area_light_samples(light, 0.5, 16);
+        let samples = disc_samples(light, Vec3::Y, 0.5, 16);
         assert_eq!(samples.len(), 16);
         for s in &samples {
             assert_eq!(s.y, light.y);
             assert!((*s - light).length() <= 0.5 + 1e-5);
         }
-        assert_eq!(area_light_samples(light, 0.5, 1), vec![light]);
+        assert_eq!(disc_samples(light, Vec3::Y, 0.5, 1), vec![light]);
     }
 
     proptest! {

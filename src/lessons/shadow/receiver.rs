@@ -6,13 +6,13 @@ use glam::{Mat4, Vec3};
 
 use super::general::Setup;
 use super::look::{
-    FLOOR_COLOR, FLOOR_HALF, GHOST_COLOR, LAYER_FLOOR, LAYER_STEPS, LAYER_TEXT, LAYER_TOP_TEXT,
-    LIGHT_COLOR, SUN_DISTANCE,
+    light_coordinates, FLOOR_COLOR, FLOOR_HALF, GHOST_COLOR, LAYER_FLOOR, LAYER_STEPS, LAYER_TEXT,
+    LAYER_TOP_TEXT, LIGHT_COLOR, SUN_DISTANCE,
 };
 use super::math::disc_axes;
 use super::state::{CAMERA_TARGET, HANDLE_LIGHT};
 use crate::i18n::Text;
-use crate::numfmt::{num, vec3};
+
 use crate::scene::{Material, MeshKind, Scene, LAYER_WORLD};
 
 /// Where the receiving plane is drawn: its point nearest the camera's target.
@@ -61,22 +61,11 @@ pub(super) fn add_receiver(scene: &mut Scene, setup: &Setup) {
 /// height); a directional light as a sun with a ray towards the plane.
 pub(super) fn add_light(scene: &mut Scene, setup: &Setup) {
     let marker = light_marker(setup);
-    let light = setup.light_xyz();
     scene.point(marker, LIGHT_COLOR, 18.0, LAYER_WORLD).on_top = true;
     scene.handle(HANDLE_LIGHT, marker, None, LAYER_WORLD);
-    let text = if setup.is_point() {
-        format!("L = {}", vec3(light, 2))
-    } else {
-        format!(
-            "L = ({}, {}, {}, 0)",
-            num(light.x, 2),
-            num(light.y, 2),
-            num(light.z, 2)
-        )
-    };
     scene.label(
         marker + Vec3::new(0.25, 0.25, 0.0),
-        text,
+        format!("L = {}", light_coordinates(setup)),
         LIGHT_COLOR,
         LAYER_TEXT,
     );
@@ -87,7 +76,7 @@ pub(super) fn add_light(scene: &mut Scene, setup: &Setup) {
         LAYER_TOP_TEXT,
     );
     let foot = if setup.is_point() {
-        setup.foot_of(light)
+        setup.foot_of(setup.light_xyz())
     } else {
         plane_center(setup)
     };

@@ -6,14 +6,14 @@
 use glam::Vec3;
 
 use super::general::Setup;
-use super::look::SHADOW_OPACITY;
+use super::look::{light_coordinates, SHADOW_OPACITY};
 use super::math::{closed_form, Degenerate, VertexShadow};
 use super::state::CHAIN;
 use super::Shadow;
 use crate::i18n::Language;
 use crate::i18n::Text;
 use crate::lesson::{Explain, Lesson};
-use crate::numfmt::{num, vec3};
+use crate::numfmt::num;
 use crate::report::{
     vertex_stages, ChainEntry, Fact, MatrixEntry, MatrixValue, Notice, Report, VertexStage,
 };
@@ -136,7 +136,7 @@ impl Shadow {
         let last = self.last_valid;
         let last_state = || {
             [
-                ("light", homogeneous(last.light, last.is_point())),
+                ("light", light_coordinates(&last)),
                 ("plane", plane_text(last.plane)),
             ]
         };
@@ -199,20 +199,6 @@ impl Shadow {
             }
         }
         (facts, notices)
-    }
-}
-
-/// `(x, y, z)` for a point, `(x, y, z, 0)` for a direction.
-fn homogeneous(light: glam::Vec4, is_point: bool) -> String {
-    if is_point {
-        vec3(light.truncate(), 2)
-    } else {
-        format!(
-            "({}, {}, {}, 0)",
-            num(light.x, 2),
-            num(light.y, 2),
-            num(light.z, 2)
-        )
     }
 }
 
