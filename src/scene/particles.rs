@@ -62,16 +62,22 @@ pub struct GpuStep {
 
 /// Whether the renderer can step particles with compute shaders (set by the app once it has
 /// its device; false on WebGL2, in tests without a GPU, and until then).
+///
+/// Kept per thread: the app sets it on the thread that runs its frames (and makes its lessons
+/// there), so tests running side by side, each with its own app or device, never see each
+/// other's setting.
 pub fn gpu_compute_available() -> bool {
-    GPU_COMPUTE.load(Ordering::Relaxed)
+    GPU_COMPUTE.with(std::cell::Cell::get)
 }
 
 /// Says whether the device can run compute shaders (see [`gpu_compute_available`]).
 pub fn set_gpu_compute_available(available: bool) {
-    GPU_COMPUTE.store(available, Ordering::Relaxed);
+    GPU_COMPUTE.with(|flag| flag.set(available));
 }
 
-static GPU_COMPUTE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+thread_local! {
+    static GPU_COMPUTE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
 
 /// A version number no cloud has had before in this process.
 pub fn next_version() -> u64 {
@@ -122,6 +128,20 @@ pub fn wgsl() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_thread_s_compute_setting_is_not_seen_by_the_threads_beside_it() {
+        set_gpu_compute_available(true);
+        let elsewhere = std::thread::spawn(gpu_compute_available)
+            .join()
+            .expect("the other thread ends");
+        assert!(gpu_compute_available(), "this thread keeps its setting");
+        assert!(
+            !elsewhere,
+            "another thread (another test's app) sees its own"
+        );
+        set_gpu_compute_available(false);
+    }
 
     #[test]
     fn the_ramp_runs_from_blue_to_red_and_never_leaves_it() {
