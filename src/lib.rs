@@ -8,6 +8,7 @@ pub mod a11y_web;
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod code;
 pub mod exercise;
 pub mod export;
 #[cfg(not(target_arch = "wasm32"))]

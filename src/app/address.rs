@@ -24,6 +24,7 @@ impl LousaApp {
             // `link`): they stay; a link without them opens the exercise's scene.
             self.start_exercise(spec, seed, link.state.is_empty());
         }
+        self.code = link.code;
         self.set_presenter(link.presenting.map(|p| Presenter {
             view: p.view,
             chain: None,
@@ -56,6 +57,7 @@ impl LousaApp {
             exercise,
             presenting,
             embedding: self.embedding.clone(),
+            code: self.code,
             ..AppLink::of(self.lesson_mut())
         }
     }

@@ -342,6 +342,7 @@ impl LousaApp {
                         crate::ui::fold::unless_unseen_at_start(ui, |ui| {
                             self.matrix_panel(ui, &report, &views);
                         });
+                        self.code_section(ui, &report);
                         self.explanation(ui);
                     });
                 more_below_hint(ui, lang, &output);
@@ -357,6 +358,7 @@ impl LousaApp {
                             .show(ui, |ui| {
                                 self.notices(ui, &report);
                                 events = self.views(ui, &scene, &views);
+                                self.code_section(ui, &report);
                                 self.explanation(ui);
                             });
                         more_below_hint(ui, lang, &output);
@@ -383,6 +385,11 @@ impl LousaApp {
         self.view_sizes
             .get(view)
             .map_or(4.0 / 3.0, |s| s.x / s.y.max(1.0))
+    }
+
+    /// The Code panel, left out of the first frame while it is below the fold.
+    pub(super) fn code_section(&mut self, ui: &mut egui::Ui, report: &crate::report::Report) {
+        crate::ui::fold::unless_unseen_at_start(ui, |ui| self.code_panel(ui, report));
     }
 
     pub(super) fn explanation(&self, ui: &mut egui::Ui) {

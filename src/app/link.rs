@@ -30,11 +30,14 @@ pub const VIEW_KEY: &str = "view";
 pub const EMBED_KEY: &str = "embed";
 pub const EMBED_PANEL_KEY: &str = "panel";
 pub const EMBED_HOST_KEY: &str = "host";
+/// `code=gl|webgl2`: the Code panel open on that flavour.
+pub const CODE_KEY: &str = "code";
 
 /// Every key the shell reads. No lesson uses one, with one exception that the position
 /// decides: the particles' own `seed` (an exercise's `seed` comes after `ex`).
-pub const SHELL_KEYS: [&str; 8] = [
+pub const SHELL_KEYS: [&str; 9] = [
     LANGUAGE_KEY,
+    CODE_KEY,
     EXERCISE_KEY,
     EXERCISE_SEED_KEY,
     PRESENT_KEY,
@@ -86,6 +89,8 @@ pub struct AppLink {
     pub exercise: Option<ExerciseLink>,
     pub presenting: Option<Presenting>,
     pub embedding: Option<Embedding>,
+    /// The Code panel's flavour, when it is open.
+    pub code: Option<crate::code::Flavor>,
 }
 
 /// What a link opened in the list of lessons.
@@ -138,6 +143,18 @@ impl AppLink {
                 .find(|p| p.key == key)
                 .map(|p| p.value.clone())
         };
+        if let Some(value) = last(CODE_KEY) {
+            link.code = crate::code::Flavor::from_key(&value);
+            if link.code.is_none() {
+                warnings.push(Warning::Malformed {
+                    key: CODE_KEY.to_owned(),
+                    value,
+                    expected: Expected::OneOf(
+                        crate::code::Flavor::ALL.iter().map(|f| f.key()).collect(),
+                    ),
+                });
+            }
+        }
         let (present, view, embed, panel, host) = (
             last(PRESENT_KEY),
             last(VIEW_KEY),
@@ -210,6 +227,9 @@ impl AppLink {
         if let Some(exercise) = &self.exercise {
             keys.push(format!("{EXERCISE_KEY}={}", exercise.id));
             keys.push(format!("{EXERCISE_SEED_KEY}={}", exercise.seed));
+        }
+        if let Some(flavor) = self.code {
+            keys.push(format!("{CODE_KEY}={}", flavor.key()));
         }
         let mut view = None;
         if let Some(presenting) = &self.presenting {

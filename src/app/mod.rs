@@ -20,6 +20,7 @@ use crate::ui::theme::{Look, ThemeChoice};
 use crate::url_state::Warning;
 
 mod address;
+mod code;
 mod embed;
 mod exercises;
 mod export;
@@ -93,6 +94,8 @@ pub struct LousaApp {
     presenter: Option<Presenter>,
     /// Embed mode (inside a course page), when on.
     embedding: Option<Embedding>,
+    /// The Code panel's flavour while it is open.
+    code: Option<crate::code::Flavor>,
 }
 
 impl LousaApp {
@@ -140,6 +143,7 @@ impl LousaApp {
             applied_look: None,
             presenter: None,
             embedding: None,
+            code: None,
         };
         app.look = app.remembered_look();
         // Before the first pass: its fonts are then made once, with the look's text options.

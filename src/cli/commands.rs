@@ -248,6 +248,28 @@ fn gpu_step_timing(
 }
 
 /// The `matrices` JSON for a lesson and state. Errors on an unknown lesson id.
+/// The code of a lesson's state in `flavor` (`size`: the world view's, for its aspect), or
+/// with `page` the standalone page; a warning about the state goes to stderr.
+pub fn code_text(
+    lesson_id: &str,
+    state: &str,
+    flavor: crate::code::Flavor,
+    lang: Language,
+    size: [u32; 2],
+    page: bool,
+) -> Result<String, CliError> {
+    let (lesson, warnings) = lesson_in_state(lesson_id, state)?;
+    for warning in &warnings {
+        eprintln!("{}", warning_text(lang, warning));
+    }
+    let aspect = size[0] as f32 / size[1].max(1) as f32;
+    Ok(if page {
+        crate::code::page::lesson_page(lesson.as_ref(), lang, aspect)
+    } else {
+        lesson.code(flavor, lang, aspect).text()
+    })
+}
+
 pub fn matrices_json(
     lesson_id: &str,
     state: &str,

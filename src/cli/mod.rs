@@ -15,8 +15,8 @@ use crate::i18n::Language;
 pub use self::error::CliError;
 
 pub use self::commands::{
-    bench, exercise_json, exercises_json, lessons_text, matrices_json, render_picture, render_png,
-    settle_in_time, sheet_text, simulation_bench_json,
+    bench, code_text, exercise_json, exercises_json, lessons_text, matrices_json, render_picture,
+    render_png, settle_in_time, sheet_text, simulation_bench_json,
 };
 
 /// Lousa — interactive computer-graphics courseware.
@@ -129,6 +129,25 @@ pub enum Command {
         #[arg(long, value_name = "JSON")]
         answer: Option<String>,
     },
+    /// The code that draws a state: the lecture's OpenGL 1.x calls (`gl`) or WebGL2 + GLSL
+    /// (`webgl2`); with `--page`, the standalone HTML page that runs the WebGL2 code.
+    Code {
+        #[command(flatten)]
+        lesson: Lesson,
+        #[arg(long, value_name = "gl|webgl2", default_value = "gl", value_parser = flavor)]
+        flavor: crate::code::Flavor,
+        #[command(flatten)]
+        lang: Lang,
+        /// The world view's size (its aspect sets the camera's projection).
+        #[arg(long, value_name = "WxH", default_value = "800x600", value_parser = size)]
+        size: [u32; 2],
+        /// Write the standalone page (WebGL2) instead of printing the code.
+        #[arg(long, requires = "out")]
+        page: bool,
+        /// Where the code or the page goes (printed when not given).
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
     /// A printable problem sheet, one variant per seed, with an answer key (`.tex` or `.md`).
     Sheet {
         /// The lesson's id.
@@ -164,6 +183,11 @@ pub enum Command {
 )]
 fn state(text: &str) -> Result<String, String> {
     Ok(text.trim_start_matches('?').to_owned())
+}
+
+fn flavor(key: &str) -> Result<crate::code::Flavor, String> {
+    crate::code::Flavor::from_key(key)
+        .ok_or_else(|| format!("unknown flavour {key} (use gl or webgl2)"))
 }
 
 fn language(code: &str) -> Result<Language, String> {
@@ -276,6 +300,23 @@ pub fn run(cli: Cli) -> i32 {
             lang,
             answer,
         } => exercise_json(&lesson, &id, seed, lang.lang, answer.as_deref()).and_then(print_json),
+        Command::Code {
+            lesson,
+            flavor,
+            lang,
+            size,
+            page,
+            out,
+        } => code_text(&lesson.lesson, &lesson.state, flavor, lang.lang, size, page).and_then(
+            |text| match out {
+                Some(out) => {
+                    std::fs::write(&out, text).map_err(CliError::file(&out))?;
+                    eprintln!("wrote {out}");
+                    Ok(())
+                }
+                None => print_out(&text),
+            },
+        ),
         Command::Sheet {
             lesson,
             seeds,

@@ -2,18 +2,18 @@
 //!
 //! A lesson owns its state (its parameters, listed once: [`State`]), its pure math, its
 //! controls and its text; it describes what to draw as data ([`Scene`], [`View`]) and never
-//! touches wgpu. The interface is five small traits, one per file of a lesson's folder:
+//! touches wgpu. The interface is six small traits, one per file of a lesson's folder:
 //! [`Lesson`] (`mod.rs`), [`State`] (`state.rs`), [`Explain`] (`report.rs`), [`Picture`]
-//! (`scene.rs`) and [`Controls`] (`ui.rs`). The list of lessons is
+//! (`scene.rs`), [`Controls`] (`ui.rs`) and [`Code`] (`code.rs`). The list of lessons is
 //! [`crate::lessons::registry`].
 
 pub mod fields;
 pub mod params;
 
-/// The five traits of a lesson, for code that uses every side of one (`use
+/// The six traits of a lesson, for code that uses every side of one (`use
 /// crate::lesson::prelude::*`).
 pub mod prelude {
-    pub use super::{Controls, Explain, Lesson, Picture, State};
+    pub use super::{Code, Controls, Explain, Lesson, Picture, State};
 }
 
 use glam::Vec3;
@@ -38,7 +38,7 @@ pub struct About {
 }
 
 /// One lesson of the course.
-pub trait Lesson: State + Explain + Picture + Controls {
+pub trait Lesson: State + Explain + Picture + Controls + Code {
     /// What the lesson is: id, texts, exercises, notable states.
     fn about(&self) -> &'static About;
 
@@ -94,6 +94,20 @@ pub trait Picture {
 
     /// Where to look from: the first view is the main one (exported, rendered by default).
     fn views(&self, lang: Language) -> Vec<View>;
+}
+
+/// The code that draws the lesson's current state (`code.rs`): the lecture's OpenGL 1.x
+/// calls and the WebGL2 + GLSL of the world view, every number the lesson's own (see
+/// [`crate::code`]).
+pub trait Code {
+    /// The listing of `flavor`, its comments in `lang`; `aspect` is the world view's width
+    /// over its height (the camera's projection depends on it).
+    fn code(
+        &self,
+        flavor: crate::code::Flavor,
+        lang: Language,
+        aspect: f32,
+    ) -> crate::code::Listing;
 }
 
 /// How the student changes a lesson besides its links (`ui.rs`): controls, presets,

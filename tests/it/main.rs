@@ -4,6 +4,7 @@
 //! egui_kittest, and pictures on a software GPU (render, one file per subject).
 
 mod cli;
+mod code;
 mod fuzz;
 mod monkey;
 mod readme;

@@ -6,8 +6,11 @@
 //! listing the keys ([`keys`]: README's tables, the fuzzer) and setting a chain's step or a
 //! camera from the shell are visitors over that one list, so no parameter is written twice.
 
+mod numbers;
 mod visit;
 mod visitors;
+
+pub use self::numbers::{limits, set_number, Limits};
 
 pub use self::visit::optional;
 use self::visitors::{Lister, Reader, Setter, Settler, Writer};

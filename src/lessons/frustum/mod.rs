@@ -8,6 +8,7 @@
 //! the objects morphing into the cube, the window view), `ui.rs` (controls and the plot of
 //! z_ndc against z_eye), `math.rs` (pure formulas).
 
+mod code;
 mod exercises;
 pub mod math;
 mod report;

@@ -10,6 +10,7 @@
 //! `math.rs` (pure formulas).
 
 mod car;
+mod code;
 mod exercises;
 pub mod math;
 mod report;

@@ -8,6 +8,7 @@
 //! objects, the world, the two image views), `ui.rs` (controls and presets), `math.rs`
 //! (pure formulas).
 
+mod code;
 mod exercises;
 pub mod math;
 mod report;

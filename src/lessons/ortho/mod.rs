@@ -8,6 +8,7 @@
 //! notices), `scene.rs` (the objects, the morphing world, the window and top views), `ui.rs`
 //! (controls), `math.rs` (pure formulas).
 
+pub(crate) mod code;
 mod exercises;
 pub mod math;
 pub(crate) mod report;

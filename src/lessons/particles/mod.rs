@@ -16,6 +16,7 @@ pub mod bench;
 pub use lousa_particles::{
     cloud, emitter, energy, field, gpu_params, integrator, kernel, linear, random, trace,
 };
+mod code;
 mod exercises;
 mod presets;
 mod report;

@@ -5,6 +5,7 @@
 //! `report.rs` (M, the chain (M · p) ÷ w, the closed form beside it, notices), `scene.rs`
 //! (what the four views draw), `ui.rs` (controls and presets), `math.rs` (pure formulas).
 
+mod code;
 mod exercises;
 pub mod math;
 mod report;

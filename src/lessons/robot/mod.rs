@@ -8,6 +8,7 @@
 //! parts, the chain in progress, joints and handles; the views), `ui.rs` (joint controls,
 //! the tree and the stack traversal), `math.rs` (pure formulas, inverse kinematics).
 
+mod code;
 mod exercises;
 pub mod math;
 mod report;

@@ -12,6 +12,7 @@
 //! term alone), `ui.rs` (controls), `phong.rs` (the Phong formula), `pick.rs` (ray–triangle
 //! picking).
 
+mod code;
 mod exercises;
 mod lights;
 mod materials;

@@ -11,6 +11,7 @@
 //! formulas on the floor), `general.rs` (any plane, a
 //! point or a directional light).
 
+mod code;
 mod exercises;
 pub mod general;
 mod look;

@@ -1,0 +1,101 @@
+//! The code of the current state: glFrustum's six arguments are the lesson's planes
+//! (gluPerspective's four give them in field-of-view mode), and the same matrix made factor
+//! by factor: S and T as calls, N through glMultMatrixf (it has no call).
+
+use super::math::{factors, Planes};
+use super::state::{Mode, ASPECT, FAR, FOVY, NEAR};
+use super::Frustum;
+use crate::code::listing::{call, code, param};
+use crate::code::{declare, gl, lesson_listing, say, Flavor, Listing, Writer};
+use crate::i18n::Language;
+use crate::lesson::{Code, Lesson};
+use crate::lessons::ortho::code::{box_factors, plane_params};
+use crate::lessons::ortho::math::Volume;
+
+impl Code for Frustum {
+    fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
+        let t = self.text(lang);
+        let frustum = self.frustum();
+        let planes = frustum.unwrap_or(self.planes);
+        let as_volume =
+            |p: &Planes| Volume::from_array([p.left, p.right, p.bottom, p.top, p.near, p.far]);
+        let perspective_args = || {
+            vec![
+                param(self.fovy_deg, 1, FOVY.key, None),
+                code(", "),
+                param(self.aspect, 2, ASPECT.key, None),
+                code(", "),
+                param(self.planes.near, 2, NEAR.key, None),
+                code(", "),
+                param(self.planes.far, 2, FAR.key, None),
+            ]
+        };
+        let header = |w: &mut Writer, flavor: Flavor| {
+            w.comment(t.get("code_title"));
+            match self.mode {
+                Mode::Planes => {
+                    declare(
+                        w,
+                        flavor,
+                        "planes",
+                        plane_params(&as_volume(&planes), true),
+                        t.get("code_planes"),
+                    );
+                }
+                Mode::FieldOfView => {
+                    declare(
+                        w,
+                        flavor,
+                        "perspective",
+                        perspective_args(),
+                        t.get("code_perspective"),
+                    );
+                }
+            }
+        };
+        let body = |w: &mut Writer, _: &crate::scene::View| {
+            w.code("glMatrixMode(GL_PROJECTION);");
+            w.code("glLoadIdentity();");
+            let Ok(f) = frustum else {
+                w.comment(say(lang, "code_undefined"));
+                return;
+            };
+            w.code("#ifdef FACTOR_BY_FACTOR");
+            box_factors(w, t, &f.box_after_division());
+            if let Ok([_, _, n]) = factors(&f) {
+                w.applying("N", |w| gl::mult_matrix(w, lang, "N", &n));
+            }
+            w.code("#else");
+            let gl_frustum = call(
+                "glFrustum",
+                plane_params(&as_volume(&f), self.mode == Mode::Planes),
+            );
+            match self.mode {
+                Mode::Planes => {
+                    w.commented(gl_frustum, t.get("code_gl_frustum"));
+                }
+                Mode::FieldOfView => {
+                    w.commented(
+                        call("gluPerspective", perspective_args()),
+                        t.get("code_glu_perspective"),
+                    );
+                    let mut same: String = "    ".to_owned();
+                    same += &crate::code::Line {
+                        pieces: gl_frustum,
+                        ..Default::default()
+                    }
+                    .code_text();
+                    w.comment(t.get("code_same_as").replace("{call}", same.trim()));
+                }
+            }
+            w.code("#endif");
+            w.code("glMatrixMode(GL_MODELVIEW);");
+            w.commented(
+                vec![code("glLoadIdentity();")],
+                say(lang, "code_eye_at_origin"),
+            );
+            w.code("drawCubes();");
+        };
+        lesson_listing(self, flavor, lang, aspect, &header, &body)
+    }
+}

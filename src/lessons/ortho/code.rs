@@ -1,0 +1,98 @@
+//! The code of the current state: glOrtho's six arguments are the lesson's planes, and the
+//! same matrix made factor by factor shows S and T as the calls that make them (M_orth has
+//! no call: OpenGL keeps z for the depth test, and the window drops it).
+
+use super::math::{to_centre, to_cube, Volume};
+use super::state::{BOTTOM, FAR, LEFT, NEAR, RIGHT, TOP};
+use super::Ortho;
+use crate::code::listing::{call, code, num, param, Piece};
+use crate::code::{declare, lesson_listing, say, Flavor, Listing, Writer};
+use crate::i18n::{Language, Text};
+use crate::lesson::{Code, Lesson};
+
+/// Digits of the planes as the link writes them.
+const PLANE_DECIMALS: usize = 2;
+
+impl Code for Ortho {
+    fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
+        let t = self.text(lang);
+        let v = self.volume;
+        let header = |w: &mut Writer, flavor: Flavor| {
+            w.comment(t.get("code_title"));
+            declare(
+                w,
+                flavor,
+                "planes",
+                plane_params(&v, true),
+                t.get("code_planes"),
+            );
+        };
+        let body = |w: &mut Writer, _: &crate::scene::View| {
+            w.code("glMatrixMode(GL_PROJECTION);");
+            w.code("glLoadIdentity();");
+            w.code("#ifdef FACTOR_BY_FACTOR");
+            w.applying("M_orth", |w| {
+                w.commented(
+                    call("glScalef", vec![num(1.0, 1), num(1.0, 1), num(0.0, 1)]),
+                    t.get("code_m_orth"),
+                );
+            });
+            box_factors(w, t, &v);
+            w.code("#else");
+            w.commented(
+                call("glOrtho", plane_params(&v, true)),
+                t.get("code_gl_ortho"),
+            );
+            w.code("#endif");
+            w.code("glMatrixMode(GL_MODELVIEW);");
+            w.commented(
+                vec![code("glLoadIdentity();")],
+                say(lang, "code_eye_at_origin"),
+            );
+            w.code("drawCubes();");
+        };
+        lesson_listing(self, flavor, lang, aspect, &header, &body)
+    }
+}
+
+/// The six planes as numbers bound to their keys (`l` … `f`, the lesson's parameters when
+/// `bound`), glOrtho's order.
+pub(crate) fn plane_params(v: &Volume, bound: bool) -> Vec<Piece> {
+    let keys = [LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR].map(|p| p.key);
+    let mut pieces = Vec::new();
+    for (i, (value, key)) in v.to_array().into_iter().zip(keys).enumerate() {
+        if i > 0 {
+            pieces.push(code(", "));
+        }
+        pieces.push(if bound {
+            param(value, PLANE_DECIMALS, key, None)
+        } else {
+            num(value, PLANE_DECIMALS)
+        });
+    }
+    pieces
+}
+
+/// `glScalef` for S and `glTranslatef` for T of the box `v` (in the chain's order: S is
+/// called first, so it is applied last), or a comment while the box is flat.
+pub(crate) fn box_factors(w: &mut Writer, t: Text, v: &Volume) {
+    let Ok(s) = to_cube(v) else {
+        w.comment(say(t.lang, "code_undefined"));
+        return;
+    };
+    let tr = to_centre(v);
+    w.applying("S", |w| {
+        let d = [s.x_axis.x, s.y_axis.y, s.z_axis.z];
+        w.commented(
+            call("glScalef", d.map(|c| num(c, 4)).to_vec()),
+            t.get("code_s"),
+        );
+    });
+    w.applying("T", |w| {
+        let d = tr.w_axis;
+        w.commented(
+            call("glTranslatef", vec![num(d.x, 4), num(d.y, 4), num(d.z, 4)]),
+            t.get("code_t"),
+        );
+    });
+}
