@@ -120,7 +120,7 @@ fn show_listing(
                                 slide_row(ui, line.indent, slide, erratum, lang);
                             }
                             let on = factor.is_some() && line.factor.as_deref() == factor;
-                            if let Some(e) = line_row(ui, line, on) {
+                            if let Some(e) = line_row(ui, line, on, lang) {
                                 edit = Some(e);
                             }
                         });
@@ -150,7 +150,12 @@ fn slide_row(ui: &mut Ui, indent: usize, slide: &str, erratum: &str, lang: crate
 }
 
 /// One line: code and comments as text, bound numbers as drag values.
-fn line_row(ui: &mut Ui, line: &Line, highlighted: bool) -> Option<Edit> {
+fn line_row(
+    ui: &mut Ui,
+    line: &Line,
+    highlighted: bool,
+    lang: crate::i18n::Language,
+) -> Option<Edit> {
     let colors = palette::of(ui);
     let mut edit = None;
     let fill = if highlighted {
@@ -172,7 +177,7 @@ fn line_row(ui: &mut Ui, line: &Line, highlighted: bool) -> Option<Edit> {
                     Piece::Number(number) if number.bound.is_none() => code += &number.literal(),
                     Piece::Number(number) => {
                         flush(ui, &mut code, text_color);
-                        if let Some(e) = ui.push_id(j, |ui| number_widget(ui, number)).inner {
+                        if let Some(e) = ui.push_id(j, |ui| number_widget(ui, number, lang)).inner {
                             edit = Some(e);
                         }
                     }
@@ -203,7 +208,7 @@ fn flush(ui: &mut Ui, code: &mut String, color: egui::Color32) {
 }
 
 /// A bound number: drag it or click and type; its step is its last digit.
-fn number_widget(ui: &mut Ui, number: &Number) -> Option<Edit> {
+fn number_widget(ui: &mut Ui, number: &Number, lang: crate::i18n::Language) -> Option<Edit> {
     let bound = number.bound.as_ref()?;
     let mut value = number.value;
     let step = 10f64.powi(-(number.decimals as i32));
@@ -213,14 +218,19 @@ fn number_widget(ui: &mut Ui, number: &Number) -> Option<Edit> {
             .fixed_decimals(number.decimals)
             .custom_formatter(|v, _| crate::code::listing::literal(v, number.decimals)),
     );
-    let response = response.on_hover_text(format!(
+    let name = format!(
         "{}{}",
         bound.key,
         bound
             .component
             .map(|c| format!("[{c}]"))
             .unwrap_or_default()
-    ));
+    );
+    // Screen readers and tests find the number by its parameter: `d · Code`.
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_label(format!("{name} · {}", tr(lang, "code_panel")));
+    });
+    let response = response.on_hover_text(name);
     (response.changed() && value != number.value).then(|| Edit {
         key: bound.key.clone(),
         component: bound.component,

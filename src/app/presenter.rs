@@ -1,5 +1,6 @@
 //! Presenter mode, for a projector: a light, high-contrast look with text twice the size,
-//! one view large and, beside it, the chain it shows with its matrix. Everything is on the
+//! one view large and, beside it, the chain it shows with its matrix (or, with the bar's
+//! "Code", the code that draws it). Everything is on the
 //! keyboard (← → step, digits presets, space play, F full screen, Esc leave) and a legend at
 //! the foot says so.
 
@@ -85,7 +86,15 @@ impl LousaApp {
                 }
                 ui.vertical(|ui| {
                     ui.set_width(side);
-                    self.presenter_numbers(ui, &report);
+                    if self.code.is_some() {
+                        // The code beside the view, in place of the chain (`code=` or the
+                        // bar's "Code").
+                        egui::ScrollArea::both()
+                            .id_salt("presenter_code")
+                            .show(ui, |ui| self.code_panel(ui, &report));
+                    } else {
+                        self.presenter_numbers(ui, &report);
+                    }
                 });
             });
         });
@@ -147,6 +156,15 @@ impl LousaApp {
                             }
                         }
                     });
+            }
+            if ui
+                .selectable_label(self.code.is_some(), tr(lang, "code_panel"))
+                .clicked()
+            {
+                self.code = match self.code {
+                    Some(_) => None,
+                    None => Some(crate::code::Flavor::Gl),
+                };
             }
             if ui.button(tr(lang, "present_fullscreen")).clicked() {
                 self.toggle_fullscreen(ui.ctx());

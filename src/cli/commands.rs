@@ -281,12 +281,28 @@ pub fn matrices_json(
     let warnings: Vec<String> = warnings.iter().map(|w| warning_text(lang, w)).collect();
     let mut json = report.to_json(lesson.id(), &lesson.state_query(), &warnings);
     let aspect = size[0] as f32 / size[1].max(1) as f32;
+    let scene = lesson.scene(lang);
     let views: Vec<serde_json::Value> = lesson
         .views(lang)
         .iter()
         .map(|view| {
             let entries = camera_entries(view, aspect, lang);
+            let shown = |layers: u32| layers & view.layers != 0;
+            let models: Vec<_> = scene
+                .meshes
+                .iter()
+                .filter(|m| shown(m.layers))
+                .map(|m| rows_of(&m.world_from_object))
+                .collect();
+            let shadow_models: Vec<_> = scene
+                .shadows
+                .iter()
+                .filter(|s| shown(s.layers))
+                .map(|s| rows_of(&(s.shadow_from_world * s.world_from_object)))
+                .collect();
             serde_json::json!({
+                "models": models,
+                "shadow_models": shadow_models,
                 "id": view.id,
                 "title": view.title,
                 "aspect": aspect,

@@ -71,6 +71,10 @@ canvas {{ width: 100%; height: auto; aspect-ratio: {CANVAS_WIDTH} / {height}; di
 <h1>{title}</h1>
 <canvas id="view" width="{CANVAS_WIDTH}" height="{height}"></canvas>
 <p id="error" role="alert"></p>
+<details>
+<summary>{code_summary}</summary>
+<pre>{code_shown}</pre>
+</details>
 </main>
 <script>
 // {meshes_comment}
@@ -90,6 +94,8 @@ const MESHES = {meshes};
         meshes_comment = crate::code::say(lang, "code_page_meshes"),
         meshes = meshes_json(scene, view),
         runner = runner(background),
+        code_summary = crate::code::say(lang, "code_page_summary"),
+        code_shown = escape(&listing.text()),
     );
     html
 }
@@ -104,7 +110,7 @@ fn runner(background: glam::Vec3) -> String {
         r#"(function () {{
   const canvas = document.getElementById("view");
   const say = (text) => {{ document.getElementById("error").textContent = text; console.error(text); }};
-  const gl = canvas.getContext("webgl2");
+  const gl = canvas.getContext("webgl2", {{ stencil: true }});
   if (!gl) {{ say("WebGL2 is not available in this browser."); return; }}
   function shader(type, source) {{
     const s = gl.createShader(type);
@@ -143,7 +149,7 @@ fn runner(background: glam::Vec3) -> String {
     }};
     gl.viewport(0, 0, canvas.width, canvas.height);
     gl.clearColor({r}, {g}, {b}, 1.0);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     gl.enable(gl.DEPTH_TEST);
     drawScene(gl, program, meshes);
     const error = gl.getError();

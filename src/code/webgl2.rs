@@ -243,6 +243,10 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
         return;
     };
     w.comment(say(lang, "code_shadow_pass"));
+    w.comment(say(lang, "code_shadow_stencil"));
+    w.code("gl.enable(gl.STENCIL_TEST);");
+    w.code("gl.stencilFunc(gl.EQUAL, 0, 0xff);");
+    w.code("gl.stencilOp(gl.KEEP, gl.KEEP, gl.INCR);");
     w.code("gl.enable(gl.POLYGON_OFFSET_FILL);");
     w.code("gl.polygonOffset(-1.0, -1.0);");
     w.code("gl.enable(gl.BLEND);");
@@ -273,6 +277,7 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
     }
     w.code("gl.disable(gl.BLEND);");
     w.code("gl.disable(gl.POLYGON_OFFSET_FILL);");
+    w.code("gl.disable(gl.STENCIL_TEST);");
 }
 
 /// How many passes the shadows take (one per light sample).

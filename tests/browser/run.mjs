@@ -10,6 +10,7 @@
 // LOUSA_SHOTS=<dir> keeps every screenshot the checks look at (for debugging a failure).
 
 import { chromium } from "playwright-core";
+import { codePageTests } from "./code_page.mjs";
 import { PNG } from "pngjs";
 import http from "node:http";
 import fs from "node:fs";
@@ -782,6 +783,7 @@ await test("a GPU context that does not come back offers a reload", async () => 
 });
 
 await context.close();
+await codePageTests({ test, assert, browser, decode });
 await browser.close();
 
 await test("a browser without WebGL2 (and without WebGPU) gets an explanation", async () => {

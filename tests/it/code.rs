@@ -377,3 +377,44 @@ fn a_number_set_in_the_code_changes_the_state_and_the_code_follows() {
     let warnings = lousa::lesson::fields::set_number(perspective.as_mut(), "zz", None, 1.0);
     assert_eq!(warnings.len(), 1);
 }
+
+/// The text of the template string `const NAME = \`…\`;` in a listing.
+fn shader(text: &str, name: &str) -> String {
+    let start = text
+        .find(&format!("const {name} = `"))
+        .unwrap_or_else(|| panic!("no {name} in\n{text}"));
+    let rest = &text[start..];
+    let open = rest.find('`').expect("the opening backtick") + 1;
+    let close = rest[open..].find('`').expect("the closing backtick");
+    rest[open..open + close].to_owned()
+}
+
+#[test]
+fn the_webgl2_shaders_compile_as_glsl_es_3_00() {
+    let dir = std::env::temp_dir().join(format!("lousa-glsl-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    for lesson in registry() {
+        for lang in Language::ALL {
+            let text = lesson.code(Flavor::WebGl2, lang, ASPECT).text();
+            for (name, stage) in [("VERTEX_SHADER", "vert"), ("FRAGMENT_SHADER", "frag")] {
+                let source = shader(&text, name);
+                assert!(source.starts_with("#version 300 es\n"), "{source}");
+                let file = dir.join(format!("{}-{}.{stage}", lesson.id(), lang.code()));
+                std::fs::write(&file, &source).expect("the shader written");
+                let output = std::process::Command::new("glslangValidator")
+                    .arg(&file)
+                    .output()
+                    .expect(
+                        "glslangValidator runs (Debian's glslang-tools; `cargo xtask test` installs it)",
+                    );
+                assert!(
+                    output.status.success(),
+                    "{} {name} does not compile:\n{}\n{source}",
+                    lesson.id(),
+                    String::from_utf8_lossy(&output.stdout)
+                );
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

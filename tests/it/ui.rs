@@ -962,3 +962,52 @@ fn the_space_key_in_a_lesson_with_nothing_to_play_starts_nothing() {
         "space kept the shading lesson asking for frames"
     );
 }
+
+/// The Code panel: `code=gl` opens it, a number typed (or dragged) in the code changes the
+/// lesson and the link, the code follows a handle dragged in a view, the flavour switch
+/// changes the code and the link, and the panel closes from its header.
+#[test]
+fn the_code_panel_s_numbers_drive_the_lesson_and_follow_the_views() {
+    let mut harness = harness("#perspective?d=-2&code=gl");
+    harness.run();
+    assert!(harness
+        .query_by_label_contains("glMultMatrixf(M);")
+        .is_some());
+    harness.get_by_label("d · Código").set_value_accesskit(-3.5);
+    harness.run();
+    let link = harness.state_mut().current_link();
+    assert!(
+        link.contains("d=-3.5&") && link.contains("code=gl"),
+        "{link}"
+    );
+    // M's fourth row is (0, 0, 1/d, 0): the code's array shows 1/d = −0.2857.
+    assert!(harness.query_by_label_contains("-0.2857").is_some());
+    // p dragged in the world view: the code's p follows.
+    harness
+        .state_mut()
+        .lesson_mut()
+        .drag_handle(0, glam::Vec3::new(1.25, 0.5, -4.0));
+    harness.run();
+    let p_x: Vec<_> = harness
+        .query_all_by_label("p[0] · Código")
+        .map(|n| n.accesskit_node().numeric_value())
+        .collect();
+    assert!(
+        p_x.len() >= 2 && p_x.iter().all(|v| *v == Some(1.25)),
+        "{p_x:?}"
+    );
+    // The panel starts below the views: scrolled to, as a student scrolls to it.
+    harness.get_by_label("WebGL2 + GLSL").scroll_to_me();
+    harness.run();
+    harness.get_by_label("WebGL2 + GLSL").click();
+    harness.run();
+    assert!(harness
+        .query_by_label_contains("const VERTEX_SHADER = `#version 300 es")
+        .is_some());
+    assert!(harness.state_mut().current_link().contains("code=webgl2"));
+    harness.get_by_label("Código").scroll_to_me();
+    harness.run();
+    harness.get_by_label("Código").click();
+    harness.run();
+    assert!(!harness.state_mut().current_link().contains("code="));
+}

@@ -187,6 +187,11 @@ fn install_deps_and(extra: &[&'static str]) -> Result {
     if !have("pdflatex") {
         missing.extend(["texlive-latex-base", "texlive-latex-recommended"]);
     }
+    // The Code panel's GLSL ES 3.00 is compiled by the Khronos reference compiler (naga's
+    // GLSL front end takes only desktop GLSL 440+).
+    if !have("glslangValidator") {
+        missing.push("glslang-tools");
+    }
     missing.extend(extra.iter().copied().filter(|tool| !have(tool)));
     if !missing.is_empty() {
         let sudo = if Command::new("id")
