@@ -202,6 +202,27 @@ impl Writer {
         self.line(Vec::new());
     }
 
+    /// Lines of source text as they are (four spaces an indent level), where a line
+    /// `// @key` is a comment and a trailing `  // @key` comments the code before it, each
+    /// comment the text `comment` gives for its key (a catalog's, in the lesson's language).
+    pub fn source(&mut self, text: &str, comment: impl Fn(&str) -> String) {
+        let outer = self.indent;
+        for line in text.lines() {
+            let trimmed = line.trim_start();
+            self.indent = outer + (line.len() - trimmed.len()) / 4;
+            if let Some(key) = trimmed.strip_prefix("// @") {
+                self.comment(comment(key.trim()));
+            } else if let Some((code, key)) = trimmed.split_once("  // @") {
+                self.commented(vec![Piece::Code(code.to_owned())], comment(key.trim()));
+            } else if trimmed.is_empty() {
+                self.blank();
+            } else {
+                self.code(trimmed);
+            }
+        }
+        self.indent = outer;
+    }
+
     /// Lines written inside `inner` are indented one level more.
     pub fn indented(&mut self, inner: impl FnOnce(&mut Self)) {
         self.indent += 1;

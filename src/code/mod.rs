@@ -126,6 +126,35 @@ pub fn declare(w: &mut Writer, flavor: Flavor, name: &str, value: Vec<Piece>, co
     w.commented(pieces, comment);
 }
 
+/// [`declare`] of the parameter `name` (its value bound to its key), with the lesson's
+/// catalog text `code_<name>` as the comment.
+pub fn declare_param(
+    w: &mut Writer,
+    flavor: Flavor,
+    t: crate::i18n::Text,
+    name: &str,
+    value: Vec<Piece>,
+) {
+    declare(w, flavor, name, value, t.get(&format!("code_{name}")));
+}
+
+/// [`declare_param`] of a number.
+pub fn declare_scalar(
+    w: &mut Writer,
+    flavor: Flavor,
+    t: crate::i18n::Text,
+    (name, value, decimals): (&str, f32, usize),
+    key: &str,
+) {
+    declare_param(
+        w,
+        flavor,
+        t,
+        name,
+        vec![listing::param(value, decimals, key, None)],
+    );
+}
+
 /// A shell text for code comments (`code_*` keys of shell.toml).
 pub fn say(lang: Language, key: &'static str) -> &'static str {
     tr(lang, key)

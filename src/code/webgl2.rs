@@ -61,146 +61,30 @@ pub fn upload_vec3(w: &mut Writer, uniform: &str, v: Vec3, decimals: usize) {
 /// The Phong model both shaders carry (GLSL has no include): ambient + Σ attenuation ·
 /// spot · I · (kd (l·n) + ks (r·v)^α) in world coordinates, as the app's renderer computes
 /// it, for at most [`MAX_LIGHTS`] lights.
-fn phong_function(w: &mut Writer, lang: Language) {
-    w.code(format!("const int MAX_LIGHTS = {MAX_LIGHTS};"));
-    w.code("uniform vec3 uAmbient;");
-    w.comment(say(lang, "code_eye_uniform"));
-    w.code("uniform vec4 uEye;");
-    w.code("uniform int uLightCount;");
-    w.comment(say(lang, "code_light_uniforms"));
-    w.code("uniform vec4 uLightPosition[MAX_LIGHTS];");
-    w.code("uniform vec3 uLightColor[MAX_LIGHTS];");
-    w.code("uniform vec3 uLightAttenuation[MAX_LIGHTS];");
-    w.code("uniform vec4 uSpot[MAX_LIGHTS];");
-    w.code("uniform float uSpotExponent[MAX_LIGHTS];");
-    w.code("uniform vec3 uKa;");
-    w.code("uniform vec3 uKd;");
-    w.code("uniform vec3 uKs;");
-    w.code("uniform float uShininess;");
-    w.code("vec3 phong(vec3 p, vec3 n) {");
-    w.indented(|w| {
-        w.code("vec3 color = uKa * uAmbient;");
-        w.code("vec3 v = uEye.w > 0.5 ? normalize(uEye.xyz - p) : normalize(uEye.xyz);");
-        w.code("for (int i = 0; i < MAX_LIGHTS; i++) {");
-        w.indented(|w| {
-            w.code("if (i >= uLightCount) break;");
-            w.code("vec3 l = normalize(uLightPosition[i].xyz);");
-            w.code("float factor = 1.0;");
-            w.code("if (uLightPosition[i].w > 0.5) {");
-            w.indented(|w| {
-                w.comment(say(lang, "code_attenuation"));
-                w.code("vec3 toLight = uLightPosition[i].xyz - p;");
-                w.code("float d = length(toLight);");
-                w.code("l = toLight / max(d, 1e-6);");
-                w.code("vec3 k = uLightAttenuation[i];");
-                w.code("factor = 1.0 / max(k.x + k.y * d + k.z * d * d, 1e-6);");
-            });
-            w.code("}");
-            w.code("if (uSpot[i].w > -1.5) {");
-            w.indented(|w| {
-                w.comment(say(lang, "code_spot"));
-                w.code("float cosAngle = dot(-l, normalize(uSpot[i].xyz));");
-                w.code(
-                    "factor = cosAngle < uSpot[i].w ? 0.0 : factor * pow(max(cosAngle, 1e-6), uSpotExponent[i]);",
-                );
-            });
-            w.code("}");
-            w.code("float lDotN = max(dot(l, n), 0.0);");
-            w.code("float specular = 0.0;");
-            w.code("if (lDotN > 0.0) {");
-            w.indented(|w| {
-                w.code("vec3 r = reflect(-l, n);");
-                w.code("specular = pow(max(dot(r, v), 1e-6), max(uShininess, 1e-3));");
-            });
-            w.code("}");
-            w.code("color += factor * uLightColor[i] * (uKd * lDotN + uKs * specular);");
-        });
-        w.code("}");
-        w.code("return color;");
-    });
-    w.code("}");
+const PHONG: &str = include_str!("glsl/phong.glsl");
+/// `gl_Position = P · V · M · p`, the normal through the normal matrix, and Gouraud's
+/// colour (the lighting at the vertex) when the object is lit that way.
+const VERTEX: &str = include_str!("glsl/vertex.glsl");
+/// The colour as it is (unlit), Gouraud's interpolated colour, or the Phong model per
+/// fragment with the flat normal (flat) or the interpolated one (Phong).
+const FRAGMENT: &str = include_str!("glsl/fragment.glsl");
+
+/// A shader's text with the Phong model put in and its comments in `lang`.
+fn shader(w: &mut Writer, lang: Language, text: &str) {
+    let text = text
+        .replace("{PHONG}", PHONG.trim_end())
+        .replace("{MAX_LIGHTS}", &MAX_LIGHTS.to_string());
+    w.source(&text, |key| crate::i18n::shell().get(lang, key).to_owned());
 }
 
-/// The vertex shader: `gl_Position = P · V · M · p`, the normal through the normal matrix,
-/// and Gouraud's colour (the lighting at the vertex) when the object is lit that way.
+/// `const VERTEX_SHADER = \`…\`;`
 pub fn vertex_shader(w: &mut Writer, lang: Language) {
-    w.code("const VERTEX_SHADER = `#version 300 es");
-    w.code("uniform mat4 uP;");
-    w.code("uniform mat4 uV;");
-    w.code("uniform mat4 uM;");
-    w.comment(say(lang, "code_mode_uniform"));
-    w.code("uniform int uMode;");
-    phong_function(w, lang);
-    w.code("in vec3 aPosition;");
-    w.code("in vec3 aNormal;");
-    w.code("out vec3 vPosition;");
-    w.code("out vec3 vNormal;");
-    w.code("out vec3 vGouraud;");
-    w.code("void main() {");
-    w.indented(|w| {
-        w.code("vec4 world = uM * vec4(aPosition, 1.0);");
-        w.commented(
-            vec![code("gl_Position = uP * uV * uM * vec4(aPosition, 1.0);")],
-            say(lang, "code_gl_position"),
-        );
-        w.code("vPosition = world.xyz / (abs(world.w) < 1e-6 ? 1e-6 : world.w);");
-        w.commented(
-            vec![code("vNormal = mat3(transpose(inverse(uM))) * aNormal;")],
-            say(lang, "code_normal_matrix"),
-        );
-        w.commented(
-            vec![code(
-                "vGouraud = uMode == 2 ? phong(vPosition, normalize(vNormal)) : vec3(0.0);",
-            )],
-            say(lang, "code_gouraud"),
-        );
-    });
-    w.code("}`;");
+    shader(w, lang, VERTEX);
 }
 
-/// The fragment shader: the colour as it is (unlit), Gouraud's interpolated colour, or the
-/// Phong model per fragment with the flat normal (flat) or the interpolated one (Phong).
+/// `const FRAGMENT_SHADER = \`…\`;`
 pub fn fragment_shader(w: &mut Writer, lang: Language) {
-    w.code("const FRAGMENT_SHADER = `#version 300 es");
-    w.code("precision highp float;");
-    w.code("precision highp int;");
-    w.code("uniform int uMode;");
-    w.code("uniform float uOpacity;");
-    phong_function(w, lang);
-    w.code("in vec3 vPosition;");
-    w.code("in vec3 vNormal;");
-    w.code("in vec3 vGouraud;");
-    w.code("out vec4 fragColor;");
-    w.code("void main() {");
-    w.indented(|w| {
-        w.code("vec3 color = uKd;");
-        w.code("if (uMode == 2) {");
-        w.indented(|w| {
-            w.code("color = vGouraud;");
-        });
-        w.code("} else if (uMode == 1 || uMode == 3) {");
-        w.indented(|w| {
-            w.code("vec3 n = normalize(gl_FrontFacing ? vNormal : -vNormal);");
-            w.code("if (uMode == 1) {");
-            w.indented(|w| {
-                w.comment(say(lang, "code_flat"));
-                w.code("n = normalize(cross(dFdx(vPosition), dFdy(vPosition)));");
-                w.code("vec3 toEye = uEye.w > 0.5 ? uEye.xyz - vPosition : uEye.xyz;");
-                w.code("if (dot(n, toEye) < 0.0) n = -n;");
-            });
-            w.code("}");
-            w.comment(say(lang, "code_phong"));
-            w.code("color = phong(vPosition, n);");
-        });
-        w.code("}");
-        w.commented(
-            vec![code(
-                "fragColor = vec4(pow(max(color, 0.0), vec3(1.0 / 2.2)), uOpacity);",
-            )],
-            say(lang, "code_srgb"),
-        );
-    });
-    w.code("}`;");
+    shader(w, lang, FRAGMENT);
 }
 
 /// `function drawScene(gl, program, meshes) { … }`: the world view's P and V, then every

@@ -6,10 +6,10 @@ use super::math::{factors, Planes};
 use super::state::{Mode, ASPECT, FAR, FOVY, NEAR};
 use super::Frustum;
 use crate::code::listing::{call, code, param};
-use crate::code::{declare, gl, lesson_listing, say, Flavor, Listing, Writer};
+use crate::code::{declare_param, gl, lesson_listing, say, Flavor, Listing, Writer};
 use crate::i18n::Language;
 use crate::lesson::{Code, Lesson};
-use crate::lessons::ortho::code::{box_factors, plane_params};
+use crate::lessons::ortho::code::{box_factors, plane_params, projection};
 use crate::lessons::ortho::math::Volume;
 
 impl Code for Frustum {
@@ -34,67 +34,49 @@ impl Code for Frustum {
             w.comment(t.get("code_title"));
             match self.mode {
                 Mode::Planes => {
-                    declare(
+                    declare_param(
                         w,
                         flavor,
+                        t,
                         "planes",
                         plane_params(&as_volume(&planes), true),
-                        t.get("code_planes"),
                     );
                 }
                 Mode::FieldOfView => {
-                    declare(
-                        w,
-                        flavor,
-                        "perspective",
-                        perspective_args(),
-                        t.get("code_perspective"),
-                    );
+                    declare_param(w, flavor, t, "perspective", perspective_args());
                 }
             }
         };
         let body = |w: &mut Writer, _: &crate::scene::View| {
-            w.code("glMatrixMode(GL_PROJECTION);");
-            w.code("glLoadIdentity();");
             let Ok(f) = frustum else {
+                w.code("glMatrixMode(GL_PROJECTION);");
+                w.code("glLoadIdentity();");
                 w.comment(say(lang, "code_undefined"));
                 return;
             };
-            w.code("#ifdef FACTOR_BY_FACTOR");
-            box_factors(w, t, &f.box_after_division());
-            if let Ok([_, _, n]) = factors(&f) {
-                w.applying("N", |w| gl::mult_matrix(w, lang, "N", &n));
-            }
-            w.code("#else");
-            let gl_frustum = call(
-                "glFrustum",
-                plane_params(&as_volume(&f), self.mode == Mode::Planes),
-            );
-            match self.mode {
-                Mode::Planes => {
+            let by_factor = |w: &mut Writer| {
+                box_factors(w, t, &f.box_after_division());
+                if let Ok([_, _, n]) = factors(&f) {
+                    w.applying("N", |w| gl::mult_matrix(w, lang, "N", &n));
+                }
+            };
+            let bound = self.mode == Mode::Planes;
+            let by_call = |w: &mut Writer| {
+                let gl_frustum = call("glFrustum", plane_params(&as_volume(&f), bound));
+                if bound {
                     w.commented(gl_frustum, t.get("code_gl_frustum"));
+                    return;
                 }
-                Mode::FieldOfView => {
-                    w.commented(
-                        call("gluPerspective", perspective_args()),
-                        t.get("code_glu_perspective"),
-                    );
-                    let mut same: String = "    ".to_owned();
-                    same += &crate::code::Line {
-                        pieces: gl_frustum,
-                        ..Default::default()
-                    }
-                    .code_text();
-                    w.comment(t.get("code_same_as").replace("{call}", same.trim()));
+                let perspective = call("gluPerspective", perspective_args());
+                w.commented(perspective, t.get("code_glu_perspective"));
+                let same = crate::code::Line {
+                    pieces: gl_frustum,
+                    ..Default::default()
                 }
-            }
-            w.code("#endif");
-            w.code("glMatrixMode(GL_MODELVIEW);");
-            w.commented(
-                vec![code("glLoadIdentity();")],
-                say(lang, "code_eye_at_origin"),
-            );
-            w.code("drawCubes();");
+                .code_text();
+                w.comment(t.get("code_same_as").replace("{call}", &same));
+            };
+            projection(w, lang, &by_factor, &by_call, &|_| {}, "drawCubes();");
         };
         lesson_listing(self, flavor, lang, aspect, &header, &body)
     }

@@ -9,7 +9,7 @@ use super::math::Instance;
 use super::state::{Model, Part, ANGLE, OFFSET, RADIUS, START};
 use super::Instances;
 use crate::code::listing::{call, code, num, param, Piece};
-use crate::code::{declare, gl, lesson_listing, Flavor, Listing, Writer};
+use crate::code::{declare_scalar, gl, lesson_listing, Flavor, Listing, Writer};
 use crate::i18n::{Language, Text};
 use crate::lesson::{Code, Lesson};
 
@@ -151,19 +151,13 @@ impl Code for Instances {
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
             if self.part == Part::Car {
-                declare(
+                declare_scalar(w, flavor, t, ("r", self.wheel_radius, 2), RADIUS.key);
+                declare_scalar(
                     w,
                     flavor,
-                    "r",
-                    vec![param(self.wheel_radius, 2, RADIUS.key, None)],
-                    t.get("code_r"),
-                );
-                declare(
-                    w,
-                    flavor,
-                    "theta",
-                    vec![param(self.wheel_angle_deg, 1, ANGLE.0.key, None)],
-                    t.get("code_theta"),
+                    t,
+                    ("theta", self.wheel_angle_deg, 1),
+                    ANGLE.0.key,
                 );
             }
         };

@@ -6,7 +6,7 @@ use super::math::{to_centre, to_cube, Volume};
 use super::state::{BOTTOM, FAR, LEFT, NEAR, RIGHT, TOP};
 use super::Ortho;
 use crate::code::listing::{call, code, num, param, Piece};
-use crate::code::{declare, lesson_listing, say, Flavor, Listing, Writer};
+use crate::code::{declare_param, lesson_listing, say, Flavor, Listing, Writer};
 use crate::i18n::{Language, Text};
 use crate::lesson::{Code, Lesson};
 
@@ -19,40 +19,58 @@ impl Code for Ortho {
         let v = self.volume;
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
-            declare(
-                w,
-                flavor,
-                "planes",
-                plane_params(&v, true),
-                t.get("code_planes"),
-            );
+            declare_param(w, flavor, t, "planes", plane_params(&v, true));
         };
         let body = |w: &mut Writer, _: &crate::scene::View| {
-            w.code("glMatrixMode(GL_PROJECTION);");
-            w.code("glLoadIdentity();");
-            w.code("#ifdef FACTOR_BY_FACTOR");
-            w.applying("M_orth", |w| {
+            let by_factor = |w: &mut Writer| {
+                m_orth(w, t);
+                box_factors(w, t, &v);
+            };
+            let by_call = |w: &mut Writer| {
                 w.commented(
-                    call("glScalef", vec![num(1.0, 1), num(1.0, 1), num(0.0, 1)]),
-                    t.get("code_m_orth"),
+                    call("glOrtho", plane_params(&v, true)),
+                    t.get("code_gl_ortho"),
                 );
-            });
-            box_factors(w, t, &v);
-            w.code("#else");
-            w.commented(
-                call("glOrtho", plane_params(&v, true)),
-                t.get("code_gl_ortho"),
-            );
-            w.code("#endif");
-            w.code("glMatrixMode(GL_MODELVIEW);");
-            w.commented(
-                vec![code("glLoadIdentity();")],
-                say(lang, "code_eye_at_origin"),
-            );
-            w.code("drawCubes();");
+            };
+            projection(w, lang, &by_factor, &by_call, &|_| {}, "drawCubes();");
         };
         lesson_listing(self, flavor, lang, aspect, &header, &body)
     }
+}
+
+/// The projection stack of a normalization: made factor by factor (`#ifdef
+/// FACTOR_BY_FACTOR`) or with OpenGL's one call, then `after` (what follows the call: the
+/// oblique shear), and the scene drawn with the eye at the origin.
+pub(crate) fn projection(
+    w: &mut Writer,
+    lang: Language,
+    by_factor: &dyn Fn(&mut Writer),
+    by_call: &dyn Fn(&mut Writer),
+    after: &dyn Fn(&mut Writer),
+    draw: &str,
+) {
+    w.code("glMatrixMode(GL_PROJECTION);");
+    w.code("glLoadIdentity();");
+    w.code("#ifdef FACTOR_BY_FACTOR");
+    by_factor(w);
+    w.code("#else");
+    by_call(w);
+    w.code("#endif");
+    after(w);
+    w.code("glMatrixMode(GL_MODELVIEW);");
+    w.commented(
+        vec![code("glLoadIdentity();")],
+        say(lang, "code_eye_at_origin"),
+    );
+    w.code(draw);
+}
+
+/// M_orth as the call that makes it: `glScalef(1, 1, 0)` flattens z.
+pub(crate) fn m_orth(w: &mut Writer, t: Text) {
+    w.applying("M_orth", |w| {
+        let flatten = [1.0, 1.0, 0.0].map(|c| num(c, 1)).to_vec();
+        w.commented(call("glScalef", flatten), t.get("code_m_orth"));
+    });
 }
 
 /// The six planes as numbers bound to their keys (`l` … `f`, the lesson's parameters when

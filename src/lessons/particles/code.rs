@@ -10,7 +10,9 @@ use super::state::{
 };
 use super::Particles;
 use crate::code::listing::{code, param};
-use crate::code::{declare, gl, lesson_listing, vector_param, Flavor, Listing, Writer};
+use crate::code::{
+    declare, declare_scalar, gl, lesson_listing, vector_param, Flavor, Listing, Writer,
+};
 use crate::i18n::{Language, Text};
 use crate::lesson::{Code, Lesson};
 
@@ -137,13 +139,7 @@ fn step(w: &mut Writer, t: Text, flavor: Flavor, integrator: Integrator) {
 
 /// The terms' constants, each bound to its parameter.
 fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
-    declare(
-        w,
-        flavor,
-        "dt",
-        vec![param(c.dt, 3, DT.key, None)],
-        t.get("code_dt"),
-    );
+    declare_scalar(w, flavor, t, ("dt", c.dt, 3), DT.key);
     if let Some(g) = c.gravity {
         declare(
             w,

@@ -5,8 +5,10 @@
 use super::math::simple_perspective;
 use super::state::{D, O, P};
 use super::Perspective;
-use crate::code::listing::{call, code, param};
-use crate::code::{declare, gl, lesson_listing, say, vector_param, Flavor, Listing, Writer};
+use crate::code::listing::{call, code};
+use crate::code::{
+    declare_param, declare_scalar, gl, lesson_listing, say, vector_param, Flavor, Listing, Writer,
+};
 use crate::i18n::Language;
 use crate::lesson::{Code, Lesson};
 
@@ -15,28 +17,10 @@ impl Code for Perspective {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
-            declare(
-                w,
-                flavor,
-                "d",
-                vec![param(self.d, 2, D.key, None)],
-                t.get("code_d"),
-            );
-            declare(
-                w,
-                flavor,
-                "p",
-                vector_param(self.p, 2, P.key),
-                t.get("code_p"),
-            );
+            declare_scalar(w, flavor, t, ("d", self.d, 2), D.key);
+            declare_param(w, flavor, t, "p", vector_param(self.p, 2, P.key));
             if self.show_cube {
-                declare(
-                    w,
-                    flavor,
-                    "o",
-                    vector_param(self.cube_center, 2, O.key),
-                    t.get("code_o"),
-                );
+                declare_param(w, flavor, t, "o", vector_param(self.cube_center, 2, O.key));
             }
         };
         let body = |w: &mut Writer, view: &crate::scene::View| {
@@ -46,30 +30,25 @@ impl Code for Perspective {
                 w.comment(say(lang, "code_undefined"));
                 return;
             };
-            if self.show_cube {
-                w.comment(t.get("code_cube"));
+            // The cube at o, turned 30° about y (what `world_from_cube` is).
+            let cube = |w: &mut Writer| {
                 w.code("glPushMatrix();");
-                w.line(call(
-                    "glTranslatef",
-                    vector_param(self.cube_center, 2, O.key),
-                ));
+                let at = vector_param(self.cube_center, 2, O.key);
+                w.line(call("glTranslatef", at));
                 w.code("glRotatef(30.0, 0.0, 1.0, 0.0);");
                 w.code("drawCube();");
                 w.code("glPopMatrix();");
+            };
+            if self.show_cube {
+                w.comment(t.get("code_cube"));
+                cube(w);
                 w.blank();
             }
             w.comment(t.get("code_image"));
             w.code("glPushMatrix();");
             w.applying("M", |w| gl::mult_matrix(w, lang, "M", &m));
             if self.show_cube {
-                w.code("glPushMatrix();");
-                w.line(call(
-                    "glTranslatef",
-                    vector_param(self.cube_center, 2, O.key),
-                ));
-                w.code("glRotatef(30.0, 0.0, 1.0, 0.0);");
-                w.code("drawCube();");
-                w.code("glPopMatrix();");
+                cube(w);
             }
             w.code("glBegin(GL_POINTS);");
             w.line(

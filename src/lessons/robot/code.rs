@@ -6,7 +6,7 @@ use super::math::{BASE_HEIGHT, LOWER_LENGTH};
 use super::state::{PHI, PSI, THETA};
 use super::Robot;
 use crate::code::listing::{code, num, param, Line};
-use crate::code::{declare, gl, lesson_listing, Flavor, Listing, Writer};
+use crate::code::{declare_scalar, gl, lesson_listing, Flavor, Listing, Writer};
 use crate::i18n::Language;
 use crate::lesson::{Code, Lesson};
 
@@ -16,27 +16,9 @@ impl Code for Robot {
         let a = self.angles;
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
-            declare(
-                w,
-                flavor,
-                "theta",
-                vec![param(a.theta_deg, 1, THETA.key, None)],
-                t.get("code_theta"),
-            );
-            declare(
-                w,
-                flavor,
-                "phi",
-                vec![param(a.phi_deg, 1, PHI.key, None)],
-                t.get("code_phi"),
-            );
-            declare(
-                w,
-                flavor,
-                "psi",
-                vec![param(a.psi_deg, 1, PSI.key, None)],
-                t.get("code_psi"),
-            );
+            declare_scalar(w, flavor, t, ("theta", a.theta_deg, 1), THETA.key);
+            declare_scalar(w, flavor, t, ("phi", a.phi_deg, 1), PHI.key);
+            declare_scalar(w, flavor, t, ("psi", a.psi_deg, 1), PSI.key);
         };
         let body = |w: &mut Writer, view: &crate::scene::View| {
             gl::world_camera(w, lang, view, aspect);
@@ -44,31 +26,34 @@ impl Code for Robot {
             w.code("void display(void) {");
             w.indented(|w| {
                 w.applying("R_b", |w| {
-                    w.line(vec![
-                        code("glRotatef("),
-                        param(a.theta_deg, 1, THETA.key, None),
-                        code(", 0.0, 1.0, 0.0);"),
-                    ]);
+                    let theta = param(a.theta_deg, 1, THETA.key, None);
+                    w.line(vec![code("glRotatef("), theta, code(", 0.0, 1.0, 0.0);")]);
                 });
                 w.code("base();");
-                w.applying("T_lu", |w| {
-                    w.line(vec![
-                        code("glTranslatef(0.0, "),
-                        num(BASE_HEIGHT, 1),
-                        code(", 0.0);"),
-                    ]);
-                });
-                w.applying("R_lu", |w| self.arm_turn(w, t, a.phi_deg, PHI.key));
-                w.code("lowerArm();");
-                w.applying("T_uu", |w| {
-                    w.line(vec![
-                        code("glTranslatef(0.0, "),
-                        num(LOWER_LENGTH, 1),
-                        code(", 0.0);"),
-                    ]);
-                });
-                w.applying("R_uu", |w| self.arm_turn(w, t, a.psi_deg, PSI.key));
-                w.code("upperArm();");
+                let arms = [
+                    (
+                        "T_lu",
+                        BASE_HEIGHT,
+                        "R_lu",
+                        (a.phi_deg, PHI.key),
+                        "lowerArm();",
+                    ),
+                    (
+                        "T_uu",
+                        LOWER_LENGTH,
+                        "R_uu",
+                        (a.psi_deg, PSI.key),
+                        "upperArm();",
+                    ),
+                ];
+                for (lift, height, turn, (angle, key), part) in arms {
+                    w.applying(lift, |w| {
+                        let up = num(height, 1);
+                        w.line(vec![code("glTranslatef(0.0, "), up, code(", 0.0);")]);
+                    });
+                    w.applying(turn, |w| self.arm_turn(w, t, angle, key));
+                    w.code(part);
+                }
             });
             w.code("}");
         };

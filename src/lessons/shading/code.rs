@@ -9,7 +9,7 @@ use glam::Vec3;
 use super::lights::{LightKind, LightSetting};
 use super::Shading;
 use crate::code::listing::{call, code, param, Piece};
-use crate::code::{declare, gl, lesson_listing, vector_param, Flavor, Listing, Writer};
+use crate::code::{declare_param, gl, lesson_listing, vector_param, Flavor, Listing, Writer};
 use crate::i18n::{Language, Text};
 use crate::lesson::{Code, Lesson};
 use crate::scene::ShadingMode;
@@ -113,33 +113,15 @@ impl Code for Shading {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
-            declare(
+            declare_param(w, flavor, t, "ka", vector_param(self.ka, 2, "ka"));
+            declare_param(w, flavor, t, "kd", vector_param(self.kd, 2, "kd"));
+            declare_param(w, flavor, t, "ks", vector_param(self.ks, 2, "ks"));
+            declare_param(
                 w,
                 flavor,
-                "ka",
-                vector_param(self.ka, 2, "ka"),
-                t.get("code_ka"),
-            );
-            declare(
-                w,
-                flavor,
-                "kd",
-                vector_param(self.kd, 2, "kd"),
-                t.get("code_kd"),
-            );
-            declare(
-                w,
-                flavor,
-                "ks",
-                vector_param(self.ks, 2, "ks"),
-                t.get("code_ks"),
-            );
-            declare(
-                w,
-                flavor,
+                t,
                 "alpha",
                 vec![param(self.alpha, 1, "alpha", None)],
-                t.get("code_alpha"),
             );
         };
         let body = |w: &mut Writer, view: &crate::scene::View| {

@@ -9,7 +9,7 @@ use glam::Vec4;
 use super::state::{LIGHT, PLANE, SAMPLES};
 use super::Shadow;
 use crate::code::listing::{call, code, num, param, Piece};
-use crate::code::{declare, gl, lesson_listing, say, Flavor, Listing, Writer};
+use crate::code::{declare, declare_param, gl, lesson_listing, say, Flavor, Listing, Writer};
 use crate::i18n::Language;
 use crate::lesson::{Code, Lesson};
 
@@ -43,12 +43,12 @@ impl Code for Shadow {
                 vector4_param(self.light, LIGHT.key, false),
                 t.get("code_light"),
             );
-            declare(
+            declare_param(
                 w,
                 flavor,
+                t,
                 "plane",
                 vector4_param(self.plane, PLANE.key, true),
-                t.get("code_plane"),
             );
         };
         let body = |w: &mut Writer, view: &crate::scene::View| {
