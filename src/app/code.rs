@@ -29,7 +29,11 @@ impl LousaApp {
                 let flavor = self.code.unwrap_or(Flavor::Gl);
                 let listing = self.lesson().code(flavor, lang, self.aspect_of(WORLD_VIEW));
                 self.code_toolbar(ui, flavor, &listing);
-                ui.label(RichText::new(tr(lang, "code_hint")).color(palette::of(ui).secondary));
+                let mut hint = tr(lang, "code_hint").to_owned();
+                if !report.chains.is_empty() {
+                    hint = format!("{hint} {}", tr(lang, "code_hint_chain"));
+                }
+                ui.label(RichText::new(hint).color(palette::of(ui).secondary));
                 let factor = current_factor(report);
                 if let Some(edit) = show_listing(ui, &listing, factor.as_deref(), lang) {
                     let warnings = crate::lesson::fields::set_number(

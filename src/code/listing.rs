@@ -130,6 +130,9 @@ impl Line {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Listing {
     pub lines: Vec<Line>,
+    /// Values the standalone page defines before the code runs, as JavaScript constants
+    /// (`PARTICLES`: the particles' starting states); the panel does not show them.
+    pub data: Vec<(String, String)>,
 }
 
 impl Listing {
@@ -185,7 +188,10 @@ impl Writer {
     /// A line of code with a comment after it.
     pub fn commented(&mut self, pieces: Vec<Piece>, comment: impl Into<String>) -> &mut Line {
         let mut pieces = pieces;
-        pieces.push(Piece::Comment(comment.into()));
+        let comment = comment.into();
+        if !comment.is_empty() {
+            pieces.push(Piece::Comment(comment));
+        }
         self.line(pieces)
     }
 

@@ -79,7 +79,7 @@ canvas {{ width: 100%; height: auto; aspect-ratio: {CANVAS_WIDTH} / {height}; di
 <script>
 // {meshes_comment}
 const MESHES = {meshes};
-</script>
+{data}</script>
 <script>
 {code}
 </script>
@@ -93,6 +93,7 @@ const MESHES = {meshes};
         title = escape(title),
         meshes_comment = crate::code::say(lang, "code_page_meshes"),
         meshes = meshes_json(scene, view),
+        data = data_constants(listing),
         runner = runner(background),
         code_summary = crate::code::say(lang, "code_page_summary"),
         code_shown = escape(&listing.text()),
@@ -147,11 +148,47 @@ fn runner(background: glam::Vec3) -> String {
       gl.drawElements(gl.TRIANGLES, mesh.count, gl.UNSIGNED_INT, 0);
       gl.bindVertexArray(null);
     }};
-    gl.viewport(0, 0, canvas.width, canvas.height);
-    gl.clearColor({r}, {g}, {b}, 1.0);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
-    gl.enable(gl.DEPTH_TEST);
-    drawScene(gl, program, meshes);
+    const draw = () => {{
+      gl.viewport(0, 0, canvas.width, canvas.height);
+      gl.clearColor({r}, {g}, {b}, 1.0);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+      gl.enable(gl.DEPTH_TEST);
+      drawScene(gl, program, meshes);
+    }};
+    draw();
+    if (typeof PARTICLES !== "undefined" && typeof frame === "function") {{
+      // The listing's frame(elapsed) steps the particles; here they are drawn as points.
+      window.particles = [];
+      for (let i = 0; i + 5 < PARTICLES.length; i += 6) {{
+        window.particles.push({{ x: PARTICLES.slice(i, i + 3), v: PARTICLES.slice(i + 3, i + 6) }});
+      }}
+      const vao = gl.createVertexArray();
+      const buffer = gl.createBuffer();
+      const positions = new Float32Array(3 * particles.length);
+      const u = (name) => gl.getUniformLocation(program, name);
+      let last = performance.now();
+      const tick = (now) => {{
+        frame(Math.min((now - last) / 1000, 0.1));
+        last = now;
+        particles.forEach((p, i) => positions.set(p.x, 3 * i));
+        draw();
+        gl.bindVertexArray(vao);
+        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+        gl.bufferData(gl.ARRAY_BUFFER, positions, gl.DYNAMIC_DRAW);
+        gl.enableVertexAttribArray(0);
+        gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 0, 0);
+        gl.disableVertexAttribArray(1);
+        gl.vertexAttrib3f(1, 0.0, 1.0, 0.0);
+        gl.uniformMatrix4fv(u("uM"), false, new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]));
+        gl.uniform1i(u("uMode"), 0);
+        gl.uniform3f(u("uKd"), 0.1, 0.75, 0.9);
+        gl.uniform1f(u("uOpacity"), 1.0);
+        gl.drawArrays(gl.POINTS, 0, particles.length);
+        gl.bindVertexArray(null);
+        requestAnimationFrame(tick);
+      }};
+      requestAnimationFrame(tick);
+    }}
     const error = gl.getError();
     if (error !== gl.NO_ERROR) say("WebGL error " + error);
   }} catch (e) {{
@@ -162,6 +199,15 @@ fn runner(background: glam::Vec3) -> String {
         g = clear[1],
         b = clear[2],
     )
+}
+
+/// The listing's data as JavaScript constants, one a line.
+fn data_constants(listing: &Listing) -> String {
+    let mut text = String::new();
+    for (name, value) in &listing.data {
+        let _ = writeln!(text, "const {name} = {value};");
+    }
+    text
 }
 
 /// Every mesh the view shows (and the shadows' meshes), once each, as a JSON object by name.

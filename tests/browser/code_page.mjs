@@ -14,6 +14,7 @@ const CASES = [
   ["shadow", "light=1.5,5,1&step=3"],
   ["shading", "l1=point&l2=dir&l3=spot&l4=point&l4p=-3,2,1"],
   ["robot", ""],
+  ["particles", "n=3000&spring=0&gravity=1&ground=1&emit=box&ec=0,3,0&es=2"],
 ];
 
 /** Records every uniformMatrix4fv by its uniform's name, and every WebGL error. */
@@ -70,7 +71,10 @@ export async function codePageTests({ test, assert, browser, decode }) {
         await page.waitForTimeout(800);
         assert(errors.length === 0, `${lesson}: ${errors.join("; ")}`);
         assert((await page.textContent("#error")) === "", `${lesson}: the page says ${await page.textContent("#error")}`);
-        const uploads = await page.evaluate(() => window.__uploads);
+        const all = await page.evaluate(() => window.__uploads);
+        // The first frame: up to the second upload of P (the particles' page draws on).
+        const second = all.findIndex((u, i) => i > 0 && u.name === "uP");
+        const uploads = second > 0 ? all.slice(0, second) : all;
         assert(uploads.every((u) => u.transpose === false), `${lesson}: a matrix uploaded transposed`);
         const named = (name) => uploads.filter((u) => u.name === name).map((u) => u.values);
         close(named("uP")[0] ?? [], columnMajor(matrix("P")), `${lesson} P`);
@@ -95,6 +99,16 @@ export async function codePageTests({ test, assert, browser, decode }) {
         }
         const share = differing / (canvas.width * canvas.height);
         assert(share > 0.03, `${lesson}: the page's canvas is nearly one colour (${(share * 100).toFixed(1)} % differs)`);
+        if (lesson === "particles") {
+          await page.waitForTimeout(1000);
+          const later = decode(await page.locator("#view").screenshot());
+          let moved = 0;
+          for (let i = 0; i < canvas.data.length; i += 4) {
+            if (Math.abs(canvas.data[i] - later.data[i]) + Math.abs(canvas.data[i + 1] - later.data[i + 1]) + Math.abs(canvas.data[i + 2] - later.data[i + 2]) > 30) moved += 1;
+          }
+          assert(moved > 200, `particles: the listing's frame() did not move the points (${moved} pixels changed)`);
+          assert(second > 0, "particles: the page does not draw on");
+        }
         const aspect = canvas.width / canvas.height;
         assert(Math.abs(aspect - 4 / 3) < 0.02, `${lesson}: the canvas is ${canvas.width}×${canvas.height}, not the view's 4:3`);
         await page.close();

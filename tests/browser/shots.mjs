@@ -5,7 +5,9 @@
 //
 // Serves <dist dir> on 127.0.0.1 and writes <out dir>/<lesson>-<lang>-<width>x<height>.png.
 // LOUSA_SHOT_QUERY (e.g. "present=1") is added to every link; LOUSA_SHOT_SIZES="1280x720"
-// keeps only those sizes; LOUSA_SHOT_THEME=light opens the app in the light theme.
+// keeps only those sizes; LOUSA_SHOT_THEME=light opens the app in the light theme;
+// LOUSA_SHOT_SCROLL=<px> scrolls the views' column (the whole page on a phone) by that much
+// first (to see what lies below the views: the Code panel, the explanation).
 
 import { chromium } from "playwright-core";
 import http from "node:http";
@@ -70,6 +72,27 @@ try {
         { timeout: 60_000 },
       );
       await page.waitForTimeout(800);
+      if (process.env.LOUSA_SHOT_SCROLL && size.mobile) {
+        // One finger up the page, as a student scrolls (a swipe moves about 400 px).
+        const cdp = await context.newCDPSession(page);
+        for (let left = Number(process.env.LOUSA_SHOT_SCROLL); left > 0; left -= 400) {
+          const x = size.width * 0.5;
+          await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y: size.height * 0.75 }] });
+          for (let i = 1; i <= 8; i++) {
+            const y = size.height * 0.75 - (400 * i) / 8;
+            await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x, y }] });
+            await page.waitForTimeout(30);
+          }
+          await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+          await page.waitForTimeout(300);
+        }
+        await page.waitForTimeout(800);
+      } else if (process.env.LOUSA_SHOT_SCROLL) {
+        // Over the top of the views' column (a view itself takes the wheel to zoom).
+        await page.mouse.move(size.width * 0.3, 48);
+        await page.mouse.wheel(0, Number(process.env.LOUSA_SHOT_SCROLL));
+        await page.waitForTimeout(800);
+      }
       const file = path.join(outDir, `${lesson}-${lang}-${size.width}x${size.height}.png`);
       await page.screenshot({ path: file });
       console.log(file);

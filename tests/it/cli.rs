@@ -382,3 +382,59 @@ fn every_lessons_sheet_compiles_with_pdflatex_in_both_languages() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn code_prints_either_flavour_and_writes_the_page() {
+    let out = lousa(&["code", "frustum", "--state", "l=-1.5&r=0.5", "--lang", "en"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("glFrustum(-1.5, 0.5, -0.75, 0.75, 1.0, 6.0);"),
+        "{text}"
+    );
+    assert!(text.contains("// = S · T · N"), "English comments: {text}");
+    let out = lousa(&["code", "shading", "--flavor", "webgl2"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("const FRAGMENT_SHADER = `#version 300 es"),
+        "{text}"
+    );
+    assert!(
+        text.contains("// Phong: ilumina em cada fragmento"),
+        "Portuguese comments: {text}"
+    );
+    let dir = std::env::temp_dir().join(format!("lousa-code-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a folder");
+    let page = dir.join("shadow.html");
+    let page_arg = page.to_string_lossy().into_owned();
+    let out = lousa(&["code", "shadow", "--page", "--out", &page_arg]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = std::fs::read_to_string(&page).expect("the page");
+    assert!(
+        html.starts_with("<!doctype html>")
+            && html.contains("function drawScene(gl, program, meshes)")
+    );
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "the page fetches nothing"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    // `--page` needs `--out`; an unknown flavour or lesson is said so.
+    assert_eq!(lousa(&["code", "shadow", "--page"]).status.code(), Some(2));
+    assert_eq!(
+        lousa(&["code", "shadow", "--flavor", "vulkan"])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(lousa(&["code", "nope"]).status.code(), Some(1));
+}

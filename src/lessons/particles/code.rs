@@ -9,6 +9,8 @@ use super::state::{
     GRAVITY, RESTITUTION, STIFFNESS, VORTEX_AXIS, VORTEX_CENTER, VORTEX_STRENGTH,
 };
 use super::Particles;
+use glam::Vec3;
+
 use crate::code::listing::{code, param};
 use crate::code::{
     declare, declare_scalar, gl, lesson_listing, vector_param, Flavor, Listing, Writer,
@@ -137,25 +139,79 @@ fn step(w: &mut Writer, t: Text, flavor: Flavor, integrator: Integrator) {
     w.code("}");
 }
 
+/// `const vec3 name = { x, y, z };` (C) or `const name = [ x, y, z ];` (JavaScript).
+fn declare_vector(
+    w: &mut Writer,
+    flavor: Flavor,
+    name: &str,
+    value: Vec3,
+    key: &str,
+    comment: &str,
+) {
+    let (open, close) = match flavor {
+        Flavor::Gl => (format!("const vec3 {name} = {{ "), " };"),
+        Flavor::WebGl2 => (format!("const {name} = [ "), " ];"),
+    };
+    let mut pieces = vec![code(open)];
+    pieces.extend(vector_param(value, 2, key));
+    pieces.push(code(close));
+    w.commented(pieces, comment);
+}
+
+/// The vector helpers the step uses (and the attractor's and the vortex's terms when on).
+const C_HELPERS: &str = "typedef struct { float x, y, z; } vec3;
+typedef struct { vec3 x, v; } Particle;
+static vec3 vec(float x, float y, float z) { vec3 r = { x, y, z }; return r; }
+static vec3 add(vec3 a, vec3 b) { return vec(a.x + b.x, a.y + b.y, a.z + b.z); }
+static vec3 sub(vec3 a, vec3 b) { return vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+static vec3 scale(float s, vec3 a) { return vec(s * a.x, s * a.y, s * a.z); }
+static float dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static vec3 cross(vec3 a, vec3 b) { return vec(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
+static vec3 attract(vec3 x, vec3 p, float s, float eps) {  // @code_attractor
+    vec3 d = sub(p, x);
+    float r2 = dot(d, d) + eps * eps;
+    return scale(s / (r2 * sqrtf(r2)), d);
+}
+static vec3 swirl(vec3 x, vec3 c, vec3 axis, float s) {  // @code_vortex
+    vec3 n = scale(1.0f / sqrtf(dot(axis, axis)), axis);
+    vec3 r = sub(x, c);
+    vec3 across = sub(r, scale(dot(r, n), n));
+    return scale(s / (1.0f + dot(across, across)), cross(n, r));
+}
+";
+const JS_HELPERS: &str = "const vec = (x, y, z) => [x, y, z];
+const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const scale = (s, a) => [s * a[0], s * a[1], s * a[2]];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+function attract(x, p, s, eps) {  // @code_attractor
+    const d = sub(p, x);
+    const r2 = dot(d, d) + eps * eps;
+    return scale(s / (r2 * Math.sqrt(r2)), d);
+}
+function swirl(x, c, axis, s) {  // @code_vortex
+    const n = scale(1.0 / Math.sqrt(dot(axis, axis)), axis);
+    const r = sub(x, c);
+    const across = sub(r, scale(dot(r, n), n));
+    return scale(s / (1.0 + dot(across, across)), cross(n, r));
+}
+";
+
 /// The terms' constants, each bound to its parameter.
 fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
     declare_scalar(w, flavor, t, ("dt", c.dt, 3), DT.key);
     if let Some(g) = c.gravity {
-        declare(
-            w,
-            flavor,
-            "g",
-            vector_param(g, 2, GRAVITY.key),
-            t.get("code_gravity"),
-        );
+        declare_vector(w, flavor, "g", g, GRAVITY.key, t.get("code_gravity"));
     }
     for i in 0..c.attractors.min(2) {
         let n = i + 1;
-        declare(
+        declare_vector(
             w,
             flavor,
             &format!("p{n}"),
-            vector_param(c.attractor_positions[i], 2, ATTRACTOR_POSITIONS[i].key),
+            c.attractor_positions[i],
+            ATTRACTOR_POSITIONS[i].key,
             "",
         );
         declare(
@@ -184,14 +240,8 @@ fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
         );
     }
     if let Some((center, axis, strength)) = c.vortex {
-        declare(
-            w,
-            flavor,
-            "vc",
-            vector_param(center, 2, VORTEX_CENTER.key),
-            "",
-        );
-        declare(w, flavor, "va", vector_param(axis, 2, VORTEX_AXIS.key), "");
+        declare_vector(w, flavor, "vc", center, VORTEX_CENTER.key, "");
+        declare_vector(w, flavor, "va", axis, VORTEX_AXIS.key, "");
         declare(
             w,
             flavor,
@@ -217,7 +267,7 @@ fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
             vec![param(k, 2, STIFFNESS.key, None)],
             t.get("code_spring"),
         );
-        declare(w, flavor, "anchor", vector_param(anchor, 2, ANCHOR.key), "");
+        declare_vector(w, flavor, "anchor", anchor, ANCHOR.key, "");
     }
     if let Some(e) = c.ground {
         declare(
@@ -244,9 +294,9 @@ fn frame(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
             "p.",
         ),
     };
-    let target = match flavor {
-        Flavor::Gl => "&particles[i]",
-        Flavor::WebGl2 => "p",
+    let (target, y) = match flavor {
+        Flavor::Gl => ("&particles[i]", ".y"),
+        Flavor::WebGl2 => ("p", "[1]"),
     };
     w.comment(t.get("code_fixed_step"));
     w.code(format!(
@@ -267,7 +317,7 @@ fn frame(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
                 if c.ground.is_some() {
                     w.commented(
                         vec![code(format!(
-                            "if ({p}x.y < 0.0) {{ {p}x.y = 0.0; if ({p}v.y < 0.0) {p}v.y = -e * {p}v.y; }}"
+                            "if ({p}x{y} < 0.0) {{ {p}x{y} = 0.0; if ({p}v{y} < 0.0) {p}v{y} = -e * {p}v{y}; }}"
                         ))],
                         t.get("code_ground"),
                     );
@@ -297,6 +347,24 @@ impl Code for Particles {
         let c = &self.config;
         let header = |w: &mut Writer, flavor: Flavor| {
             w.comment(t.get("code_title"));
+            let helpers = match flavor {
+                Flavor::Gl => C_HELPERS,
+                Flavor::WebGl2 => JS_HELPERS,
+            };
+            w.source(helpers, |key| t.get(key).to_owned());
+            w.blank();
+            match flavor {
+                Flavor::Gl => {
+                    let count = c.count.max(1);
+                    w.code(format!("#define COUNT {count}"));
+                    w.commented(
+                        vec![code("static Particle particles[COUNT];")],
+                        t.get("code_particles"),
+                    );
+                    w.code("static const int count = COUNT;");
+                }
+                Flavor::WebGl2 => w.comment(t.get("code_particles_js")),
+            }
             constants(w, t, flavor, c);
             w.blank();
             acceleration(w, t, flavor, c);
@@ -310,6 +378,32 @@ impl Code for Particles {
             w.code("glPointSize(2.0);");
             w.code("frame(secondsSinceLastFrame());");
         };
-        lesson_listing(self, flavor, lang, aspect, &header, &body)
+        let mut listing = lesson_listing(self, flavor, lang, aspect, &header, &body);
+        if flavor == Flavor::WebGl2 {
+            listing
+                .data
+                .push(("PARTICLES".to_owned(), self.starting_states()));
+        }
+        listing
+    }
+}
+
+/// At most this many particles go into the standalone page.
+const PAGE_PARTICLES: usize = 20_000;
+
+impl Particles {
+    /// The particles as they are now (at most [`PAGE_PARTICLES`]), `[x, y, z, vx, vy, vz, …]`
+    /// as a JavaScript array: where the page's own steps start.
+    fn starting_states(&self) -> String {
+        let cloud = &self.run.cloud;
+        let mut numbers = Vec::new();
+        for i in 0..cloud.len().min(PAGE_PARTICLES) {
+            if let (Some(x), Some(v)) = (cloud.position(i), cloud.velocity(i)) {
+                for c in x.to_array().into_iter().chain(v.to_array()) {
+                    numbers.push(crate::code::listing::literal(f64::from(c), 4));
+                }
+            }
+        }
+        format!("[{}]", numbers.join(","))
     }
 }
