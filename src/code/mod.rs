@@ -72,12 +72,12 @@ pub fn vector_param(v: glam::Vec3, decimals: usize, key: &str) -> Vec<Piece> {
     pieces
 }
 
-/// A lesson's listing of `flavor`: `header` (the lines both flavours start with: the
+/// A lesson's listing of `flavor`: its `code_title` text, `header` (the lines both flavours start with: the
 /// lesson's parameters, what its matrices are), then for OpenGL `gl_body` (the lecture's
 /// calls; it gets the world view, whose camera [`gl::world_camera`] writes), for WebGL2
 /// the shared shaders and `drawScene` of the world view.
 pub fn lesson_listing(
-    lesson: &(impl crate::lesson::Picture + ?Sized),
+    lesson: &(impl crate::lesson::Lesson + ?Sized),
     flavor: Flavor,
     lang: Language,
     aspect: f32,
@@ -87,6 +87,12 @@ pub fn lesson_listing(
     let scene = lesson.scene(lang);
     let Some(view) = world_view(lesson.views(lang)) else {
         return Listing::default();
+    };
+    // The lesson's one-line title of its code, then its header.
+    let title = lesson.text(lang).get("code_title").to_owned();
+    let header = |w: &mut Writer, flavor: Flavor| {
+        w.comment(title.clone());
+        header(w, flavor);
     };
     match flavor {
         Flavor::Gl => {

@@ -17,6 +17,17 @@ use lousa::url_state::pairs;
 
 const ASPECT: f32 = 4.0 / 3.0;
 
+/// The lesson `id` in the state `query`.
+fn lesson_at(id: &str, query: &str) -> Box<dyn Lesson> {
+    let mut lesson = registry()
+        .into_iter()
+        .find(|l| l.id() == id)
+        .expect("a lesson of that id");
+    let warnings = lesson.load_state(query);
+    assert!(warnings.is_empty(), "{id}?{query}: {warnings:?}");
+    lesson
+}
+
 /// Every lesson in every notable state (and its default one).
 fn every_state() -> Vec<(Box<dyn Lesson>, String)> {
     let mut states = Vec::new();
@@ -192,11 +203,10 @@ fn literal_value(number: &lousa::code::Number) -> f64 {
 
 #[test]
 fn gl_frustum_and_gl_ortho_take_the_lesson_s_planes() {
-    let mut frustum = registry()
-        .into_iter()
-        .find(|l| l.id() == "frustum")
-        .expect("frustum");
-    frustum.load_state("mode=frustum&l=-1.25&r=0.5&b=-0.6&t=0.7&n=0.8&f=9");
+    let mut frustum = lesson_at(
+        "frustum",
+        "mode=frustum&l=-1.25&r=0.5&b=-0.6&t=0.7&n=0.8&f=9",
+    );
     let listing = frustum.code(Flavor::Gl, Language::Pt, ASPECT);
     assert_eq!(
         call_args(&listing, "glFrustum"),
@@ -221,11 +231,7 @@ fn gl_frustum_and_gl_ortho_take_the_lesson_s_planes() {
         )),
         "{text}"
     );
-    let mut ortho = registry()
-        .into_iter()
-        .find(|l| l.id() == "ortho")
-        .expect("ortho");
-    ortho.load_state("l=-3&r=1&b=-1.5&t=2&n=0.5&f=12");
+    let ortho = lesson_at("ortho", "l=-3&r=1&b=-1.5&t=2&n=0.5&f=12");
     let listing = ortho.code(Flavor::Gl, Language::En, ASPECT);
     assert_eq!(
         call_args(&listing, "glOrtho"),
@@ -252,11 +258,7 @@ fn gl_frustum_and_gl_ortho_take_the_lesson_s_planes() {
 
 #[test]
 fn the_robot_s_joints_turn_about_z_and_the_slide_s_listing_is_beside_them() {
-    let mut robot = registry()
-        .into_iter()
-        .find(|l| l.id() == "robot")
-        .expect("robot");
-    robot.load_state("theta=30&phi=35&psi=-80");
+    let robot = lesson_at("robot", "theta=30&phi=35&psi=-80");
     let listing = robot.code(Flavor::Gl, Language::En, ASPECT);
     let turns: Vec<_> = listing
         .lines
@@ -333,10 +335,7 @@ fn webgl2_uploads_the_world_view_s_p_and_v_and_each_drawn_object_s_m() {
 
 #[test]
 fn a_number_set_in_the_code_changes_the_state_and_the_code_follows() {
-    let mut perspective = registry()
-        .into_iter()
-        .find(|l| l.id() == "perspective")
-        .expect("perspective");
+    let mut perspective = lesson_at("perspective", "");
     let warnings = lousa::lesson::fields::set_number(perspective.as_mut(), "d", None, -3.5);
     assert!(warnings.is_empty(), "{warnings:?}");
     assert!(perspective.state_query().starts_with("d=-3.5&"));
@@ -356,10 +355,7 @@ fn a_number_set_in_the_code_changes_the_state_and_the_code_follows() {
         perspective.state_query()
     );
     // A table row's entry (the instances' `i1=cube,sx,…`).
-    let mut instances = registry()
-        .into_iter()
-        .find(|l| l.id() == "instances")
-        .expect("instances");
+    let mut instances = lesson_at("instances", "");
     let before = instances.state_query();
     let row = pairs(&before)
         .into_iter()

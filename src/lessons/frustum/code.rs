@@ -30,21 +30,18 @@ impl Code for Frustum {
                 param(self.planes.far, 2, FAR.key, None),
             ]
         };
-        let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
-            match self.mode {
-                Mode::Planes => {
-                    declare_param(
-                        w,
-                        flavor,
-                        t,
-                        "planes",
-                        plane_params(&as_volume(&planes), true),
-                    );
-                }
-                Mode::FieldOfView => {
-                    declare_param(w, flavor, t, "perspective", perspective_args());
-                }
+        let header = |w: &mut Writer, flavor: Flavor| match self.mode {
+            Mode::Planes => {
+                declare_param(
+                    w,
+                    flavor,
+                    t,
+                    "planes",
+                    plane_params(&as_volume(&planes), true),
+                );
+            }
+            Mode::FieldOfView => {
+                declare_param(w, flavor, t, "perspective", perspective_args());
             }
         };
         let body = |w: &mut Writer, _: &crate::scene::View| {

@@ -149,7 +149,6 @@ impl Code for Instances {
     fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             if self.part == Part::Car {
                 declare_scalar(w, flavor, t, ("r", self.wheel_radius, 2), RADIUS.key);
                 declare_scalar(

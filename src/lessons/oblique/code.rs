@@ -15,7 +15,6 @@ impl Code for Oblique {
     fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare_scalar(w, flavor, t, ("theta", self.theta_deg, 2), THETA.key);
             declare_scalar(w, flavor, t, ("phi", self.phi_deg, 2), PHI.key);
         };

@@ -18,7 +18,6 @@ impl Code for Ortho {
         let t = self.text(lang);
         let v = self.volume;
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare_param(w, flavor, t, "planes", plane_params(&v, true));
         };
         let body = |w: &mut Writer, _: &crate::scene::View| {

@@ -198,6 +198,23 @@ function swirl(x, c, axis, s) {  // @code_vortex
 }
 ";
 
+/// `const GLfloat name = value;` (or `const name = value;`), bound to `key`.
+fn number(
+    w: &mut Writer,
+    flavor: Flavor,
+    (name, value, decimals): (&str, f32, usize),
+    key: &str,
+    comment: &str,
+) {
+    declare(
+        w,
+        flavor,
+        name,
+        vec![param(value, decimals, key, None)],
+        comment,
+    );
+}
+
 /// The terms' constants, each bound to its parameter.
 fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
     declare_scalar(w, flavor, t, ("dt", c.dt, 3), DT.key);
@@ -251,30 +268,18 @@ fn constants(w: &mut Writer, t: Text, flavor: Flavor, c: &Config) {
         );
     }
     if let Some(drag) = c.drag {
-        declare(
-            w,
-            flavor,
-            "drag",
-            vec![param(drag, 2, DRAG.key, None)],
-            t.get("code_drag"),
-        );
+        number(w, flavor, ("drag", drag, 2), DRAG.key, t.get("code_drag"));
     }
     if let Some((k, anchor)) = c.spring {
-        declare(
-            w,
-            flavor,
-            "k",
-            vec![param(k, 2, STIFFNESS.key, None)],
-            t.get("code_spring"),
-        );
+        number(w, flavor, ("k", k, 2), STIFFNESS.key, t.get("code_spring"));
         declare_vector(w, flavor, "anchor", anchor, ANCHOR.key, "");
     }
     if let Some(e) = c.ground {
-        declare(
+        number(
             w,
             flavor,
-            "e",
-            vec![param(e, 2, RESTITUTION.key, None)],
+            ("e", e, 2),
+            RESTITUTION.key,
             t.get("code_ground"),
         );
     }
@@ -346,7 +351,6 @@ impl Code for Particles {
         let t = self.text(lang);
         let c = &self.config;
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             let helpers = match flavor {
                 Flavor::Gl => C_HELPERS,
                 Flavor::WebGl2 => JS_HELPERS,

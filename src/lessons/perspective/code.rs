@@ -16,7 +16,6 @@ impl Code for Perspective {
     fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare_scalar(w, flavor, t, ("d", self.d, 2), D.key);
             declare_param(w, flavor, t, "p", vector_param(self.p, 2, P.key));
             if self.show_cube {

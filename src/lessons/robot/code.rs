@@ -15,7 +15,6 @@ impl Code for Robot {
         let t = self.text(lang);
         let a = self.angles;
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare_scalar(w, flavor, t, ("theta", a.theta_deg, 1), THETA.key);
             declare_scalar(w, flavor, t, ("phi", a.phi_deg, 1), PHI.key);
             declare_scalar(w, flavor, t, ("psi", a.psi_deg, 1), PSI.key);

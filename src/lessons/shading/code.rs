@@ -112,7 +112,6 @@ impl Code for Shading {
     fn code(&self, flavor: Flavor, lang: Language, aspect: f32) -> Listing {
         let t = self.text(lang);
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare_param(w, flavor, t, "ka", vector_param(self.ka, 2, "ka"));
             declare_param(w, flavor, t, "kd", vector_param(self.kd, 2, "kd"));
             declare_param(w, flavor, t, "ks", vector_param(self.ks, 2, "ks"));

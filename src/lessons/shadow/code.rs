@@ -35,7 +35,6 @@ impl Code for Shadow {
         let t = self.text(lang);
         let setup = self.setup();
         let header = |w: &mut Writer, flavor: Flavor| {
-            w.comment(t.get("code_title"));
             declare(
                 w,
                 flavor,
