@@ -255,6 +255,8 @@ fn test(skip_browser: bool) -> Result {
     browser
         .arg("tests/browser/run.mjs")
         .arg("dist")
+        // The native binary the tests above built writes the Code panel's pages.
+        .env("LOUSA_BIN", target_dir().join("debug/lousa"))
         .current_dir(root());
     run(browser, "browser tests (headless Chromium, WebGL2)")
 }
