@@ -4,8 +4,8 @@
 use glam::{Mat4, Vec3};
 
 use super::listing::{call, code, matrix_literal, num, Writer};
-use super::say;
-use crate::i18n::Language;
+use crate::export::identifier;
+use crate::i18n::{tr, Language};
 use crate::scene::{Camera, OrbitCamera, View};
 
 /// Digits after the point for computed matrix entries.
@@ -15,7 +15,7 @@ pub const MATRIX_DECIMALS: usize = 4;
 /// `glMatrixMode(GL_MODELVIEW); glLoadIdentity();` and its view — the camera the world view
 /// draws with (`aspect`: the view's width over its height).
 pub fn world_camera(w: &mut Writer, lang: Language, view: &View, aspect: f32) {
-    w.comment(say(lang, "code_gl_camera"));
+    w.comment(tr(lang, "code_gl_camera"));
     w.code("glMatrixMode(GL_PROJECTION);");
     w.code("glLoadIdentity();");
     match &view.camera {
@@ -35,8 +35,7 @@ pub fn world_camera(w: &mut Writer, lang: Language, view: &View, aspect: f32) {
 
 /// `gluPerspective` with the orbit camera's field of view and planes.
 fn perspective(w: &mut Writer, orbit: &OrbitCamera, aspect: f32) {
-    let near = (orbit.distance * 0.02).max(0.05);
-    let far = orbit.distance * 4.0 + 60.0;
+    let (near, far) = orbit.clip_planes();
     w.line(call(
         "gluPerspective",
         vec![
@@ -58,7 +57,7 @@ fn look_at(w: &mut Writer, orbit: &OrbitCamera) {
 }
 
 /// A vector's three numbers.
-pub fn vec3_args(v: Vec3, decimals: usize) -> Vec<super::Piece> {
+fn vec3_args(v: Vec3, decimals: usize) -> Vec<super::Piece> {
     v.to_array().into_iter().map(|c| num(c, decimals)).collect()
 }
 
@@ -66,24 +65,20 @@ pub fn vec3_args(v: Vec3, decimals: usize) -> Vec<super::Piece> {
 /// with the comment on the order.
 pub fn mult_matrix(w: &mut Writer, lang: Language, name: &str, m: &Mat4) {
     matrix_array(w, lang, name, m);
-    w.line(vec![code(format!("glMultMatrixf({});", array_name(name)))]);
+    w.line(vec![code(format!("glMultMatrixf({});", identifier(name)))]);
 }
 
-/// `const GLfloat name[16] = { … };` in column-major order, with the comment on the order.
-pub fn matrix_array(w: &mut Writer, lang: Language, name: &str, m: &Mat4) {
-    w.comment(say(lang, "code_column_major").replace("{m}", name));
-    w.code(format!("const GLfloat {}[16] = {{", array_name(name)));
+/// `const GLfloat name[16] = { … };` in column-major order, with the comment on the order
+/// (the array is called by the matrix's identifier: `T(−L)` is `T_negL`).
+fn matrix_array(w: &mut Writer, lang: Language, name: &str, m: &Mat4) {
+    w.comment(tr(lang, "code_column_major").replace("{m}", name));
+    w.code(format!("const GLfloat {}[16] = {{", identifier(name)));
     w.indented(|w| {
         for column in matrix_literal(m, MATRIX_DECIMALS) {
             w.line(column);
         }
     });
     w.code("};");
-}
-
-/// A C identifier for a matrix's name (`P_final` stays, `S·T` becomes `S_T`).
-pub fn array_name(name: &str) -> String {
-    crate::export::identifier(name)
 }
 
 #[cfg(test)]

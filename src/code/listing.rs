@@ -270,20 +270,27 @@ pub fn param(value: impl Into<f64>, decimals: usize, key: &str, component: Optio
     })
 }
 
-/// A call `name(a, b, …);` of pieces: `, ` goes between two arguments unless the pieces
-/// already hold it (a vector's numbers come with their commas).
-pub fn call(name: &str, args: Vec<Piece>) -> Vec<Piece> {
+/// `pieces` with `, ` between two of them unless they already hold it (a vector's numbers
+/// come with their commas): the arguments of a call, the entries of an array.
+pub fn separated(pieces: impl IntoIterator<Item = Piece>) -> Vec<Piece> {
     let is_separator = |piece: &Piece| matches!(piece, Piece::Code(text) if text.trim() == ",");
-    let mut pieces = vec![code(format!("{name}("))];
+    let mut out = Vec::new();
     let mut previous_is_separator = true;
-    for arg in args {
-        let separator = is_separator(&arg);
+    for piece in pieces {
+        let separator = is_separator(&piece);
         if !previous_is_separator && !separator {
-            pieces.push(code(", "));
+            out.push(code(", "));
         }
         previous_is_separator = separator;
-        pieces.push(arg);
+        out.push(piece);
     }
+    out
+}
+
+/// A call `name(a, b, …);` of pieces (see [`separated`]).
+pub fn call(name: &str, args: Vec<Piece>) -> Vec<Piece> {
+    let mut pieces = vec![code(format!("{name}("))];
+    pieces.extend(separated(args));
     pieces.push(code(");"));
     pieces
 }

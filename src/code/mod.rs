@@ -13,7 +13,7 @@ pub mod webgl2;
 
 pub use self::listing::{Bound, Line, Listing, Number, Piece, Writer};
 
-use crate::i18n::{tr, Language};
+use crate::i18n::Language;
 
 /// Which code a listing is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -62,14 +62,8 @@ pub fn world_view(views: Vec<crate::scene::View>) -> Option<crate::scene::View> 
 
 /// A vector parameter's three components as numbers bound to its `key`.
 pub fn vector_param(v: glam::Vec3, decimals: usize, key: &str) -> Vec<Piece> {
-    let mut pieces = Vec::new();
-    for (i, c) in v.to_array().into_iter().enumerate() {
-        if i > 0 {
-            pieces.push(listing::code(", "));
-        }
-        pieces.push(listing::param(c, decimals, key, Some(i)));
-    }
-    pieces
+    let components = v.to_array().into_iter().enumerate();
+    listing::separated(components.map(|(i, c)| listing::param(c, decimals, key, Some(i))))
 }
 
 /// A lesson's listing of `flavor`: its `code_title` text, `header` (the lines both flavours start with: the
@@ -84,7 +78,6 @@ pub fn lesson_listing(
     header: &dyn Fn(&mut Writer, Flavor),
     gl_body: &dyn Fn(&mut Writer, &crate::scene::View),
 ) -> Listing {
-    let scene = lesson.scene(lang);
     let Some(view) = world_view(lesson.views(lang)) else {
         return Listing::default();
     };
@@ -102,7 +95,10 @@ pub fn lesson_listing(
             gl_body(&mut w, &view);
             w.finish()
         }
-        Flavor::WebGl2 => webgl2::listing(lang, |w| header(w, flavor), &scene, &view, aspect),
+        Flavor::WebGl2 => {
+            let scene = lesson.scene(lang);
+            webgl2::listing(lang, |w| header(w, flavor), &scene, &view, aspect)
+        }
     }
 }
 
@@ -159,11 +155,6 @@ pub fn declare_scalar(
         name,
         vec![listing::param(value, decimals, key, None)],
     );
-}
-
-/// A shell text for code comments (`code_*` keys of shell.toml).
-pub fn say(lang: Language, key: &'static str) -> &'static str {
-    tr(lang, key)
 }
 
 #[cfg(test)]

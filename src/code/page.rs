@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 
 use super::webgl2::mesh_name;
 use super::Listing;
-use crate::i18n::Language;
+use crate::i18n::{tr, Language};
 use crate::scene::mesh::MeshData;
 use crate::scene::{MeshKind, Scene, View};
 
@@ -91,11 +91,11 @@ const MESHES = {meshes};
 "#,
         lang = lang.code(),
         title = escape(title),
-        meshes_comment = crate::code::say(lang, "code_page_meshes"),
+        meshes_comment = tr(lang, "code_page_meshes"),
         meshes = meshes_json(scene, view),
         data = data_constants(listing),
         runner = runner(background),
-        code_summary = crate::code::say(lang, "code_page_summary"),
+        code_summary = tr(lang, "code_page_summary"),
         code_shown = escape(&listing.text()),
     );
     html

@@ -8,9 +8,8 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use super::listing::{code, matrix_literal, num, Piece, Writer};
-use super::say;
-use crate::i18n::Language;
+use super::listing::{code, matrix_literal, num, separated, Piece, Writer};
+use crate::i18n::{tr, Language};
 use crate::scene::{Material, MeshKind, Scene, ShadingMode, ShadowPaint, View, MAX_LIGHTS};
 
 /// Digits after the point for computed matrix entries.
@@ -48,12 +47,7 @@ pub fn upload(w: &mut Writer, uniform: &str, m: &Mat4) {
 /// `gl.uniform3f(u("name"), x, y, z);`
 pub fn upload_vec3(w: &mut Writer, uniform: &str, v: Vec3, decimals: usize) {
     let mut pieces = vec![code(format!("gl.uniform3f(u(\"{uniform}\"), "))];
-    for (i, c) in v.to_array().into_iter().enumerate() {
-        if i > 0 {
-            pieces.push(code(", "));
-        }
-        pieces.push(num(c, decimals));
-    }
+    pieces.extend(separated(v.to_array().map(|c| num(c, decimals))));
     pieces.push(code(");"));
     w.line(pieces);
 }
@@ -94,15 +88,15 @@ pub fn draw_scene(w: &mut Writer, lang: Language, scene: &Scene, view: &View, as
     w.indented(|w| {
         w.code("const u = (name) => gl.getUniformLocation(program, name);");
         w.code("gl.useProgram(program);");
-        w.comment(say(lang, "code_upload_p"));
+        w.comment(tr(lang, "code_upload_p"));
         upload(w, "uP", &view.camera.clip_from_eye(aspect));
-        w.comment(say(lang, "code_upload_v"));
+        w.comment(tr(lang, "code_upload_v"));
         upload(w, "uV", &view.camera.eye_from_world());
         lights(w, lang, scene, view);
         let shown = |layers: u32| layers & view.layers != 0;
         for (i, mesh) in scene.meshes.iter().filter(|m| shown(m.layers)).enumerate() {
             w.comment(
-                say(lang, "code_object")
+                tr(lang, "code_object")
                     .replace("{i}", &(i + 1).to_string())
                     .replace("{mesh}", &mesh_name(mesh.mesh)),
             );
@@ -126,8 +120,9 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
     let Some(first_pass) = shown.iter().map(|s| s.pass).min() else {
         return;
     };
-    w.comment(say(lang, "code_shadow_pass"));
-    w.comment(say(lang, "code_shadow_stencil"));
+    let passes = pass_count(&shown);
+    w.comment(tr(lang, "code_shadow_pass"));
+    w.comment(tr(lang, "code_shadow_stencil"));
     w.code("gl.enable(gl.STENCIL_TEST);");
     w.code("gl.stencilFunc(gl.EQUAL, 0, 0xff);");
     w.code("gl.stencilOp(gl.KEEP, gl.KEEP, gl.INCR);");
@@ -137,7 +132,7 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
     w.code("gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);");
     w.code("gl.uniform1i(u(\"uMode\"), 0);");
     for shadow in shown.iter().filter(|s| s.pass == first_pass) {
-        w.comment(say(lang, "code_shadow_object").replace("{mesh}", &mesh_name(shadow.mesh)));
+        w.comment(tr(lang, "code_shadow_object").replace("{mesh}", &mesh_name(shadow.mesh)));
         upload(
             w,
             "uM",
@@ -145,7 +140,7 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
         );
         let (color, alpha) = match shadow.paint {
             ShadowPaint::Tint(c) => (c.linear_rgb(), c.a),
-            ShadowPaint::Darken(f) => (Vec3::ZERO, f * pass_count(&shown) as f32),
+            ShadowPaint::Darken(f) => (Vec3::ZERO, f * passes as f32),
         };
         upload_vec3(w, "uKd", color, 3);
         w.line(vec![
@@ -155,9 +150,9 @@ fn shadows(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
         ]);
         w.code(format!("drawMesh(gl, meshes.{});", mesh_name(shadow.mesh)));
     }
-    let more = pass_count(&shown).saturating_sub(1);
+    let more = passes.saturating_sub(1);
     if more > 0 {
-        w.comment(say(lang, "code_shadow_more").replace("{n}", &more.to_string()));
+        w.comment(tr(lang, "code_shadow_more").replace("{n}", &more.to_string()));
     }
     w.code("gl.disable(gl.BLEND);");
     w.code("gl.disable(gl.POLYGON_OFFSET_FILL);");
@@ -198,7 +193,7 @@ fn material(w: &mut Writer, m: &Material) {
 
 /// The eye, the ambient light and each light of the scene (at most [`MAX_LIGHTS`]).
 fn lights(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
-    w.comment(say(lang, "code_upload_lights"));
+    w.comment(tr(lang, "code_upload_lights"));
     let eye = view.camera.eye_in_world();
     w.line(vec4_call("uEye", eye));
     upload_vec3(w, "uAmbient", scene.ambient, 3);
@@ -228,12 +223,7 @@ fn lights(w: &mut Writer, lang: Language, scene: &Scene, view: &View) {
 /// `gl.uniform4f(u("name"), x, y, z, w);`
 fn vec4_call(uniform: &str, v: Vec4) -> Vec<Piece> {
     let mut pieces = vec![code(format!("gl.uniform4f(u(\"{uniform}\"), "))];
-    for (i, c) in v.to_array().into_iter().enumerate() {
-        if i > 0 {
-            pieces.push(code(", "));
-        }
-        pieces.push(num(c, 4));
-    }
+    pieces.extend(separated(v.to_array().map(|c| num(c, 4))));
     pieces.push(code(");"));
     pieces
 }
@@ -257,26 +247,4 @@ pub fn listing(
     w.blank();
     draw_scene(&mut w, lang, scene, view, aspect);
     w.finish()
-}
-
-/// The uploads a listing makes, in order: each `uniformMatrix4fv`'s uniform and its 16
-/// numbers (what the browser test compares with the calls it captures).
-pub fn matrix_uploads(listing: &super::Listing) -> Vec<(String, Vec<f64>)> {
-    let mut uploads = Vec::new();
-    let mut open: Option<(String, Vec<f64>)> = None;
-    for line in &listing.lines {
-        let text = line.code_text();
-        if let Some(rest) = text.trim().strip_prefix("gl.uniformMatrix4fv(u(\"") {
-            let name = rest.split('"').next().unwrap_or_default().to_owned();
-            open = Some((name, Vec::new()));
-            continue;
-        }
-        if let Some((_, numbers)) = open.as_mut() {
-            numbers.extend(line.numbers().map(|n| n.value));
-            if text.trim() == "]));" {
-                uploads.extend(open.take());
-            }
-        }
-    }
-    uploads
 }

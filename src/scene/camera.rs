@@ -225,9 +225,14 @@ impl OrbitCamera {
     }
 
     pub fn clip_from_eye(&self, aspect: f32) -> Mat4 {
-        let near = (self.distance * 0.02).max(0.05);
-        let far = self.distance * 4.0 + 60.0;
+        let (near, far) = self.clip_planes();
         Mat4::perspective_rh_gl(self.fov_y_deg.to_radians(), aspect, near, far)
+    }
+
+    /// The near and far planes of [`OrbitCamera::clip_from_eye`] (gluPerspective's last two
+    /// arguments): they follow the distance, so that zooming keeps the depth precision.
+    pub fn clip_planes(&self) -> (f32, f32) {
+        ((self.distance * 0.02).max(0.05), self.distance * 4.0 + 60.0)
     }
 
     /// Turned by a pointer drag of `delta` pixels.

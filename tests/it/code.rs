@@ -8,7 +8,7 @@
 )]
 
 use lousa::code::listing::column_major;
-use lousa::code::{webgl2, Flavor, Listing};
+use lousa::code::{Flavor, Listing};
 use lousa::export::identifier;
 use lousa::i18n::Language;
 use lousa::lesson::prelude::*;
@@ -56,28 +56,50 @@ fn link_value(query: &str, key: &str, component: Option<usize>) -> Option<f64> {
     text.trim().parse().ok()
 }
 
-/// The `const GLfloat NAME[16] = { … };` arrays of a listing: name and numbers.
-fn gl_arrays(listing: &Listing) -> Vec<(String, Vec<f64>)> {
-    let mut arrays = Vec::new();
+/// The matrices a listing writes out over several lines, in order: each one's name (what
+/// `opening` reads from its first line) and the numbers up to the line `closing`.
+fn written_matrices(
+    listing: &Listing,
+    opening: impl Fn(&str) -> Option<String>,
+    closing: &str,
+) -> Vec<(String, Vec<f64>)> {
+    let mut matrices = Vec::new();
     let mut open: Option<(String, Vec<f64>)> = None;
     for line in &listing.lines {
         let text = line.code_text();
         let text = text.trim();
-        if let Some(rest) = text.strip_prefix("const GLfloat ") {
-            if let Some(name) = rest.strip_suffix("[16] = {") {
-                open = Some((name.to_owned(), Vec::new()));
-                continue;
-            }
+        if let Some(name) = opening(text) {
+            open = Some((name, Vec::new()));
+            continue;
         }
         if let Some((_, numbers)) = open.as_mut() {
-            if text == "};" {
-                arrays.extend(open.take());
+            if text == closing {
+                matrices.extend(open.take());
             } else {
                 numbers.extend(line.numbers().map(|n| n.value));
             }
         }
     }
-    arrays
+    matrices
+}
+
+/// The `const GLfloat NAME[16] = { … };` arrays of a listing: name and numbers.
+fn gl_arrays(listing: &Listing) -> Vec<(String, Vec<f64>)> {
+    let opening = |text: &str| {
+        let rest = text.strip_prefix("const GLfloat ")?;
+        rest.strip_suffix("[16] = {").map(str::to_owned)
+    };
+    written_matrices(listing, opening, "};")
+}
+
+/// The `gl.uniformMatrix4fv(u("NAME"), false, new Float32Array([ … ]));` uploads of a
+/// WebGL2 listing, in order: uniform and numbers.
+fn matrix_uploads(listing: &Listing) -> Vec<(String, Vec<f64>)> {
+    let opening = |text: &str| {
+        let rest = text.strip_prefix("gl.uniformMatrix4fv(u(\"")?;
+        rest.split('"').next().map(str::to_owned)
+    };
+    written_matrices(listing, opening, "]));")
 }
 
 #[test]
@@ -298,7 +320,7 @@ fn the_robot_s_joints_turn_about_z_and_the_slide_s_listing_is_beside_them() {
 fn webgl2_uploads_the_world_view_s_p_and_v_and_each_drawn_object_s_m() {
     for (lesson, query) in every_state() {
         let listing = lesson.code(Flavor::WebGl2, Language::En, ASPECT);
-        let uploads = webgl2::matrix_uploads(&listing);
+        let uploads = matrix_uploads(&listing);
         let views = lesson.views(Language::En);
         let view = lousa::code::world_view(views).expect("a world view");
         let scene = lesson.scene(Language::En);

@@ -1,8 +1,9 @@
 //! One number of the state changed by its link key: what the Code panel does when a student
 //! drags or types a number in the code (see [`crate::code`]).
 //!
-//! The limits come from the parameter's own description (a visitor over the one list), and
-//! the value goes in through the link reader, like any link: no parameter is written twice.
+//! A visitor over the one list finds the parameter by its key, clamps the number to the
+//! parameter's own limits and sets it; then the state's link is read back, as any link is,
+//! so everything that follows from the parameters follows. No parameter is written twice.
 
 use glam::{Vec3, Vec4};
 
@@ -10,12 +11,11 @@ use super::{Fields, Group, Items, State, TextValue};
 use crate::lesson::params::{Flag, Int, List, Scalar, TextParam, Vector3, Vector4};
 use crate::url_state::{pairs, Warning};
 
-/// A number's limits and step.
+/// A number's limits.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limits {
     pub min: f64,
     pub max: f64,
-    pub step: f64,
 }
 
 /// Finds one key's component: its limits, and sets it when asked.
@@ -47,26 +47,21 @@ impl Finder<'_> {
     }
 }
 
-fn limits_of(min: f32, max: f32, step: f32) -> Limits {
+fn limits_of(min: f32, max: f32) -> Limits {
     Limits {
         min: min.into(),
         max: max.into(),
-        step: step.into(),
     }
 }
 
 impl Fields for Finder<'_> {
     fn scalar(&mut self, param: &Scalar, value: &mut f32) {
-        self.at(
-            param.key,
-            Some(limits_of(param.min, param.max, param.step)),
-            value,
-        );
+        self.at(param.key, Some(limits_of(param.min, param.max)), value);
     }
 
     fn vector(&mut self, param: &Vector3, value: &mut Vec3) {
         if let Some(c) = value.as_mut().get_mut(self.component) {
-            let limits = limits_of(param.min, param.max, param.step);
+            let limits = limits_of(param.min, param.max);
             self.at(param.key, Some(limits), c);
         }
     }
@@ -74,7 +69,7 @@ impl Fields for Finder<'_> {
     fn vector4(&mut self, param: &Vector4, value: &mut Vec4) {
         let i = self.component;
         if let Some(c) = value.as_mut().get_mut(i) {
-            let limits = limits_of(param.min[i], param.max[i], param.step[i]);
+            let limits = limits_of(param.min[i], param.max[i]);
             self.at(param.key, Some(limits), c);
         }
     }
@@ -86,7 +81,6 @@ impl Fields for Finder<'_> {
         let limits = Limits {
             min: param.min as f64,
             max: param.max as f64,
-            step: 1.0,
         };
         self.found = Some(limits);
         if let Some(v) = self.set.take() {

@@ -5,9 +5,9 @@
 use super::math::{factors, Planes};
 use super::state::{Mode, ASPECT, FAR, FOVY, NEAR};
 use super::Frustum;
-use crate::code::listing::{call, code, param};
-use crate::code::{declare_param, gl, lesson_listing, say, Flavor, Listing, Writer};
-use crate::i18n::Language;
+use crate::code::listing::{call, param, separated};
+use crate::code::{declare_param, gl, lesson_listing, Flavor, Listing, Writer};
+use crate::i18n::{tr, Language};
 use crate::lesson::{Code, Lesson};
 use crate::lessons::ortho::code::{box_factors, plane_params, projection};
 use crate::lessons::ortho::math::Volume;
@@ -20,15 +20,12 @@ impl Code for Frustum {
         let as_volume =
             |p: &Planes| Volume::from_array([p.left, p.right, p.bottom, p.top, p.near, p.far]);
         let perspective_args = || {
-            vec![
+            separated([
                 param(self.fovy_deg, 1, FOVY.key, None),
-                code(", "),
                 param(self.aspect, 2, ASPECT.key, None),
-                code(", "),
                 param(self.planes.near, 2, NEAR.key, None),
-                code(", "),
                 param(self.planes.far, 2, FAR.key, None),
-            ]
+            ])
         };
         let header = |w: &mut Writer, flavor: Flavor| match self.mode {
             Mode::Planes => {
@@ -48,7 +45,7 @@ impl Code for Frustum {
             let Ok(f) = frustum else {
                 w.code("glMatrixMode(GL_PROJECTION);");
                 w.code("glLoadIdentity();");
-                w.comment(say(lang, "code_undefined"));
+                w.comment(tr(lang, "code_undefined"));
                 return;
             };
             let by_factor = |w: &mut Writer| {

@@ -8,21 +8,15 @@ use glam::Vec3;
 use super::math::Instance;
 use super::state::{Model, Part, ANGLE, OFFSET, RADIUS, START};
 use super::Instances;
-use crate::code::listing::{call, code, num, param, Piece};
+use crate::code::listing::{call, code, num, param, separated, Piece};
 use crate::code::{declare_scalar, gl, lesson_listing, Flavor, Listing, Writer};
 use crate::i18n::{Language, Text};
 use crate::lesson::{Code, Lesson};
 
 /// A row's three numbers from entry `first` of its link value (`i1=cube,sx,sy,sz,…`).
 fn row_numbers(v: Vec3, key: &str, first: usize) -> Vec<Piece> {
-    let mut pieces = Vec::new();
-    for (i, c) in v.to_array().into_iter().enumerate() {
-        if i > 0 {
-            pieces.push(code(", "));
-        }
-        pieces.push(param(c, 2, key, Some(first + i)));
-    }
-    pieces
+    let components = v.to_array().into_iter().enumerate();
+    separated(components.map(|(i, c)| param(c, 2, key, Some(first + i))))
 }
 
 fn instance(w: &mut Writer, t: Text, index: usize, row: &Instance) {

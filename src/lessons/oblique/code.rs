@@ -6,8 +6,8 @@ use super::math::shear;
 use super::state::{PHI, THETA, VIEW_VOLUME};
 use super::Oblique;
 use crate::code::listing::call;
-use crate::code::{declare_scalar, gl, lesson_listing, say, Flavor, Listing, Writer};
-use crate::i18n::Language;
+use crate::code::{declare_scalar, gl, lesson_listing, Flavor, Listing, Writer};
+use crate::i18n::{tr, Language};
 use crate::lesson::{Code, Lesson};
 use crate::lessons::ortho::code::{box_factors, m_orth, plane_params, projection};
 
@@ -32,7 +32,7 @@ impl Code for Oblique {
                     w.comment(t.get("code_h"));
                     gl::mult_matrix(w, lang, "H", &h);
                 }),
-                Err(_) => w.comment(say(lang, "code_undefined")),
+                Err(_) => w.comment(tr(lang, "code_undefined")),
             };
             projection(w, lang, &by_factor, &by_call, &shear, "drawCube();");
         };

@@ -5,9 +5,9 @@
 use super::math::{to_centre, to_cube, Volume};
 use super::state::{BOTTOM, FAR, LEFT, NEAR, RIGHT, TOP};
 use super::Ortho;
-use crate::code::listing::{call, code, num, param, Piece};
-use crate::code::{declare_param, lesson_listing, say, Flavor, Listing, Writer};
-use crate::i18n::{Language, Text};
+use crate::code::listing::{call, code, num, param, separated, Piece};
+use crate::code::{declare_param, lesson_listing, Flavor, Listing, Writer};
+use crate::i18n::{tr, Language, Text};
 use crate::lesson::{Code, Lesson};
 
 /// Digits of the planes as the link writes them.
@@ -59,7 +59,7 @@ pub(crate) fn projection(
     w.code("glMatrixMode(GL_MODELVIEW);");
     w.commented(
         vec![code("glLoadIdentity();")],
-        say(lang, "code_eye_at_origin"),
+        tr(lang, "code_eye_at_origin"),
     );
     w.code(draw);
 }
@@ -76,25 +76,20 @@ pub(crate) fn m_orth(w: &mut Writer, t: Text) {
 /// `bound`), glOrtho's order.
 pub(crate) fn plane_params(v: &Volume, bound: bool) -> Vec<Piece> {
     let keys = [LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR].map(|p| p.key);
-    let mut pieces = Vec::new();
-    for (i, (value, key)) in v.to_array().into_iter().zip(keys).enumerate() {
-        if i > 0 {
-            pieces.push(code(", "));
-        }
-        pieces.push(if bound {
+    separated(v.to_array().into_iter().zip(keys).map(|(value, key)| {
+        if bound {
             param(value, PLANE_DECIMALS, key, None)
         } else {
             num(value, PLANE_DECIMALS)
-        });
-    }
-    pieces
+        }
+    }))
 }
 
 /// `glScalef` for S and `glTranslatef` for T of the box `v` (in the chain's order: S is
 /// called first, so it is applied last), or a comment while the box is flat.
 pub(crate) fn box_factors(w: &mut Writer, t: Text, v: &Volume) {
     let Ok(s) = to_cube(v) else {
-        w.comment(say(t.lang, "code_undefined"));
+        w.comment(tr(t.lang, "code_undefined"));
         return;
     };
     let tr = to_centre(v);

@@ -7,9 +7,9 @@ use super::state::{D, O, P};
 use super::Perspective;
 use crate::code::listing::{call, code};
 use crate::code::{
-    declare_param, declare_scalar, gl, lesson_listing, say, vector_param, Flavor, Listing, Writer,
+    declare_param, declare_scalar, gl, lesson_listing, vector_param, Flavor, Listing, Writer,
 };
-use crate::i18n::Language;
+use crate::i18n::{tr, Language};
 use crate::lesson::{Code, Lesson};
 
 impl Code for Perspective {
@@ -26,7 +26,7 @@ impl Code for Perspective {
             gl::world_camera(w, lang, view, aspect);
             w.blank();
             let Ok(m) = simple_perspective(self.d) else {
-                w.comment(say(lang, "code_undefined"));
+                w.comment(tr(lang, "code_undefined"));
                 return;
             };
             // The cube at o, turned 30° about y (what `world_from_cube` is).

@@ -8,26 +8,21 @@ use glam::Vec4;
 
 use super::state::{LIGHT, PLANE, SAMPLES};
 use super::Shadow;
-use crate::code::listing::{call, code, num, param, Piece};
-use crate::code::{declare, declare_param, gl, lesson_listing, say, Flavor, Listing, Writer};
-use crate::i18n::Language;
+use crate::code::listing::{call, code, num, param, separated, Piece};
+use crate::code::{declare, declare_param, gl, lesson_listing, Flavor, Listing, Writer};
+use crate::i18n::{tr, Language};
 use crate::lesson::{Code, Lesson};
 
 /// A four-vector parameter's components, bound to `key` (the light's w, a kind rather than a
 /// number to drag, as it is: the controls switch it).
 fn vector4_param(v: Vec4, key: &str, bind_w: bool) -> Vec<Piece> {
-    let mut pieces = Vec::new();
-    for (i, c) in v.to_array().into_iter().enumerate() {
-        if i > 0 {
-            pieces.push(code(", "));
-        }
-        pieces.push(if i < 3 || bind_w {
+    separated(v.to_array().into_iter().enumerate().map(|(i, c)| {
+        if i < 3 || bind_w {
             param(c, 2, key, Some(i))
         } else {
             num(c, 1)
-        });
-    }
-    pieces
+        }
+    }))
 }
 
 impl Code for Shadow {
@@ -58,7 +53,7 @@ impl Code for Shadow {
             w.code("drawObjects();");
             w.blank();
             let (Ok(factors), Ok(s)) = (setup.factors(), setup.matrix()) else {
-                w.comment(say(lang, "code_undefined"));
+                w.comment(tr(lang, "code_undefined"));
                 return;
             };
             w.comment(t.get("code_stencil"));
