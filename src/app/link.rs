@@ -384,6 +384,22 @@ mod tests {
     }
 
     #[test]
+    fn the_code_panel_s_flavour_is_a_shell_key_and_a_bad_one_is_said() {
+        let (link, warnings) = AppLink::parse("#frustum?l=-2&code=webgl2");
+        assert!(warnings.is_empty(), "{warnings:?}");
+        assert_eq!(link.code, Some(crate::code::Flavor::WebGl2));
+        assert_eq!(link.state, "l=-2");
+        assert_eq!(link.to_hash(), "#frustum?l=-2&code=webgl2");
+        let (link, warnings) = AppLink::parse("#frustum?code=vulkan&l=-2");
+        assert_eq!(link.code, None);
+        assert_eq!(link.state, "l=-2");
+        assert!(matches!(
+            warnings.as_slice(),
+            [Warning::Malformed { key, value, .. }] if key == CODE_KEY && value == "vulkan"
+        ));
+    }
+
+    #[test]
     fn an_exercise_link_takes_its_own_seed_and_leaves_the_lesson_s() {
         let (link, _) = AppLink::parse("#particles?n=5&seed=7&ex=enter_a&seed=3&dt=0.1");
         assert_eq!(
@@ -520,8 +536,9 @@ mod tests {
             prop::option::of((any::<prop::sample::Index>(), SEEDS)),
             prop::option::of(prop::option::of("[a-z]{1,6}")),
             prop::option::of((any::<bool>(), prop::option::of("[a-z]{1,6}"))),
+            prop::option::of(prop::sample::select(crate::code::Flavor::ALL.to_vec())),
         )
-            .prop_map(|(index, state, language, exercise, present, embed)| {
+            .prop_map(|(index, state, language, exercise, present, embed, code)| {
                 let mut lessons = registry();
                 let lesson = lessons[index].as_mut();
                 let states: Vec<&str> =
@@ -547,6 +564,7 @@ mod tests {
                     exercise,
                     presenting,
                     embedding,
+                    code,
                     ..AppLink::of(lesson)
                 }
             })
